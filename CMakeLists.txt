@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.18)
+project(vibropiston VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VIBROPISTON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VIBROPISTON_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# Bit-identical results across builds of the same compiler need fused multiply-add kept off:
+# contraction would change round-off depending on optimisation choices.
+add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
+if(VIBROPISTON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(VIBROPISTON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,29 @@
+// vibropiston: event-driven simulator of a vibrated granular gas under a movable piston.
+#include <cstdio>
+#include <exception>
+
+#include "app/cli.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vibropiston: event-driven simulation of a vibrated granular gas under a piston"};
+  app.require_subcommand(1);
+  vp::cli::RunArgs run_args;
+  vp::cli::add_run(app, run_args);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "vibropiston: error: %s (see vibropiston --help)\n", e.what());
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("run")) return vp::cli::do_run(run_args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vibropiston: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}

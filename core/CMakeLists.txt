@@ -1,0 +1,17 @@
+# core/: the engine, observables and analysis. No GL, no video: statistics runs never pay
+# for graphics, and this library must build on a machine without them.
+add_library(vibropiston_core STATIC
+  scene.cpp
+  collide.cpp
+  event_queue.cpp
+  grid.cpp
+  engine.cpp
+  tally.cpp
+  statistics.cpp
+  trajectory.cpp
+  run.cpp
+  atomic_file.cpp
+)
+target_include_directories(vibropiston_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(vibropiston_core
+  PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)

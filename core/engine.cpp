@@ -1,0 +1,775 @@
+#include "core/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "core/collide.hpp"
+#include "core/contact.hpp"
+
+namespace vp {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInitialPacking = 0.02;
+constexpr double kDisksPerCell = 3.0;  // cell area in units of the mean area per disk under the piston
+constexpr double kCellAspect = 5.0;    // cell width over row height under the piston // packing fraction of the random start under a piston
+// Zero-time events in a row beyond this mean a deadlock (e.g. inelastic collapse): stop with
+// context rather than spin.
+constexpr std::uint64_t kMaxEventsAtOneTime = 1000000;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+Engine::Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning)
+    : Engine(scene, tuning, stream) {
+  place_random(rng_);
+  init_common();
+}
+
+Engine::Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston,
+               std::uint64_t stream, EngineTuning tuning)
+    : Engine(scene, tuning, stream) {
+  if (static_cast<int>(disks.size()) != scene_.n)
+    throw EngineError("given start has " + std::to_string(disks.size()) + " disks, scene says n = " +
+                      std::to_string(scene_.n));
+  disk_ = disks;
+  for (auto& d : disk_) d.t = 0;
+  piston_ = piston;
+  piston_.t = 0;
+  init_common();
+}
+
+Engine::Engine(const SceneParams& scene, EngineTuning tuning, std::uint64_t stream)
+    : scene_((validate_scene(scene), scene)),
+      tuning_(tuning),
+      g_(scene.effective_gravity()),
+      radius_(0.5 * scene.diameter),
+      piston_mass_(scene.piston_mass()),
+      rng_(scene.seed, stream) {}
+
+void Engine::init_common() {
+  const int n = scene_.n;
+  count_.assign(n, 0);
+  last_collision_.assign(n, -std::numeric_limits<double>::infinity());
+  events_.assign(n + 1, Event{});
+  best_pair_.assign(n, Event{});
+  rebase_every_ = tuning_.rebase_every ? tuning_.rebase_every
+                                       : std::max<std::uint64_t>(1u << 16, 16ull * static_cast<std::uint64_t>(n));
+  build_grid();
+  validate();
+}
+
+void Engine::place_random(Rng& rng) {
+  const int n = scene_.n;
+  const double d = scene_.diameter, w = scene_.width;
+  const double area = n * kPi * d * d / 4;
+  double zmin = radius_, zmax;
+  if (scene_.has_piston()) {
+    const double column = std::max(area / (kInitialPacking * w), d);
+    zmax = radius_ + column;
+    piston_ = {zmax + radius_, 0.0, 0.0};
+  } else {
+    zmin = 0;
+    zmax = scene_.height;
+  }
+  // Random sequential addition with a scratch grid of cells >= d for the overlap test.
+  const int gx = std::max(1, static_cast<int>(w / d));
+  const double gw = w / gx;
+  const double zspan = zmax - zmin;
+  const int gz = std::max(1, static_cast<int>(zspan / d));
+  const double gh = zspan / gz;
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(gx) * gz);
+  disk_.clear();
+  disk_.reserve(n);
+  const bool periodic_z = !scene_.has_piston();
+  const std::uint64_t max_attempts = 1000ull * n + 100000;
+  std::uint64_t attempts = 0;
+  while (static_cast<int>(disk_.size()) < n) {
+    if (++attempts > max_attempts)
+      throw InputError("keys 'n', 'width', 'height': could not place " + std::to_string(n) +
+                       " disks without overlap (placed " + std::to_string(disk_.size()) + ")");
+    const double x = rng.uniform() * w;
+    const double z = zmin + rng.uniform() * zspan;
+    const int cx = std::min(gx - 1, static_cast<int>(x / gw));
+    const int cz = std::min(gz - 1, static_cast<int>((z - zmin) / gh));
+    bool free = true;
+    for (int ox = -1; ox <= 1 && free; ++ox)
+      for (int oz = -1; oz <= 1 && free; ++oz) {
+        int ix = (cx + ox + gx) % gx;
+        int iz = cz + oz;
+        if (periodic_z) iz = (iz + gz) % gz;
+        else if (iz < 0 || iz >= gz) continue;
+        for (int j : cells[static_cast<std::size_t>(iz) * gx + ix]) {
+          double dx = disk_[j].x - x, dz = disk_[j].z - z;
+          dx -= w * std::round(dx / w);
+          if (periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
+          if (dx * dx + dz * dz < d * d * (1 + 1e-9)) {
+            free = false;
+            break;
+          }
+        }
+      }
+    if (!free) continue;
+    cells[static_cast<std::size_t>(cz) * gx + cx].push_back(static_cast<int>(disk_.size()));
+    disk_.push_back({x, z, 0, 0, 0});
+  }
+  // Maxwellian velocities at a temperature of the scene's own scale.
+  double temperature = 1.0;
+  if (scene_.wall == WallKind::thermal) temperature = scene_.wall_temperature;
+  if (scene_.wall == WallKind::sawtooth)
+    temperature = std::max(scene_.mass * scene_.v_wall * scene_.v_wall, scene_.mass * g_ * d);
+  const double sd = std::sqrt(temperature / scene_.mass);
+  double px = 0, pz = 0;
+  for (auto& disk : disk_) {
+    disk.vx = sd * rng.normal();
+    disk.vz = sd * rng.normal();
+    px += disk.vx;
+    pz += disk.vz;
+  }
+  if (!scene_.has_piston() && n > 1) {  // bulk box: no net drift
+    for (auto& disk : disk_) {
+      disk.vx -= px / n;
+      disk.vz -= pz / n;
+    }
+  }
+}
+
+void Engine::build_grid() {
+  const double d = scene_.diameter, w = scene_.width;
+  GridShape shape;
+  if (scene_.has_piston()) {
+    // Cells of about kDisksPerCell disks at the column's mean density, kCellAspect times wider
+    // than tall: in a tall dilute column x-crossings cost more than row crossings, and at
+    // W = 70 d this gives full-width rows, which measured fastest (see the Performance notes).
+    const double area = kDisksPerCell * w * piston_.z / scene_.n;
+    const double row = tuning_.row_target > 0 ? tuning_.row_target : std::sqrt(area / kCellAspect);
+    const double col = tuning_.column_target > 0 ? tuning_.column_target : kCellAspect * row;
+    shape.nx = std::max(1, static_cast<int>(w / std::max(col, d)));
+    // Full-width rows hold the wanted number of disks by their height alone.
+    shape.row_height = std::max(d, (shape.nx == 1 && tuning_.row_target <= 0) ? area / w : row);
+    grid_built_z_ = piston_.z;
+    shape.nz = std::max(1, static_cast<int>(std::ceil((1.5 * piston_.z + shape.row_height) / shape.row_height)));
+    shape.periodic_z = false;
+  } else {
+    const double density = scene_.n / (w * scene_.height);
+    const double side = std::max(d, tuning_.column_target > 0 ? tuning_.column_target : std::sqrt(2.0 / density));
+    shape.nx = std::max(3, static_cast<int>(w / side));
+    shape.nz = std::max(3, static_cast<int>(scene_.height / side));
+    shape.row_height = scene_.height / shape.nz;
+    shape.periodic_z = true;
+    shape.period_z = scene_.height;
+  }
+  shape.cell_width = w / shape.nx;
+  grid_.build(shape, scene_.n);
+  for (int i = 0; i < scene_.n; ++i) {
+    DiskState& s = disk_[i];
+    s.x -= w * std::floor(s.x / w);
+    if (s.x >= w) s.x = 0;
+    if (shape.periodic_z) {
+      s.z -= scene_.height * std::floor(s.z / scene_.height);
+      if (s.z >= scene_.height) s.z = 0;
+    }
+    grid_.insert(i, grid_.cell(grid_.column_of(s.x), grid_.row_of(s.z)));
+  }
+  piston_row_ = scene_.has_piston() ? grid_.row_of(piston_.z - radius_) : 0;
+  queue_.reset(scene_.n + 1);
+  for (int i = 0; i < scene_.n; ++i) predict(i);
+  predict_piston_row();
+}
+
+// ---------------------------------------------------------------------------------------
+// Reads
+
+void Engine::disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const {
+  const DiskState& s = disk_[i];
+  const double dt = time - s.t;
+  x = s.x + s.vx * dt;
+  z = s.z + s.vz * dt - 0.5 * g_ * dt * dt;
+  vx = s.vx;
+  vz = s.vz - g_ * dt;
+}
+
+double Engine::piston_height_at(double time) const {
+  const double dt = time - piston_.t;
+  return piston_.z + piston_.v * dt - 0.5 * g_ * dt * dt;
+}
+
+double Engine::piston_velocity_at(double time) const { return piston_.v - g_ * (time - piston_.t); }
+
+double Engine::total_energy() const {
+  double e = 0;
+  for (int i = 0; i < scene_.n; ++i) {
+    double x, z, vx, vz;
+    disk_at(i, now_, x, z, vx, vz);
+    e += 0.5 * scene_.mass * (vx * vx + vz * vz) + scene_.mass * g_ * z;
+  }
+  if (scene_.has_piston()) {
+    const double v = piston_velocity_at(now_);
+    e += 0.5 * piston_mass_ * v * v + piston_mass_ * g_ * piston_height_at(now_);
+  }
+  return e;
+}
+
+std::uint64_t Engine::state_hash() const {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the raw state
+  auto mix = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < n; ++k) {
+      h ^= b[k];
+      h *= 1099511628211ULL;
+    }
+  };
+  for (const auto& s : disk_) mix(&s, sizeof s);
+  mix(&piston_, sizeof piston_);
+  mix(&now_, sizeof now_);
+  mix(&counters_.pair, sizeof counters_.pair);
+  mix(&counters_.events, sizeof counters_.events);
+  return h;
+}
+
+std::string Engine::describe(int i) const {
+  double x, z, vx, vz;
+  disk_at(i, now_, x, z, vx, vz);
+  return "disk " + std::to_string(i) + " at (" + num(x) + ", " + num(z) + ") v (" + num(vx) + ", " + num(vz) +
+         ") cell " + std::to_string(grid_.cell_of(i));
+}
+
+void Engine::validate() const {
+  const double d = scene_.diameter;
+  const double tol = 1e-9 * d;
+  const double min_d2 = (d - tol) * (d - tol);
+  const GridShape& gs = grid_.shape();
+  const double zp = scene_.has_piston() ? piston_height_at(now_) : 0;
+  const std::string when = " at t = " + num(now_) + " after " + std::to_string(counters_.events) + " events";
+  std::vector<double> xs(scene_.n), zs(scene_.n);
+  for (int i = 0; i < scene_.n; ++i) {
+    double vx, vz;
+    disk_at(i, now_, xs[i], zs[i], vx, vz);
+    if (!std::isfinite(xs[i]) || !std::isfinite(zs[i]) || !std::isfinite(vx) || !std::isfinite(vz))
+      throw EngineError("validate: non-finite state of " + describe(i) + when);
+    if (scene_.has_piston()) {
+      if (zs[i] < radius_ - tol) throw EngineError("validate: " + describe(i) + " is below the wall" + when);
+      if (zs[i] > zp - radius_ + tol)
+        throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + num(zp) + when);
+    }
+    // The disk must be in (or on the boundary of) the cell it is registered in.
+    const int c = grid_.cell_of(i);
+    const int col = grid_.column(c), row = grid_.row(c);
+    const double slack = 1e-7 * std::max(gs.cell_width, gs.row_height) + 1e-9 * scene_.width;
+    if (xs[i] < grid_.x_lo(col) - slack || xs[i] > grid_.x_hi(col) + slack ||
+        (row > 0 && zs[i] < grid_.z_lo(row) - slack) ||
+        (std::isfinite(grid_.z_hi(row)) && zs[i] > grid_.z_hi(row) + slack))
+      throw EngineError("validate: " + describe(i) + " is outside its cell" + when);
+  }
+  for (int i = 0; i < scene_.n; ++i) {
+    const int c = grid_.cell_of(i);
+    const int col = grid_.column(c), row = grid_.row(c);
+    for (int oz = -1; oz <= 1; ++oz) {
+      int r = row + oz;
+      if (gs.periodic_z) r = (r + gs.nz) % gs.nz;
+      else if (r < 0 || r >= gs.nz) continue;
+      for (int ox = -1; ox <= 1; ++ox) {
+        const int cc = (col + ox + gs.nx) % gs.nx;
+        for (int j : grid_.members(grid_.cell(cc, r))) {
+          if (j <= i) continue;
+          double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
+          dx -= scene_.width * std::round(dx / scene_.width);
+          if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
+          if (dx * dx + dz * dz < min_d2)
+            throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
+                              num(std::sqrt(dx * dx + dz * dz)) + when);
+        }
+      }
+    }
+  }
+  if (!queue_.check()) throw EngineError("validate: event queue out of heap order" + when);
+}
+
+// ---------------------------------------------------------------------------------------
+// Prediction
+
+double Engine::piston_contact_time(int i) const {
+  double x, z, vx, vz;
+  disk_at(i, now_, x, z, vx, vz);
+  const double gap = piston_height_at(now_) - radius_ - z;
+  return disk_piston_time(gap, vz, piston_velocity_at(now_));
+}
+
+namespace {
+
+void offer(Event& best, double dt, EventKind kind, int side, int partner, std::uint64_t partner_count) {
+  if (dt < best.time) {
+    best.time = dt;
+    best.kind = kind;
+    best.side = static_cast<std::uint8_t>(side);
+    best.partner = partner;
+    best.partner_count = partner_count;
+  }
+}
+
+Event no_event() {
+  Event e;
+  e.time = kNever;
+  e.kind = EventKind::none;
+  return e;
+}
+
+}  // namespace
+
+// Earliest of the disk's own boundary events (times from now): crossings, wall, piston.
+Event Engine::boundary_events(int i, const Kinematics& k) const {
+  Event best = no_event();
+  const int c = grid_.cell_of(i);
+  const int col = grid_.column(c), row = grid_.row(c);
+  const GridShape& gs = grid_.shape();
+  if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
+  else if (k.vx < 0) offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
+  if (gs.periodic_z) {
+    if (k.vz > 0) offer(best, linear_time(grid_.z_hi(row) - k.z, k.vz), EventKind::cell_crossing, side_up, -1, 0);
+    else if (k.vz < 0) offer(best, linear_time(k.z - grid_.z_lo(row), -k.vz), EventKind::cell_crossing, side_down, -1, 0);
+    return best;
+  }
+  if (row < gs.nz - 1)
+    offer(best, rise_to_level_time(grid_.z_hi(row) - k.z, k.vz, g_), EventKind::cell_crossing, side_up, -1, 0);
+  if (row > 0)
+    offer(best, fall_to_level_time(k.z - grid_.z_lo(row), k.vz, g_), EventKind::cell_crossing, side_down, -1, 0);
+  else
+    offer(best, fall_to_level_time(k.z - radius_, k.vz, g_), EventKind::disk_wall, 0, -1, 0);
+  if (row >= piston_row_ - 1) {
+    const double gap = piston_height_at(now_) - radius_ - k.z;
+    offer(best, disk_piston_time(gap, k.vz, piston_velocity_at(now_)), EventKind::disk_piston, 0, -1, piston_count_);
+  }
+  return best;
+}
+
+// Disk-disk candidates of disk i in the cell at (unwrapped) column `col`, row `row` of its
+// neighbourhood. The neighbour's image is the one in that cell: shift by a period where the
+// index wraps. With fewer than three columns all columns are scanned (col ignored) and each
+// neighbour is tried through the images dx - W, dx, dx + W: both disks stay in [0, W) until
+// their next wrap, which is a crossing and predicts again.
+void Engine::scan_cell(int i, int col, int row, const Kinematics& k, Event& best) const {
+  const GridShape& gs = grid_.shape();
+  double shift_z = 0;
+  if (gs.periodic_z) {
+    if (row < 0) { row += gs.nz; shift_z = -gs.period_z; }
+    else if (row >= gs.nz) { row -= gs.nz; shift_z = gs.period_z; }
+  } else if (row < 0 || row >= gs.nz) {
+    return;
+  }
+  const double d = scene_.diameter;
+  auto try_disk = [&](int j, double shift_x) {
+    double xj, zj, vxj, vzj;
+    disk_at(j, now_, xj, zj, vxj, vzj);
+    offer(best, disk_disk_time(xj + shift_x - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
+          EventKind::disk_disk, 0, j, count_[j]);
+  };
+  if (gs.nx >= 3) {
+    double shift_x = 0;
+    if (col < 0) { col += gs.nx; shift_x = -scene_.width; }
+    else if (col >= gs.nx) { col -= gs.nx; shift_x = scene_.width; }
+    for (int j : grid_.members(grid_.cell(col, row)))
+      if (j != i) try_disk(j, shift_x);
+    return;
+  }
+  for (int cc = 0; cc < gs.nx; ++cc)
+    for (int j : grid_.members(grid_.cell(cc, row)))
+      if (j != i)
+        for (int image = -1; image <= 1; ++image) try_disk(j, image * scene_.width);
+}
+
+Engine::Kinematics Engine::kinematics(int i) const {
+  Kinematics k;
+  disk_at(i, now_, k.x, k.z, k.vx, k.vz);
+  return k;
+}
+
+// Puts the earlier of the disk's best pair event (absolute time) and its boundary event
+// (time from now) into its queue slot.
+void Engine::schedule(int i, const Event& boundary) {
+  Event e = boundary;
+  e.time += now_;
+  if (best_pair_[i].time < e.time) e = best_pair_[i];
+  events_[i] = e;
+  queue_.update(i, e.time);
+}
+
+void Engine::predict(int i) {
+  const Kinematics k = kinematics(i);
+  const int c = grid_.cell_of(i);
+  const int col = grid_.column(c), row = grid_.row(c);
+  Event pair = no_event();
+  if (grid_.shape().nx >= 3) {
+    for (int oz = -1; oz <= 1; ++oz)
+      for (int ox = -1; ox <= 1; ++ox) scan_cell(i, col + ox, row + oz, k, pair);
+  } else {
+    for (int oz = -1; oz <= 1; ++oz) scan_cell(i, 0, row + oz, k, pair);
+  }
+  pair.time += now_;
+  best_pair_[i] = pair;
+  schedule(i, boundary_events(i, k));
+}
+
+// After a crossing the disk keeps its best pair event found so far (if its partner has not
+// collided since) and scans only the cells that just came into its neighbourhood.
+void Engine::predict_after_crossing(int i, int side) {
+  const GridShape& gs = grid_.shape();
+  const bool x_side = side == side_right || side == side_left;
+  Event pair = best_pair_[i];
+  if ((x_side && gs.nx < 3) || (pair.kind == EventKind::disk_disk && count_[pair.partner] != pair.partner_count)) {
+    predict(i);
+    return;
+  }
+  pair.time -= now_;  // scan_cell works in times from now
+  const Kinematics k = kinematics(i);
+  const int c = grid_.cell_of(i);
+  const int col = grid_.column(c), row = grid_.row(c);
+  if (x_side) {
+    const int new_col = col + (side == side_right ? 1 : -1);
+    for (int oz = -1; oz <= 1; ++oz) scan_cell(i, new_col, row + oz, k, pair);
+  } else {
+    const int new_row = row + (side == side_up ? 1 : -1);
+    if (gs.nx >= 3) {
+      for (int ox = -1; ox <= 1; ++ox) scan_cell(i, col + ox, new_row, k, pair);
+    } else {
+      scan_cell(i, 0, new_row, k, pair);
+    }
+  }
+  pair.time += now_;
+  best_pair_[i] = pair;
+  schedule(i, boundary_events(i, k));
+}
+
+void Engine::predict_piston_row() {
+  Event e;
+  e.time = kNever;
+  e.kind = EventKind::none;
+  if (scene_.has_piston()) {
+    const double reach = piston_height_at(now_) - radius_;
+    const double v = piston_velocity_at(now_);
+    const GridShape& gs = grid_.shape();
+    if (piston_row_ < gs.nz - 1) {
+      const double t = rise_to_level_time(grid_.z_hi(piston_row_) - reach, v, g_);
+      if (t < e.time) { e.time = t; e.kind = EventKind::piston_row; e.side = side_up; }
+    }
+    if (piston_row_ > 0) {
+      const double t = fall_to_level_time(reach - grid_.z_lo(piston_row_), v, g_);
+      if (t < e.time) { e.time = t; e.kind = EventKind::piston_row; e.side = side_down; }
+    }
+    e.time += now_;
+  }
+  events_[scene_.n] = e;
+  queue_.update(scene_.n, e.time);
+}
+
+// The piston changed course: a disk that was waiting to hit it must be predicted again, and
+// any other near it may now hit it before its own next event.
+void Engine::refresh_piston_contact(int i) {
+  if (events_[i].kind == EventKind::disk_piston) {
+    predict(i);
+    return;
+  }
+  const double t = now_ + piston_contact_time(i);
+  if (t < events_[i].time) {
+    Event e;
+    e.time = t;
+    e.kind = EventKind::disk_piston;
+    e.partner_count = piston_count_;
+    events_[i] = e;
+    queue_.update(i, t);
+  }
+}
+
+void Engine::reset_predictions() {
+  for (int i = 0; i < scene_.n; ++i) predict(i);
+  predict_piston_row();
+}
+
+// ---------------------------------------------------------------------------------------
+// Events
+
+void Engine::advance_disk(int i, double time) {
+  DiskState& s = disk_[i];
+  const double dt = time - s.t;
+  s.x += s.vx * dt;
+  s.z += s.vz * dt - 0.5 * g_ * dt * dt;
+  s.vz -= g_ * dt;
+  s.t = time;
+}
+
+void Engine::advance_piston(double time) {
+  const double dt = time - piston_.t;
+  piston_.z += piston_.v * dt - 0.5 * g_ * dt * dt;
+  piston_.v -= g_ * dt;
+  piston_.t = time;
+}
+
+void Engine::flush() {
+  if (!measuring_) return;
+  const double duration = now_ - integrated_until_;
+  if (duration > 0) {
+    const double t0 = integrated_until_;
+    add_piston_flight(tally_, dwell_, piston_height_at(t0), piston_velocity_at(t0), g_, duration, z_ref_);
+  }
+  integrated_until_ = now_;
+}
+
+void Engine::start_measuring(double z_ref, DwellHistogram* dwell) {
+  measuring_ = true;
+  z_ref_ = z_ref;
+  dwell_ = dwell;
+  integrated_until_ = now_;
+}
+
+void Engine::stop_measuring() {
+  flush();
+  measuring_ = false;
+  dwell_ = nullptr;
+}
+
+bool Engine::is_stale(int slot) const {
+  if (slot == scene_.n) return false;
+  const Event& e = events_[slot];
+  if (e.kind == EventKind::disk_disk) return count_[e.partner] != e.partner_count;
+  if (e.kind == EventKind::disk_piston) return piston_count_ != e.partner_count;
+  return false;
+}
+
+// Predicts again every out-of-date event at the top of the queue, so that the top is the
+// next event that really happens. Moves no body and not the clock: readers may sample any
+// time up to next_event_time() afterwards.
+void Engine::settle() {
+  while (queue_.top_time() < kNever && is_stale(queue_.top())) {
+    ++counters_.stale;
+    predict(queue_.top());
+  }
+}
+
+double Engine::next_event_time() {
+  settle();
+  return queue_.top_time();
+}
+
+bool Engine::step() {
+  settle();
+  const int slot = queue_.top();
+  const double t = queue_.top_time();
+  if (!(t < kNever)) return false;
+  if (t < now_)
+    throw EngineError("event of body " + std::to_string(slot) + " at t = " + num(t) + " before now = " + num(now_));
+  if (t == now_) {
+    if (++events_at_same_time_ > kMaxEventsAtOneTime)
+      throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) + " events at t = " + num(now_) +
+                        ", last at " + describe(std::min(slot, scene_.n - 1)) +
+                        " (inelastic collapse? try the TC model, key tc)");
+  } else {
+    events_at_same_time_ = 0;
+  }
+  now_ = t;
+  const Event e = events_[slot];
+  if (slot == scene_.n) {
+    do_piston_row(e.side);
+  } else {
+    switch (e.kind) {
+      case EventKind::disk_disk: do_pair(slot, e.partner); break;
+      case EventKind::disk_wall: do_wall(slot); break;
+      case EventKind::disk_piston: do_piston(slot); break;
+      case EventKind::cell_crossing: do_crossing(slot, e.side); break;
+      default:
+        throw EngineError("event of unexpected kind " + std::to_string(static_cast<int>(e.kind)) + " for " +
+                          describe(slot));
+    }
+  }
+  last_event_ = e;
+  last_event_body_ = slot;
+  ++counters_.events;
+  if (measuring_) ++tally_.events;
+  if (++events_since_rebase_ >= rebase_every_) rebase();
+  return true;
+}
+
+void Engine::do_pair(int i, int j) {
+  advance_disk(i, now_);
+  advance_disk(j, now_);
+  DiskState& a = disk_[i];
+  DiskState& b = disk_[j];
+  double dx = a.x - b.x, dz = a.z - b.z;
+  dx -= scene_.width * std::round(dx / scene_.width);
+  if (grid_.shape().periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
+  const double dist = std::sqrt(dx * dx + dz * dz);
+  const double sx = dx / dist, sz = dz / dist;
+  if (sx * (a.vx - b.vx) + sz * (a.vz - b.vz) < 0) {
+    double alpha = scene_.alpha;
+    if (scene_.tc > 0 && alpha < 1 && (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
+      alpha = 1;
+      ++counters_.tc_elastic;
+      if (measuring_) ++tally_.tc_elastic;
+    }
+    const PairCollision pc = collide_disks(a.vx, a.vz, b.vx, b.vz, sx, sz, alpha, scene_.mass);
+    ++counters_.pair;
+    if (measuring_) {
+      ++tally_.pair;
+      tally_.virial += scene_.diameter * pc.impulse;
+      tally_.loss_pair += pc.energy_loss;
+    }
+    last_collision_[i] = last_collision_[j] = now_;
+    ++count_[i];
+    ++count_[j];
+  }
+  predict(i);
+  predict(j);
+}
+
+void Engine::do_wall(int i) {
+  advance_disk(i, now_);
+  DiskState& s = disk_[i];
+  if (s.vz <= 0) {  // approaching, or resting on the wall (which would sink into it at once)
+    s.z = radius_;  // on the wall exactly: keeps round-off from accumulating below it
+    double momentum, energy;
+    if (scene_.wall == WallKind::sawtooth) {
+      momentum = bounce_sawtooth(s.vz, scene_.v_wall, scene_.mass);
+      energy = scene_.v_wall * momentum;
+    } else {
+      const double before = 0.5 * scene_.mass * (s.vx * s.vx + s.vz * s.vz);
+      const double sd = std::sqrt(scene_.wall_temperature / scene_.mass);
+      const double vz_in = s.vz;
+      s.vx = sd * rng_.normal();
+      s.vz = sd * std::sqrt(-2.0 * std::log(rng_.uniform_open0()));
+      momentum = scene_.mass * (s.vz - vz_in);
+      energy = 0.5 * scene_.mass * (s.vx * s.vx + s.vz * s.vz) - before;
+    }
+    ++counters_.wall;
+    ++count_[i];
+    if (measuring_) {
+      ++tally_.wall;
+      tally_.wall_momentum += momentum;
+      tally_.wall_energy += energy;
+    }
+  }
+  predict(i);
+}
+
+void Engine::do_piston(int i) {
+  flush();
+  advance_disk(i, now_);
+  advance_piston(now_);
+  DiskState& s = disk_[i];
+  if (s.vz > piston_.v) {
+    const PistonCollision pc = collide_piston(s.vz, piston_.v, scene_.mass, piston_mass_, scene_.alpha_p);
+    ++counters_.piston;
+    ++count_[i];
+    ++piston_count_;
+    if (measuring_) {
+      ++tally_.piston;
+      tally_.loss_piston += pc.energy_loss;
+    }
+  }
+  predict(i);
+  predict_piston_row();
+  const GridShape& gs = grid_.shape();
+  for (int r = std::max(0, piston_row_ - 1); r <= std::min(gs.nz - 1, piston_row_ + 1); ++r)
+    for (int cx = 0; cx < gs.nx; ++cx)
+      for (int k : grid_.members(grid_.cell(cx, r)))
+        if (k != i) refresh_piston_contact(k);
+}
+
+void Engine::do_crossing(int i, int side) {
+  advance_disk(i, now_);
+  DiskState& s = disk_[i];
+  const GridShape& gs = grid_.shape();
+  const int c = grid_.cell_of(i);
+  int col = grid_.column(c), row = grid_.row(c);
+  switch (side) {
+    case side_right:
+      if (++col == gs.nx) { col = 0; s.x -= scene_.width; }
+      break;
+    case side_left:
+      if (--col < 0) { col = gs.nx - 1; s.x += scene_.width; }
+      break;
+    case side_up:
+      if (++row == gs.nz) { row = 0; s.z -= gs.period_z; }
+      break;
+    case side_down:
+      if (--row < 0) { row = gs.nz - 1; s.z += gs.period_z; }
+      break;
+    default: throw EngineError("crossing with bad side for " + describe(i));
+  }
+  grid_.move(i, grid_.cell(col, row));
+  ++counters_.crossings;
+  predict_after_crossing(i, side);
+}
+
+void Engine::do_piston_row(int side) {
+  flush();
+  advance_piston(now_);
+  const GridShape& gs = grid_.shape();
+  if (side == side_up) {
+    ++piston_row_;
+  } else {
+    --piston_row_;
+    // Disks of the row that just came within reach get a piston contact.
+    const int r = piston_row_ - 1;
+    if (r >= 0)
+      for (int cx = 0; cx < gs.nx; ++cx)
+        for (int k : grid_.members(grid_.cell(cx, r))) refresh_piston_contact(k);
+  }
+  ++counters_.crossings;
+  predict_piston_row();
+}
+
+void Engine::rebase() {
+  flush();
+  const double shift = now_;
+  for (int i = 0; i < scene_.n; ++i) {
+    advance_disk(i, now_);
+    disk_[i].t = 0;
+    last_collision_[i] -= shift;
+  }
+  if (scene_.has_piston()) advance_piston(now_);
+  piston_.t = 0;
+  now_ = 0;
+  integrated_until_ = 0;
+  time_offset_ += shift;
+  last_shift_ = shift;
+  events_since_rebase_ = 0;
+  ++counters_.rebases;
+  // The grid follows the piston: rebuild when the piston has left the rows' comfortable range.
+  const double z = piston_.z;
+  if (scene_.has_piston() && (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5)) {
+    build_grid();
+  } else {
+    reset_predictions();
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Stepping helpers
+
+void Engine::advance_events(std::uint64_t count) {
+  for (std::uint64_t k = 0; k < count; ++k)
+    if (!step()) return;
+}
+
+void Engine::advance_to(double time) {
+  while (next_event_time() <= time) {
+    const std::uint64_t before = epoch();
+    if (!step()) return;
+    if (epoch() != before) time -= last_shift_;  // the target is in the old epoch's clock
+  }
+}
+
+void Engine::advance_collisions_per_particle(double target) {
+  const double pairs = std::ceil(target * scene_.n / 2);
+  while (static_cast<double>(counters_.pair) < pairs)
+    if (!step()) return;
+}
+
+}  // namespace vp

@@ -1,0 +1,184 @@
+// The event-driven engine: disks in free flight under gravity, periodic in x, a bottom wall,
+// a piston (or a bulk box periodic in z), advanced from event to event.
+//
+// Design: every body keeps a local clock (its state is exact at its own time t and is moved
+// on only when it takes part in an event), so an event costs O(neighbours + log N), never O(N).
+// Each body holds one slot in an indexed heap: its earliest predicted event. A prediction
+// involving a partner records the partner's collision count; a popped event whose partner
+// has collided since is stale and the body is simply predicted again. The clock is rebased
+// to zero periodically so event times keep their digits in long runs.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/event.hpp"
+#include "core/event_queue.hpp"
+#include "core/grid.hpp"
+#include "core/rng.hpp"
+#include "core/scene.hpp"
+#include "core/tally.hpp"
+
+namespace vp {
+
+// An invariant of the engine broke; the message names the bodies, the event and the time.
+struct EngineError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct DiskState {
+  double x, z;    // centre at local time t
+  double vx, vz;  // velocity at local time t
+  double t;       // local clock
+};
+
+struct PistonState {
+  double z;  // lower face height Z at local time t
+  double v;  // velocity V at local time t
+  double t;  // local clock
+};
+
+struct Counters {
+  std::uint64_t events = 0;      // valid events processed (collisions, crossings)
+  std::uint64_t pair = 0;        // disk-disk collisions
+  std::uint64_t wall = 0;        // disk-wall collisions
+  std::uint64_t piston = 0;      // disk-piston collisions
+  std::uint64_t tc_elastic = 0;  // disk-disk collisions the TC model made elastic
+  std::uint64_t crossings = 0;   // cell crossings (disks) and row crossings (piston)
+  std::uint64_t stale = 0;       // popped predictions found out of date
+  std::uint64_t rebases = 0;     // clock rebases
+};
+
+// Tuning that does not change the physics (only speed and round-off).
+struct EngineTuning {
+  double column_target = 0;  // wanted column width (0: automatic)
+  double row_target = 0;     // wanted row height (0: automatic)
+  std::uint64_t rebase_every = 0;  // valid events between clock rebases (0: automatic)
+};
+
+class Engine {
+ public:
+  // A random non-overlapping start with Maxwellian velocities, from (scene.seed, stream).
+  Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning = {});
+  // A given start (tests); disks must not overlap and must lie between wall and piston.
+  Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston,
+         std::uint64_t stream, EngineTuning tuning = {});
+
+  const SceneParams& scene() const { return scene_; }
+
+  // ---- stepping -------------------------------------------------------------------
+  bool step();  // one valid event; false if nothing can ever happen again
+  void advance_events(std::uint64_t count);
+  void advance_to(double time);  // every event with time <= `time`; does not move any body
+  void advance_collisions_per_particle(double tau);  // until 2 * pair / N >= tau
+  double now() const { return now_; }                // time of the last event, current epoch
+  // Time of the next event that really happens (out-of-date predictions are renewed first;
+  // no body moves). Any time from now() up to it may be read.
+  double next_event_time();
+  double tau() const { return 2.0 * static_cast<double>(counters_.pair) / scene_.n; }
+  const Counters& counters() const { return counters_; }
+  // The last valid event processed (kind, body, partner for disk_disk, time), for tests and tools.
+  const Event& last_event() const { return last_event_; }
+  int last_event_body() const { return last_event_body_; }
+
+  // ---- clock epochs -----------------------------------------------------------------
+  // Times are kept relative to the last rebase; absolute time = time_offset() + now().
+  std::uint64_t epoch() const { return counters_.rebases; }
+  double last_shift() const { return last_shift_; }
+  double time_offset() const { return time_offset_; }
+
+  // ---- pure reads (never change the trajectory) ---------------------------------------
+  int disks() const { return scene_.n; }
+  void disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const;
+  double piston_height_at(double time) const;
+  double piston_velocity_at(double time) const;
+  const DiskState& disk_state(int i) const { return disk_[i]; }
+  const PistonState& piston_state() const { return piston_; }
+  const Grid& grid() const { return grid_; }
+  int piston_row() const { return piston_row_; }
+  double total_energy() const;     // kinetic + potential of disks and piston, at now()
+  std::uint64_t state_hash() const;
+
+  // Overlaps beyond 1e-9 d, disks outside wall..piston, cell bookkeeping, heap order.
+  void validate() const;  // throws EngineError
+
+  // ---- measurement ------------------------------------------------------------------
+  // While measuring, piston flights are integrated exactly into tally() (heights from z_ref)
+  // and, if given, into the dwell histogram of Z.
+  void start_measuring(double z_ref, DwellHistogram* dwell);
+  void stop_measuring();
+  void flush();  // integrate the piston's flight up to now()
+  Tally& tally() { return tally_; }
+
+  // Changes the restitutions or masses of a running engine (between events); predictions
+  // are recomputed. Geometry keys cannot change.
+  void reset_predictions();
+
+ private:
+  Engine(const SceneParams& scene, EngineTuning tuning, std::uint64_t stream);  // members only
+  void init_common();
+  void place_random(Rng& rng);
+  void build_grid();
+  struct Kinematics {
+    double x, z, vx, vz;  // at now()
+  };
+  Kinematics kinematics(int i) const;
+  Event boundary_events(int i, const Kinematics& k) const;
+  void scan_cell(int i, int col, int row, const Kinematics& k, Event& best) const;
+  void schedule(int i, const Event& boundary);
+  void predict(int i);
+  void predict_after_crossing(int i, int side);
+  void predict_piston_row();
+  bool is_stale(int slot) const;
+  void settle();
+  void refresh_piston_contact(int i);
+  double piston_contact_time(int i) const;
+  void advance_disk(int i, double time);
+  void advance_piston(double time);
+  void do_pair(int i, int j);
+  void do_wall(int i);
+  void do_piston(int i);
+  void do_crossing(int i, int side);
+  void do_piston_row(int side);
+  void rebase();
+  std::string describe(int i) const;
+
+  const SceneParams scene_;
+  const EngineTuning tuning_;
+  const double g_;         // gravity acting (0 in the periodic box)
+  const double radius_;    // d/2
+  const double piston_mass_;
+  Rng rng_;
+
+  std::vector<DiskState> disk_;
+  std::vector<std::uint64_t> count_;      // per-disk collision counts (staleness)
+  std::vector<double> last_collision_;    // per-disk time of last disk-disk collision (TC model)
+  PistonState piston_{0, 0, 0};
+  std::uint64_t piston_count_ = 0;
+  int piston_row_ = 0;                    // row of Z - d/2
+
+  Grid grid_;
+  EventQueue queue_;
+  std::vector<Event> events_;             // slot per disk, slot N for the piston
+  std::vector<Event> best_pair_;          // per disk: earliest disk-disk candidate (absolute time)
+  double now_ = 0;
+  double time_offset_ = 0;
+  double last_shift_ = 0;
+  std::uint64_t rebase_every_ = 0;
+  std::uint64_t events_since_rebase_ = 0;
+  std::uint64_t events_at_same_time_ = 0;
+  double grid_built_z_ = 0;  // piston height the grid was sized for
+
+  Counters counters_;
+  Event last_event_;
+  int last_event_body_ = -1;
+  bool measuring_ = false;
+  double z_ref_ = 0;
+  double integrated_until_ = 0;
+  DwellHistogram* dwell_ = nullptr;
+  Tally tally_;
+};
+
+}  // namespace vp

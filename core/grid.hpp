@@ -1,0 +1,53 @@
+// The cell grid: nx periodic columns times nz rows, cells at least one diameter wide so a
+// disk can only touch disks of its own and the eight neighbouring cells. Under a piston the
+// rows are not periodic and the top row is open-ended (it reaches any height), so the grid
+// stays correct whatever the piston does; the engine rebuilds it when the piston's range
+// moves (see Engine::rebase). In the periodic bulk box the rows are periodic too.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace vp {
+
+struct GridShape {
+  int nx = 3;             // columns (1 or more; with fewer than 3, pairs are tried through 3 images)
+  int nz = 1;             // rows
+  double cell_width = 1;  // W / nx
+  double row_height = 1;  // height of every row but an open-ended top row
+  bool periodic_z = false;
+  double period_z = 0;    // periodic box height (periodic_z only)
+};
+
+class Grid {
+ public:
+  void build(const GridShape& shape, int disks);
+  const GridShape& shape() const { return shape_; }
+  int cells() const { return shape_.nx * shape_.nz; }
+  int column_of(double x) const;
+  int row_of(double z) const;
+  int cell(int column, int row) const { return row * shape_.nx + column; }
+  int column(int cell) const { return cell % shape_.nx; }
+  int row(int cell) const { return cell / shape_.nx; }
+  double x_lo(int column) const { return column * shape_.cell_width; }
+  double x_hi(int column) const { return (column + 1) * shape_.cell_width; }
+  double z_lo(int row) const { return row * shape_.row_height; }
+  double z_hi(int row) const {
+    return (!shape_.periodic_z && row == shape_.nz - 1) ? std::numeric_limits<double>::infinity()
+                                                        : (row + 1) * shape_.row_height;
+  }
+  void insert(int disk, int cell);
+  void move(int disk, int cell);
+  int cell_of(int disk) const { return cell_of_[disk]; }
+  const std::vector<int>& members(int cell) const { return members_[cell]; }
+
+ private:
+  GridShape shape_;
+  std::vector<std::vector<int>> members_;
+  std::vector<int> cell_of_;
+  std::vector<int> slot_in_cell_;
+  void remove(int disk);
+};
+
+}  // namespace vp

@@ -1,0 +1,39 @@
+// A full statistics run of one scene: independent trajectories in parallel, pooled into
+// estimates with honest errors, and the output files' contents.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene.hpp"
+
+namespace vp {
+
+struct RunOptions {
+  int threads = 0;  // 0: all cores
+  // Called about twice a second from the calling thread with (fraction done, disk-disk
+  // collisions per second, seconds elapsed).
+  std::function<void(double, double, double)> progress;
+};
+
+struct RunOutput {
+  nlohmann::json summary;     // summary.json
+  std::string table;          // readable table for stdout
+  std::string timeseries_csv;
+  std::string hist_ell_csv;
+  std::string profiles_csv;
+};
+
+RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
+
+// Writes summary.json, timeseries.csv, hist_ell.csv, profiles.csv into dir (each atomically).
+void write_run_output(const RunOutput& output, const std::string& dir);
+
+// Runs fn(k) for k in [0, count) on `threads` threads (0: all cores); results must not
+// depend on which thread runs which k.
+void parallel_for(int count, int threads, const std::function<void(int)>& fn,
+                  const std::function<void()>& poll = {});
+
+}  // namespace vp

@@ -1,0 +1,118 @@
+// The vibropiston program from the outside: exit codes, one-line errors, no half-written output.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result vibropiston(const std::string& args) {
+  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + " 2>&1 >/dev/null";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const char* kFast = "--quiet --set n=20 --set width=10 --set transient=5 --set duration=20 --set trajectories=2";
+
+}  // namespace
+
+TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_bad";
+  fs::remove_all(dir);
+  const std::string out = " --out " + dir.string();
+  std::ofstream(dir.string() + ".toml") << "alpha = = 1\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"run --set nope=1", "nope"},
+      {"run --set alpha=1.5", "alpha"},
+      {"run --set alpha=0", "alpha"},
+      {"run --set alpha=nan", "alpha"},
+      {"run --set mass=-1", "mass"},
+      {"run --set mass_ratio=-3", "mass_ratio"},
+      {"run --set gravity=0", "gravity"},
+      {"run --set gravity=-1", "gravity"},
+      {"run --set n=0", "'n'"},
+      {"run --set n=12x", "'n'"},
+      {"run --set width=1", "width"},
+      {"run --set wall=periodic --set height=10 --set width=10 --set n=1000", "cannot fit"},
+      {"run --set wall=bouncy", "wall"},
+      {"run --set trajectories=0", "trajectories"},
+      {"run --set duration=-5", "duration"},
+      {"run --set alpha", "KEY=VALUE"},
+      {"run --scene " + dir.string() + ".toml", "line 1"},
+      {"run --scene /no/such/scene.toml", "/no/such/scene.toml"},
+      {"run --threads -1", "threads"},
+      {"run --bogus-flag", "bogus"},
+  };
+  for (const auto& [args, named] : cases) {
+    const Result r = vibropiston(args + out);
+    INFO(args << " -> exit " << r.code << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains(named));
+    CHECK(lines(r.err) == 1);
+    CHECK(!fs::exists(dir));
+  }
+  fs::remove(dir.string() + ".toml");
+}
+
+TEST_CASE("unwritable output directory: exit 2 before running", "[cli]") {
+  const Result r = vibropiston(std::string("run ") + kFast + " --out /proc/vibropiston_cannot_write");
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("--out"));
+}
+
+TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") {
+  const fs::path a = fs::temp_directory_path() / "vibropiston_cli_a", b = fs::temp_directory_path() / "vibropiston_cli_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  REQUIRE(vibropiston(std::string("run ") + kFast + " --threads 1 --out " + a.string()).code == 0);
+  REQUIRE(vibropiston(std::string("run ") + kFast + " --threads 2 --out " + b.string()).code == 0);
+  for (const char* f : {"summary.json", "timeseries.csv", "hist_ell.csv", "profiles.csv"}) {
+    CHECK(fs::exists(a / f));
+  }
+  for (const auto& entry : fs::directory_iterator(a)) CHECK(entry.path().filename().string()[0] != '.');  // no temp files
+  auto load = [](const fs::path& p) {
+    std::ifstream in(p / "summary.json");
+    auto j = nlohmann::json::parse(in);
+    j.erase("perf");
+    return j;
+  };
+  const auto ja = load(a), jb = load(b);
+  CHECK(ja == jb);
+  for (const char* key : {"L", "sigma", "ell3", "ell4", "T_P"}) CHECK(ja["piston"][key].contains("error"));
+  for (const char* key : {"T_L", "T_L_x", "T_L_z", "max_packing_fraction", "max_packing_height"}) CHECK(ja["gas"].contains(key));
+  for (const char* key : {"L_star", "sigma_star", "sigma_over_L"}) CHECK(ja["scaled"].contains(key));
+  for (const char* key : {"wall_force_over_weight", "power_in_over_dissipated"}) CHECK(ja["balance"].contains(key));
+  for (const char* key : {"pair_collisions", "wall_collisions", "piston_collisions", "tc_elastic", "events",
+                          "collisions_per_particle"})
+    CHECK(ja["counts"].contains(key));
+  CHECK(ja["params"]["n"] == 20);
+  CHECK(ja["params"]["wall"] == "sawtooth");
+  fs::remove_all(a);
+  fs::remove_all(b);
+}

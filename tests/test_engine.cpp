@@ -1,0 +1,232 @@
+// The engine against an independent brute-force oracle, its invariants over long runs, and
+// determinism.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <thread>
+
+#include "core/engine.hpp"
+
+using namespace vp;
+
+namespace {
+
+SceneParams small_piston_scene(double alpha, double mass_ratio) {
+  SceneParams s;
+  s.n = 30;
+  s.width = 10;
+  s.alpha = alpha;
+  s.alpha_p = 0.9;
+  s.mass_ratio = mass_ratio;
+  s.v_wall = 5;
+  s.seed = 11;
+  return s;
+}
+
+// The oracle: every pair (with periodic images), every disk against wall and piston, from
+// positions read off the engine; textbook root formulas, no cells, no queue.
+struct Prediction {
+  EventKind kind = EventKind::none;
+  int a = -1, b = -1;
+  double time = INFINITY;
+};
+
+Prediction oracle(const Engine& e) {
+  const SceneParams& s = e.scene();
+  const double t0 = e.now(), d = s.diameter, g = s.gravity;
+  const int n = s.n;
+  std::vector<double> x(n), z(n), vx(n), vz(n);
+  for (int i = 0; i < n; ++i) e.disk_at(i, t0, x[i], z[i], vx[i], vz[i]);
+  const double Z = e.piston_height_at(t0), V = e.piston_velocity_at(t0);
+  Prediction best;
+  auto offer = [&best](double dt, EventKind k, int a, int b) {
+    if (dt >= 0 && dt < best.time) best = {k, a, b, dt};
+  };
+  for (int i = 0; i < n; ++i) {
+    // wall: z + vz t - g t^2/2 = d/2, the positive root
+    const double h = z[i] - d / 2;
+    offer((vz[i] + std::sqrt(vz[i] * vz[i] + 2 * g * std::max(h, 0.0))) / g, EventKind::disk_wall, i, -1);
+    // piston: linear relative motion
+    if (vz[i] > V) offer((Z - d / 2 - z[i]) / (vz[i] - V), EventKind::disk_piston, i, -1);
+    for (int j = i + 1; j < n; ++j)
+      for (int image = -10; image <= 10; ++image) {  // fast pairs wrap round the box several times
+        const double dx = x[j] + image * s.width - x[i], dz = z[j] - z[i];
+        const double ux = vx[j] - vx[i], uz = vz[j] - vz[i];
+        const double a = ux * ux + uz * uz, b = dx * ux + dz * uz, c = dx * dx + dz * dz - d * d;
+        if (b >= 0) continue;
+        const double disc = b * b - a * c;
+        if (disc <= 0) continue;
+        offer((-b - std::sqrt(disc)) / a, EventKind::disk_disk, i, j);
+      }
+  }
+  best.time += t0;
+  return best;
+}
+
+bool is_collision(EventKind k) {
+  return k == EventKind::disk_disk || k == EventKind::disk_wall || k == EventKind::disk_piston;
+}
+
+}  // namespace
+
+void compare_with_oracle(EngineTuning tuning) {
+  SceneParams s = small_piston_scene(0.9, 5);
+  tuning.rebase_every = 997;  // rebase often, to test it too
+  Engine e(s, 0, tuning);
+  e.advance_events(2000);  // let the gas leave its start
+  int compared = 0;
+  double worst = 0;
+  while (compared < 10000) {
+    const Prediction p = oracle(e);
+    const double shift0 = e.time_offset();
+    double offset_at_event = 0;  // a rebase at the end of the event's step moves the clock after it
+    do {
+      offset_at_event = e.time_offset();
+      REQUIRE(e.step());
+    } while (!is_collision(e.last_event().kind));
+    const Event& got = e.last_event();
+    int a = e.last_event_body(), b = got.partner;
+    if (got.kind == EventKind::disk_disk && a > b) std::swap(a, b);
+    INFO("event " << compared << " oracle kind " << int(p.kind) << " (" << p.a << "," << p.b << ") t=" << p.time
+                  << "; engine kind " << int(got.kind) << " (" << a << "," << b << ") t=" << got.time);
+    REQUIRE(got.kind == p.kind);
+    REQUIRE(a == p.a);
+    if (p.kind == EventKind::disk_disk) REQUIRE(b == p.b);
+    const double engine_time = got.time + (offset_at_event - shift0);  // same clock as the oracle
+    const double rel = std::fabs(engine_time - p.time) / std::max(1.0, std::fabs(p.time));
+    worst = std::max(worst, rel);
+    REQUIRE(rel < 1e-9);
+    ++compared;
+  }
+  CHECK(worst < 1e-9);
+  CHECK(e.counters().rebases > 5);
+}
+
+TEST_CASE("engine predicts the same next collision as a brute-force oracle, small cells", "[engine][oracle]") {
+  EngineTuning tuning;
+  tuning.column_target = 1.0;  // small cells: many crossings between collisions
+  tuning.row_target = 1.0;
+  compare_with_oracle(tuning);
+}
+
+TEST_CASE("engine predicts the same next collision as a brute-force oracle, one full-width column", "[engine][oracle]") {
+  EngineTuning tuning;
+  tuning.column_target = 1e9;  // nx = 1: neighbours through periodic images
+  tuning.row_target = 3.0;
+  compare_with_oracle(tuning);
+}
+
+TEST_CASE("engine predicts the same next collision as a brute-force oracle, two columns", "[engine][oracle]") {
+  EngineTuning tuning;
+  tuning.column_target = 5.0;  // nx = 2
+  tuning.row_target = 2.0;
+  compare_with_oracle(tuning);
+}
+
+TEST_CASE("the event queue keeps heap order", "[engine][queue]") {
+  EventQueue q;
+  q.reset(50);
+  Rng rng(3, 0);
+  for (int k = 0; k < 5000; ++k) {
+    q.update(static_cast<int>(rng.next() % 50), rng.uniform());
+    REQUIRE(q.check());
+    double min = INFINITY;
+    for (int s = 0; s < 50; ++s) min = std::min(min, q.time_of(s));
+    REQUIRE(q.top_time() == min);
+  }
+}
+
+namespace {
+void validate_every_event(double alpha) {
+  for (double mass_ratio : {1.0, 24.0, 150.0, 1000.0}) {
+    SceneParams s = small_piston_scene(alpha, mass_ratio);
+    s.v_wall = 5 + 0.05 * mass_ratio;  // keep the heaviest piston from crushing the gas
+    EngineTuning tuning;
+    tuning.column_target = 3.4;  // large cells: most events are collisions
+    tuning.row_target = 10;
+    Engine e(s, 1, tuning);
+    for (int k = 0; k < 1000000; ++k) {
+      REQUIRE(e.step());
+      e.validate();
+    }
+    INFO("alpha " << alpha << " mass_ratio " << mass_ratio);
+    CHECK(e.counters().pair > 2000);  // not vacuous: collisions of every kind happened
+    CHECK(e.counters().piston > 20);
+    CHECK(e.counters().wall > 100);
+  }
+}
+}  // namespace
+
+TEST_CASE("validate() holds after every event, alpha 0.85", "[engine][validate]") { validate_every_event(0.85); }
+TEST_CASE("validate() holds after every event, alpha 0.95", "[engine][validate]") { validate_every_event(0.95); }
+TEST_CASE("validate() holds after every event, alpha 1", "[engine][validate]") { validate_every_event(1.0); }
+
+TEST_CASE("validate() catches an overlap and a disk above the piston", "[engine][validate]") {
+  SceneParams s = small_piston_scene(1, 10);
+  s.n = 2;
+  std::vector<DiskState> disks = {{1, 0.5, 0, 0, 0}, {1.5, 0.5, 0, 0, 0}};  // 0.5 apart
+  CHECK_THROWS_AS(Engine(s, disks, PistonState{5, 0, 0}, 0), EngineError);
+  disks = {{1, 0.5, 0, 0, 0}, {5, 4.8, 0, 0, 0}};  // second one pokes through a piston at 5
+  CHECK_THROWS_AS(Engine(s, disks, PistonState{5, 0, 0}, 0), EngineError);
+}
+
+TEST_CASE("disks and piston starting in contact", "[engine][hard]") {
+  SceneParams s = small_piston_scene(0.95, 24);
+  s.n = 3;
+  // a stack touching the wall, each other and the piston
+  std::vector<DiskState> disks = {{2, 0.5, 0, 0, 0}, {2, 1.5, 0, 0, 0}, {2, 2.5, 0, 0, 0}};
+  Engine e(s, disks, PistonState{3.0, 0, 0}, 0);
+  for (int k = 0; k < 200000; ++k) {
+    REQUIRE(e.step());
+    e.validate();
+  }
+  CHECK(e.counters().wall > 0);
+}
+
+TEST_CASE("state hash after 1e6 events: same on rerun and on 1 or 2 threads", "[engine][determinism]") {
+  SceneParams s = small_piston_scene(0.95, 60);
+  s.n = 100;
+  s.width = 20;
+  auto run = [&s](std::uint64_t stream) {
+    Engine e(s, stream);
+    e.advance_events(1000000);
+    return e.state_hash();
+  };
+  const std::uint64_t a0 = run(0), a1 = run(1);
+  std::uint64_t b0 = 0, b1 = 0;
+  std::thread t0([&] { b0 = run(0); });
+  std::thread t1([&] { b1 = run(1); });
+  t0.join();
+  t1.join();
+  CHECK(a0 == b0);
+  CHECK(a1 == b1);
+  CHECK(a0 != a1);  // different streams do differ
+}
+
+TEST_CASE("reading positions never changes the trajectory", "[engine][determinism]") {
+  SceneParams s = small_piston_scene(0.95, 24);
+  Engine plain(s, 2), watched(s, 2);
+  for (int k = 0; k < 100000; ++k) {
+    plain.step();
+    // read every body at a few times between now and the next event
+    const double t0 = watched.now(), t1 = watched.next_event_time();
+    for (double f : {0.0, 0.3, 0.99}) {
+      double x, z, vx, vz;
+      for (int i = 0; i < s.n; ++i) watched.disk_at(i, t0 + f * (t1 - t0), x, z, vx, vz);
+      (void)watched.piston_height_at(t0 + f * (t1 - t0));
+    }
+    watched.step();
+  }
+  CHECK(plain.state_hash() == watched.state_hash());
+  // advance_to moves time in steps without touching bodies between events
+  Engine stepped(s, 2);
+  double t = 0;
+  while (stepped.counters().events < 100000) {
+    const std::uint64_t ep = stepped.epoch();
+    stepped.advance_to(t += 0.01);
+    if (stepped.epoch() != ep) t -= stepped.last_shift();
+  }
+  Engine direct(s, 2);
+  direct.advance_events(stepped.counters().events);
+  CHECK(stepped.state_hash() == direct.state_hash());
+}

@@ -1,0 +1,153 @@
+// Whole runs against the exact results of MODEL.md section 4. Tolerances are in standard
+// errors (3 SE) from the run's own error bars, with fixed seeds; the allowances for finite
+// disk size are stated where they apply.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/engine.hpp"
+#include "core/run.hpp"
+#include "exact.hpp"
+
+using namespace vp;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Value {
+  double value, error;
+};
+
+Value get(const nlohmann::json& j, const char* group, const char* key) {
+  const auto& v = j.at(group).at(key);
+  return {v.at("value").get<double>(), v.at("error").get<double>()};
+}
+
+RunOutput run(const SceneParams& s) {
+  RunOptions o;
+  o.threads = 2;
+  return run_scene(s, o);
+}
+
+void check_within(const char* what, Value got, double expected, double allowance, double max_relative_error) {
+  INFO(what << ": " << got.value << " +- " << got.error << ", expected " << expected << " (allowance " << allowance
+            << ")");
+  CHECK(std::fabs(got.value - expected) <= 3 * got.error + allowance);
+  CHECK(got.error > 0);
+  CHECK(got.error <= max_relative_error * std::fabs(expected));
+}
+
+}  // namespace
+
+TEST_CASE("elastic closed box: total energy drifts less than 1e-9 over 1e7 collisions", "[run][physics]") {
+  SceneParams s;
+  s.n = 40;
+  s.width = 8;
+  s.alpha = 1;
+  s.alpha_p = 1;
+  s.mass_ratio = 10;
+  s.v_wall = 0;  // wall at rest: nothing injects or removes energy
+  s.seed = 5;
+  Engine e(s, 0);
+  const double e0 = e.total_energy();
+  double worst = 0;
+  while (e.counters().pair < 10000000) {
+    e.advance_events(100000);
+    worst = std::max(worst, std::fabs(e.total_energy() / e0 - 1));
+  }
+  INFO("worst relative drift " << worst << " after " << e.counters().pair << " collisions, " << e.counters().rebases
+                               << " clock rebases");
+  CHECK(worst < 1e-9);
+  CHECK(e.counters().piston > 10000);
+}
+
+TEST_CASE("equilibrium: thermal wall, elastic, dilute: T_P = T_L = T_w and the exact L, sigma_Z, ell moments",
+          "[run][physics]") {
+  SceneParams s;
+  s.wall = WallKind::thermal;
+  s.alpha = 1;
+  s.alpha_p = 1;
+  s.n = 100;
+  s.width = 50;
+  s.mass_ratio = 10;
+  s.wall_temperature = 100;  // T/(m g) = 100 d: packing fraction at the floor ~ 0.016
+  s.layer = 20;
+  s.transient = 200;
+  s.duration = 15000;
+  s.seed = 3;
+  const RunOutput out = run(s);
+  const auto& j = out.summary;
+  check_within("T_P", get(j, "piston", "T_P"), s.wall_temperature, 0, 0.02);
+  check_within("T_L", get(j, "gas", "T_L"), s.wall_temperature, 0, 0.02);
+  check_within("T_L_x", get(j, "gas", "T_L_x"), s.wall_temperature, 0, 0.02);
+  check_within("T_L_z", get(j, "gas", "T_L_z"), s.wall_temperature, 0, 0.02);
+  const auto points = exact::equilibrium_points(s.n, s.mass_ratio, s.wall_temperature, s.mass, s.gravity);
+  // Finite d, first order in density (MODEL.md s4): L = L_ideal + d + N B2 / W, B2 = pi d^2/2;
+  // the moments about L do not change at this order (the shift does not depend on M).
+  // Allowance for higher orders: 0.2% of L (packing fraction at the floor is 0.016).
+  const double L_first = points.L + s.diameter + s.n * kPi * s.diameter * s.diameter / 2 / s.width;
+  check_within("L", get(j, "piston", "L"), L_first, 0.002 * L_first, 0.01);
+  check_within("sigma_Z", get(j, "piston", "sigma"), points.sigma, 0.002 * points.sigma, 0.02);
+  check_within("<ell^3>", get(j, "piston", "ell3"), points.ell3, 0, 0.2);
+  check_within("<ell^4>", get(j, "piston", "ell4"), points.ell4, 0, 0.05);
+  check_within("wall force / weight", get(j, "balance", "wall_force_over_weight"), 1, 0, 0.005);
+}
+
+TEST_CASE("sawtooth balance: wall momentum = weight, power in = power dissipated", "[run][physics]") {
+  for (double alpha : {0.9, 0.99}) {
+    SceneParams s;
+    s.alpha = alpha;
+    s.n = 100;
+    s.width = 20;
+    s.v_wall = alpha > 0.95 ? 2 : 20;  // near alpha = 1 the gas runs hot and tall: a smaller v_W keeps it short
+    s.transient = 1000;
+    s.duration = 5000;
+    s.seed = 4;
+    const RunOutput out = run(s);
+    INFO("alpha = " << alpha);
+    check_within("wall force / weight", get(out.summary, "balance", "wall_force_over_weight"), 1, 0, 0.005);
+    check_within("power in / dissipated", get(out.summary, "balance", "power_in_over_dissipated"), 1, 0, 0.005);
+  }
+}
+
+TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of state", "[run][physics]") {
+  for (double phi : {0.1, 0.3}) {
+    SceneParams s;
+    s.wall = WallKind::periodic;
+    s.alpha = 1;
+    s.n = 10000;
+    s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
+    s.transient = 10;
+    s.duration = 120;
+    s.trajectories = 2;
+    s.seed = 6;
+    const RunOutput out = run(s);
+    INFO("packing fraction " << phi);
+    const double henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
+    check_within("compressibility factor", get(out.summary, "bulk", "compressibility_factor"), henderson, 0, 0.001);
+  }
+}
+
+TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)", "[run][determinism]") {
+  SceneParams s;
+  s.n = 60;
+  s.width = 15;
+  s.transient = 50;
+  s.duration = 300;
+  s.trajectories = 3;
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  RunOutput a = run_scene(s, one), b = run_scene(s, two);
+  a.summary.erase("perf");
+  b.summary.erase("perf");
+  CHECK(a.summary.dump() == b.summary.dump());
+  CHECK(a.hist_ell_csv == b.hist_ell_csv);
+  CHECK(a.timeseries_csv == b.timeseries_csv);
+  CHECK(a.profiles_csv == b.profiles_csv);
+  s.seed = 2;
+  RunOutput c = run_scene(s, two);
+  c.summary.erase("perf");
+  CHECK(c.summary.dump() != a.summary.dump());
+}

@@ -1,0 +1,79 @@
+// Error bars: correlation times of known processes and the coverage of the jackknife.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/rng.hpp"
+#include "core/statistics.hpp"
+
+using namespace vp;
+using Catch::Matchers::WithinRel;
+
+namespace {
+std::vector<double> ar1(Rng& rng, double phi, int n) {
+  std::vector<double> x(n);
+  double v = 0;
+  for (int k = 0; k < n; ++k) x[k] = v = phi * v + rng.normal();
+  return x;
+}
+}  // namespace
+
+TEST_CASE("integrated autocorrelation time of AR(1) series", "[statistics]") {
+  Rng rng(1, 0);
+  // tau_int = (1 + phi) / (2 (1 - phi)) in units of the spacing
+  for (double phi : {0.0, 0.5, 0.9}) {
+    std::vector<std::vector<double>> series;
+    for (int k = 0; k < 4; ++k) series.push_back(ar1(rng, phi, 50000));
+    const double expected = (1 + phi) / (2 * (1 - phi));
+    INFO("phi " << phi);
+    CHECK_THAT(integrated_autocorrelation_time(series), WithinRel(expected, 0.1));
+  }
+}
+
+TEST_CASE("jackknife errors over blocks cover the truth at the stated rate", "[statistics]") {
+  // Correlated data (AR(1), phi = 0.8) in bins, blocks of 10 tau_int: the 1-SE interval of the
+  // mean must contain the true mean (0) in ~68% of 400 independent data sets (binomial SE 2.3%).
+  Rng rng(2, 0);
+  const double phi = 0.8;
+  int covered = 0;
+  const int sets = 400;
+  for (int k = 0; k < sets; ++k) {
+    std::vector<std::vector<Tally>> bins(2);
+    for (auto& traj : bins)
+      for (double x : ar1(rng, phi, 2000)) {
+        Tally t;
+        t.time = 1;
+        t.z1 = x;
+        traj.push_back(t);
+      }
+    const int length = static_cast<int>(std::ceil(10 * (1 + phi) / (2 * (1 - phi))));
+    const auto blocks = make_blocks(bins, length);
+    std::vector<Tally> per_traj(2);
+    for (int j = 0; j < 2; ++j)
+      for (const auto& b : bins[j]) per_traj[j] += b;
+    const Estimate e = estimate(blocks, per_traj, [](const Tally& t) { return t.z1 / t.time; });
+    covered += std::fabs(e.value) <= e.error;
+  }
+  const double rate = static_cast<double>(covered) / sets;
+  INFO("coverage " << rate);
+  CHECK(std::fabs(rate - 0.683) < 3 * 0.023);
+}
+
+TEST_CASE("blocks: remainder joins the last block, a short trajectory is one block", "[statistics]") {
+  std::vector<std::vector<Tally>> bins(2);
+  for (int k = 0; k < 25; ++k) {
+    Tally t;
+    t.time = 1;
+    bins[0].push_back(t);
+  }
+  for (int k = 0; k < 3; ++k) {
+    Tally t;
+    t.time = 1;
+    bins[1].push_back(t);
+  }
+  const auto blocks = make_blocks(bins, 10);
+  REQUIRE(blocks.size() == 3);
+  CHECK(blocks[0].time == 10);
+  CHECK(blocks[1].time == 15);
+  CHECK(blocks[2].time == 3);
+}
