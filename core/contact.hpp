@@ -5,6 +5,7 @@
 // engine's innermost loops.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,60 @@ inline double disk_disk_time(double dx, double dz, double dvx, double dvz, doubl
   if (disc <= 0) return kNever;  // misses (grazing counts as a miss: zero momentum transfer)
   // t = (-b - sqrt(disc)) / v2 written without the subtraction of nearly equal numbers.
   return excess / (-b + std::sqrt(disc));
+}
+
+// Disk-disk contact through the periodic images of the partner along x (period `period`,
+// >= 3 diameters): the earliest contact over all images, O(1). Along the straight relative
+// line, image k sits at (dx + k W, dz); it can be hit only if the line passes within d of it
+// (|cross_k| < d |u|) and it lies ahead (b_k < 0). Because W >= 3d, two such images are more
+// than d apart along the line, so the one nearest ahead is hit first; its neighbours are
+// tried too, to absorb round-off at the ends of the range.
+inline double disk_disk_time_periodic_x(double dx, double dz, double ux, double uz, double diameter,
+                                        double period) {
+  const double speed2 = ux * ux + uz * uz;
+  if (speed2 == 0) return kNever;
+  const double b0 = dx * ux + dz * uz;
+  const double cross0 = dx * uz - dz * ux;
+  const double d2v2 = diameter * diameter * speed2;
+  if (4 * d2v2 < period * period * uz * uz) {
+    // Steep relative motion: the images' lines are more than 2d apart across the line, so only
+    // the one nearest to it can be hit (the common case, decided without a square root).
+    const double image = std::nearbyint(-cross0 / (period * uz));
+    const double cross = cross0 + image * period * uz;
+    if (cross * cross >= d2v2) return kNever;
+    return disk_disk_time(dx + image * period, dz, ux, uz, diameter);
+  }
+  const double speed = std::sqrt(speed2);
+  constexpr double kMaxImage = 1e9;  // far beyond any flight between two events
+  double lo = -kMaxImage, hi = kMaxImage;  // candidate images k in [lo, hi]
+  if (uz != 0) {
+    // |cross0 + k W uz| < d |u|
+    double a = (-diameter * speed - cross0) / (period * uz), c = (diameter * speed - cross0) / (period * uz);
+    if (a > c) std::swap(a, c);
+    lo = std::max(lo, std::ceil(a));
+    hi = std::min(hi, std::floor(c));
+  } else if (std::fabs(dz) >= diameter) {
+    return kNever;
+  }
+  // ahead: b0 + k W ux < 0
+  double k;
+  if (ux > 0) {
+    hi = std::min(hi, std::ceil(-b0 / (period * ux)) - 1);
+    k = hi;
+  } else if (ux < 0) {
+    lo = std::max(lo, std::floor(-b0 / (period * ux)) + 1);
+    k = lo;
+  } else {
+    if (b0 >= 0) return kNever;
+    k = lo;
+  }
+  if (lo > hi) return kNever;
+  double best = kNever;
+  for (double image = k - 1; image <= k + 1; image += 1) {
+    const double t = disk_disk_time(dx + image * period, dz, ux, uz, diameter);
+    if (t < best) best = t;
+  }
+  return best;
 }
 
 // A body at height `height_above` above a fixed level, vertical speed `vz` (positive up),

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInitialPacking = 0.02;
-constexpr double kDisksPerCell = 3.0;  // cell area in units of the mean area per disk under the piston
+constexpr double kDisksPerCell = 8.0;  // cell area in units of the mean area per disk under the piston
 constexpr double kCellAspect = 5.0;    // cell width over row height under the piston // packing fraction of the random start under a piston
 // Zero-time events in a row beyond this mean a deadlock (e.g. inelastic collapse): stop with
 // context rather than spin.
@@ -265,7 +265,7 @@ void Engine::validate() const {
     const int c = grid_.cell_of(i);
     const int col = grid_.column(c), row = grid_.row(c);
     const double slack = 1e-7 * std::max(gs.cell_width, gs.row_height) + 1e-9 * scene_.width;
-    if (xs[i] < grid_.x_lo(col) - slack || xs[i] > grid_.x_hi(col) + slack ||
+    if ((gs.nx > 1 && (xs[i] < grid_.x_lo(col) - slack || xs[i] > grid_.x_hi(col) + slack)) ||
         (row > 0 && zs[i] < grid_.z_lo(row) - slack) ||
         (std::isfinite(grid_.z_hi(row)) && zs[i] > grid_.z_hi(row) + slack))
       throw EngineError("validate: " + describe(i) + " is outside its cell" + when);
@@ -331,8 +331,11 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
   const GridShape& gs = grid_.shape();
-  if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
-  else if (k.vx < 0) offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
+  // One column: no x-crossings at all; pairs are predicted through every periodic image.
+  if (gs.nx > 1) {
+    if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
+    else if (k.vx < 0) offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
+  }
   if (gs.periodic_z) {
     if (k.vz > 0) offer(best, linear_time(grid_.z_hi(row) - k.z, k.vz), EventKind::cell_crossing, side_up, -1, 0);
     else if (k.vz < 0) offer(best, linear_time(k.z - grid_.z_lo(row), -k.vz), EventKind::cell_crossing, side_down, -1, 0);
@@ -352,10 +355,12 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
 }
 
 // Disk-disk candidates of disk i in the cell at (unwrapped) column `col`, row `row` of its
-// neighbourhood. The neighbour's image is the one in that cell: shift by a period where the
-// index wraps. With fewer than three columns all columns are scanned (col ignored) and each
-// neighbour is tried through the images dx - W, dx, dx + W: both disks stay in [0, W) until
-// their next wrap, which is a crossing and predicts again.
+// neighbourhood. With three or more columns the neighbour's image is the one in that cell:
+// shift by a period where the index wraps. With one column there are no x-crossings and
+// every image of the neighbour is considered at once (disk_disk_time_periodic_x). With two
+// columns both are scanned (col ignored) and each neighbour is tried through the images
+// dx - W, dx, dx + W: both disks stay in [0, W) until their next wrap, a crossing that
+// predicts again.
 void Engine::scan_cell(int i, int col, int row, const Kinematics& k, Event& best) const {
   const GridShape& gs = grid_.shape();
   double shift_z = 0;
@@ -378,6 +383,16 @@ void Engine::scan_cell(int i, int col, int row, const Kinematics& k, Event& best
     else if (col >= gs.nx) { col -= gs.nx; shift_x = scene_.width; }
     for (int j : grid_.members(grid_.cell(col, row)))
       if (j != i) try_disk(j, shift_x);
+    return;
+  }
+  if (gs.nx == 1) {
+    for (int j : grid_.members(grid_.cell(0, row))) {
+      if (j == i) continue;
+      double xj, zj, vxj, vzj;
+      disk_at(j, now_, xj, zj, vxj, vzj);
+      offer(best, disk_disk_time_periodic_x(xj - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d, scene_.width),
+            EventKind::disk_disk, 0, j, count_[j]);
+    }
     return;
   }
   for (int cc = 0; cc < gs.nx; ++cc)
@@ -500,6 +515,7 @@ void Engine::advance_disk(int i, double time) {
   DiskState& s = disk_[i];
   const double dt = time - s.t;
   s.x += s.vx * dt;
+  if (grid_.shape().nx == 1) s.x -= scene_.width * std::floor(s.x / scene_.width);  // no wrap events: keep digits
   s.z += s.vz * dt - 0.5 * g_ * dt * dt;
   s.vz -= g_ * dt;
   s.t = time;

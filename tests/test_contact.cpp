@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/contact.hpp"
+#include "core/rng.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinRel;
@@ -74,4 +75,33 @@ TEST_CASE("disk against a rising and a falling piston", "[contact]") {
   CHECK(disk_piston_time(-1e-13, 1, 0) == 0.0);                   // a hair inside, approaching
   CHECK(disk_piston_time(-1e-13, -1, 0) == kNever);               // a hair inside, receding
   CHECK(disk_piston_time(0, 0, 0) == kNever);                     // resting together
+}
+
+TEST_CASE("disk-disk through periodic images: same as trying every image", "[contact]") {
+  Rng rng(9, 0);
+  int hits = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double W = 3 + 20 * rng.uniform();
+    const double dx = (rng.uniform() - 0.5) * 2 * W, dz = (rng.uniform() - 0.5) * 6;
+    // mostly ordinary velocities, some nearly horizontal or vertical, some tiny
+    double ux = rng.normal() * 10, uz = rng.normal() * 10;
+    const double kind = rng.uniform();
+    if (kind < 0.1) uz *= 1e-9;
+    else if (kind < 0.2) ux *= 1e-9;
+    else if (kind < 0.25) { ux *= 1e-12; uz *= 1e-12; }
+    if (dx * dx + dz * dz < 1.0) continue;  // start apart
+    double brute = kNever;
+    const double reach = std::fabs(ux) * 1e3 / W + 3;  // images the line can reach in t = 1e3
+    for (int k = -static_cast<int>(std::min(reach, 2e4)); k <= static_cast<int>(std::min(reach, 2e4)); ++k)
+      brute = std::min(brute, disk_disk_time(dx + k * W, dz, ux, uz, 1.0));
+    const double fast = disk_disk_time_periodic_x(dx, dz, ux, uz, 1.0, W);
+    if (brute < 1e3) {
+      ++hits;
+      INFO("dx " << dx << " dz " << dz << " ux " << ux << " uz " << uz << " W " << W);
+      REQUIRE_THAT(fast, WithinRel(brute, 1e-12));
+    } else {
+      REQUIRE((fast >= 1e3 * (1 - 1e-12)));
+    }
+  }
+  CHECK(hits > 10000);
 }
