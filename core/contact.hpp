@@ -47,7 +47,9 @@ inline double disk_disk_time_periodic_x(double dx, double dz, double ux, double 
   if (4 * d2v2 < period * period * uz * uz) {
     // Steep relative motion: the images' lines are more than 2d apart across the line, so only
     // the one nearest to it can be hit (the common case, decided without a square root).
-    const double image = std::nearbyint(-cross0 / (period * uz));
+    const double centre = -cross0 / (period * uz);
+    if (!(std::fabs(centre) < 1e15)) return kNever;  // an image 1e15 periods away: beyond any flight
+    const double image = static_cast<double>(static_cast<long long>(centre + std::copysign(0.5, centre)));
     const double cross = cross0 + image * period * uz;
     if (cross * cross >= d2v2) return kNever;
     return disk_disk_time(dx + image * period, dz, ux, uz, diameter);

@@ -161,7 +161,8 @@ void Engine::build_grid() {
     shape.periodic_z = false;
   } else {
     const double density = scene_.n / (w * scene_.height);
-    const double side = std::max(d, tuning_.column_target > 0 ? tuning_.column_target : std::sqrt(2.0 / density));
+    // About half a disk per cell measured fastest for 10^4 disks at packing fraction 0.1.
+    const double side = std::max(d, tuning_.column_target > 0 ? tuning_.column_target : std::sqrt(0.5 / density));
     shape.nx = std::max(3, static_cast<int>(w / side));
     shape.nz = std::max(3, static_cast<int>(scene_.height / side));
     shape.row_height = scene_.height / shape.nz;

@@ -5,53 +5,56 @@
 namespace vp {
 
 void EventQueue::reset(int slots) {
-  key_.assign(slots, std::numeric_limits<double>::infinity());
   heap_.resize(slots);
   where_.resize(slots);
-  for (int s = 0; s < slots; ++s) heap_[s] = where_[s] = s;
+  for (int s = 0; s < slots; ++s) {
+    heap_[s] = {std::numeric_limits<double>::infinity(), s};
+    where_[s] = s;
+  }
 }
 
 void EventQueue::update(int slot, double time) {
-  const double old = key_[slot];
-  key_[slot] = time;
-  if (time < old) sift_up(where_[slot]);
-  else sift_down(where_[slot]);
+  const int pos = where_[slot];
+  const Entry e{time, slot};
+  if (less(e, heap_[pos])) sift_up(pos, e);
+  else sift_down(pos, e);
 }
 
-void EventQueue::sift_up(int pos) {
-  const int slot = heap_[pos];
+void EventQueue::sift_up(int pos, Entry e) {
   while (pos > 0) {
-    const int parent = (pos - 1) / 2;
-    if (!less(slot, heap_[parent])) break;
+    const int parent = (pos - 1) / kArity;
+    if (!less(e, heap_[parent])) break;
     heap_[pos] = heap_[parent];
-    where_[heap_[pos]] = pos;
+    where_[heap_[pos].slot] = pos;
     pos = parent;
   }
-  heap_[pos] = slot;
-  where_[slot] = pos;
+  heap_[pos] = e;
+  where_[e.slot] = pos;
 }
 
-void EventQueue::sift_down(int pos) {
+void EventQueue::sift_down(int pos, Entry e) {
   const int n = size();
-  const int slot = heap_[pos];
   for (;;) {
-    int child = 2 * pos + 1;
-    if (child >= n) break;
-    if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
-    if (!less(heap_[child], slot)) break;
+    const int first = kArity * pos + 1;
+    if (first >= n) break;
+    int child = first;
+    const int last = first + kArity < n ? first + kArity : n;
+    for (int c = first + 1; c < last; ++c)
+      if (less(heap_[c], heap_[child])) child = c;
+    if (!less(heap_[child], e)) break;
     heap_[pos] = heap_[child];
-    where_[heap_[pos]] = pos;
+    where_[heap_[pos].slot] = pos;
     pos = child;
   }
-  heap_[pos] = slot;
-  where_[slot] = pos;
+  heap_[pos] = e;
+  where_[e.slot] = pos;
 }
 
 bool EventQueue::check() const {
   for (int p = 1; p < size(); ++p)
-    if (less(heap_[p], heap_[(p - 1) / 2])) return false;
+    if (less(heap_[p], heap_[(p - 1) / kArity])) return false;
   for (int s = 0; s < size(); ++s)
-    if (heap_[where_[s]] != s) return false;
+    if (heap_[where_[s]].slot != s) return false;
   return true;
 }
 

@@ -1,5 +1,8 @@
-// Indexed binary min-heap with one slot per body: each body holds exactly its earliest
+// Indexed 4-ary min-heap with one slot per body: each body holds exactly its earliest
 // predicted event, so an update is O(log N) and the queue never fills with stale entries.
+// Keys live in the heap array beside their slot and a node's four children are adjacent, so
+// the common update (the top event's body predicted again, pushed down) touches half the
+// levels of a binary heap, one cache line each.
 // Ties in time break on the slot index, which keeps the event order deterministic.
 #pragma once
 
@@ -12,18 +15,24 @@ class EventQueue {
  public:
   void reset(int slots);
   void update(int slot, double time);  // set the slot's key and restore heap order
-  int top() const { return heap_[0]; }
-  double top_time() const { return key_[heap_[0]]; }
-  double time_of(int slot) const { return key_[slot]; }
+  int top() const { return heap_[0].slot; }
+  double top_time() const { return heap_[0].time; }
+  double time_of(int slot) const { return heap_[where_[slot]].time; }
   int size() const { return static_cast<int>(heap_.size()); }
-  bool check() const;  // heap property, for tests
+  bool check() const;  // heap property and index consistency, for tests
 
  private:
-  bool less(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
-  void sift_up(int pos);
-  void sift_down(int pos);
-  std::vector<double> key_;
-  std::vector<int> heap_;   // heap position -> slot
+  struct Entry {
+    double time;
+    int slot;
+  };
+  static constexpr int kArity = 4;
+  static bool less(const Entry& a, const Entry& b) {
+    return a.time < b.time || (a.time == b.time && a.slot < b.slot);
+  }
+  void sift_up(int pos, Entry e);
+  void sift_down(int pos, Entry e);
+  std::vector<Entry> heap_;
   std::vector<int> where_;  // slot -> heap position
 };
 
