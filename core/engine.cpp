@@ -19,6 +19,15 @@ constexpr double kCellAspect = 5.0;    // cell width over row height under the p
 // Zero-time events in a row beyond this mean a deadlock (e.g. inelastic collapse): stop with
 // context rather than spin.
 constexpr std::uint64_t kMaxEventsAtOneTime = 1000000;
+constexpr double kClockTolerance = 1e-11;  // position error from the clock's digits, in diameters
+// Inelastic collapse watchdog: a disk whose successive disk-disk collisions come within
+// kRapidGap d / |s . v_ij| of each other this many times in a row is in a collapsing cluster
+// (the gaps shrink geometrically). A gas, even a dense elastic one, never does this.
+constexpr double kRapidGap = 1e-6;
+constexpr std::uint32_t kMaxRapidCollisions = 20000;
+// Events without a single disk-disk collision beyond this (plus a per-disk allowance) mean a
+// gas too dilute to ever reach a duration counted in collisions per particle.
+constexpr std::uint64_t kMaxEventsWithoutCollision = 20000000;
 
 std::string num(double v) {
   std::ostringstream os;
@@ -62,9 +71,15 @@ void Engine::init_common() {
   last_collision_.assign(n, -std::numeric_limits<double>::infinity());
   events_.assign(n + 1, Event{});
   best_pair_.assign(n, Event{});
+  rapid_.assign(n, 0);
+  double v2 = 0;
+  for (const auto& d : disk_) v2 += d.vx * d.vx + d.vz * d.vz;
+  speed_scale_ = std::max(std::sqrt(v2 / n), 1e-300);
+  no_collision_limit_ = kMaxEventsWithoutCollision + 20000ull * static_cast<std::uint64_t>(n);
   rebase_every_ = tuning_.rebase_every ? tuning_.rebase_every
                                        : std::max<std::uint64_t>(1u << 16, 16ull * static_cast<std::uint64_t>(n));
   build_grid();
+  set_rebase_horizon();
   validate();
 }
 
@@ -605,11 +620,18 @@ bool Engine::step() {
                           describe(slot));
     }
   }
+  if (++events_without_collision_ > no_collision_limit_)
+    throw EngineError("no disk-disk collision in " + std::to_string(events_without_collision_) +
+                      " events (t = " + num(time_offset_ + now_) +
+                      "): the gas is too dilute to collide, and durations count disk-disk collisions; "
+                      "lower v_wall or raise n / width");
   last_event_ = e;
   last_event_body_ = slot;
   ++counters_.events;
   if (measuring_) ++tally_.events;
-  if (++events_since_rebase_ >= rebase_every_) rebase();
+  if (++events_since_rebase_ >= rebase_every_ ||
+      (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n)))
+    rebase();
   return true;
 }
 
@@ -630,6 +652,18 @@ void Engine::do_pair(int i, int j) {
       ++counters_.tc_elastic;
       if (measuring_) ++tally_.tc_elastic;
     }
+    const double approach = std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz));
+    const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
+    for (int k : {i, j}) {
+      rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
+      if (rapid_[k] > kMaxRapidCollisions)
+        throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
+                          " disk-disk collisions in a row within " + num(rapid_gap) +
+                          " of each other, the last with disk " + std::to_string(k == i ? j : i) +
+                          ", at t = " + num(time_offset_ + now_) +
+                          "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
+    }
+    events_without_collision_ = 0;
     const PairCollision pc = collide_disks(a.vx, a.vz, b.vx, b.vz, sx, sz, alpha, scene_.mass);
     ++counters_.pair;
     if (measuring_) {
@@ -742,6 +776,18 @@ void Engine::do_piston_row(int side) {
   predict_piston_row();
 }
 
+// A position read at time t carries an error of about ulp(t) |v|: rebase before that reaches
+// kClockTolerance (times the diameter) for the fastest body, as well as every rebase_every_
+// events.
+void Engine::set_rebase_horizon() {
+  double v2 = piston_.v * piston_.v;
+  for (const auto& d : disk_) v2 = std::max(v2, d.vx * d.vx + d.vz * d.vz);
+  // Bodies speed up between rebases (falling, hit by the wall): allow a factor of 4, plus a
+  // fall through the whole column.
+  const double v = 4 * std::sqrt(v2) + std::sqrt(2 * g_ * std::max(piston_.z, scene_.diameter)) + 1e-300;
+  rebase_horizon_ = kClockTolerance * scene_.diameter / (v * std::numeric_limits<double>::epsilon());
+}
+
 void Engine::rebase() {
   flush();
   const double shift = now_;
@@ -758,6 +804,7 @@ void Engine::rebase() {
   last_shift_ = shift;
   events_since_rebase_ = 0;
   ++counters_.rebases;
+  set_rebase_horizon();
   // The grid follows the piston: rebuild when the piston has left the rows' comfortable range.
   const double z = piston_.z;
   if (scene_.has_piston() && (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5)) {

@@ -143,6 +143,7 @@ class Engine {
   void do_crossing(int i, int side);
   void do_piston_row(int side);
   void rebase();
+  void set_rebase_horizon();
   std::string describe(int i) const;
 
   const SceneParams scene_;
@@ -155,6 +156,10 @@ class Engine {
   std::vector<DiskState> disk_;
   std::vector<std::uint64_t> count_;      // per-disk collision counts (staleness)
   std::vector<double> last_collision_;    // per-disk time of last disk-disk collision (TC model)
+  std::vector<std::uint32_t> rapid_;      // per-disk run of collisions in quick succession (collapse watchdog)
+  std::uint64_t events_without_collision_ = 0;
+  double speed_scale_ = 1;                // rms speed of the start: floor of the collapse watchdog's speeds
+  std::uint64_t no_collision_limit_ = 0;
   PistonState piston_{0, 0, 0};
   std::uint64_t piston_count_ = 0;
   int piston_row_ = 0;                    // row of Z - d/2
@@ -167,6 +172,7 @@ class Engine {
   double time_offset_ = 0;
   double last_shift_ = 0;
   std::uint64_t rebase_every_ = 0;
+  double rebase_horizon_ = 0;             // rebase once now() passes this (clock digits)
   std::uint64_t events_since_rebase_ = 0;
   std::uint64_t events_at_same_time_ = 0;
   double grid_built_z_ = 0;  // piston height the grid was sized for

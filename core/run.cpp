@@ -115,7 +115,8 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   cfg.dwell_width = sigma_min / 10;
   cfg.sample_dt = time_per_tau;  // one uniform-in-time sample per collision per particle
   cfg.series_dt = std::max(time_per_tau * scene.duration / kSeriesPerTrajectory, 1e-300);
-  cfg.profile_bin = scene.diameter;
+  // Profiles in bins of d, coarser in tall columns so they stay a few thousand bins long.
+  cfg.profile_bin = std::max(scene.diameter, (scene.has_piston() ? L : scene.height) / 1000);
   cfg.bin_pairs = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::ceil(scene.duration * scene.n / 2 / kBinsPerTrajectory)));
 

@@ -66,7 +66,7 @@ const std::vector<std::string>& scene_keys() {
 }
 
 void set_scene_key(SceneParams& s, const std::string& key, const std::string& value) {
-  if (key == "n") s.n = static_cast<int>(parse_integer(key, value, 1, 10000000));
+  if (key == "n") s.n = static_cast<int>(parse_integer(key, value, 2, 10000000));
   else if (key == "width") s.width = parse_double(key, value);
   else if (key == "diameter") s.diameter = parse_double(key, value);
   else if (key == "mass") s.mass = parse_double(key, value);
@@ -121,7 +121,7 @@ void load_scene_file(SceneParams& s, const std::string& path) {
 }
 
 void validate_scene(const SceneParams& s) {
-  require(s.n >= 1, "n", "integer >= 1", s.n);
+  require(s.n >= 2, "n", "integer >= 2 (durations count disk-disk collisions)", s.n);
   require(s.diameter > 0, "diameter", "> 0", s.diameter);
   require(s.width >= 3 * s.diameter, "width", ">= 3 diameters (the cell grid needs three columns)", s.width);
   require(s.mass > 0, "mass", "> 0", s.mass);

@@ -28,7 +28,7 @@ struct SceneParams {
   double tc = 0.0;                // TC model: collisions within tc of a disk's previous one are elastic (0 = off)
   std::uint64_t seed = 1;         // base seed; trajectory k uses a stream derived from (seed, k)
   double transient = 2000.0;      // collisions per particle discarded before measuring
-  double duration = 20000.0;      // collisions per particle measured
+  double duration = 50000.0;      // collisions per particle measured
   int trajectories = 4;           // independent trajectories
   double layer = 5.0;             // T_L: disks whose centres lie within this length below the piston face
 

@@ -5,6 +5,7 @@ add_executable(vibropiston_tests
   test_contact.cpp
   test_collide.cpp
   test_engine.cpp
+  test_engine_hard.cpp
   test_exact.cpp
   test_run.cpp
   test_scene.cpp

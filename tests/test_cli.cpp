@@ -56,6 +56,7 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
       {"run --set gravity=0", "gravity"},
       {"run --set gravity=-1", "gravity"},
       {"run --set n=0", "'n'"},
+      {"run --set n=1", "'n'"},
       {"run --set n=12x", "'n'"},
       {"run --set width=1", "width"},
       {"run --set wall=periodic --set height=10 --set width=10 --set n=1000", "cannot fit"},
