@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 if(VIBROPISTON_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInitialPacking = 0.02;
 constexpr double kDisksPerCell = 8.0;  // cell area in units of the mean area per disk under the piston
-constexpr double kCellAspect = 5.0;    // cell width over row height under the piston // packing fraction of the random start under a piston
+constexpr double kCellAspect = 0.5;    // cell width over row height under the piston // packing fraction of the random start under a piston
 // Zero-time events in a row beyond this mean a deadlock (e.g. inelastic collapse): stop with
 // context rather than spin.
 constexpr std::uint64_t kMaxEventsAtOneTime = 1000000;
@@ -162,15 +162,34 @@ void Engine::build_grid() {
   const double d = scene_.diameter, w = scene_.width;
   GridShape shape;
   if (scene_.has_piston()) {
-    // Cells of about kDisksPerCell disks at the column's mean density, kCellAspect times wider
-    // than tall: in a tall dilute column x-crossings cost more than row crossings, and at
-    // W = 70 d this gives full-width rows, which measured fastest (see the Performance notes).
-    const double area = kDisksPerCell * w * piston_.z / scene_.n;
-    const double row = tuning_.row_target > 0 ? tuning_.row_target : std::sqrt(area / kCellAspect);
-    const double col = tuning_.column_target > 0 ? tuning_.column_target : kCellAspect * row;
-    shape.nx = std::max(1, static_cast<int>(w / std::max(col, d)));
-    // Full-width rows hold the wanted number of disks by their height alone.
-    shape.row_height = std::max(d, (shape.nx == 1 && tuning_.row_target <= 0) ? area / w : row);
+    // Cells twice as tall as wide (disks fly far vertically in the dilute column) sized from
+    // the density the disks see. At W = 70 d this gives full-width rows, which measured
+    // fastest: one column needs no x-crossings at all.
+    // The density the disks see is the occupation-weighted mean over a height histogram, not
+    // N/(W Z): under a light lid most of the column is nearly empty.
+    constexpr int kBins = 64;
+    std::vector<double> counts(kBins, 0.0);
+    for (const auto& disk : disk_)
+      counts[std::clamp(static_cast<int>(disk.z / piston_.z * kBins), 0, kBins - 1)] += 1;
+    double seen = 0;  // sum over disks of the number density in their bin
+    for (double c : counts) seen += c * c / (w * piston_.z / kBins);
+    const double per_disk = scene_.n / std::max(seen, 1e-300);  // area per disk, as seen by the disks
+    // One full-width row of kDisksPerCell disks if the width allows; otherwise a 3x3
+    // neighbourhood of cells holding as many disks in all as three such rows.
+    double area = kDisksPerCell * per_disk;
+    double row = std::sqrt(area / kCellAspect);
+    if (tuning_.column_target <= 0 && w < 1.5 * kCellAspect * row) {
+      shape.nx = 1;
+      row = area / w;
+    } else {
+      area /= 3;
+      row = std::sqrt(area / kCellAspect);
+      const double col = tuning_.column_target > 0 ? tuning_.column_target : kCellAspect * row;
+      shape.nx = std::max(1, static_cast<int>(w / std::max(col, d)));
+      if (shape.nx == 2 && tuning_.column_target <= 0) shape.nx = 3;  // two columns need the slower 3-image scan
+    }
+    if (tuning_.row_target > 0) row = tuning_.row_target;
+    shape.row_height = std::max(d, row);
     grid_built_z_ = piston_.z;
     shape.nz = std::max(1, static_cast<int>(std::ceil((1.5 * piston_.z + shape.row_height) / shape.row_height)));
     shape.periodic_z = false;
@@ -250,6 +269,14 @@ std::uint64_t Engine::state_hash() const {
   mix(&counters_.pair, sizeof counters_.pair);
   mix(&counters_.events, sizeof counters_.events);
   return h;
+}
+
+std::size_t Engine::memory_bytes() const {
+  std::size_t bytes = disk_.capacity() * sizeof(DiskState) + count_.capacity() * sizeof(std::uint64_t) +
+                      last_collision_.capacity() * sizeof(double) + rapid_.capacity() * sizeof(std::uint32_t) +
+                      events_.capacity() * sizeof(Event) + best_pair_.capacity() * sizeof(Event);
+  bytes += grid_.memory_bytes() + queue_.memory_bytes();
+  return bytes;
 }
 
 std::string Engine::describe(int i) const {

@@ -100,6 +100,7 @@ class Engine {
   int piston_row() const { return piston_row_; }
   double total_energy() const;     // kinetic + potential of disks and piston, at now()
   std::uint64_t state_hash() const;
+  std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
 
   // Overlaps beyond 1e-9 d, disks outside wall..piston, cell bookkeeping, heap order.
   void validate() const;  // throws EngineError

@@ -19,7 +19,8 @@ class EventQueue {
   double top_time() const { return heap_[0].time; }
   double time_of(int slot) const { return heap_[where_[slot]].time; }
   int size() const { return static_cast<int>(heap_.size()); }
-  bool check() const;  // heap property and index consistency, for tests
+  bool check() const;
+  std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }  // heap property and index consistency, for tests
 
  private:
   struct Entry {

@@ -41,6 +41,11 @@ class Grid {
   void move(int disk, int cell);
   int cell_of(int disk) const { return cell_of_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
+  std::size_t memory_bytes() const {
+    std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
+    for (const auto& m : members_) b += m.capacity() * sizeof(int);
+    return b;
+  }
 
  private:
   GridShape shape_;

@@ -1,0 +1,3 @@
+# Benchmarks: one program per measurement, results as CSV in bench/results/.
+add_executable(vibropiston_bench_throughput throughput.cpp)
+target_link_libraries(vibropiston_bench_throughput PRIVATE vibropiston_core)

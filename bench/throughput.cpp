@@ -1,0 +1,144 @@
+// Engine throughput, single thread unless stated, for the targets of the performance issue:
+//   bulk   : 10^4 elastic disks, periodic box, packing fraction 0.1
+//   piston : the default scene of `vibropiston run`
+//   growth : the piston scene with N = 420, 4200, 42000 and W scaled so N/W = 6
+//   threads: parallel trajectories of the default scene on 1 and 2 threads
+// Each figure is the median of --repeat runs, all measured in this one process; results
+// go to bench/results/throughput.csv and stdout.
+//
+//   build/bench/vibropiston_bench_throughput [--repeat 5] [--quick] [--out bench/results/throughput.csv]
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "core/run.hpp"
+
+using namespace vp;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Sample {
+  double collisions_per_second, events_per_second, bytes_per_disk;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Warm up for `transient` collisions per particle, then time `measure` collisions per particle.
+Sample measure_engine(const SceneParams& s, double transient, double measure, std::uint64_t stream) {
+  Engine e(s, stream);
+  e.advance_collisions_per_particle(transient);
+  const Counters c0 = e.counters();
+  const auto t0 = std::chrono::steady_clock::now();
+  e.advance_collisions_per_particle(transient + measure);
+  const double secs = seconds_since(t0);
+  const Counters c1 = e.counters();
+  return {(c1.pair - c0.pair) / secs, (c1.events - c0.events) / secs,
+          static_cast<double>(e.memory_bytes()) / s.n};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Row {
+  std::string name;
+  int n, threads;
+  double collisions_per_second, events_per_second, bytes_per_disk;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 5;
+  bool quick = false;
+  std::string out = "bench/results/throughput.csv";
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
+    else if (!std::strcmp(argv[k], "--quick")) quick = true;
+    else if (!std::strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
+    else {
+      std::fprintf(stderr, "usage: %s [--repeat N] [--quick] [--out FILE.csv]\n", argv[0]);
+      return 2;
+    }
+  }
+  const double scale = quick ? 0.2 : 1.0;
+  std::vector<Row> rows;
+  auto run = [&](const std::string& name, const SceneParams& s, double transient, double measure) {
+    std::vector<double> c, ev, b;
+    for (int r = 0; r < repeat; ++r) {
+      const Sample x = measure_engine(s, transient, measure * scale, static_cast<std::uint64_t>(r));
+      c.push_back(x.collisions_per_second);
+      ev.push_back(x.events_per_second);
+      b.push_back(x.bytes_per_disk);
+    }
+    rows.push_back({name, s.n, 1, median(c), median(ev), median(b)});
+    std::printf("%-28s N=%-6d 1 thread : %6.3f M collisions/s  %6.3f M events/s  %5.0f bytes/disk\n", name.c_str(),
+                s.n, median(c) / 1e6, median(ev) / 1e6, median(b));
+    std::fflush(stdout);
+  };
+
+  SceneParams bulk;
+  bulk.wall = WallKind::periodic;
+  bulk.alpha = 1;
+  bulk.n = 10000;
+  bulk.width = bulk.height = std::sqrt(bulk.n * kPi / 4 / 0.1);
+  run("bulk phi=0.1", bulk, 10, 200);
+
+  SceneParams piston;  // the default scene
+  run("piston default", piston, 1000, 2000);
+
+  // Growth, as asked (M/m = 60 fixed: the lid weighs ever less per width, the column grows
+  // taller and more dilute) and with M/m scaled with N (the same state per unit width).
+  for (bool scaled_lid : {false, true})
+    for (int n : {420, 4200, 42000}) {
+      SceneParams g;
+      g.n = n;
+      g.width = n / 6.0;
+      if (scaled_lid) g.mass_ratio = 60.0 * n / 420;
+      const double transient = n > 20000 ? 100 : (n > 2000 ? 300 : 1000);
+      run(scaled_lid ? "growth N/W=6, M/m ~ N" : "growth N/W=6, M/m=60", g, transient, n > 20000 ? 30 : 300);
+    }
+
+  // Parallel trajectories: the same total work on 1 and 2 threads.
+  for (int threads : {1, 2}) {
+    std::vector<double> c;
+    for (int r = 0; r < repeat; ++r) {
+      SceneParams s;
+      s.transient = 200;
+      s.duration = 2000 * scale;
+      s.trajectories = 2;
+      RunOptions o;
+      o.threads = threads;
+      const RunOutput res = run_scene(s, o);
+      c.push_back(res.summary["perf"]["collisions_per_second"].get<double>());
+    }
+    rows.push_back({"default run, 2 trajectories", piston.n, threads, median(c), 0, 0});
+    std::printf("%-28s N=%-6d %d thread%s: %6.3f M collisions/s (whole run)\n", "default run, 2 trajectories",
+                piston.n, threads, threads > 1 ? "s" : " ", median(c) / 1e6);
+    std::fflush(stdout);
+  }
+  const double speedup = rows[rows.size() - 1].collisions_per_second / rows[rows.size() - 2].collisions_per_second;
+  std::printf("2 threads / 1 thread: %.2f\n", speedup);
+
+  std::ofstream csv(out);
+  csv << "benchmark,n,threads,collisions_per_second,events_per_second,bytes_per_disk,repeats\n";
+  for (const auto& r : rows)
+    csv << '"' << r.name << "\"," << r.n << ',' << r.threads << ',' << r.collisions_per_second << ','
+        << r.events_per_second << ',' << r.bytes_per_disk << ',' << repeat << '\n';
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
