@@ -1,3 +1,5 @@
 # Benchmarks: one program per measurement, results as CSV in bench/results/.
 add_executable(vibropiston_bench_throughput throughput.cpp)
 target_link_libraries(vibropiston_bench_throughput PRIVATE vibropiston_core)
+add_executable(vibropiston_bench_energy_drift energy_drift.cpp)
+target_link_libraries(vibropiston_bench_energy_drift PRIVATE vibropiston_core Threads::Threads)

@@ -656,8 +656,9 @@ bool Engine::step() {
   last_event_body_ = slot;
   ++counters_.events;
   if (measuring_) ++tally_.events;
-  if (++events_since_rebase_ >= rebase_every_ ||
-      (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n)))
+  if ((++events_since_rebase_ >= rebase_every_ ||
+       (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n))) &&
+      !tuning_.never_rebase)
     rebase();
   return true;
 }
