@@ -16,4 +16,9 @@ add_executable(vibropiston_tests
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>")
 add_dependencies(vibropiston_tests vibropiston)
+if(VIBROPISTON_SANITIZE)
+  # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex>, which Catch2's
+  # runner includes, when the sanitizers are on; our own sources stay warning-clean.
+  set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 catch_discover_tests(vibropiston_tests)
