@@ -114,8 +114,8 @@ class Engine {
   void flush();  // integrate the piston's flight up to now()
   Tally& tally() { return tally_; }
 
-  // Changes the restitutions or masses of a running engine (between events); predictions
-  // are recomputed. Geometry keys cannot change.
+  // Predicts every body again from now() (after a rebase; the hook for live parameter
+  // changes, which the viewer will need).
   void reset_predictions();
 
  private:
