@@ -390,7 +390,7 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
     offer(best, fall_to_level_time(k.z - grid_.z_lo(row), k.vz, g_), EventKind::cell_crossing, side_down, -1, 0);
   else
     offer(best, fall_to_level_time(k.z - radius_, k.vz, g_), EventKind::disk_wall, 0, -1, 0);
-  if (row >= piston_row_ - 1) {
+  if (row >= piston_reach_row()) {
     const double gap = piston_height_at(now_) - radius_ - k.z;
     offer(best, disk_piston_time(gap, k.vz, piston_velocity_at(now_)), EventKind::disk_piston, 0, -1, piston_count_);
   }
@@ -754,7 +754,7 @@ void Engine::do_piston(int i) {
   predict(i);
   predict_piston_row();
   const GridShape& gs = grid_.shape();
-  for (int r = std::max(0, piston_row_ - 1); r <= std::min(gs.nz - 1, piston_row_ + 1); ++r)
+  for (int r = std::max(0, piston_reach_row()); r <= std::min(gs.nz - 1, piston_row_ + 1); ++r)
     for (int cx = 0; cx < gs.nx; ++cx)
       for (int k : grid_.members(grid_.cell(cx, r)))
         if (k != i) refresh_piston_contact(k);
@@ -795,7 +795,7 @@ void Engine::do_piston_row(int side) {
   } else {
     --piston_row_;
     // Disks of the row that just came within reach get a piston contact.
-    const int r = piston_row_ - 1;
+    const int r = piston_reach_row();
     if (r >= 0)
       for (int cx = 0; cx < gs.nx; ++cx)
         for (int k : grid_.members(grid_.cell(cx, r))) refresh_piston_contact(k);

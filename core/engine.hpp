@@ -165,6 +165,9 @@ class Engine {
   PistonState piston_{0, 0, 0};
   std::uint64_t piston_count_ = 0;
   int piston_row_ = 0;                    // row of Z - d/2
+  // Disks in this row or above may reach the piston before their next crossing (one row of
+  // slack against round-off at row boundaries); the one rule behind every piston prediction.
+  int piston_reach_row() const { return piston_row_ - 1; }
 
   Grid grid_;
   EventQueue queue_;
