@@ -9,6 +9,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vp::cli::RunArgs run_args;
   vp::cli::add_run(app, run_args);
+  vp::cli::SweepArgs sweep_args;
+  vp::cli::add_sweep(app, sweep_args);
+  vp::cli::AnalyzeArgs analyze_args;
+  vp::cli::add_analyze(app, analyze_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -21,6 +25,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("run")) return vp::cli::do_run(run_args);
+    if (app.got_subcommand("sweep")) return vp::cli::do_sweep(sweep_args);
+    if (app.got_subcommand("analyze")) return vp::cli::do_analyze(analyze_args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibropiston: internal error: %s\n", e.what());
     return 1;

@@ -10,8 +10,12 @@ add_library(vibropiston_core STATIC
   statistics.cpp
   trajectory.cpp
   run.cpp
+  plan.cpp
+  sweep.cpp
+  fit.cpp
+  analysis.cpp
   atomic_file.cpp
 )
 target_include_directories(vibropiston_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vibropiston_core
-  PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)

@@ -204,11 +204,26 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     j["piston"]["ell3"] = value_error(e3);
     j["piston"]["ell4"] = value_error(e4);
     j["piston"]["T_P"] = value_error(eTP);
+    j["piston"]["sigma_over_L"] = value_error(est([=](const Tally& t) { return sigf(t) / Lf(t); }));
     row("piston L", eL);
     row("piston sigma_Z", es);
     row("piston <ell^3>", e3);
     row("piston <ell^4>", e4);
     row("piston T_P = M<V^2>", eTP);
+    // Z and V: <Z V> = <d(Z^2/2)/dt> vanishes in a steady state, so corr(Z, V) is a check;
+    // corr(Z, V^2) says whether the piston is hotter high or low.
+    auto var_v = [=](const Tally& t) { return mean(t.v2, t) - mean(t.v1, t) * mean(t.v1, t); };
+    const Estimate ecv = est([=](const Tally& t) {
+      return (mean(t.zv, t) - mean(t.z1, t) * mean(t.v1, t)) / std::sqrt(var(t) * var_v(t));
+    });
+    const Estimate ecv2 = est([=](const Tally& t) {
+      const double var_v2 = mean(t.v4, t) - mean(t.v2, t) * mean(t.v2, t);
+      return (mean(t.zv2, t) - mean(t.z1, t) * mean(t.v2, t)) / std::sqrt(var(t) * var_v2);
+    });
+    j["zv"]["corr_z_v"] = value_error(ecv);
+    j["zv"]["corr_z_v2"] = value_error(ecv2);
+    row("corr(Z, V)", ecv);
+    row("corr(Z, V^2)", ecv2);
     Tally all;
     for (const auto& b : blocks) all += b;
     if (all.layer_count > 0) {
@@ -330,6 +345,52 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     }
   }
 
+  // Joint distribution of (ell, u = V/sigma_V) from the uniform-in-time samples, against the
+  // product of its marginals.
+  std::ostringstream zcsv;
+  zcsv << "ell_lo,ell_hi,u_lo,u_hi,p_joint,p_product\n" << std::setprecision(10);
+  if (scene.has_piston()) {
+    constexpr int kZvBins = 24;
+    constexpr double kZvRange = 4.0;
+    const double Lh = j["piston"]["L"]["value"].get<double>();
+    const double sh = j["piston"]["sigma"]["value"].get<double>();
+    double v_mean = 0, v_sq = 0, count = 0;
+    for (const auto& r : results)
+      for (const auto& zv : r.zv_samples) {
+        v_mean += zv[1];
+        v_sq += zv[1] * zv[1];
+        count += 1;
+      }
+    std::vector<double> joint(kZvBins * kZvBins, 0.0), marg_ell(kZvBins, 0.0), marg_u(kZvBins, 0.0);
+    if (count > 0 && sh > 0) {
+      v_mean /= count;
+      const double sv = std::sqrt(std::max(0.0, v_sq / count - v_mean * v_mean));
+      const double bw = 2 * kZvRange / kZvBins;
+      auto bin_of = [&](double x) {
+        const double b = std::floor((x + kZvRange) / bw);
+        return b >= 0 && b < kZvBins ? static_cast<int>(b) : -1;
+      };
+      for (const auto& r : results)
+        for (const auto& zv : r.zv_samples) {
+          const int a = bin_of((zv[0] - Lh) / sh), b = sv > 0 ? bin_of((zv[1] - v_mean) / sv) : -1;
+          if (a >= 0) marg_ell[a] += 1;
+          if (b >= 0) marg_u[b] += 1;
+          if (a >= 0 && b >= 0) joint[a * kZvBins + b] += 1;
+        }
+      double distance = 0;
+      for (int a = 0; a < kZvBins; ++a)
+        for (int b = 0; b < kZvBins; ++b) {
+          const double pj = joint[a * kZvBins + b] / count / (bw * bw);
+          const double pp = marg_ell[a] / count * marg_u[b] / count / (bw * bw);
+          distance += 0.5 * std::abs(pj - pp) * bw * bw;
+          zcsv << -kZvRange + a * bw << ',' << -kZvRange + (a + 1) * bw << ',' << -kZvRange + b * bw << ','
+               << -kZvRange + (b + 1) * bw << ',' << pj << ',' << pp << '\n';
+        }
+      j["zv"]["samples"] = count;
+      j["zv"]["joint_product_distance"] = distance;
+    }
+  }
+
   // Time series.
   std::ostringstream tcsv;
   tcsv << "trajectory,tau,t,Z,V\n" << std::setprecision(12);
@@ -378,6 +439,7 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   out.timeseries_csv = tcsv.str();
   out.hist_ell_csv = hcsv.str();
   out.profiles_csv = pcsv.str();
+  out.hist_zv_csv = zcsv.str();
   return out;
 }
 
@@ -386,6 +448,7 @@ void write_run_output(const RunOutput& output, const std::string& dir) {
   write_file_atomic(dir + "/timeseries.csv", output.timeseries_csv);
   write_file_atomic(dir + "/hist_ell.csv", output.hist_ell_csv);
   write_file_atomic(dir + "/profiles.csv", output.profiles_csv);
+  write_file_atomic(dir + "/hist_zv.csv", output.hist_zv_csv);
   write_file_atomic(dir + "/summary.json", output.summary.dump(2) + "\n");  // last: marks the run complete
 }
 

@@ -24,11 +24,13 @@ struct RunOutput {
   std::string timeseries_csv;
   std::string hist_ell_csv;
   std::string profiles_csv;
+  std::string hist_zv_csv;    // joint distribution of (ell, V/sigma_V) and the product of its marginals
 };
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
 
-// Writes summary.json, timeseries.csv, hist_ell.csv, profiles.csv into dir (each atomically).
+// Writes summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv into dir
+// (each atomically, summary.json last).
 void write_run_output(const RunOutput& output, const std::string& dir);
 
 // Runs fn(k) for k in [0, count) on `threads` threads (0: all cores); results must not

@@ -13,6 +13,9 @@ Tally& Tally::operator+=(const Tally& o) {
   z4 += o.z4;
   v2 += o.v2;
   zv += o.zv;
+  v1 += o.v1;
+  zv2 += o.zv2;
+  v4 += o.v4;
   wall_momentum += o.wall_momentum;
   wall_energy += o.wall_energy;
   loss_pair += o.loss_pair;
@@ -39,6 +42,9 @@ Tally& Tally::operator-=(const Tally& o) {
   z4 -= o.z4;
   v2 -= o.v2;
   zv -= o.zv;
+  v1 -= o.v1;
+  zv2 -= o.zv2;
+  v4 -= o.v4;
   wall_momentum -= o.wall_momentum;
   wall_energy -= o.wall_energy;
   loss_pair -= o.loss_pair;
@@ -131,7 +137,7 @@ void add_piston_flight(Tally& t, DwellHistogram* dwell, double z0, double v0, do
                        double z_ref) {
   if (duration <= 0) return;
   const double half = 0.5 * duration;
-  double a1 = 0, a2 = 0, a3 = 0, a4 = 0, av2 = 0, azv = 0;
+  double a1 = 0, a2 = 0, a3 = 0, a4 = 0, av1 = 0, av2 = 0, azv = 0, azv2 = 0, av4 = 0;
   for (int k = 0; k < 5; ++k) {
     const double s = half * (1 + kNodes[k]);
     const double z = (z0 - z_ref) + v0 * s - 0.5 * g * s * s;
@@ -142,8 +148,12 @@ void add_piston_flight(Tally& t, DwellHistogram* dwell, double z0, double v0, do
     a2 += w * zz;
     a3 += w * zz * z;
     a4 += w * zz * zz;
-    av2 += w * v * v;
+    const double vv = v * v;
+    av1 += w * v;
+    av2 += w * vv;
     azv += w * z * v;
+    azv2 += w * z * vv;
+    av4 += w * vv * vv;
   }
   t.time += duration;
   t.z1 += half * a1;
@@ -152,6 +162,9 @@ void add_piston_flight(Tally& t, DwellHistogram* dwell, double z0, double v0, do
   t.z4 += half * a4;
   t.v2 += half * av2;
   t.zv += half * azv;
+  t.v1 += half * av1;
+  t.zv2 += half * azv2;
+  t.v4 += half * av4;
   if (!dwell) return;
   // Split at the apex so each piece is monotone.
   const double s_apex = g > 0 ? v0 / g : -1;

@@ -13,6 +13,9 @@ struct Tally {
   double z1 = 0, z2 = 0, z3 = 0, z4 = 0;  // integral of (Z - z_ref)^k dt (shifted: no cancellation)
   double v2 = 0;                 // integral of V^2 dt
   double zv = 0;                 // integral of (Z - z_ref) V dt
+  double v1 = 0;                 // integral of V dt
+  double zv2 = 0;                // integral of (Z - z_ref) V^2 dt
+  double v4 = 0;                 // integral of V^4 dt
   double wall_momentum = 0;      // momentum the bottom wall gave
   double wall_energy = 0;        // energy the bottom wall gave
   double loss_pair = 0;          // kinetic energy lost in disk-disk collisions

@@ -106,6 +106,7 @@ TrajectoryResult measure(Engine& engine, const MeasureConfig& cfg, std::atomic<s
     }
     tally.samples += 1;
     tally.kinetic_samples += kinetic;
+    if (s.has_piston()) out.zv_samples.push_back({zp, engine.piston_velocity_at(t)});
     out.profiles.samples += 1;
   };
 

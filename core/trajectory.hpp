@@ -42,6 +42,7 @@ struct TrajectoryResult {
   DwellHistogram dwell;
   Profiles profiles;
   std::vector<std::array<double, 4>> series;  // tau, t (absolute), Z, V
+  std::vector<std::array<double, 2>> zv_samples;  // (Z, V) at the uniform-in-time samples
   Counters counters;                          // whole trajectory, transient included
 };
 

@@ -12,9 +12,13 @@ add_executable(vibropiston_tests
   test_cli.cpp
   test_tally.cpp
   test_statistics.cpp
+  test_fit.cpp
+  test_plan.cpp
+  test_sweep.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
-target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>")
+target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"
+  VIBROPISTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(vibropiston_tests vibropiston)
 if(VIBROPISTON_SANITIZE)
   # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex>, which Catch2's

@@ -68,6 +68,13 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
       {"run --scene /no/such/scene.toml", "/no/such/scene.toml"},
       {"run --threads -1", "threads"},
       {"run --bogus-flag", "bogus"},
+      {"sweep /no/such/plan.toml", "/no/such/plan.toml"},
+      {"sweep " + dir.string() + ".toml", "line 1"},
+      {"sweep " VIBROPISTON_SOURCE_DIR "/assets/plans/fig1_traces.toml --profile huge", "--profile 'huge'"},
+      {"sweep " VIBROPISTON_SOURCE_DIR "/assets/plans/fig1_traces.toml --shard 0/3", "--shard"},
+      {"sweep " VIBROPISTON_SOURCE_DIR "/assets/plans/fig1_traces.toml --shard 4/3", "--shard"},
+      {"sweep " VIBROPISTON_SOURCE_DIR "/assets/plans/fig1_traces.toml --shard x", "--shard"},
+      {"analyze /no/such/sweep", "/no/such/sweep"},
   };
   for (const auto& [args, named] : cases) {
     const Result r = vibropiston(args + out);
@@ -78,6 +85,35 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
     CHECK(!fs::exists(dir));
   }
   fs::remove(dir.string() + ".toml");
+}
+
+TEST_CASE("sweep and analyze from the command line: smoke plan, report with its figure", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_sweep";
+  fs::remove_all(dir);
+  const std::string plan = VIBROPISTON_SOURCE_DIR "/assets/plans/fig5_sigma_over_L.toml";
+  Result r = vibropiston("sweep " + plan + " --profile smoke --quiet --out " + dir.string());
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(dir / "plan.json"));
+  // rerun: nothing left to do
+  r = vibropiston("sweep " + plan + " --profile smoke --quiet --out " + dir.string());
+  CHECK(r.code == 0);
+  // another profile into the same directory is refused
+  r = vibropiston("sweep " + plan + " --profile quick --quiet --out " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("another --out"));
+  r = vibropiston("analyze --no-plots --quiet " + dir.string());
+  CHECK(r.code == 0);
+  CHECK(fs::exists(dir / "report.md"));
+  CHECK(fs::exists(dir / "analysis.json"));
+  std::ifstream csv(dir / "fig5.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header == "alpha,alpha_p,mass_ratio,v_wall,sigma_over_L,sigma_over_L_error,max_packing_fraction");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  CHECK(rows == 24);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("unwritable output directory: exit 2 before running", "[cli]") {

@@ -110,3 +110,24 @@ TEST_CASE("a gas that never collides stops with a clear error", "[engine][hard]"
   }
   CHECK(e.counters().pair == 0);
 }
+
+TEST_CASE("disks, wall and piston starting in contact, at rest", "[engine][hard]") {
+  // A column of disks stacked exactly touching, the lowest on the floor, the piston resting on
+  // the top one, everything at rest: every contact is at distance zero at t = 0.
+  SceneParams s;
+  s.n = 10;
+  s.width = 4;
+  s.v_wall = 3;
+  std::vector<DiskState> disks;
+  for (int k = 0; k < s.n; ++k) disks.push_back({1.0, 0.5 + k * 1.0, 0, 0, 0});
+  const double top = 0.5 + (s.n - 1) * 1.0 + 0.5;
+  Engine e(s, disks, PistonState{top, 0, 0}, 0);
+  e.validate();
+  for (int k = 0; k < 300000; ++k) {
+    REQUIRE(e.step());
+    if (k % 10 == 0) e.validate();
+  }
+  CHECK(e.counters().pair > 1000);
+  CHECK(e.counters().piston > 10);
+  CHECK(e.piston_height_at(e.now()) > top);  // the wall's kicks lifted the piston
+}

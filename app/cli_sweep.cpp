@@ -1,0 +1,118 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "core/atomic_file.hpp"
+#include "core/engine.hpp"
+#include "core/plan.hpp"
+#include "core/sweep.hpp"
+
+namespace vp::cli {
+
+namespace {
+
+// Single-thread throughput of the default scene on the reference 2-core machine (README,
+// Performance): turns collision counts into a CPU-time estimate for --dry-run.
+constexpr double kCollisionsPerCpuSecond = 5e5;
+
+std::string duration_text(double seconds) {
+  char buf[64];
+  if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 5400) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  return buf;
+}
+
+void parse_shard(const std::string& text, int& index, int& count) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("junk");
+    const std::string rest = text.substr(slash + 1);
+    count = std::stoi(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw InputError("--shard '" + text + "': expected I/N with integers 1 <= I <= N");
+  }
+  if (count < 1 || index < 1 || index > count)
+    throw InputError("--shard '" + text + "': expected I/N with integers 1 <= I <= N");
+}
+
+}  // namespace
+
+void add_sweep(CLI::App& app, SweepArgs& args) {
+  auto* sweep = app.add_subcommand("sweep", "Run every point of a plan (assets/plans/*.toml), resumably");
+  sweep->add_option("plan", args.plan_file, "Plan file")->required();
+  sweep->add_option("--profile", args.profile, "Profile of the plan: smoke, quick or paper")->capture_default_str();
+  sweep->add_option("--out", args.out_dir, "Sweep directory (default: sweeps/PLAN-PROFILE)");
+  sweep->add_option("--threads", args.threads, "Worker threads per point (default: all cores)")
+      ->check(CLI::Range(0, 4096));
+  sweep->add_option("--shard", args.shard, "Run only shard I of N (1 <= I <= N), e.g. a job array's task");
+  sweep->add_flag("--dry-run", args.dry_run, "List the points and the estimated CPU time; run nothing");
+  sweep->add_flag("--quiet", args.quiet, "No progress bar on stderr");
+}
+
+int do_sweep(const SweepArgs& args) {
+  Plan plan;
+  SweepOptions options;
+  std::vector<PlanPoint> points;
+  try {
+    plan = load_plan(args.plan_file);
+    options.profile = args.profile;
+    options.threads = args.threads;
+    if (!args.shard.empty()) parse_shard(args.shard, options.shard_index, options.shard_count);
+    options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + args.profile : args.out_dir;
+    points = shard_points(expand_plan(plan, args.profile), options.shard_index, options.shard_count);
+    if (!args.dry_run) check_output_dir(options.out_dir);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
+    return 2;
+  }
+  double cost = 0;
+  for (const auto& p : points) cost += p.cost();
+  if (args.dry_run) {
+    std::cout << "plan " << plan.name << " (figure " << plan.figure << "), profile " << args.profile << ", shard "
+              << options.shard_index << "/" << options.shard_count << ": " << points.size() << " points\n";
+    for (const auto& p : points)
+      std::cout << "  " << p.name << "  v_wall=" << p.scene.v_wall << "  " << p.cost() / 1e6 << " M collisions\n";
+    std::cout << "total " << cost / 1e6 << " M collisions, about " << duration_text(cost / kCollisionsPerCpuSecond)
+              << " of CPU time\n";
+    return 0;
+  }
+  if (!args.quiet) {
+    std::fprintf(stderr, "plan %s, profile %s: %zu points, about %s of CPU time\n", plan.name.c_str(),
+                 args.profile.c_str(), points.size(), duration_text(cost / kCollisionsPerCpuSecond).c_str());
+    options.progress = [](double fraction, double rate, double left, const std::string& name, int done, int count) {
+      constexpr int kBar = 24;
+      const int filled = static_cast<int>(std::lround(fraction * kBar));
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(kBar, '-');
+      std::fprintf(stderr, "\r[%s] %5.1f%%  point %d/%d %-34.34s %.2g M coll/s, %s left   ", bar.c_str(),
+                   100 * fraction, done + 1, count, name.c_str(), rate / 1e6, duration_text(left).c_str());
+      std::fflush(stderr);
+    };
+  }
+  SweepResult r;
+  try {
+    r = run_sweep(plan, options);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
+    return 2;
+  } catch (const EngineError& e) {
+    std::fprintf(stderr, "\nvibropiston: engine error: %s\n", e.what());
+    return 3;
+  }
+  if (!args.quiet) std::fprintf(stderr, "\r%130s\r", "");
+  std::cout << "sweep " << plan.name << " (" << args.profile << "): " << r.points << " points in shard "
+            << options.shard_index << "/" << options.shard_count << ", " << r.ran << " run, " << r.skipped
+            << " already done; results in " << options.out_dir << "\n";
+  return 0;
+}
+
+}  // namespace vp::cli

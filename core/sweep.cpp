@@ -1,0 +1,120 @@
+#include "core/sweep.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.hpp"
+#include "core/run.hpp"
+
+namespace vp {
+
+namespace fs = std::filesystem;
+
+std::vector<PlanPoint> shard_points(const std::vector<PlanPoint>& all, int shard_index, int shard_count) {
+  std::vector<PlanPoint> mine;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(shard_count)) == shard_index - 1) mine.push_back(all[k]);
+  return mine;
+}
+
+std::string point_dir(const std::string& out_dir, const PlanPoint& point) {
+  return (fs::path(out_dir) / "points" / point.name).string();
+}
+
+bool point_finished(const std::string& dir, const PlanPoint& point) {
+  const fs::path summary = fs::path(dir) / "summary.json";
+  std::error_code ec;
+  if (!fs::exists(summary, ec)) return false;
+  std::ifstream in(summary);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception&) {
+    return false;  // unreadable: run the point again (summaries are written atomically)
+  }
+  const auto expected = scene_as_text(point.scene);
+  if (!j.contains("params")) return false;
+  for (const auto& [key, text] : expected) {
+    if (!j["params"].contains(key))
+      throw OutputError("'" + summary.string() + "' has no parameter '" + key + "': not a result of this version");
+    const auto& v = j["params"][key];
+    const bool same = v.is_string() ? v.get<std::string>() == text
+                      : key == "seed" ? std::to_string(v.get<std::uint64_t>()) == text
+                      : key == "n" || key == "trajectories" ? std::to_string(v.get<long long>()) == text
+                                                            : v.get<double>() == std::stod(text);
+    if (!same)
+      throw OutputError("'" + summary.string() + "' holds a run with " + key + " = " + v.dump() + ", the plan asks " +
+                        text + ": use another --out for another plan or profile");
+  }
+  return true;
+}
+
+SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
+  if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
+    throw InputError("--shard I/N: need 1 <= I <= N");
+  const std::vector<PlanPoint> all = expand_plan(plan, options.profile);
+  const nlohmann::json record = plan_record(plan, options.profile, all);
+  check_output_dir(options.out_dir);
+  make_output_dir(options.out_dir);
+  const fs::path record_path = fs::path(options.out_dir) / "plan.json";
+  std::error_code ec;
+  if (fs::exists(record_path, ec)) {
+    std::ifstream in(record_path);
+    nlohmann::json old;
+    try {
+      in >> old;
+    } catch (const nlohmann::json::exception&) {
+      throw OutputError("'" + record_path.string() + "' is not readable JSON: not a sweep directory of this program");
+    }
+    if (old.value("plan", "") != record["plan"] || old.value("profile", "") != record["profile"] ||
+        old["points"] != record["points"])
+      throw OutputError("--out '" + options.out_dir + "' holds a sweep of plan '" + old.value("plan", "?") +
+                        "' profile '" + old.value("profile", "?") + "' with other points: use another --out");
+    // Same points: analysis settings (title, threshold, options) may have changed; keep the newest.
+    if (old != record) write_file_atomic(record_path.string(), record.dump(2) + "\n");
+  } else {
+    write_file_atomic(record_path.string(), record.dump(2) + "\n");
+  }
+
+  const std::vector<PlanPoint> mine = shard_points(all, options.shard_index, options.shard_count);
+  SweepResult result;
+  result.points = static_cast<int>(mine.size());
+  std::vector<bool> done(mine.size(), false);
+  double total = 0, finished_cost = 0;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    total += mine[k].cost();
+    done[k] = point_finished(point_dir(options.out_dir, mine[k]), mine[k]);
+    if (done[k]) {
+      finished_cost += mine[k].cost();
+      ++result.skipped;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  double ran_cost = 0;
+  int points_done = result.skipped;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    if (done[k]) continue;
+    const PlanPoint& point = mine[k];
+    RunOptions ro;
+    ro.threads = options.threads;
+    if (options.progress) {
+      ro.progress = [&, k](double fraction, double, double) {
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double ran_now = ran_cost + fraction * mine[k].cost();
+        const double rate = secs > 0 ? ran_now / secs : 0;
+        const double left = rate > 0 ? (total - finished_cost - ran_now) / rate : 0;
+        options.progress(total > 0 ? (finished_cost + ran_now) / total : 1, rate, left, mine[k].name, points_done,
+                         result.points);
+      };
+    }
+    const RunOutput out = run_scene(point.scene, ro);
+    write_run_output(out, point_dir(options.out_dir, point));
+    ran_cost += point.cost();
+    ++points_done;
+    ++result.ran;
+  }
+  return result;
+}
+
+}  // namespace vp

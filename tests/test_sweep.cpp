@@ -1,0 +1,210 @@
+// Sweeps: shards run as separate processes merge into the unsharded result; a sweep killed
+// mid-way and rerun ends identical to an uninterrupted one; the equilibrium plan passes the
+// fluctuation-dissipation check.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "core/analysis.hpp"
+#include "core/atomic_file.hpp"
+#include "core/sweep.hpp"
+
+using namespace vp;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("vibropiston_sweep_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string small_plan() {
+  const fs::path p = fs::temp_directory_path() / "vibropiston_sweep_plan.toml";
+  std::ofstream(p) << R"(
+figure = "5"
+title = "small test plan"
+[base]
+n = 30
+width = 10
+v_wall = 20
+[grid]
+alpha = [0.9, 0.95]
+mass_ratio = [10, 20, 40]
+[profiles.smoke]
+duration = 10
+[profiles.quick]
+transient = 200
+duration = 3000
+trajectories = 2
+[profiles.paper]
+duration = 100000
+)";
+  return p.string();
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(VIBROPISTON_BINARY));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(VIBROPISTON_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int finished_points(const fs::path& dir) {
+  int n = 0;
+  std::error_code ec;
+  if (!fs::exists(dir / "points", ec)) return 0;
+  for (const auto& e : fs::directory_iterator(dir / "points", ec)) n += fs::exists(e.path() / "summary.json");
+  return n;
+}
+
+void require_same(const SweepData& a, const SweepData& b) {
+  REQUIRE(a.missing.empty());
+  REQUIRE(b.missing.empty());
+  REQUIRE(a.points.size() == b.points.size());
+  for (std::size_t k = 0; k < a.points.size(); ++k) {
+    INFO(a.points[k].name);
+    CHECK(a.points[k].name == b.points[k].name);
+    CHECK(without_perf(a.points[k].summary) == without_perf(b.points[k].summary));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("three shards in separate processes merge into the unsharded sweep", "[sweep]") {
+  const std::string plan_file = small_plan();
+  const fs::path whole = fresh_dir("whole");
+  SweepOptions o;
+  o.out_dir = whole.string();
+  o.threads = 2;
+  const SweepResult r = run_sweep(load_plan(plan_file), o);
+  CHECK(r.ran == 6);
+  std::vector<std::string> shard_dirs;
+  std::vector<pid_t> pids;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path d = fresh_dir("shard" + std::to_string(i));
+    shard_dirs.push_back(d.string());
+    pids.push_back(spawn({"sweep", plan_file, "--out", d.string(), "--shard", std::to_string(i) + "/3", "--threads", "1"}));
+  }
+  for (pid_t p : pids) CHECK(wait_for(p) == 0);
+  for (const auto& d : shard_dirs) CHECK(finished_points(d) == 2);
+  const auto merged = load_sweeps(shard_dirs);
+  REQUIRE(merged.size() == 1);
+  const auto reference = load_sweeps({whole.string()});
+  require_same(reference[0], merged[0]);
+  CHECK(analyze_sweep(reference[0]).numbers == analyze_sweep(merged[0]).numbers);
+  // a shard alone is incomplete, and says so
+  const auto one = load_sweeps({shard_dirs[0]});
+  CHECK(one[0].missing.size() == 4);
+}
+
+TEST_CASE("a sweep killed mid-way and rerun ends identical to an uninterrupted one", "[sweep]") {
+  const std::string plan_file = small_plan();
+  const fs::path whole = fresh_dir("whole_kill_ref");
+  SweepOptions o;
+  o.out_dir = whole.string();
+  o.threads = 2;
+  run_sweep(load_plan(plan_file), o);
+  const fs::path killed = fresh_dir("killed");
+  const pid_t pid = spawn({"sweep", plan_file, "--out", killed.string(), "--threads", "2"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (finished_points(killed) < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGKILL);
+  wait_for(pid);
+  const int before = finished_points(killed);
+  INFO("points finished when killed: " << before);
+  CHECK(before >= 2);
+  CHECK(before < 6);  // really mid-way
+  const pid_t again = spawn({"sweep", plan_file, "--out", killed.string(), "--threads", "2"});
+  CHECK(wait_for(again) == 0);
+  require_same(load_sweeps({whole.string()})[0], load_sweeps({killed.string()})[0]);
+}
+
+TEST_CASE("a sweep directory of another plan is refused", "[sweep]") {
+  const std::string plan_file = small_plan();
+  const fs::path d = fresh_dir("other");
+  SweepOptions o;
+  o.out_dir = d.string();
+  o.profile = "smoke";
+  run_sweep(load_plan(plan_file), o);
+  o.profile = "quick";
+  CHECK_THROWS_AS(run_sweep(load_plan(plan_file), o), OutputError);
+  o.shard_index = 4;
+  o.shard_count = 3;
+  CHECK_THROWS_AS(run_sweep(load_plan(plan_file), o), InputError);
+}
+
+TEST_CASE("equilibrium plan: T_eff = T_w within 3 standard errors at every M/m", "[sweep][physics]") {
+  // A small version of assets/plans/equilibrium_fdt.toml: thermal wall, elastic, four masses.
+  // T_w = 1000 keeps the disks' excluded-volume offset of L (d + N B2/W, which the log law
+  // cannot absorb) near 0.6% of L; with exact equilibrium values the fit's own bias over
+  // these masses is within 1.5% (the method's limit, tests/test_fit.cpp), under 1 SE here.
+  const fs::path p = fs::temp_directory_path() / "vibropiston_sweep_fdt.toml";
+  std::ofstream(p) << R"(
+figure = "fdt"
+[base]
+n = 60
+width = 20
+wall = "thermal"
+wall_temperature = 1000
+alpha = 1
+alpha_p = 1
+layer = 10
+seed = 3
+[grid]
+mass_ratio = [15, 25, 40, 80]
+[profiles.smoke]
+duration = 10
+[profiles.quick]
+transient = 500
+duration = 15000
+trajectories = 4
+[profiles.paper]
+duration = 100000
+)";
+  const fs::path d = fresh_dir("fdt");
+  SweepOptions o;
+  o.out_dir = d.string();
+  o.threads = 2;
+  run_sweep(load_plan(p.string()), o);
+  const auto data = load_sweeps({d.string()});
+  const FigureOutput f = analyze_sweep(data[0]);
+  INFO(f.markdown);
+  int checked = 0;
+  for (const auto& pt : data[0].points) {
+    const auto& n = f.numbers.at(pt.name);
+    const double dev = n.at("deviation_se").get<double>();
+    const double err = n.at("Teff_over_Tw").at("error").get<double>();
+    CHECK(std::abs(dev) < 3);
+    CHECK(err < 0.05);
+    CHECK(err > 0);
+    ++checked;
+  }
+  CHECK(checked == 4);
+}
