@@ -26,6 +26,11 @@ find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+option(VIBROPISTON_BUILD_RENDER "Build the offscreen renderer when its libraries are found" ON)
+set(VIBROPISTON_HAVE_RENDER OFF)
+if(VIBROPISTON_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(app)
 add_subdirectory(bench)
 

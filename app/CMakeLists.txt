@@ -1,3 +1,7 @@
-add_executable(vibropiston main.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp)
+add_executable(vibropiston main.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp)
 target_link_libraries(vibropiston PRIVATE vibropiston_core CLI11::CLI11)
+if(VIBROPISTON_HAVE_RENDER)
+  target_link_libraries(vibropiston PRIVATE vibropiston_render)
+  target_compile_definitions(vibropiston PRIVATE VIBROPISTON_HAVE_RENDER=1)
+endif()
 install(TARGETS vibropiston RUNTIME DESTINATION bin)

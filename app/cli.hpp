@@ -42,4 +42,25 @@ struct AnalyzeArgs {
 void add_analyze(CLI::App& app, AnalyzeArgs& args);
 int do_analyze(const AnalyzeArgs& args);
 
+struct RenderArgs {
+  std::string scene_file;
+  std::vector<std::string> sets;
+  std::string frames_dir, video_path;
+  std::string size = "1280x720";
+  int fps = 30;
+  double seconds = 10;
+  double tau_per_second = 50;
+  std::string panels;
+  std::string view = "both";
+  double zoom = 1;
+  bool log_histogram = false;
+  std::string out_dir;
+  int threads = 0;
+  int crf = 23;
+  bool quiet = false;
+};
+
+void add_render(CLI::App& app, RenderArgs& args);
+int do_render(const RenderArgs& args);
+
 }  // namespace vp::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   vp::cli::add_sweep(app, sweep_args);
   vp::cli::AnalyzeArgs analyze_args;
   vp::cli::add_analyze(app, analyze_args);
+  vp::cli::RenderArgs render_args;
+  vp::cli::add_render(app, render_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return vp::cli::do_run(run_args);
     if (app.got_subcommand("sweep")) return vp::cli::do_sweep(sweep_args);
     if (app.got_subcommand("analyze")) return vp::cli::do_analyze(analyze_args);
+    if (app.got_subcommand("render")) return vp::cli::do_render(render_args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibropiston: internal error: %s\n", e.what());
     return 1;

@@ -14,6 +14,7 @@ add_library(vibropiston_core STATIC
   sweep.cpp
   fit.cpp
   analysis.cpp
+  frame.cpp
   atomic_file.cpp
 )
 target_include_directories(vibropiston_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

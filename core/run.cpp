@@ -123,7 +123,17 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   // Phase 2: measurements.
   std::vector<TrajectoryResult> results(n_traj);
   parallel_for(
-      n_traj, options.threads, [&](int k) { results[k] = measure(*engines[k], cfg, &pairs_done); }, poll);
+      n_traj, options.threads,
+      [&](int k) {
+        MeasureConfig c = cfg;
+        if (k == 0 && options.on_frame) {
+          c.on_frame = options.on_frame;
+          c.frames = options.frames;
+          c.frame_dt = options.frame_tau * time_per_tau;
+        }
+        results[k] = measure(*engines[k], c, &pairs_done);
+      },
+      poll);
   engines.clear();
 
   // Blocks sized from the slowest of the measured correlation times (piston height and V^2,

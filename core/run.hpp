@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/frame.hpp"
 #include "core/scene.hpp"
 
 namespace vp {
@@ -16,6 +17,12 @@ struct RunOptions {
   // Called about twice a second from the calling thread with (fraction done, disk-disk
   // collisions per second, seconds elapsed).
   std::function<void(double, double, double)> progress;
+  // Frames of trajectory 0 for a renderer: `frames` calls, `frame_tau` collisions per particle
+  // of simulated time apart (converted with the pilots' mean time per collision per
+  // particle), from the start of its measurement. Read-only: statistics are unchanged.
+  FrameHook on_frame;
+  double frame_tau = 0;
+  std::uint64_t frames = 0;
 };
 
 struct RunOutput {

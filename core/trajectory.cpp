@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vp {
 
@@ -113,14 +114,33 @@ TrajectoryResult measure(Engine& engine, const MeasureConfig& cfg, std::atomic<s
   engine.tally() = Tally{};
   out.dwell.width = cfg.dwell_width;
   engine.start_measuring(cfg.z_ref, s.has_piston() ? &out.dwell : nullptr);
+  const bool framing = cfg.on_frame && cfg.frames > 0 && cfg.frame_dt > 0;
+  std::uint64_t frame = 0;
+  double next_frame = t_begin;
+  double elapsed_offset = engine.time_offset();  // measured time = now + offset - t_begin
+  Tally completed;                                // sum of the finished bins
+  auto frames_until = [&](double next, bool measuring) {
+    while (framing && frame < cfg.frames && next_frame <= next) {
+      const Tally running = [&] {
+        Tally r = completed;
+        if (measuring) r += engine.tally();
+        return r;
+      }();
+      cfg.on_frame(FrameView{engine, next_frame, frame, measuring, running, out.dwell, cfg.z_ref});
+      ++frame;
+      next_frame = t_begin + static_cast<double>(frame) * cfg.frame_dt - (engine.time_offset() - elapsed_offset);
+    }
+  };
   run_pairs(engine, end, pairs_done, [&] {
     if (engine.epoch() != epoch) {
       epoch = engine.epoch();
       next_sample -= engine.last_shift();
       next_series -= engine.last_shift();
+      next_frame -= engine.last_shift();
     }
     // Uniform-in-time reads between events: they never change the trajectory.
     const double next = engine.next_event_time();
+    frames_until(next, true);
     while (next_sample <= next) {
       sample(next_sample);
       next_sample += cfg.sample_dt;
@@ -134,13 +154,24 @@ TrajectoryResult measure(Engine& engine, const MeasureConfig& cfg, std::atomic<s
     if (engine.tally().pair >= cfg.bin_pairs) {
       engine.flush();
       out.bins.push_back(engine.tally());
+      if (framing) completed += engine.tally();
       engine.tally() = Tally{};
     }
   });
   engine.stop_measuring();
   if (engine.tally().time > 0) out.bins.push_back(engine.tally());
+  if (framing) completed += engine.tally();
   engine.tally() = Tally{};
   out.counters = engine.counters();
+  // Frames past the end of the measurement: the statistics above are final.
+  while (framing && frame < cfg.frames) {
+    const std::uint64_t before = engine.epoch();
+    const double next = engine.next_event_time();
+    frames_until(next, false);
+    if (frame >= cfg.frames || !engine.step()) break;
+    if (engine.epoch() != before) next_frame -= engine.last_shift();
+  }
+  frames_until(std::numeric_limits<double>::infinity(), false);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/engine.hpp"
+#include "core/frame.hpp"
 #include "core/tally.hpp"
 
 namespace vp {
@@ -29,6 +30,11 @@ struct MeasureConfig {
   double series_dt = 1;      // interval of the time series
   double profile_bin = 1;    // bin width of the z profiles
   std::uint64_t bin_pairs = 1000;  // disk-disk collisions per measurement bin
+  // Frames for a renderer: on_frame at t_begin + k frame_dt for k < frames, read-only. If the
+  // measurement ends first, the engine runs on (unmeasured) until the last frame.
+  double frame_dt = 0;
+  std::uint64_t frames = 0;
+  FrameHook on_frame;
 };
 
 struct Profiles {

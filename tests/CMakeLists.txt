@@ -14,9 +14,14 @@ add_executable(vibropiston_tests
   test_statistics.cpp
   test_fit.cpp
   test_plan.cpp
+  test_frame.cpp
   test_sweep.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
+if(VIBROPISTON_HAVE_RENDER)
+  target_sources(vibropiston_tests PRIVATE test_render.cpp)
+  target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
+endif()
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"
   VIBROPISTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(vibropiston_tests vibropiston)

@@ -1,0 +1,200 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "core/atomic_file.hpp"
+#include "core/engine.hpp"
+#include "core/scene.hpp"
+
+#ifdef VIBROPISTON_HAVE_RENDER
+#include "render/movie.hpp"
+#endif
+
+namespace vp::cli {
+
+namespace fs = std::filesystem;
+
+void add_render(CLI::App& app, RenderArgs& args) {
+  auto* render = app.add_subcommand("render", "Draw a movie of the piston's motion: PNG frames or MP4 (H.264)");
+  render->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
+  render->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
+  auto* frames = render->add_option("--frames", args.frames_dir, "Write frame_000000.png, ... into this directory");
+  auto* video = render->add_option("--video", args.video_path, "Write an MP4 (H.264) file");
+  frames->excludes(video);
+  video->excludes(frames);
+  render->add_option("--size", args.size, "Frame size WxH")->capture_default_str();
+  render->add_option("--fps", args.fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+  render->add_option("--duration", args.seconds, "Movie length in seconds")->check(CLI::Range(0.0, 36000.0))
+      ->capture_default_str();
+  render->add_option("--tau-per-second", args.tau_per_second,
+                     "Collisions per particle of simulated time per movie second")
+      ->check(CLI::Range(1e-6, 1e9))->capture_default_str();
+  render->add_option("--panels", args.panels, "Scenes side by side: KEY=V1,V2,... (e.g. mass_ratio=30,75,150)");
+  render->add_option("--view", args.view, "column, closeup or both")->capture_default_str();
+  render->add_option("--zoom", args.zoom, "Close-up zoom (1: the column's full width)")
+      ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+  render->add_flag("--log-histogram", args.log_histogram, "Histogram of ell on a log scale (down to 1e-4)");
+  render->add_option("--out", args.out_dir, "Also write the run's statistics files here (per panel: DIR/KEY=V)");
+  render->add_option("--threads", args.threads, "Threads per panel for its trajectories (default: all cores)")
+      ->check(CLI::Range(0, 4096));
+  render->add_option("--crf", args.crf, "H.264 quality, lower is better")->check(CLI::Range(0, 51))->capture_default_str();
+  render->add_flag("--quiet", args.quiet, "No progress bar on stderr");
+}
+
+#ifndef VIBROPISTON_HAVE_RENDER
+int do_render(const RenderArgs&) {
+  std::fprintf(stderr, "vibropiston: error: this build has no renderer (install libosmesa6-dev libimgui-dev "
+                       "libpng-dev libavcodec-dev libavformat-dev libswscale-dev and rebuild)\n");
+  return 2;
+}
+#else
+
+namespace {
+
+void parse_size(const std::string& text, int& w, int& h) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("x");
+    std::size_t used = 0;
+    w = std::stoi(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("w");
+    const std::string rest = text.substr(x + 1);
+    h = std::stoi(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("h");
+  } catch (const std::exception&) {
+    throw InputError("--size '" + text + "': expected WxH, e.g. 1280x720");
+  }
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw InputError("--size '" + text + "': width and height must be in [16, 8192]");
+  if (w % 2 || h % 2) throw InputError("--size '" + text + "': width and height must be even (H.264 and YUV 4:2:0)");
+}
+
+}  // namespace
+
+int do_render(const RenderArgs& args) {
+  std::vector<SceneParams> scenes;
+  std::vector<std::string> panel_names;
+  render::MovieOptions o;
+  try {
+    if (args.frames_dir.empty() && args.video_path.empty())
+      throw InputError("render needs --frames DIR or --video FILE.mp4");
+    parse_size(args.size, o.width, o.height);
+    o.fps = args.fps;
+    o.seconds = args.seconds;
+    o.tau_per_second = args.tau_per_second;
+    o.threads = args.threads;
+    o.video.crf = args.crf;
+    o.overlay.log_histogram = args.log_histogram;
+    o.view.closeup_zoom = args.zoom;
+    if (args.view == "column") o.view.mode = render::ViewMode::column;
+    else if (args.view == "closeup") o.view.mode = render::ViewMode::closeup;
+    else if (args.view == "both") o.view.mode = render::ViewMode::both;
+    else throw InputError("--view '" + args.view + "': allowed column, closeup, both");
+    if (render::movie_frames(o) == 0) throw InputError("--duration: the movie must have at least one frame");
+    // A movie's defaults: one trajectory, measured for as long as the movie shows (a scene
+    // file or --set may say otherwise; `run` with the same resolved keys gives the same statistics).
+    SceneParams base;
+    base.trajectories = 1;
+    base.duration = std::max(1.0, args.seconds * args.tau_per_second);
+    if (!args.scene_file.empty()) load_scene_file(base, args.scene_file);
+    for (const auto& kv : args.sets) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
+      set_scene_key(base, kv.substr(0, eq), kv.substr(eq + 1));
+    }
+    validate_scene(base);
+    if (!base.has_piston()) throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
+    if (args.panels.empty()) {
+      scenes.push_back(base);
+      panel_names.push_back("");
+    } else {
+      const auto eq = args.panels.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError("--panels '" + args.panels + "': expected KEY=V1,V2,...");
+      const std::string key = args.panels.substr(0, eq);
+      const auto& keys = scene_keys();
+      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+        throw InputError("--panels: unknown panel key '" + key + "' (a scene key, e.g. mass_ratio)");
+      std::string rest = args.panels.substr(eq + 1);
+      std::size_t start = 0;
+      while (start <= rest.size()) {
+        const std::size_t comma = rest.find(',', start);
+        const std::string value = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (value.empty()) throw InputError("--panels '" + args.panels + "': empty value");
+        SceneParams s = base;
+        set_scene_key(s, key, value);
+        validate_scene(s);
+        scenes.push_back(s);
+        panel_names.push_back(key + "=" + value);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      if (scenes.size() > 8) throw InputError("--panels: at most 8 panels");
+    }
+    if (!args.frames_dir.empty()) {
+      check_output_dir(args.frames_dir);
+      o.frames_dir = args.frames_dir;
+      o.png_threads = 2;  // compression overlaps drawing
+    } else {
+      const fs::path parent = fs::absolute(args.video_path).parent_path();
+      if (!fs::is_directory(parent)) throw OutputError("--video '" + args.video_path + "': no directory " + parent.string());
+      check_output_dir(parent.string());
+      o.video_path = args.video_path;
+    }
+    if (!args.out_dir.empty()) check_output_dir(args.out_dir);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
+    return 2;
+  }
+  static bool progress_shown = false;  // errors after a progress line start on a new line
+  if (!args.quiet) {
+    o.progress = [frames = render::movie_frames(o)](double fraction, double fps) {
+      progress_shown = true;
+      constexpr int kBar = 24;
+      std::string bar(static_cast<std::size_t>(std::lround(fraction * kBar)), '#');
+      bar.resize(kBar, '-');
+      const double left = fps > 0 ? (1 - fraction) * frames / fps : 0;
+      std::fprintf(stderr, "\r[%s] %5.1f%%  %.1f frames/s, %.0f s left   ", bar.c_str(), 100 * fraction, fps, left);
+      std::fflush(stderr);
+    };
+  }
+  render::MovieResult result;
+  try {
+    result = render::render_movie(scenes, o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 2;
+  } catch (const EngineError& e) {
+    std::fprintf(stderr, "%svibropiston: engine error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 3;
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "%svibropiston: render error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 4;
+  }
+  if (!args.quiet) std::fprintf(stderr, "\r%80s\r", "");
+  std::cout << "render: " << result.frames << " frames (" << scenes.size() << " panel" << (scenes.size() > 1 ? "s" : "")
+            << ") in " << result.wall_seconds << " s, " << result.frames / result.wall_seconds << " frames/s -> "
+            << (o.video_path.empty() ? o.frames_dir : o.video_path) << "\n";
+  for (std::size_t k = 0; k < result.runs.size(); ++k) {
+    if (!panel_names[k].empty()) std::cout << "== panel " << panel_names[k] << "\n";
+    std::cout << result.runs[k].table;
+  }
+  if (!args.out_dir.empty()) {
+    try {
+      for (std::size_t k = 0; k < result.runs.size(); ++k)
+        write_run_output(result.runs[k], panel_names[k].empty() ? args.out_dir : args.out_dir + "/" + panel_names[k]);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
+      return 2;
+    }
+  }
+  return 0;
+}
+#endif
+
+}  // namespace vp::cli

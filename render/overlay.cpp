@@ -1,0 +1,210 @@
+#include "render/overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+namespace vp::render {
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+ImU32 colour_at(double t) {
+  const auto& map = speed_colour_map();
+  const int k = std::clamp(static_cast<int>(t * 255 + 0.5), 0, 255);
+  return IM_COL32(static_cast<int>(map[3 * k] * 255), static_cast<int>(map[3 * k + 1] * 255),
+                  static_cast<int>(map[3 * k + 2] * 255), 255);
+}
+
+std::string number(double v, const char* format = "%.4g") {
+  if (!std::isfinite(v)) return "--";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// A "nice" length (1, 2 or 5 times a power of ten) close to `target`.
+double nice(double target) {
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= target * 0.7) return m * p;
+  return 10 * p;
+}
+
+void scale_bar(ImDrawList* dl, const ViewPlacement& v, double length, const std::string& label) {
+  const float px = static_cast<float>(length * v.pixels_per_unit);
+  const float x0 = static_cast<float>(v.rect.x + 6), y = static_cast<float>(v.rect.y + v.rect.h - 16);
+  dl->AddRectFilled(ImVec2(x0, y), ImVec2(x0 + px, y + 3), IM_COL32(255, 255, 255, 230));
+  dl->AddText(ImVec2(x0, y - ImGui::GetFontSize() - 1), IM_COL32(255, 255, 255, 230), label.c_str());
+}
+
+}  // namespace
+
+void PanelHistory::add(const Snapshot& s) {
+  tau.push_back(static_cast<float>(s.tau));
+  z_star.push_back(static_cast<float>(s.piston_z / s.unit_length));
+}
+
+Overlay::Overlay(int width, int height, const OverlayOptions& options)
+    : width_(width), height_(height), options_(options) {
+  IMGUI_CHECKVERSION();
+  context_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.LogFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  ImFontConfig font;
+  font.SizePixels = std::round(13.0f * static_cast<float>(options.font_scale));
+  io.Fonts->AddFontDefault(&font);
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 4;
+  style.WindowBorderSize = 0;
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.10f, 0.11f, 0.14f, 0.88f);
+  renderer_ = std::make_unique<ImGuiRenderer>();
+}
+
+Overlay::~Overlay() {
+  renderer_.reset();
+  ImGui::DestroyContext(context_);
+}
+
+void Overlay::panel(int index, const PanelOverlay& p) {
+  const Snapshot& s = *p.snapshot;
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(p.info.x), static_cast<float>(p.info.y)));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(p.info.w), static_cast<float>(p.info.h)));
+  char name[32];
+  std::snprintf(name, sizeof name, "##panel%d", index);
+  ImGui::Begin(name, nullptr, flags);
+  ImGui::Text("alpha %.4g  alpha_P %.4g  M/m %.4g", s.alpha, s.alpha_p, s.mass_ratio);
+  if (s.wall == "thermal") ImGui::Text("N %d  W %.4g d  thermal wall", s.n, s.width);
+  else ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
+  ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
+  ImGui::Separator();
+  ImGui::Text("tau %s   Z* %s", number(s.tau, "%.1f").c_str(), number(s.piston_z / s.unit_length, "%.4f").c_str());
+  ImGui::Text("L* %s   sigma*_Z %s", number(s.L / s.unit_length, "%.4f").c_str(),
+              number(s.sigma / s.unit_length, "%.4f").c_str());
+  ImGui::Text("<ell^3> %s   <ell^4> %s", number(s.ell3, "%.3f").c_str(), number(s.ell4, "%.3f").c_str());
+  ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
+  ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
+
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float width = ImGui::GetContentRegionAvail().x;
+  const float remaining = ImGui::GetContentRegionAvail().y;
+  const float chart_h = std::max(40.0f, (remaining - 3 * line) / 2 - line);
+
+  // histogram of ell, time-weighted, with the unit Gaussian
+  ImGui::Text(options_.log_histogram ? "P(ell), log scale" : "P(ell)");
+  ImVec2 a = ImGui::GetCursorScreenPos();
+  ImVec2 b(a.x + width, a.y + chart_h);
+  dl->AddRectFilled(a, b, IM_COL32(20, 22, 28, 255));
+  const double lo = options_.log_histogram ? -4 : 0, hi = options_.log_histogram ? 0 : 0.55;
+  auto y_of = [&](double pv) {
+    double t = options_.log_histogram ? (pv > 0 ? (std::log10(pv) - lo) / (hi - lo) : -1) : (pv - lo) / (hi - lo);
+    t = std::clamp(t, 0.0, 1.0);
+    return b.y - static_cast<float>(t) * (b.y - a.y);
+  };
+  const int bins = static_cast<int>(s.hist_ell.size());
+  const float bw = width / std::max(bins, 1);
+  for (int k = 0; k < bins; ++k)
+    if (s.hist_ell[k] > 0)
+      dl->AddRectFilled(ImVec2(a.x + k * bw, y_of(s.hist_ell[k])), ImVec2(a.x + (k + 1) * bw - 1, b.y),
+                        IM_COL32(90, 150, 230, 255));
+  std::vector<ImVec2> curve;
+  for (int k = 0; k <= 120; ++k) {
+    const double ell = -s.hist_range + 2 * s.hist_range * k / 120.0;
+    curve.emplace_back(a.x + width * k / 120.0f, y_of(std::exp(-0.5 * ell * ell) / std::sqrt(2 * kPi)));
+  }
+  dl->AddPolyline(curve.data(), static_cast<int>(curve.size()), IM_COL32(255, 200, 80, 255), 0, 1.5f);
+  dl->AddText(ImVec2(a.x + 2, b.y - line), IM_COL32(200, 200, 200, 255), "-5");
+  dl->AddText(ImVec2(b.x - 2 * ImGui::CalcTextSize("5").x - 2, b.y - line), IM_COL32(200, 200, 200, 255), "5");
+  dl->AddText(ImVec2(a.x + width / 2 - 4, b.y - line), IM_COL32(200, 200, 200, 255), "0");
+  ImGui::Dummy(ImVec2(width, chart_h));
+
+  // Z*(tau) strip chart
+  ImGui::Text("Z*(tau)");
+  a = ImGui::GetCursorScreenPos();
+  b = ImVec2(a.x + width, a.y + chart_h);
+  dl->AddRectFilled(a, b, IM_COL32(20, 22, 28, 255));
+  if (p.history && p.history->tau.size() >= 2) {
+    const auto& h = *p.history;
+    const auto [zmin, zmax] = std::minmax_element(h.z_star.begin(), h.z_star.end());
+    const float span = std::max(*zmax - *zmin, 1e-6f);
+    const float t0 = h.tau.front(), t1 = std::max(h.tau.back(), t0 + 1e-6f);
+    std::vector<ImVec2> pts;
+    const std::size_t step = std::max<std::size_t>(1, h.tau.size() / static_cast<std::size_t>(width * 2));
+    for (std::size_t k = 0; k < h.tau.size(); k += step)
+      pts.emplace_back(a.x + (h.tau[k] - t0) / (t1 - t0) * width, b.y - 2 - (h.z_star[k] - *zmin) / span * (chart_h - 4));
+    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(230, 230, 230, 255), 0, 1.2f);
+    if (h.restart_tau >= t0) {
+      const float x = a.x + static_cast<float>((h.restart_tau - t0) / (t1 - t0)) * width;
+      dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(255, 120, 80, 255), 1.5f);
+    }
+    dl->AddText(ImVec2(a.x + 2, a.y + 1), IM_COL32(200, 200, 200, 255), number(*zmax, "%.3f").c_str());
+    dl->AddText(ImVec2(a.x + 2, b.y - line), IM_COL32(200, 200, 200, 255), number(*zmin, "%.3f").c_str());
+  }
+  ImGui::Dummy(ImVec2(width, chart_h));
+
+  // speed legend
+  ImGui::Text("speed |v| / v_W");
+  a = ImGui::GetCursorScreenPos();
+  const float bar_h = line * 0.6f;
+  for (int k = 0; k < 64; ++k)
+    dl->AddRectFilled(ImVec2(a.x + width * k / 64, a.y), ImVec2(a.x + width * (k + 1) / 64 + 1, a.y + bar_h),
+                      colour_at(k / 63.0));
+  const double top = p.layout.speed_top / (s.v_wall > 0 ? s.v_wall : 1);
+  dl->AddText(ImVec2(a.x, a.y + bar_h), IM_COL32(200, 200, 200, 255), "0");
+  const std::string top_text = number(top, "%.3g");
+  dl->AddText(ImVec2(a.x + width - ImGui::CalcTextSize(top_text.c_str()).x, a.y + bar_h), IM_COL32(200, 200, 200, 255),
+              top_text.c_str());
+  ImGui::Dummy(ImVec2(width, bar_h + line));
+  ImGui::End();
+
+  // labels in the views: the piston's M/m and the scale bars
+  ImDrawList* fg = ImGui::GetForegroundDrawList();
+  char label[48];
+  std::snprintf(label, sizeof label, "M/m = %.4g", s.mass_ratio);
+  if (p.layout.closeup.shown) {
+    const ViewPlacement& v = p.layout.closeup;
+    const float y = static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() - 10;
+    fg->AddText(ImVec2(static_cast<float>(v.rect.x + 6), std::max(y, static_cast<float>(v.rect.y))),
+                IM_COL32(240, 240, 240, 255), label);
+    const double d10 = nice(0.25 * (v.x1 - v.x0));
+    scale_bar(fg, v, d10, number(d10, "%g") + " d");
+  }
+  if (p.layout.column.shown) {
+    const ViewPlacement& v = p.layout.column;
+    const double unit = nice(0.25 * (v.z1 - v.z0) / s.unit_length);
+    // a vertical bar of `unit` v_W^2/g0 along the profile strip's right edge
+    const ViewPlacement& pr = p.layout.profile;
+    const float x = static_cast<float>(pr.rect.x + pr.rect.w + 4);
+    const float y1 = static_cast<float>(v.to_px_y(0)), y0 = static_cast<float>(v.to_px_y(unit * s.unit_length));
+    fg->AddRectFilled(ImVec2(x, y0), ImVec2(x + 3, y1), IM_COL32(255, 255, 255, 230));
+    const std::string text = number(unit, "%g") + (s.wall == "thermal" ? " T_w/mg" : " v_W^2/g0");
+    fg->AddText(ImVec2(x + 6, y0), IM_COL32(255, 255, 255, 230), text.c_str());
+    if (!p.layout.closeup.shown)
+      fg->AddText(ImVec2(x + 6, static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() / 2),
+                  IM_COL32(240, 240, 240, 255), label);
+  }
+}
+
+void Overlay::draw(const std::vector<PanelOverlay>& panels, double frame_seconds) {
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+  io.DeltaTime = static_cast<float>(frame_seconds > 0 ? frame_seconds : 1.0 / 60);
+  ImGui::NewFrame();
+  for (std::size_t k = 0; k < panels.size(); ++k) panel(static_cast<int>(k), panels[k]);
+  ImGui::Render();
+  renderer_->render(ImGui::GetDrawData(), width_, height_);
+}
+
+}  // namespace vp::render

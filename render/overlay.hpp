@@ -1,0 +1,56 @@
+// The overlay of a frame, drawn with Dear ImGui: per panel the parameters and running
+// statistics, the live time-weighted histogram of ell with the unit Gaussian (linear or log
+// scale), a Z*(tau) strip chart, the speed legend, the piston's M/m label and scale bars.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "render/imgui_renderer.hpp"
+#include "render/scene_renderer.hpp"
+
+struct ImGuiContext;
+
+namespace vp::render {
+
+// What a panel remembers between frames: the strip chart's trace.
+struct PanelHistory {
+  std::vector<float> tau, z_star;
+  double restart_tau = -1;  // marked in the strip chart (statistics restarted), -1: none
+  void add(const Snapshot& s);
+};
+
+struct PanelOverlay {
+  const Snapshot* snapshot = nullptr;
+  SceneLayout layout;
+  PixelRect info;          // where the text, histogram and strip chart go
+  const PanelHistory* history = nullptr;
+  double collisions_per_second = 0;  // shown as is (a rate of simulated collisions per movie second)
+  std::string rate_label = "collisions/s of movie";
+};
+
+struct OverlayOptions {
+  bool log_histogram = false;
+  double font_scale = 1;
+};
+
+class Overlay {
+ public:
+  Overlay(int width, int height, const OverlayOptions& options);  // needs a current context
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+  void draw(const std::vector<PanelOverlay>& panels, double frame_seconds);
+  OverlayOptions& options() { return options_; }
+
+ private:
+  void panel(int index, const PanelOverlay& p);
+  int width_, height_;
+  OverlayOptions options_;
+  ImGuiContext* context_ = nullptr;
+  std::unique_ptr<ImGuiRenderer> renderer_;
+};
+
+}  // namespace vp::render

@@ -1,0 +1,285 @@
+#include "render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "render/embedded.hpp"
+
+namespace vp::render {
+
+namespace {
+
+constexpr float kBackground[4] = {0.07f, 0.08f, 0.10f, 1};
+constexpr float kColumn[4] = {0.12f, 0.13f, 0.16f, 1};
+constexpr float kPiston[4] = {0.82f, 0.83f, 0.88f, 1};
+constexpr float kFloor[4] = {0.95f, 0.55f, 0.15f, 1};
+constexpr float kFrame[4] = {0.95f, 0.95f, 0.95f, 0.9f};
+constexpr int kPistonPixels = 6;  // the piston bar is at least this thick
+constexpr int kFloorPixels = 6;
+constexpr int kProfilePixels = 36;  // width of the density-profile strip beside the whole column
+
+// World -> NDC for a placement, in a frame of fw x fh pixels.
+void world_transform(const ViewPlacement& v, int fw, int fh, float scale[2], float offset[2]) {
+  // px = rect.x + (x - x0)/(x1 - x0) rect.w ; ndc_x = 2 px / fw - 1
+  const double sx = v.rect.w / (v.x1 - v.x0), sz = v.rect.h / (v.z1 - v.z0);
+  scale[0] = static_cast<float>(2 * sx / fw);
+  offset[0] = static_cast<float>(2 * (v.rect.x - v.x0 * sx) / fw - 1);
+  // py = rect.y + rect.h - (z - z0) sz ; ndc_y = 1 - 2 py / fh
+  scale[1] = static_cast<float>(2 * sz / fh);
+  offset[1] = static_cast<float>(1 - 2 * (v.rect.y + v.rect.h + v.z0 * sz) / fh);
+}
+
+void scissor(const PixelRect& r, int fh) { glScissor(r.x, fh - r.y - r.h, r.w, r.h); }
+
+}  // namespace
+
+const std::vector<float>& speed_colour_map() {
+  static const std::vector<float> map = [] {
+    std::vector<float> m;
+    std::istringstream in{std::string(embedded("speed.csv"))};
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      float r, g, b;
+      char c1, c2;
+      std::istringstream ls(line);
+      if (ls >> r >> c1 >> g >> c2 >> b) m.insert(m.end(), {r, g, b});
+    }
+    if (m.size() != 256 * 3) throw RenderError("speed.csv: expected 256 rows of r,g,b");
+    return m;
+  }();
+  return map;
+}
+
+SceneRenderer::SceneRenderer() {
+  // disks: a unit quad (triangle strip) and per-instance (x, z, speed)
+  const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  glGenVertexArrays(1, &disk_vao_);
+  glBindVertexArray(disk_vao_);
+  glGenBuffers(1, &quad_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glGenBuffers(1, &instance_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glVertexAttribDivisor(1, 1);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 3 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
+  glVertexAttribDivisor(2, 1);
+
+  glGenVertexArrays(1, &solid_vao_);
+  glBindVertexArray(solid_vao_);
+  glGenBuffers(1, &solid_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, solid_vbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(2 * sizeof(float)));
+  glBindVertexArray(0);
+
+  const auto& map = speed_colour_map();
+  glGenTextures(1, &colour_map_);
+  glBindTexture(GL_TEXTURE_2D, colour_map_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, 256, 1, 0, GL_RGB, GL_FLOAT, map.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+SceneRenderer::~SceneRenderer() {
+  glDeleteTextures(1, &colour_map_);
+  glDeleteBuffers(1, &quad_vbo_);
+  glDeleteBuffers(1, &instance_vbo_);
+  glDeleteBuffers(1, &solid_vbo_);
+  glDeleteVertexArrays(1, &disk_vao_);
+  glDeleteVertexArrays(1, &solid_vao_);
+}
+
+void SceneRenderer::rect(double x0, double z0, double x1, double z1, const float c[4]) {
+  const float X0 = static_cast<float>(x0), Z0 = static_cast<float>(z0), X1 = static_cast<float>(x1),
+              Z1 = static_cast<float>(z1);
+  const Vertex v[6] = {{X0, Z0, c[0], c[1], c[2], c[3]}, {X1, Z0, c[0], c[1], c[2], c[3]},
+                       {X1, Z1, c[0], c[1], c[2], c[3]}, {X0, Z0, c[0], c[1], c[2], c[3]},
+                       {X1, Z1, c[0], c[1], c[2], c[3]}, {X0, Z1, c[0], c[1], c[2], c[3]}};
+  solids_batch_.insert(solids_batch_.end(), v, v + 6);
+}
+
+void SceneRenderer::flush_solids(const ViewPlacement& v, int fw, int fh) {
+  if (solids_batch_.empty()) return;
+  float scale[2], offset[2];
+  world_transform(v, fw, fh, scale, offset);
+  solids_.use();
+  glUniform2fv(solids_.uniform("world_scale"), 1, scale);
+  glUniform2fv(solids_.uniform("world_offset"), 1, offset);
+  glBindVertexArray(solid_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, solid_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(solids_batch_.size() * sizeof(Vertex)), solids_batch_.data(),
+               GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(solids_batch_.size()));
+  solids_batch_.clear();
+}
+
+void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double speed_top, int fw, int fh) {
+  scissor(v.rect, fh);
+  const double px = 1 / v.pixels_per_unit;  // world units per pixel
+  // column interior
+  rect(0, 0, s.width, s.piston_z, kColumn);
+  // floor: a sawtooth band below z = 0 marks the vibrating wall
+  const double floor_h = kFloorPixels * px;
+  const double tooth = std::max(floor_h, s.width / 40);
+  for (double x = 0; x < s.width; x += tooth) {
+    const float c[4] = {kFloor[0], kFloor[1], kFloor[2], 1};
+    const Vertex tri[3] = {{static_cast<float>(x), static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
+                           {static_cast<float>(x + tooth), static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
+                           {static_cast<float>(x + tooth), 0.0f, c[0], c[1], c[2], c[3]}};
+    solids_batch_.insert(solids_batch_.end(), tri, tri + 3);
+  }
+  rect(0, -floor_h * 0.35, s.width, 0, kFloor);
+  flush_solids(v, fw, fh);
+
+  // disks, with their periodic images at -W and +W so the edges wrap
+  disks_.use();
+  float scale[2], offset[2];
+  world_transform(v, fw, fh, scale, offset);
+  glUniform2fv(disks_.uniform("world_scale"), 1, scale);
+  glUniform2fv(disks_.uniform("world_offset"), 1, offset);
+  glUniform1f(disks_.uniform("radius"), static_cast<float>(s.diameter / 2));
+  glUniform1f(disks_.uniform("pixel_world"), static_cast<float>(px));
+  glUniform1f(disks_.uniform("speed_top"), static_cast<float>(speed_top));
+  glUniform1i(disks_.uniform("colour_map"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_map_);
+  instances_.clear();
+  for (int i = 0; i < s.n; ++i) {
+    if (s.z[i] + s.diameter < v.z0 || s.z[i] - s.diameter > v.z1) continue;
+    instances_.insert(instances_.end(), {s.x[i], s.z[i], s.speed[i]});
+  }
+  glBindVertexArray(disk_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances_.size() * sizeof(float)), instances_.data(),
+               GL_STREAM_DRAW);
+  const GLsizei count = static_cast<GLsizei>(instances_.size() / 3);
+  const GLint shift = disks_.uniform("x_shift");
+  for (double image : {-s.width, 0.0, s.width}) {
+    glUniform1f(shift, static_cast<float>(image));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+  }
+
+  // the piston: a bar from its face up, at least kPistonPixels thick
+  const double thick = std::max(s.diameter, kPistonPixels * px);
+  rect(0, s.piston_z, s.width, s.piston_z + thick, kPiston);
+  flush_solids(v, fw, fh);
+}
+
+void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int fw, int fh) {
+  // The gas's height profile at this instant, in bands of 4 pixels: where the disks are when
+  // they are too small to see.
+  scissor(v.rect, fh);
+  rect(v.x0, v.z0, v.x1, v.z1, kColumn);
+  if (s.n > 0) {
+    const int bins = std::max(1, v.rect.h / 4);
+    const double bin = (v.z1 - v.z0) / bins;
+    std::vector<int> count(static_cast<std::size_t>(bins), 0);
+    for (float z : s.z) {
+      const int b = static_cast<int>((z - v.z0) / bin);
+      if (b >= 0 && b < bins) ++count[static_cast<std::size_t>(b)];
+    }
+    // bars as long as the number of disks in each band, relative to the fullest band
+    const int fullest = *std::max_element(count.begin(), count.end());
+    const float c[4] = {0.45f, 0.62f, 0.90f, 0.9f};
+    for (int b = 0; b < bins; ++b)
+      if (count[b] > 0) rect(v.x0, v.z0 + b * bin, v.x0 + (v.x1 - v.x0) * count[b] / fullest, v.z0 + (b + 1) * bin, c);
+  }
+  const double px = 1 / v.pixels_per_unit;
+  rect(v.x0, s.piston_z, v.x1, s.piston_z + 2 * px, kPiston);
+  rect(v.x0, -kFloorPixels * px, v.x1, 0, kFloor);
+  flush_solids(v, fw, fh);
+}
+
+SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const ViewOptions& o, double column_top,
+                                int fw, int fh) {
+  SceneLayout layout;
+  layout.speed_top = o.speed_top > 0 ? o.speed_top : (s.v_wall > 0 ? 2.5 * s.v_wall : 3.0);
+  glEnable(GL_SCISSOR_TEST);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  scissor(area, fh);
+  glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  const int margin = 8;
+  const int floor_room = kFloorPixels + 4;
+  PixelRect column_rect, closeup_rect;
+  const double top = std::max(column_top, s.piston_z * 1.05 + s.diameter);
+  if (o.mode != ViewMode::closeup) {
+    // Honest aspect, one scale in x and z: the whole height `top` fits, and the column is as
+    // wide as that makes it (a tall dilute column is a few pixels wide; the profile strip
+    // beside it shows where the gas is).
+    const int h = area.h - 2 * margin;
+    const int max_w = o.mode == ViewMode::column ? area.w - 2 * margin - kProfilePixels - margin
+                                                 : std::max(4, area.w / 4 - kProfilePixels - margin);
+    const double ppu = std::min((h - floor_room) / top, max_w / s.width);
+    const int w = std::max(3, static_cast<int>(std::lround(s.width * ppu)));
+    ViewPlacement& c = layout.column;
+    c.shown = true;
+    c.rect = {area.x + margin, area.y + margin, w, h};
+    c.pixels_per_unit = ppu;
+    c.x0 = 0;
+    c.x1 = w / ppu;
+    c.z0 = -floor_room / ppu;
+    c.z1 = c.z0 + h / ppu;
+    ViewPlacement& p = layout.profile;
+    p = c;
+    p.rect.x = c.rect.x + w + margin / 2;
+    p.rect.w = kProfilePixels;
+    p.x0 = 0;
+    p.x1 = s.width;  // stretched in x: a profile, not a picture
+    column_rect = c.rect;
+    column_rect.w = w + margin / 2 + kProfilePixels;
+  }
+  if (o.mode != ViewMode::column) {
+    const int x = o.mode == ViewMode::both ? column_rect.x + column_rect.w + 3 * margin : area.x + margin;
+    closeup_rect = {x, area.y + margin, area.x + area.w - margin - x, area.h - 2 * margin};
+    ViewPlacement& c = layout.closeup;
+    c.shown = true;
+    c.rect = closeup_rect;
+    const double world_w = s.width / std::max(o.closeup_zoom, 1e-3);
+    c.pixels_per_unit = closeup_rect.w / world_w;
+    const double world_h = closeup_rect.h / c.pixels_per_unit;
+    // follow the piston: its face at 80% of the window's height (but never below the floor)
+    c.z0 = std::max(-kFloorPixels * 2 / c.pixels_per_unit, s.piston_z - 0.8 * world_h);
+    c.z1 = c.z0 + world_h;
+    c.x0 = 0.5 * (s.width - world_w);
+    c.x1 = c.x0 + world_w;
+  }
+  if (layout.column.shown) {
+    draw_view(s, layout.column, layout.speed_top, fw, fh);
+    draw_profile(s, layout.profile, fw, fh);
+  }
+  if (layout.closeup.shown) draw_view(s, layout.closeup, layout.speed_top, fw, fh);
+  if (layout.column.shown && layout.closeup.shown) {
+    // the close-up's window marked on the overview
+    scissor(area, fh);
+    const ViewPlacement& c = layout.column;
+    const double px = 1 / c.pixels_per_unit;
+    const double z0 = layout.closeup.z0, z1 = layout.closeup.z1;
+    const double xa = c.x0, xb = c.x1;
+    const double t = 1.5 * px;
+    rect(xa, z0, xb, z0 + t, kFrame);
+    rect(xa, z1 - t, xb, z1, kFrame);
+    rect(xa, z0, xa + t, z1, kFrame);
+    rect(xb - t, z0, xb, z1, kFrame);
+    ViewPlacement wide = c;
+    wide.rect.w += 4;
+    flush_solids(wide, fw, fh);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  return layout;
+}
+
+}  // namespace vp::render

@@ -1,0 +1,259 @@
+// The offscreen renderer, without any display: pixels at known places, a golden image, PNG
+// files, a video's frame count and duration read back, statistics equal to `run`'s, frames
+// byte-identical on rerun, shader errors that name the file and line, and bad input.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/atomic_file.hpp"
+#include "render/gl_context.hpp"
+#include "render/movie.hpp"
+#include "render/png_writer.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/shader.hpp"
+#include "render/video_writer.hpp"
+
+using namespace vp;
+using namespace vp::render;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vibropiston_render_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+// A hand-made snapshot: three disks at known places, piston at z = 30, in a 40 d wide box.
+Snapshot known_snapshot() {
+  Snapshot s;
+  s.n = 3;
+  s.width = 40;
+  s.diameter = 4;
+  s.v_wall = 10;
+  s.mass_ratio = 60;
+  s.wall = "sawtooth";
+  s.unit_length = 100;
+  s.piston_z = 30;
+  s.x = {10, 20, 30};
+  s.z = {5, 15, 25};
+  s.speed = {0, 12.5, 25};  // bottom, middle and top of the colour map (speed_top = 2.5 v_W)
+  s.L = s.sigma = s.ell3 = s.ell4 = s.T_P = s.T_L = std::nan("");
+  s.hist_ell.assign(60, 0.0);
+  return s;
+}
+
+std::array<int, 3> colour_map_rgb(double t) {
+  const auto& m = speed_colour_map();
+  const int k = static_cast<int>(std::lround(t * 255));
+  return {static_cast<int>(std::lround(m[3 * k] * 255)), static_cast<int>(std::lround(m[3 * k + 1] * 255)),
+          static_cast<int>(std::lround(m[3 * k + 2] * 255))};
+}
+
+Image draw_known(int w, int h, SceneLayout* layout = nullptr) {
+  OffscreenContext ctx(w, h);
+  SceneRenderer r;
+  ViewOptions o;
+  o.mode = ViewMode::closeup;
+  const SceneLayout l = r.draw(known_snapshot(), PixelRect{0, 0, w, h}, o, 40, w, h);
+  if (layout) *layout = l;
+  Image img;
+  img.width = w;
+  img.height = h;
+  ctx.read_rgb(img.rgb);
+  return img;
+}
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result vibropiston(const std::string& args) {
+  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + " 2>&1 >/dev/null";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+SceneParams small_scene() {
+  SceneParams s;
+  s.n = 60;
+  s.width = 20;
+  s.v_wall = 8;
+  s.transient = 50;
+  s.duration = 100;
+  s.trajectories = 2;
+  return s;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST_CASE("pixels at known places: disk centres in their colours, background, piston row", "[render]") {
+  SceneLayout layout;
+  const Image img = draw_known(320, 480, &layout);
+  REQUIRE(layout.closeup.shown);
+  const ViewPlacement& v = layout.closeup;
+  const Snapshot s = known_snapshot();
+  for (int i = 0; i < 3; ++i) {
+    const int px = v.to_px_x(s.x[i]), py = v.to_px_y(s.z[i]);
+    const auto want = colour_map_rgb(s.speed[i] / 25.0);
+    const auto* got = img.pixel(px, py);
+    INFO("disk " << i << " at pixel " << px << "," << py);
+    for (int c = 0; c < 3; ++c) CHECK(std::abs(got[c] - want[c]) <= 3);
+  }
+  // inside the column, between the disks: the column's colour (0.12, 0.13, 0.16)
+  const auto* empty = img.pixel(v.to_px_x(30), v.to_px_y(10));
+  CHECK(std::abs(empty[0] - 31) <= 1);
+  CHECK(std::abs(empty[1] - 33) <= 1);
+  CHECK(std::abs(empty[2] - 41) <= 1);
+  // the piston bar sits just above z = 30, and not below it
+  const int x = v.to_px_x(5);
+  const auto* piston = img.pixel(x, v.to_px_y(30) - 2);
+  CHECK(piston[0] > 200);
+  CHECK(piston[2] > 200);
+  const auto* below = img.pixel(x, v.to_px_y(30) + 3);
+  CHECK(below[0] < 60);
+}
+
+TEST_CASE("a small golden image, within a stated tolerance", "[render]") {
+  // Tolerance: every channel within 8 of the golden image's, at all but 0.5% of the pixels
+  // (rasteriser versions may move an anti-aliased edge by a level or two).
+  const Image img = draw_known(120, 160);
+  const std::string golden = VIBROPISTON_SOURCE_DIR "/tests/golden/known_snapshot_120x160.png";
+  if (std::getenv("VIBROPISTON_UPDATE_GOLDEN")) write_png(golden, img);
+  int channels = 0;
+  const Image ref = read_png(golden, &channels);
+  REQUIRE(ref.width == 120);
+  REQUIRE(ref.height == 160);
+  int off = 0, worst = 0;
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(img.rgb[k + c] - ref.rgb[k + c]));
+    worst = std::max(worst, d);
+    off += d > 8;
+  }
+  INFO("worst channel difference " << worst);
+  CHECK(off <= 120 * 160 / 200);
+}
+
+TEST_CASE("PNG files: size and channels read back", "[render]") {
+  const fs::path dir = fresh("png");
+  fs::create_directories(dir);
+  const Image img = draw_known(64, 48);
+  write_png((dir / "a.png").string(), img);
+  int channels = 0;
+  const Image back = read_png((dir / "a.png").string(), &channels);
+  CHECK(back.width == 64);
+  CHECK(back.height == 48);
+  CHECK(channels == 3);
+  CHECK(back.rgb == img.rgb);
+  CHECK_THROWS_AS(write_png("/proc/vibropiston/a.png", img), OutputError);
+}
+
+TEST_CASE("a video has exactly the frames and duration asked for", "[render]") {
+  const fs::path dir = fresh("video");
+  fs::create_directories(dir);
+  MovieOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.fps = 12;
+  o.seconds = 2;
+  o.tau_per_second = 20;
+  o.video_path = (dir / "movie.mp4").string();
+  const MovieResult r = render_movie({small_scene()}, o);
+  CHECK(r.frames == 24);
+  const VideoInfo info = probe_video(o.video_path);
+  CHECK(info.frames == 24);
+  CHECK(info.duration == Approx(2.0).margin(1e-9));
+  CHECK(info.width == 320);
+  CHECK(info.height == 240);
+  CHECK(info.codec == "h264");
+  // nothing else left in the directory (the temporary file was renamed)
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+}
+
+TEST_CASE("render statistics equal run statistics; frames byte-identical on rerun", "[render]") {
+  const SceneParams s = small_scene();
+  MovieOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.fps = 10;
+  o.seconds = 2;
+  o.tau_per_second = 40;  // the movie shows 80 of the 100 measured collisions per particle
+  const fs::path a = fresh("frames_a"), b = fresh("frames_b");
+  o.frames_dir = a.string();
+  const MovieResult first = render_movie({s}, o);
+  o.frames_dir = b.string();
+  o.threads = 1;
+  const MovieResult second = render_movie({s}, o);
+  RunOptions ro;
+  const RunOutput plain = run_scene(s, ro);
+  auto strip = [](nlohmann::json j) {
+    j.erase("perf");
+    return j;
+  };
+  CHECK(strip(first.runs[0].summary) == strip(plain.summary));
+  CHECK(strip(second.runs[0].summary) == strip(plain.summary));
+  CHECK(first.runs[0].hist_ell_csv == plain.hist_ell_csv);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    ++frames;
+    CHECK(bytes(e.path()) == bytes(b / e.path().filename()));
+  }
+  CHECK(frames == 20);
+  CHECK(fs::exists(a / "frame_000019.png"));
+}
+
+TEST_CASE("a shader compile error names the file and the line", "[render]") {
+  OffscreenContext ctx(16, 16);
+  try {
+    compile_shader(GL_FRAGMENT_SHADER, "broken.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = oops; }\n");
+    FAIL("compiled");
+  } catch (const RenderError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("shaders/broken.frag:3"));
+  }
+}
+
+TEST_CASE("render: bad input is one line, exit 2, no file left", "[render][cli]") {
+  const fs::path dir = fresh("cli");
+  fs::create_directories(dir);
+  const std::string video = (dir / "m.mp4").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"render --video " + video + " --size 641x480", "even"},
+      {"render --video " + video + " --size 64x", "--size"},
+      {"render --video " + video + " --panels warp=1,2", "unknown panel key 'warp'"},
+      {"render --video " + video + " --panels mass_ratio=30,-2", "mass_ratio"},
+      {"render --video /proc/vibropiston/m.mp4", "--video"},
+      {"render --frames /proc/vibropiston_frames", "--out"},
+      {"render --video " + video + " --view sideways", "--view"},
+      {"render", "--frames DIR or --video"},
+      {"render --video " + video + " --set wall=periodic --set height=20", "render draws a piston"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const Result r = vibropiston(args + " --quiet");
+    INFO(args << " -> " << r.code << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains(needle));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK(fs::is_empty(dir));
+}
