@@ -31,6 +31,7 @@ set(VIBROPISTON_HAVE_RENDER OFF)
 if(VIBROPISTON_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+set(VIBROPISTON_HAVE_VIEWER OFF)
 add_subdirectory(app)
 add_subdirectory(bench)
 

@@ -63,4 +63,17 @@ struct RenderArgs {
 void add_render(CLI::App& app, RenderArgs& args);
 int do_render(const RenderArgs& args);
 
+struct ViewArgs {
+  std::string scene_file;
+  std::vector<std::string> sets;
+  std::string size = "1280x720";
+  std::string script;
+  unsigned long long exit_after_frames = 0;
+  double tau_per_second = 50;
+  std::string layout_file;
+};
+
+void add_view(CLI::App& app, ViewArgs& args);
+int do_view(const ViewArgs& args);
+
 }  // namespace vp::cli

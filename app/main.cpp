@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   vp::cli::add_analyze(app, analyze_args);
   vp::cli::RenderArgs render_args;
   vp::cli::add_render(app, render_args);
+  vp::cli::ViewArgs view_args;
+  vp::cli::add_view(app, view_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return vp::cli::do_sweep(sweep_args);
     if (app.got_subcommand("analyze")) return vp::cli::do_analyze(analyze_args);
     if (app.got_subcommand("render")) return vp::cli::do_render(render_args);
+    if (app.got_subcommand("view")) return vp::cli::do_view(view_args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibropiston: internal error: %s\n", e.what());
     return 1;

@@ -15,6 +15,7 @@ add_library(vibropiston_core STATIC
   fit.cpp
   analysis.cpp
   frame.cpp
+  live.cpp
   atomic_file.cpp
 )
 target_include_directories(vibropiston_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

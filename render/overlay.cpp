@@ -196,13 +196,34 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   }
 }
 
-void Overlay::draw(const std::vector<PanelOverlay>& panels, double frame_seconds) {
+void Overlay::mouse(float x, float y, bool left, bool right, float wheel) {
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(x, y);
+  io.MouseDown[0] = left;
+  io.MouseDown[1] = right;
+  io.MouseWheel = wheel;
+}
+
+bool Overlay::wants_mouse() const {
+  ImGui::SetCurrentContext(context_);
+  return ImGui::GetIO().WantCaptureMouse;
+}
+
+void Overlay::resize(int width, int height) {
+  width_ = width;
+  height_ = height;
+}
+
+void Overlay::draw(const std::vector<PanelOverlay>& panels, double frame_seconds,
+                   const std::function<void()>& controls) {
   ImGui::SetCurrentContext(context_);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DeltaTime = static_cast<float>(frame_seconds > 0 ? frame_seconds : 1.0 / 60);
   ImGui::NewFrame();
   for (std::size_t k = 0; k < panels.size(); ++k) panel(static_cast<int>(k), panels[k]);
+  if (controls) controls();
   ImGui::Render();
   renderer_->render(ImGui::GetDrawData(), width_, height_);
 }

@@ -3,6 +3,7 @@
 // scale), a Z*(tau) strip chart, the speed legend, the piston's M/m label and scale bars.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,7 +43,13 @@ class Overlay {
   ~Overlay();
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
-  void draw(const std::vector<PanelOverlay>& panels, double frame_seconds);
+  // `controls`, if given, adds interactive windows between ImGui's NewFrame and Render.
+  void draw(const std::vector<PanelOverlay>& panels, double frame_seconds,
+            const std::function<void()>& controls = {});
+  // Input for the interactive viewer (the offscreen movie has none).
+  void mouse(float x, float y, bool left, bool right, float wheel);
+  bool wants_mouse() const;  // the pointer is over an ImGui window
+  void resize(int width, int height);
   OverlayOptions& options() { return options_; }
 
  private:

@@ -252,9 +252,10 @@ SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const 
     c.pixels_per_unit = closeup_rect.w / world_w;
     const double world_h = closeup_rect.h / c.pixels_per_unit;
     // follow the piston: its face at 80% of the window's height (but never below the floor)
-    c.z0 = std::max(-kFloorPixels * 2 / c.pixels_per_unit, s.piston_z - 0.8 * world_h);
+    // (the viewer's pan moves the window off that, in world units)
+    c.z0 = std::max(-kFloorPixels * 2 / c.pixels_per_unit, s.piston_z - 0.8 * world_h + o.pan_z);
     c.z1 = c.z0 + world_h;
-    c.x0 = 0.5 * (s.width - world_w);
+    c.x0 = 0.5 * (s.width - world_w) + o.pan_x;
     c.x1 = c.x0 + world_w;
   }
   if (layout.column.shown) {

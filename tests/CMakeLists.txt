@@ -15,6 +15,7 @@ add_executable(vibropiston_tests
   test_fit.cpp
   test_plan.cpp
   test_frame.cpp
+  test_live.cpp
   test_sweep.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
@@ -31,3 +32,13 @@ if(VIBROPISTON_SANITIZE)
   set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 catch_discover_tests(vibropiston_tests)
+
+# The viewer under Xvfb with real X input (label gui; skipped without Xvfb or xdotool).
+if(VIBROPISTON_HAVE_VIEWER)
+  add_executable(vibropiston_image_check gui/image_check.cpp)
+  target_link_libraries(vibropiston_image_check PRIVATE vibropiston_render)
+  add_test(NAME viewer_gui
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_test.sh $<TARGET_FILE:vibropiston>
+                   $<TARGET_FILE:vibropiston_image_check>)
+  set_tests_properties(viewer_gui PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
