@@ -10,6 +10,7 @@ endif()
 
 option(VIBROPISTON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VIBROPISTON_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(VIBROPISTON_WITH_MPI "Build MPI sweeps (mpirun -np K vibropiston sweep ...)" OFF)
 
 # Bit-identical results across builds of the same compiler need fused multiply-add kept off:
 # contraction would change round-off depending on optimisation choices.

@@ -1,5 +1,5 @@
 add_executable(vibropiston main.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
-  viewer_script.cpp)
+  viewer_script.cpp signals.cpp)
 target_link_libraries(vibropiston PRIVATE vibropiston_core CLI11::CLI11)
 if(VIBROPISTON_HAVE_RENDER)
   target_link_libraries(vibropiston PRIVATE vibropiston_render)
@@ -16,3 +16,12 @@ if(VIBROPISTON_HAVE_RENDER)
   endif()
 endif()
 install(TARGETS vibropiston RUNTIME DESTINATION bin)
+
+# One MPI job over many nodes for `sweep` (optional: -DVIBROPISTON_WITH_MPI=ON, Debian's
+# libopenmpi-dev); without it the program runs sweeps on threads and --shard.
+if(VIBROPISTON_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(vibropiston PRIVATE sweep_mpi.cpp)
+  target_link_libraries(vibropiston PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(vibropiston PRIVATE VIBROPISTON_HAVE_MPI=1)
+endif()

@@ -14,6 +14,9 @@ struct RunArgs {
   std::string out_dir;
   int threads = 0;
   bool quiet = false;
+  std::string resume_dir;
+  bool force = false;
+  double checkpoint_every = 300;
 };
 
 void add_run(CLI::App& app, RunArgs& args);

@@ -1,13 +1,23 @@
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "app/cli.hpp"
+#include "app/signals.hpp"
 #include "core/atomic_file.hpp"
+#include "core/checkpoint.hpp"
 #include "core/engine.hpp"
 #include "core/run.hpp"
 #include "core/scene.hpp"
 
 namespace vp::cli {
+
+namespace fs = std::filesystem;
 
 void add_run(CLI::App& app, RunArgs& args) {
   auto* run = app.add_subcommand("run", "Headless statistics run of one scene; prints a table, writes files to --out");
@@ -17,12 +27,16 @@ void add_run(CLI::App& app, RunArgs& args) {
   run->add_option("--threads", args.threads, "Worker threads for trajectories (default: all cores)")
       ->check(CLI::Range(0, 4096));
   run->add_flag("--quiet", args.quiet, "No progress line on stderr");
+  run->add_option("--resume", args.resume_dir, "Continue the run whose checkpoint is in this directory");
+  run->add_flag("--force", args.force, "Overwrite results or an unfinished run already in --out");
+  run->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints (with --out)")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
 }
 
 namespace {
 
-SceneParams resolve_scene(const RunArgs& args) {
-  SceneParams scene;
+SceneParams resolve_scene(const RunArgs& args, SceneParams scene) {
   if (!args.scene_file.empty()) load_scene_file(scene, args.scene_file);
   for (const auto& kv : args.sets) {
     const auto eq = kv.find('=');
@@ -34,41 +48,130 @@ SceneParams resolve_scene(const RunArgs& args) {
   return scene;
 }
 
+bool complete_summary(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir / "summary.json", ec)) return false;
+  std::ifstream in(dir / "summary.json");
+  try {
+    nlohmann::json j;
+    in >> j;
+    return j.value("complete", true);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 int do_run(const RunArgs& args) {
   SceneParams scene;
+  std::string out_dir = args.out_dir;
+  std::string checkpoint;
   try {
-    scene = resolve_scene(args);
-    if (!args.out_dir.empty()) check_output_dir(args.out_dir);
+    if (!args.resume_dir.empty()) {
+      if (!out_dir.empty() && fs::absolute(out_dir) != fs::absolute(args.resume_dir))
+        throw InputError("--resume DIR continues in DIR: drop --out or give the same directory");
+      out_dir = args.resume_dir;
+      checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
+      if (complete_summary(out_dir))
+        throw InputError("--resume '" + out_dir + "': the run there is already complete");
+      if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
+      const SceneParams saved = checkpoint_scene(checkpoint);
+      // --scene/--set may restate the scene; they must agree with the checkpoint
+      scene = args.scene_file.empty() && args.sets.empty() ? saved : resolve_scene(args, SceneParams{});
+      require_same_scene(saved, scene, checkpoint);
+    } else {
+      scene = resolve_scene(args, SceneParams{});
+    }
+    if (!out_dir.empty()) {
+      check_output_dir(out_dir);
+      if (args.resume_dir.empty()) {
+        const bool results = complete_summary(out_dir);
+        const bool unfinished = fs::exists(fs::path(out_dir) / "checkpoint.bin");
+        if ((results || unfinished) && !args.force)
+          throw OutputError("--out '" + out_dir + "' already holds " +
+                            (results ? std::string("results") : std::string("an unfinished run")) +
+                            ": use --resume to continue it, --force to overwrite, or another --out");
+        if (unfinished) fs::remove(fs::path(out_dir) / "checkpoint.bin");
+        checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
+      }
+    }
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
+    return 2;
   } catch (const std::runtime_error& e) {  // InputError or OutputError: the user's to fix
     std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
     return 2;
   }
   RunOptions options;
   options.threads = args.threads;
+  options.stop = stop_flag();
+  if (!out_dir.empty()) {
+    try {
+      make_output_dir(out_dir);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
+      return 2;
+    }
+    options.checkpoint_path = checkpoint;
+    options.checkpoint_every = args.checkpoint_every;
+  }
+  if (!args.resume_dir.empty()) options.resume_path = checkpoint;
+  install_stop_handlers();
+  bool progress_shown = false;
   if (!args.quiet) {
-    options.progress = [](double fraction, double rate, double elapsed) {
+    options.progress = [&progress_shown](double fraction, double rate, double elapsed) {
+      progress_shown = true;
       const double left = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
       std::fprintf(stderr, "\r  %5.1f%% done, %.3g M collisions/s, %.0f s left   ", 100 * fraction, rate / 1e6, left);
       std::fflush(stderr);
     };
   }
+  const char* nl = "";
   RunOutput out;
   try {
     out = run_scene(scene, options);
+  } catch (const Interrupted& e) {
+    nl = progress_shown ? "\n" : "";
+    const char* name = e.signal == SIGTERM ? "SIGTERM" : "SIGINT";
+    if (out_dir.empty()) {
+      std::fprintf(stderr, "%svibropiston: interrupted by %s: no --out, nothing saved\n", nl, name);
+    } else {
+      nlohmann::json j;
+      j["complete"] = false;
+      j["interrupted_by"] = name;
+      j["progress"] = e.fraction;
+      j["params"] = params_json(scene);
+      j["checkpoint"] = "checkpoint.bin";
+      j["resume"] = "vibropiston run --resume " + out_dir;
+      try {
+        write_file_atomic(out_dir + "/summary.json", j.dump(2) + "\n");
+      } catch (const OutputError&) {
+      }
+      std::fprintf(stderr, "%svibropiston: interrupted by %s at %.1f%%: checkpoint in %s; continue with: vibropiston run --resume %s\n",
+                   nl, name, 100 * e.fraction, out_dir.c_str(), out_dir.c_str());
+    }
+    return 128 + e.signal;
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 2;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
+    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
     return 2;
   } catch (const EngineError& e) {
-    std::fprintf(stderr, "\nvibropiston: engine error: %s\n", e.what());
+    std::fprintf(stderr, "%svibropiston: engine error: %s\n", progress_shown ? "\n" : "", e.what());
     return 3;
   }
   if (!args.quiet) std::fprintf(stderr, "\r%60s\r", "");
   std::cout << out.table << std::flush;
-  if (!args.out_dir.empty()) {
+  if (!out_dir.empty()) {
     try {
-      write_run_output(out, args.out_dir);
+      write_run_output(out, out_dir);
+      std::error_code ec;
+      fs::remove(fs::path(out_dir) / "checkpoint.bin", ec);  // the run is complete
     } catch (const OutputError& e) {
       std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
       return 2;

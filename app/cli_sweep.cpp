@@ -1,12 +1,19 @@
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "app/signals.hpp"
 #include "core/atomic_file.hpp"
 #include "core/engine.hpp"
 #include "core/plan.hpp"
+#include "core/run.hpp"
 #include "core/sweep.hpp"
+
+#ifdef VIBROPISTON_HAVE_MPI
+#include "app/sweep_mpi.hpp"
+#endif
 
 namespace vp::cli {
 
@@ -56,6 +63,9 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
 }
 
 int do_sweep(const SweepArgs& args) {
+#ifdef VIBROPISTON_HAVE_MPI
+  if (launched_by_mpi() && !args.dry_run) return do_sweep_mpi(args);
+#endif
   Plan plan;
   SweepOptions options;
   std::vector<PlanPoint> points;
@@ -95,9 +105,15 @@ int do_sweep(const SweepArgs& args) {
       std::fflush(stderr);
     };
   }
+  install_stop_handlers();
+  options.stop = stop_flag();
   SweepResult r;
   try {
     r = run_sweep(plan, options);
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "\nvibropiston: interrupted by %s: the point in flight checkpointed; rerun the same command to "
+                         "continue\n", e.signal == SIGTERM ? "SIGTERM" : "SIGINT");
+    return 128 + e.signal;
   } catch (const InputError& e) {
     std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
     return 2;

@@ -16,6 +16,7 @@ add_library(vibropiston_core STATIC
   analysis.cpp
   frame.cpp
   live.cpp
+  checkpoint.cpp
   atomic_file.cpp
 )
 target_include_directories(vibropiston_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -662,7 +662,7 @@ double PointData::error(const std::string& group, const std::string& key) const 
 }
 
 nlohmann::json without_perf(nlohmann::json summary) {
-  summary.erase("perf");
+  summary.erase("perf");  // timing, and whether the run was resumed from a checkpoint
   return summary;
 }
 
@@ -707,6 +707,7 @@ std::vector<SweepData> load_sweeps(const std::vector<std::string>& dirs) {
         } catch (const nlohmann::json::exception&) {
           throw InputError("'" + summary.string() + "' is not valid JSON");
         }
+        if (!j.value("complete", true)) continue;  // interrupted: not a result
         if (found) {
           if (without_perf(j) != without_perf(point.summary))
             throw InputError("point " + name + " differs between '" + point.dir + "' and '" +

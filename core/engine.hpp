@@ -9,11 +9,14 @@
 // to zero periodically so event times keep their digits in long runs.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "core/event.hpp"
 #include "core/event_queue.hpp"
 #include "core/grid.hpp"
@@ -106,6 +109,15 @@ class Engine {
   // Overlaps beyond 1e-9 d, disks outside wall..piston, cell bookkeeping, heap order.
   void validate() const;  // throws EngineError
 
+  // ---- checkpoints ------------------------------------------------------------------
+  // Every piece of mutable state, byte for byte: a restored engine continues bit-identically.
+  template <class Archive>
+  void serialize(Archive& a);
+  // An engine of `scene` with the state read from `a` (validated); throws CheckpointError.
+  template <class Archive>
+  static std::unique_ptr<Engine> restore(const SceneParams& scene, Archive& a);
+  void attach_dwell(DwellHistogram* dwell) { dwell_ = dwell; }
+
   // ---- measurement ------------------------------------------------------------------
   // While measuring, piston flights are integrated exactly into tally() (heights from z_ref)
   // and, if given, into the dwell histogram of Z.
@@ -191,5 +203,58 @@ class Engine {
   DwellHistogram* dwell_ = nullptr;
   Tally tally_;
 };
+
+template <class Archive>
+void Engine::serialize(Archive& a) {
+  std::uint64_t rng[4];
+  if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
+  for (auto& w : rng) a.io(w);
+  if constexpr (Archive::reading) rng_.set_state(rng);
+  a.io(disk_);
+  a.io(count_);
+  a.io(last_collision_);
+  a.io(rapid_);
+  a.io(events_without_collision_);
+  a.io(speed_scale_);
+  a.io(no_collision_limit_);
+  a.io(piston_);
+  a.io(piston_count_);
+  a.io(piston_row_);
+  grid_.serialize(a);
+  queue_.serialize(a);
+  a.io(events_);
+  a.io(best_pair_);
+  a.io(now_);
+  a.io(time_offset_);
+  a.io(last_shift_);
+  a.io(rebase_every_);
+  a.io(rebase_horizon_);
+  a.io(events_since_rebase_);
+  a.io(events_at_same_time_);
+  a.io(grid_built_z_);
+  a.io(counters_);
+  a.io(last_event_);
+  a.io(last_event_body_);
+  a.io(measuring_);
+  a.io(z_ref_);
+  a.io(integrated_until_);
+  a.io(tally_);
+}
+
+template <class Archive>
+std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
+  std::unique_ptr<Engine> e(new Engine(scene, EngineTuning{}, 0));
+  e->serialize(a);
+  const auto n = static_cast<std::size_t>(scene.n);
+  if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
+      e->events_.size() != n + 1 || e->best_pair_.size() != n || e->queue_.size() != static_cast<int>(n + 1))
+    throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
+  try {
+    e->validate();
+  } catch (const EngineError& err) {
+    throw CheckpointError(std::string("engine state is inconsistent: ") + err.what());
+  }
+  return e;
+}
 
 }  // namespace vp

@@ -20,6 +20,11 @@ class EventQueue {
   double time_of(int slot) const { return heap_[where_[slot]].time; }
   int size() const { return static_cast<int>(heap_.size()); }
   bool check() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.io(heap_);
+    a.io(where_);
+  }
   std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }  // heap property and index consistency, for tests
 
  private:

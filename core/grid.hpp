@@ -41,6 +41,13 @@ class Grid {
   void move(int disk, int cell);
   int cell_of(int disk) const { return cell_of_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.io(shape_);
+    a.io(members_);
+    a.io(cell_of_);
+    a.io(slot_in_cell_);
+  }
   std::size_t memory_bytes() const {
     std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
     for (const auto& m : members_) b += m.capacity() * sizeof(int);

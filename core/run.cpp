@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/atomic_file.hpp"
+#include "core/checkpoint.hpp"
 #include "core/engine.hpp"
 #include "core/statistics.hpp"
 #include "core/trajectory.hpp"
@@ -43,6 +44,17 @@ std::string fmt(double v, int precision = 6) {
 }
 
 }  // namespace
+
+nlohmann::json params_json(const SceneParams& scene) {
+  nlohmann::json p;
+  for (const auto& [key, text] : scene_as_text(scene)) {
+    if (key == "wall") p[key] = text;
+    else if (key == "n" || key == "trajectories") p[key] = std::stoll(text);
+    else if (key == "seed") p[key] = scene.seed;
+    else p[key] = std::stod(text);
+  }
+  return p;
+}
 
 void parallel_for(int count, int threads, const std::function<void(int)>& fn, const std::function<void()>& poll) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -91,16 +103,60 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     options.progress(std::min(1.0, done / total_pairs), secs > 0 ? done / secs : 0, secs);
   };
 
+  // Trajectories advance in slices of events; between slices the run may write a checkpoint
+  // or stop. Slicing changes nothing in a trajectory: it keeps all its state.
+  RunState state;
+  state.scene = scene;
+  if (!options.resume_path.empty()) {
+    state = read_checkpoint(options.resume_path);
+    require_same_scene(state.scene, scene, options.resume_path);
+    pairs_done = state.pairs_done;
+  } else {
+    state.trajectories.resize(n_traj);
+    parallel_for(
+        n_traj, options.threads,
+        [&](int k) { state.trajectories[k] = std::make_unique<Trajectory>(scene, static_cast<std::uint64_t>(k)); },
+        poll);
+  }
+  auto& trajectories = state.trajectories;
+  const double wall_before = state.wall_seconds, cpu_before = state.cpu_seconds;
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  std::uint64_t slice = 0;
+  auto between_slices = [&] {
+    if (options.on_slice) options.on_slice(slice++);
+    const bool stopping = options.stop && options.stop->load() != 0;
+    const auto now = std::chrono::steady_clock::now();
+    const bool due = !options.checkpoint_path.empty() &&
+                     std::chrono::duration<double>(now - last_checkpoint).count() >= options.checkpoint_every;
+    if ((stopping || due) && !options.checkpoint_path.empty()) {
+      state.pairs_done = pairs_done.load();
+      state.wall_seconds = wall_before + std::chrono::duration<double>(now - wall_start).count();
+      state.cpu_seconds = cpu_before + cpu_seconds() - cpu_start;
+      write_checkpoint(options.checkpoint_path, state);
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
+    if (stopping) throw Interrupted(options.stop->load(), std::min(1.0, pairs_done.load() / total_pairs));
+  };
+  const std::uint64_t kSliceEvents = std::max<std::uint64_t>(1, options.slice_events);
+
   // Phase 1: transients, each with its pilot estimate.
-  std::vector<std::unique_ptr<Engine>> engines(n_traj);
+  if (state.stage == 0) {
+    for (;;) {
+      between_slices();
+      bool all = true;
+      for (const auto& t : trajectories) all = all && t->phase() == Trajectory::Phase::pilot_done;
+      if (all) break;
+      parallel_for(
+          n_traj, options.threads,
+          [&](int k) {
+            if (trajectories[k]->phase() != Trajectory::Phase::pilot_done)
+              trajectories[k]->run_transient(kSliceEvents, &pairs_done);
+          },
+          poll);
+    }
+  }
   std::vector<Pilot> pilots(n_traj);
-  parallel_for(
-      n_traj, options.threads,
-      [&](int k) {
-        engines[k] = std::make_unique<Engine>(scene, static_cast<std::uint64_t>(k));
-        pilots[k] = run_transient(*engines[k], &pairs_done);
-      },
-      poll);
+  for (int k = 0; k < n_traj; ++k) pilots[k] = trajectories[k]->pilot();
 
   // Common measurement settings from all pilots, in trajectory order (deterministic).
   MeasureConfig cfg;
@@ -121,20 +177,35 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
       1, static_cast<std::uint64_t>(std::ceil(scene.duration * scene.n / 2 / kBinsPerTrajectory)));
 
   // Phase 2: measurements.
+  if (state.stage == 0) {
+    for (int k = 0; k < n_traj; ++k) {
+      MeasureConfig c = cfg;
+      if (k == 0 && options.on_frame) {
+        c.on_frame = options.on_frame;
+        c.frames = options.frames;
+        c.frame_dt = options.frame_tau * time_per_tau;
+      }
+      trajectories[k]->start_measurement(c);
+    }
+    state.stage = 1;
+    state.config = cfg;
+  }
+  for (;;) {
+    between_slices();
+    bool all = true;
+    for (const auto& t : trajectories) all = all && t->phase() == Trajectory::Phase::done;
+    if (all) break;
+    parallel_for(
+        n_traj, options.threads,
+        [&](int k) {
+          if (trajectories[k]->phase() != Trajectory::Phase::done)
+            trajectories[k]->run_measurement(kSliceEvents, &pairs_done);
+        },
+        poll);
+  }
   std::vector<TrajectoryResult> results(n_traj);
-  parallel_for(
-      n_traj, options.threads,
-      [&](int k) {
-        MeasureConfig c = cfg;
-        if (k == 0 && options.on_frame) {
-          c.on_frame = options.on_frame;
-          c.frames = options.frames;
-          c.frame_dt = options.frame_tau * time_per_tau;
-        }
-        results[k] = measure(*engines[k], c, &pairs_done);
-      },
-      poll);
-  engines.clear();
+  for (int k = 0; k < n_traj; ++k) results[k] = trajectories[k]->take_result();
+  trajectories.clear();
 
   // Blocks sized from the slowest of the measured correlation times (piston height and V^2,
   // wall momentum, the layer's population and energy).
@@ -192,12 +263,7 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   auto TLf = [](const Tally& t) { return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count; };
 
   nlohmann::json j;
-  for (const auto& [key, text] : scene_as_text(scene)) {
-    if (key == "wall") j["params"][key] = text;
-    else if (key == "n" || key == "trajectories") j["params"][key] = std::stoll(text);
-    else if (key == "seed") j["params"][key] = scene.seed;
-    else j["params"][key] = std::stod(text);
-  }
+  j["params"] = params_json(scene);
 
   std::ostringstream table;
   table << "vibropiston run: " << wall_name(scene.wall) << " wall, N = " << scene.n << ", W = " << scene.width
@@ -434,10 +500,14 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     table << "  warning: only " << blocks.size()
           << " blocks long against the correlation time: error bars are rough; run longer\n";
 
-  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const double cpu = cpu_seconds() - cpu_start;
+  // (a resumed run counts the time spent before its checkpoint too)
+  const double wall_seconds =
+      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double cpu = cpu_before + cpu_seconds() - cpu_start;
+  j["complete"] = true;
   j["perf"]["wall_seconds"] = wall_seconds;
   j["perf"]["cpu_seconds"] = cpu;
+  j["perf"]["resumed"] = !options.resume_path.empty();
   j["perf"]["collisions_per_second"] = static_cast<double>(c.pair) / wall_seconds;
   j["perf"]["events_per_second"] = static_cast<double>(c.events) / wall_seconds;
   table << "  " << c.pair << " collisions, " << c.events << " events in " << fmt(wall_seconds, 3) << " s ("

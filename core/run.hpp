@@ -2,7 +2,9 @@
 // estimates with honest errors, and the output files' contents.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +25,25 @@ struct RunOptions {
   FrameHook on_frame;
   double frame_tau = 0;
   std::uint64_t frames = 0;
+  // Checkpoints: the whole state written to checkpoint_path every checkpoint_every seconds
+  // (between slices of events; "" for none), and resume_path to continue from one.
+  std::string checkpoint_path;
+  double checkpoint_every = 300;
+  std::string resume_path;
+  // Set (by a signal handler) to stop: a checkpoint is written, then Interrupted is thrown.
+  const std::atomic<int>* stop = nullptr;
+  // Events each trajectory runs between two looks at the stop flag and the checkpoint timer,
+  // and a call after each such slice with its number (tests).
+  std::uint64_t slice_events = 1u << 18;
+  std::function<void(std::uint64_t)> on_slice;
+};
+
+// The run stopped on request (a signal) after writing its checkpoint.
+struct Interrupted : std::runtime_error {
+  Interrupted(int signal_number, double fraction_done)
+      : std::runtime_error("interrupted"), signal(signal_number), fraction(fraction_done) {}
+  int signal;
+  double fraction;
 };
 
 struct RunOutput {
@@ -35,6 +56,9 @@ struct RunOutput {
 };
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
+
+// Every scene key with its value, as summary.json's "params".
+nlohmann::json params_json(const SceneParams& scene);
 
 // Writes summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv into dir
 // (each atomically, summary.json last).

@@ -35,6 +35,7 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
   }
   const auto expected = scene_as_text(point.scene);
   if (!j.contains("params")) return false;
+  const bool complete = j.value("complete", true);
   for (const auto& [key, text] : expected) {
     if (!j["params"].contains(key))
       throw OutputError("'" + summary.string() + "' has no parameter '" + key + "': not a result of this version");
@@ -47,10 +48,10 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
       throw OutputError("'" + summary.string() + "' holds a run with " + key + " = " + v.dump() + ", the plan asks " +
                         text + ": use another --out for another plan or profile");
   }
-  return true;
+  return complete;  // an interrupted point's summary says complete = false
 }
 
-SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
+SweepState prepare_sweep(const Plan& plan, const SweepOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
     throw InputError("--shard I/N: need 1 <= I <= N");
   const std::vector<PlanPoint> all = expand_plan(plan, options.profile);
@@ -77,15 +78,37 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
     write_file_atomic(record_path.string(), record.dump(2) + "\n");
   }
 
-  const std::vector<PlanPoint> mine = shard_points(all, options.shard_index, options.shard_count);
+  SweepState state;
+  state.points = shard_points(all, options.shard_index, options.shard_count);
+  for (const auto& p : state.points) state.finished.push_back(point_finished(point_dir(options.out_dir, p), p));
+  return state;
+}
+
+void run_point(const PlanPoint& point, const SweepOptions& options, const std::function<void(double)>& progress) {
+  RunOptions ro;
+  ro.threads = options.threads;
+  const std::string dir = point_dir(options.out_dir, point);
+  make_output_dir(dir);
+  ro.checkpoint_path = dir + "/checkpoint.bin";
+  ro.checkpoint_every = options.checkpoint_every;
+  ro.stop = options.stop;
+  std::error_code ec;
+  if (fs::exists(ro.checkpoint_path, ec)) ro.resume_path = ro.checkpoint_path;  // a point that was in flight
+  if (progress) ro.progress = [&](double fraction, double, double) { progress(fraction); };
+  const RunOutput out = run_scene(point.scene, ro);
+  write_run_output(out, dir);
+  fs::remove(ro.checkpoint_path, ec);
+}
+
+SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
+  const SweepState state = prepare_sweep(plan, options);
+  const std::vector<PlanPoint>& mine = state.points;
   SweepResult result;
   result.points = static_cast<int>(mine.size());
-  std::vector<bool> done(mine.size(), false);
   double total = 0, finished_cost = 0;
   for (std::size_t k = 0; k < mine.size(); ++k) {
     total += mine[k].cost();
-    done[k] = point_finished(point_dir(options.out_dir, mine[k]), mine[k]);
-    if (done[k]) {
+    if (state.finished[k]) {
       finished_cost += mine[k].cost();
       ++result.skipped;
     }
@@ -94,12 +117,11 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
   double ran_cost = 0;
   int points_done = result.skipped;
   for (std::size_t k = 0; k < mine.size(); ++k) {
-    if (done[k]) continue;
+    if (state.finished[k]) continue;
     const PlanPoint& point = mine[k];
-    RunOptions ro;
-    ro.threads = options.threads;
+    std::function<void(double)> progress;
     if (options.progress) {
-      ro.progress = [&, k](double fraction, double, double) {
+      progress = [&, k](double fraction) {
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double ran_now = ran_cost + fraction * mine[k].cost();
         const double rate = secs > 0 ? ran_now / secs : 0;
@@ -108,8 +130,7 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {
                          result.points);
       };
     }
-    const RunOutput out = run_scene(point.scene, ro);
-    write_run_output(out, point_dir(options.out_dir, point));
+    run_point(point, options, progress);
     ran_cost += point.cost();
     ++points_done;
     ++result.ran;

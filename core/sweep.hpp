@@ -2,6 +2,7 @@
 // resumable point by point.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -18,6 +19,8 @@ struct SweepOptions {
   // (fraction of this shard's work done, disk-disk collisions per second, seconds left,
   //  current point's name, points done, points in this shard)
   std::function<void(double, double, double, const std::string&, int, int)> progress;
+  double checkpoint_every = 300;      // a point in flight checkpoints into its directory
+  const std::atomic<int>* stop = nullptr;  // see RunOptions::stop
 };
 
 struct SweepResult {
@@ -36,8 +39,20 @@ std::string point_dir(const std::string& out_dir, const PlanPoint& point);
 // if it holds a summary of another scene (a sweep directory reused for another plan).
 bool point_finished(const std::string& dir, const PlanPoint& point);
 
-// Writes out_dir/plan.json (refusing a directory that holds another plan or profile), then
-// runs every unfinished point of the shard. A killed sweep loses at most the point in flight.
+struct SweepState {
+  std::vector<PlanPoint> points;  // this shard's, in run order
+  std::vector<bool> finished;     // already done in out_dir
+};
+
+// Writes out_dir/plan.json (refusing a directory that holds another plan or profile) and
+// finds which of the shard's points are already finished.
+SweepState prepare_sweep(const Plan& plan, const SweepOptions& options);
+
+// Runs one point and writes its results into its directory (summary.json last).
+void run_point(const PlanPoint& point, const SweepOptions& options, const std::function<void(double)>& progress = {});
+
+// prepare_sweep, then every unfinished point of the shard in order. A killed sweep loses at
+// most the point in flight.
 SweepResult run_sweep(const Plan& plan, const SweepOptions& options);
 
 }  // namespace vp

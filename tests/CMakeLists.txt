@@ -16,6 +16,7 @@ add_executable(vibropiston_tests
   test_plan.cpp
   test_frame.cpp
   test_live.cpp
+  test_checkpoint.cpp
   test_sweep.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
@@ -42,3 +43,14 @@ if(VIBROPISTON_HAVE_VIEWER)
                    $<TARGET_FILE:vibropiston_image_check>)
   set_tests_properties(viewer_gui PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# MPI sweeps (label mpi): run when the MPI build is on, reported as skipped otherwise.
+add_executable(vibropiston_sweep_compare mpi/sweep_compare.cpp)
+target_link_libraries(vibropiston_sweep_compare PRIVATE vibropiston_core)
+if(VIBROPISTON_WITH_MPI)
+  add_test(NAME mpi_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_sweep_test.sh $<TARGET_FILE:vibropiston>
+                                  $<TARGET_FILE:vibropiston_sweep_compare>)
+else()
+  add_test(NAME mpi_sweep COMMAND sh -c "echo 'SKIP: MPI build is off (configure with -DVIBROPISTON_WITH_MPI=ON)'; exit 77")
+endif()
+set_tests_properties(mpi_sweep PROPERTIES LABELS mpi SKIP_RETURN_CODE 77 TIMEOUT 600)

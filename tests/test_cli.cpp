@@ -1,9 +1,17 @@
 // The vibropiston program from the outside: exit codes, one-line errors, no half-written output.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
+#include <iterator>
+#include <random>
+#include <thread>
+#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -152,4 +160,112 @@ TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") 
   CHECK(ja["params"]["wall"] == "sawtooth");
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+namespace {
+
+pid_t spawn_run(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(VIBROPISTON_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(VIBROPISTON_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+}
+
+nlohmann::json summary_without_perf(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  nlohmann::json j;
+  in >> j;
+  j.erase("perf");
+  return j;
+}
+
+const std::vector<std::string> kLongRun = {"--quiet", "--set", "n=60", "--set", "width=20", "--set", "v_wall=10",
+                                           "--set", "transient=300", "--set", "duration=40000", "--set",
+                                           "trajectories=2", "--threads", "2", "--checkpoint-every", "0.05"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& more) {
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an uninterrupted run", "[cli][checkpoint]") {
+  const fs::path ref = fs::temp_directory_path() / "vibropiston_kill_ref";
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_kill";
+  fs::remove_all(ref);
+  fs::remove_all(dir);
+  REQUIRE(wait_exit(spawn_run(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  std::mt19937 random(20261212);
+  std::uniform_int_distribution<int> moment_ms(300, 1200);
+  pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  int kills = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int ms = moment_ms(random);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    ::kill(pid, SIGKILL);
+    const int code = wait_exit(pid);
+    INFO("kill " << k << " after " << ms << " ms: exit " << code);
+    if (code == 128 + SIGKILL) ++kills;
+    REQUIRE(fs::exists(dir / "checkpoint.bin"));
+    pid = spawn_run(with({"run", "--resume", dir.string()}, kLongRun));
+  }
+  CHECK(kills == 3);  // every kill landed mid-run
+  REQUIRE(wait_exit(pid) == 0);
+  CHECK(summary_without_perf(dir) == summary_without_perf(ref));
+  CHECK(!fs::exists(dir / "checkpoint.bin"));  // removed once complete
+  for (const char* f : {"timeseries.csv", "hist_ell.csv", "hist_zv.csv", "profiles.csv"}) {
+    std::ifstream a(dir / f), b(ref / f);
+    CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
+  }
+}
+
+TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming finishes identically",
+          "[cli][checkpoint]") {
+  const fs::path ref = fs::temp_directory_path() / "vibropiston_int_ref";
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_int";
+  fs::remove_all(ref);
+  fs::remove_all(dir);
+  REQUIRE(wait_exit(spawn_run(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  const pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);
+  CHECK(wait_exit(pid) == 130);
+  std::ifstream in(dir / "summary.json");
+  nlohmann::json j;
+  in >> j;
+  CHECK(j["complete"] == false);
+  CHECK(j["interrupted_by"] == "SIGINT");
+  CHECK(j["progress"].get<double>() > 0);
+  CHECK(fs::exists(dir / "checkpoint.bin"));
+  // a finished run's directory is not reused by accident
+  Result r = vibropiston("run --quiet --out " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("unfinished run") && Contains("--resume"));
+  REQUIRE(wait_exit(spawn_run({"run", "--quiet", "--resume", dir.string()})) == 0);
+  CHECK(summary_without_perf(dir) == summary_without_perf(ref));
+  r = vibropiston("run --quiet --out " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("already holds results") && Contains("--force"));
+  r = vibropiston("run --quiet --resume " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("already complete"));
+  // a checkpoint of another scene, or a damaged one
+  r = vibropiston("run --quiet --resume " + ref.string());
+  CHECK(r.code == 2);
+  CHECK(lines(r.err) == 1);
 }
