@@ -30,6 +30,7 @@ struct SweepArgs {
   std::string shard;
   bool dry_run = false;
   bool quiet = false;
+  double checkpoint_every = 300;
 };
 
 void add_sweep(CLI::App& app, SweepArgs& args);

@@ -60,6 +60,9 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
   sweep->add_option("--shard", args.shard, "Run only shard I of N (1 <= I <= N), e.g. a job array's task");
   sweep->add_flag("--dry-run", args.dry_run, "List the points and the estimated CPU time; run nothing");
   sweep->add_flag("--quiet", args.quiet, "No progress bar on stderr");
+  sweep->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints of the point in flight")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
 }
 
 int do_sweep(const SweepArgs& args) {
@@ -73,6 +76,7 @@ int do_sweep(const SweepArgs& args) {
     plan = load_plan(args.plan_file);
     options.profile = args.profile;
     options.threads = args.threads;
+    options.checkpoint_every = args.checkpoint_every;
     if (!args.shard.empty()) parse_shard(args.shard, options.shard_index, options.shard_count);
     options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + args.profile : args.out_dir;
     points = shard_points(expand_plan(plan, args.profile), options.shard_index, options.shard_count);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <numeric>
+#include <thread>
 
 #include <mpi.h>
 
@@ -49,6 +50,7 @@ int do_sweep_mpi(const SweepArgs& args) {
     plan = load_plan(args.plan_file);
     options.profile = args.profile;
     options.threads = args.threads;
+    options.checkpoint_every = args.checkpoint_every;
     options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + args.profile : args.out_dir;
     points = expand_plan(plan, args.profile);
   } catch (const std::runtime_error& e) {
@@ -87,7 +89,15 @@ int do_sweep_mpi(const SweepArgs& args) {
     while (stopped < size - 1) {
       int payload = -1;
       MPI_Status status;
-      MPI_Recv(&payload, 1, MPI_INT, MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+      // Wait without spinning: a blocking receive busy-polls in OpenMPI and would take a core
+      // from the workers on the coordinator's node.
+      MPI_Request request;
+      MPI_Irecv(&payload, 1, MPI_INT, MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &request);
+      for (int arrived = 0;;) {
+        MPI_Test(&request, &arrived, &status);
+        if (arrived) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
       if (status.MPI_TAG == kTagFailed) {
         ++failed;
         --running;

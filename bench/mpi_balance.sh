@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Load balance of an MPI sweep: a plan of 10 points whose costs differ 10x (duration 1000 to
-# 10000 collisions per particle), run with `mpirun --oversubscribe -np K` (K - 1 workers, one
+# Load balance of an MPI sweep: a plan of 10 points whose costs differ 10x (duration 3000 to
+# 30000 collisions per particle), run with `mpirun --oversubscribe -np K` (K - 1 workers, one
 # thread each). Reports the job's wall time against the ideal, total CPU time / workers.
 # Usage: bench/mpi_balance.sh [K, default 3]   (needs the MPI build)
 set -euo pipefail
@@ -18,9 +18,9 @@ n = 100
 width = 20
 v_wall = 15
 trajectories = 1
-transient = 100
+transient = 10
 [grid]
-duration = [1000, 2000, 3000, 4000, 5000, 6000, 7000, 8000, 9000, 10000]
+duration = [3000, 6000, 9000, 12000, 15000, 18000, 21000, 24000, 27000, 30000]
 [profiles.smoke]
 [profiles.quick]
 [profiles.paper]

@@ -20,6 +20,7 @@ struct CheckpointError : std::runtime_error {
 class ArchiveWriter {
  public:
   static constexpr bool reading = false;
+  void io(bool v) { io(static_cast<std::uint8_t>(v ? 1 : 0)); }
   template <class T>
   void io(const T& v) {
     static_assert(std::is_trivially_copyable<T>::value, "plain values only");
@@ -48,9 +49,17 @@ class ArchiveReader {
  public:
   static constexpr bool reading = true;
   ArchiveReader(const char* data, std::size_t size) : p_(data), end_(data + size) {}
+  // A bool is one byte that must be 0 or 1: any other value would be undefined behaviour.
+  void io(bool& v) {
+    std::uint8_t b = 0;
+    io(b);
+    if (b > 1) throw CheckpointError("corrupted flag");
+    v = b != 0;
+  }
   template <class T>
   void io(T& v) {
     static_assert(std::is_trivially_copyable<T>::value, "plain values only");
+    static_assert(!std::is_same<T, bool>::value, "bools go through io(bool&)");
     need(sizeof(T));
     std::memcpy(&v, p_, sizeof(T));
     p_ += sizeof(T);

@@ -1,5 +1,6 @@
 #include "core/checkpoint.hpp"
 
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -73,6 +74,20 @@ RunState read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError("checkpoint '" + path + "': cannot read the file");
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_checkpoint(file, path);
+}
+
+std::string checkpoint_checksum_fixed(std::string file) {
+  constexpr std::size_t header = sizeof kMagic + 4 + 8 + 8;
+  if (file.size() < header) return file;
+  const std::uint64_t size = file.size() - header;
+  const std::uint64_t sum = fnv1a(file.data() + header, size);
+  std::memcpy(&file[sizeof kMagic + 4], &size, 8);
+  std::memcpy(&file[sizeof kMagic + 12], &sum, 8);
+  return file;
+}
+
+RunState parse_checkpoint(const std::string& file, const std::string& path) {
   const std::string where = "checkpoint '" + path + "': ";
   const std::size_t header = sizeof kMagic + 4 + 8 + 8;
   if (file.size() < header) throw CheckpointError(where + "truncated (" + std::to_string(file.size()) + " bytes)");

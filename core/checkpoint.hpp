@@ -33,6 +33,10 @@ void write_checkpoint(const std::string& path, const RunState& state);
 
 // Reads and checks a checkpoint; throws CheckpointError naming the file and what is wrong.
 RunState read_checkpoint(const std::string& path);
+RunState parse_checkpoint(const std::string& bytes, const std::string& path);
+// The file with its size and checksum fields made to match its contents (fuzzing the state
+// behind the checksum).
+std::string checkpoint_checksum_fixed(std::string bytes);
 
 // The scene a checkpoint belongs to (reads and checks the whole file).
 SceneParams checkpoint_scene(const std::string& path);

@@ -247,8 +247,21 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
   e->serialize(a);
   const auto n = static_cast<std::size_t>(scene.n);
   if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
-      e->events_.size() != n + 1 || e->best_pair_.size() != n || e->queue_.size() != static_cast<int>(n + 1))
+      e->events_.size() != n + 1 || e->best_pair_.size() != n)
     throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
+  if (!e->grid_.consistent(scene.n, scene.width)) throw CheckpointError("engine state: inconsistent cell grid");
+  if (!e->queue_.consistent(scene.n + 1)) throw CheckpointError("engine state: inconsistent event queue");
+  auto bad_event = [&](const Event& ev) {
+    return static_cast<int>(ev.kind) > static_cast<int>(EventKind::piston_row) || ev.partner < -1 ||
+           ev.partner >= scene.n || (ev.kind == EventKind::disk_disk && ev.partner < 0) || ev.side > 3;
+  };
+  for (const auto& ev : e->events_)
+    if (bad_event(ev)) throw CheckpointError("engine state: impossible predicted event");
+  for (const auto& ev : e->best_pair_)
+    if (bad_event(ev)) throw CheckpointError("engine state: impossible pair candidate");
+  if (e->piston_row_ < 0 || e->piston_row_ >= e->grid_.shape().nz || e->last_event_body_ < -1 ||
+      e->last_event_body_ > scene.n)
+    throw CheckpointError("engine state: index out of range");
   try {
     e->validate();
   } catch (const EngineError& err) {

@@ -20,6 +20,13 @@ class EventQueue {
   double time_of(int slot) const { return heap_[where_[slot]].time; }
   int size() const { return static_cast<int>(heap_.size()); }
   bool check() const;
+  // check(), with every index bounds-checked first (state read from a file).
+  bool consistent(int slots) const {
+    if (heap_.size() != static_cast<std::size_t>(slots) || where_.size() != static_cast<std::size_t>(slots)) return false;
+    for (int s = 0; s < slots; ++s)
+      if (where_[s] < 0 || where_[s] >= slots || heap_[where_[s]].slot != s) return false;
+    return check();
+  }
   template <class Archive>
   void serialize(Archive& a) {
     a.io(heap_);

@@ -41,9 +41,38 @@ class Grid {
   void move(int disk, int cell);
   int cell_of(int disk) const { return cell_of_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
+  // Shape and membership consistent for `disks` disks in a box of width `width` (checks
+  // every index before using it: for state read from a file).
+  bool consistent(int disks, double width) const {
+    const GridShape& g = shape_;
+    if (g.nx < 1 || g.nz < 1 || static_cast<long long>(g.nx) * g.nz > 100000000LL) return false;
+    if (!(g.row_height > 0) || !(g.cell_width > 0) || std::abs(g.cell_width * g.nx - width) > 1e-9 * width) return false;
+    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz || cell_of_.size() != static_cast<std::size_t>(disks) ||
+        slot_in_cell_.size() != static_cast<std::size_t>(disks))
+      return false;
+    std::size_t total = 0;
+    for (const auto& m : members_) {
+      total += m.size();
+      for (int j : m)
+        if (j < 0 || j >= disks) return false;
+    }
+    if (total != static_cast<std::size_t>(disks)) return false;
+    for (int i = 0; i < disks; ++i) {
+      const int c = cell_of_[i], k = slot_in_cell_[i];
+      if (c < 0 || c >= static_cast<int>(members_.size()) || k < 0 || k >= static_cast<int>(members_[c].size()) ||
+          members_[c][k] != i)
+        return false;
+    }
+    return true;
+  }
   template <class Archive>
   void serialize(Archive& a) {
-    a.io(shape_);
+    a.io(shape_.nx);
+    a.io(shape_.nz);
+    a.io(shape_.cell_width);
+    a.io(shape_.row_height);
+    a.io(shape_.periodic_z);
+    a.io(shape_.period_z);
     a.io(members_);
     a.io(cell_of_);
     a.io(slot_in_cell_);

@@ -48,6 +48,8 @@ struct Plan {
 
 // Throws InputError (file, line, key) on malformed or inconsistent plans.
 Plan load_plan(const std::string& path);
+// The same from the plan's text (`path` names it in errors and gives the plan's name).
+Plan parse_plan(const std::string& text, const std::string& path);
 
 // Every grid point with the profile applied, in a fixed order. Each point's seed is derived
 // from the base seed and the point's name, so it does not depend on the grid's other points.

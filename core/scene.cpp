@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -96,9 +97,17 @@ void set_scene_key(SceneParams& s, const std::string& key, const std::string& va
 }
 
 void load_scene_file(SceneParams& s, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("scene file '" + path + "': cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  load_scene_text(s, text.str(), path);
+}
+
+void load_scene_text(SceneParams& s, const std::string& text, const std::string& path) {
   toml::table table;
   try {
-    table = toml::parse_file(path);
+    table = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
     std::string what(e.description());

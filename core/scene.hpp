@@ -51,6 +51,8 @@ void set_scene_key(SceneParams& scene, const std::string& key, const std::string
 // Reads a flat TOML scene file on top of `scene`; throws InputError on unknown keys,
 // wrong types and malformed TOML (with file and line).
 void load_scene_file(SceneParams& scene, const std::string& path);
+// The same from the file's text (`path` names it in errors).
+void load_scene_text(SceneParams& scene, const std::string& text, const std::string& path);
 
 // Checks ranges and mutual consistency; throws InputError naming the key and the range.
 void validate_scene(const SceneParams& scene);

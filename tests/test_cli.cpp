@@ -269,3 +269,66 @@ TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming fi
   CHECK(r.code == 2);
   CHECK(lines(r.err) == 1);
 }
+
+TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints, a full disk", "[cli][checkpoint]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_hostile";
+  fs::remove_all(dir);
+  const std::pair<std::string, std::string> cases[] = {
+      {"run --set alpha=1e400", "alpha"},
+      {"run --set duration=1e308", "duration"},
+      {"run --set n=99999999999999999999", "'n'"},
+      {"run --set trajectories=4294967297", "trajectories"},
+      {"run --set seed=-1", "seed"},
+      {"run --set mass_ratio=inf", "mass_ratio"},
+      {"run --set v_wall=-nan", "v_wall"},
+  };
+  for (const auto& [args, named] : cases) {
+    const Result r = vibropiston(args + " --quiet --out " + dir.string());
+    INFO(args << " -> " << r.code << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains(named));
+    CHECK(lines(r.err) == 1);
+    CHECK(!fs::exists(dir));
+  }
+  // a damaged checkpoint: bit-flipped, then truncated
+  const fs::path run = fs::temp_directory_path() / "vibropiston_hostile_run";
+  fs::remove_all(run);
+  const pid_t pid = spawn_run(with({"run", "--out", run.string()}, kLongRun));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  ::kill(pid, SIGKILL);
+  wait_exit(pid);
+  REQUIRE(fs::exists(run / "checkpoint.bin"));
+  std::string bytes;
+  {
+    std::ifstream in(run / "checkpoint.bin", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string flipped = bytes;
+  flipped[flipped.size() / 3] ^= 0x01;
+  for (const auto& [contents, named] : {std::pair<std::string, std::string>{flipped, "checksum"},
+                                        {bytes.substr(0, bytes.size() / 2), "truncated"}}) {
+    std::ofstream(run / "checkpoint.bin", std::ios::binary) << contents;
+    const Result r = vibropiston("run --quiet --resume " + run.string());
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains(named));
+    CHECK(lines(r.err) == 1);
+  }
+  // a full disk (file size limit): the write fails with a message, no file under a final name
+  const fs::path full = fs::temp_directory_path() / "vibropiston_full";
+  fs::remove_all(full);
+  fs::create_directories(full);
+  const std::string cmd = std::string("sh -c \"trap '' XFSZ; ulimit -f 2; exec ") + VIBROPISTON_BINARY + " run " +
+                          kFast + " --out " + full.string() + "\" 2>&1 >/dev/null";
+  std::string err;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) err += buf.data();
+  const int status = p ? pclose(p) : -1;
+  INFO(err);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK_THAT(err, Contains("cannot write"));
+  CHECK(!fs::exists(full / "summary.json"));
+  CHECK(fs::is_empty(full));  // no final name, and no temporary file left behind either
+}

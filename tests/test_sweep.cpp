@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <random>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -144,6 +145,49 @@ TEST_CASE("a sweep killed mid-way and rerun ends identical to an uninterrupted o
   const pid_t again = spawn({"sweep", plan_file, "--out", killed.string(), "--threads", "2"});
   CHECK(wait_for(again) == 0);
   require_same(load_sweeps({whole.string()})[0], load_sweeps({killed.string()})[0]);
+}
+
+TEST_CASE("a sweep killed with SIGKILL three times, points resumed from checkpoints: identical results",
+          "[sweep][checkpoint]") {
+  const fs::path p = fs::temp_directory_path() / "vibropiston_sweep_kill3.toml";
+  std::ofstream(p) << R"(
+figure = "5"
+[base]
+n = 60
+width = 20
+v_wall = 10
+trajectories = 2
+transient = 200
+[grid]
+mass_ratio = [20, 40, 80]
+[profiles.smoke]
+duration = 10
+[profiles.quick]
+duration = 25000
+[profiles.paper]
+duration = 100000
+)";
+  const fs::path ref = fresh_dir("kill3_ref"), dir = fresh_dir("kill3");
+  SweepOptions o;
+  o.out_dir = ref.string();
+  o.threads = 2;
+  run_sweep(load_plan(p.string()), o);
+  const std::vector<std::string> args = {"sweep", p.string(), "--out", dir.string(), "--threads", "2",
+                                         "--checkpoint-every", "0.05", "--quiet"};
+  std::mt19937 random(1212);
+  std::uniform_int_distribution<int> moment_ms(400, 1500);
+  int resumed_from_checkpoint = 0;
+  for (int k = 0; k < 3; ++k) {
+    const pid_t pid = spawn(args);
+    std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(random)));
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    for (const auto& e : fs::directory_iterator(dir / "points"))
+      resumed_from_checkpoint += fs::exists(e.path() / "checkpoint.bin");
+  }
+  CHECK(resumed_from_checkpoint > 0);  // some point was caught in flight with a checkpoint
+  CHECK(wait_for(spawn(args)) == 0);
+  require_same(load_sweeps({ref.string()})[0], load_sweeps({dir.string()})[0]);
 }
 
 TEST_CASE("a sweep directory of another plan is refused", "[sweep]") {
