@@ -18,7 +18,9 @@ printf '\001' > "$corpus/checkpoint/edit"
 printf '\000VIBROCKP' > "$corpus/checkpoint/raw"
 for target in scene plan checkpoint; do
   start=$(date +%s)
-  "$build/fuzz_$target" -runs="$runs" -max_len=4096 -timeout=10 -print_final_stats=1 "$corpus/$target" \
+  mkdir -p "$build/artifacts"
+  "$build/fuzz_$target" -runs="$runs" -max_len=4096 -timeout=10 -print_final_stats=1 \
+    -artifact_prefix="$build/artifacts/$target-" "$corpus/$target" \
     > "$corpus/$target.log" 2>&1 || { tail -40 "$corpus/$target.log"; echo "fuzz_$target FAILED"; exit 1; }
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$corpus/$target.log" | grep -o '[0-9]*$')
   echo "fuzz_$target: $execs inputs in $(( $(date +%s) - start )) s, corpus $(ls "$corpus/$target" | wc -l) files, no crash"
