@@ -332,3 +332,24 @@ TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints
   CHECK(!fs::exists(full / "summary.json"));
   CHECK(fs::is_empty(full));  // no final name, and no temporary file left behind either
 }
+
+TEST_CASE("a second signal exits at once, leaving no damaged file", "[cli][checkpoint]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_twice";
+  fs::remove_all(dir);
+  const pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ::kill(pid, SIGTERM);
+  ::kill(pid, SIGTERM);
+  const int code = wait_exit(pid);
+  CHECK((code == 143));
+  // whatever is there under a final name is whole: the checkpoint loads, a summary parses
+  if (fs::exists(dir / "checkpoint.bin")) {
+    const Result r = vibropiston("run --quiet --resume " + dir.string());
+    CHECK(r.code == 0);
+  }
+  if (fs::exists(dir / "summary.json")) {
+    std::ifstream in(dir / "summary.json");
+    nlohmann::json j;
+    CHECK_NOTHROW(in >> j);
+  }
+}
