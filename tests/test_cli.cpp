@@ -19,31 +19,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "process.hpp"
+
 using Catch::Matchers::Contains;
+using namespace vp::test;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;
-};
 
-Result vibropiston(const std::string& args) {
-  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + " 2>&1 >/dev/null";
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 const char* kFast = "--quiet --set n=20 --set width=10 --set transient=5 --set duration=20 --set trajectories=2";
 
@@ -164,26 +148,7 @@ TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") 
 
 namespace {
 
-pid_t spawn_run(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(VIBROPISTON_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(VIBROPISTON_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
 
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
-}
 
 nlohmann::json summary_without_perf(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -209,10 +174,10 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
   const fs::path dir = fs::temp_directory_path() / "vibropiston_kill";
   fs::remove_all(ref);
   fs::remove_all(dir);
-  REQUIRE(wait_exit(spawn_run(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string()}, kLongRun))) == 0);
   std::mt19937 random(20261212);
   std::uniform_int_distribution<int> moment_ms(300, 1200);
-  pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
   int kills = 0;
   for (int k = 0; k < 3; ++k) {
     const int ms = moment_ms(random);
@@ -222,7 +187,7 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
     INFO("kill " << k << " after " << ms << " ms: exit " << code);
     if (code == 128 + SIGKILL) ++kills;
     REQUIRE(fs::exists(dir / "checkpoint.bin"));
-    pid = spawn_run(with({"run", "--resume", dir.string()}, kLongRun));
+    pid = spawn(with({"run", "--resume", dir.string()}, kLongRun));
   }
   CHECK(kills == 3);  // every kill landed mid-run
   REQUIRE(wait_exit(pid) == 0);
@@ -240,8 +205,8 @@ TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming fi
   const fs::path dir = fs::temp_directory_path() / "vibropiston_int";
   fs::remove_all(ref);
   fs::remove_all(dir);
-  REQUIRE(wait_exit(spawn_run(with({"run", "--out", ref.string()}, kLongRun))) == 0);
-  const pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  const pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(pid, SIGINT);
   CHECK(wait_exit(pid) == 130);
@@ -256,7 +221,7 @@ TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming fi
   Result r = vibropiston("run --quiet --out " + dir.string());
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Contains("unfinished run") && Contains("--resume"));
-  REQUIRE(wait_exit(spawn_run({"run", "--quiet", "--resume", dir.string()})) == 0);
+  REQUIRE(wait_exit(spawn({"run", "--quiet", "--resume", dir.string()})) == 0);
   CHECK(summary_without_perf(dir) == summary_without_perf(ref));
   r = vibropiston("run --quiet --out " + dir.string());
   CHECK(r.code == 2);
@@ -293,7 +258,7 @@ TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints
   // a damaged checkpoint: bit-flipped, then truncated
   const fs::path run = fs::temp_directory_path() / "vibropiston_hostile_run";
   fs::remove_all(run);
-  const pid_t pid = spawn_run(with({"run", "--out", run.string()}, kLongRun));
+  const pid_t pid = spawn(with({"run", "--out", run.string()}, kLongRun));
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   ::kill(pid, SIGKILL);
   wait_exit(pid);
@@ -336,7 +301,7 @@ TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints
 TEST_CASE("a second signal exits at once, leaving no damaged file", "[cli][checkpoint]") {
   const fs::path dir = fs::temp_directory_path() / "vibropiston_twice";
   fs::remove_all(dir);
-  const pid_t pid = spawn_run(with({"run", "--out", dir.string()}, kLongRun));
+  const pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   ::kill(pid, SIGTERM);
   ::kill(pid, SIGTERM);

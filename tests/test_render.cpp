@@ -20,10 +20,13 @@
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
 #include "render/video_writer.hpp"
+#include "process.hpp"
 
 using namespace vp;
 using namespace vp::render;
 using Catch::Matchers::Contains;
+using vp::test::Result;
+using vp::test::vibropiston;
 namespace fs = std::filesystem;
 
 namespace {
@@ -74,20 +77,6 @@ Image draw_known(int w, int h, SceneLayout* layout = nullptr) {
   return img;
 }
 
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result vibropiston(const std::string& args) {
-  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + " 2>&1 >/dev/null";
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 SceneParams small_scene() {
   SceneParams s;

@@ -17,9 +17,12 @@
 #include "core/analysis.hpp"
 #include "core/atomic_file.hpp"
 #include "core/sweep.hpp"
+#include "process.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
+using vp::test::spawn;
+using vp::test::wait_exit;
 namespace fs = std::filesystem;
 
 namespace {
@@ -54,27 +57,7 @@ duration = 100000
   return p.string();
 }
 
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(VIBROPISTON_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(VIBROPISTON_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
 
-int wait_for(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 int finished_points(const fs::path& dir) {
   int n = 0;
@@ -112,7 +95,7 @@ TEST_CASE("three shards in separate processes merge into the unsharded sweep", "
     shard_dirs.push_back(d.string());
     pids.push_back(spawn({"sweep", plan_file, "--out", d.string(), "--shard", std::to_string(i) + "/3", "--threads", "1"}));
   }
-  for (pid_t p : pids) CHECK(wait_for(p) == 0);
+  for (pid_t p : pids) CHECK(wait_exit(p) == 0);
   for (const auto& d : shard_dirs) CHECK(finished_points(d) == 2);
   const auto merged = load_sweeps(shard_dirs);
   REQUIRE(merged.size() == 1);
@@ -137,13 +120,13 @@ TEST_CASE("a sweep killed mid-way and rerun ends identical to an uninterrupted o
   while (finished_points(killed) < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ::kill(pid, SIGKILL);
-  wait_for(pid);
+  wait_exit(pid);
   const int before = finished_points(killed);
   INFO("points finished when killed: " << before);
   CHECK(before >= 2);
   CHECK(before < 6);  // really mid-way
   const pid_t again = spawn({"sweep", plan_file, "--out", killed.string(), "--threads", "2"});
-  CHECK(wait_for(again) == 0);
+  CHECK(wait_exit(again) == 0);
   require_same(load_sweeps({whole.string()})[0], load_sweeps({killed.string()})[0]);
 }
 
@@ -181,12 +164,12 @@ duration = 100000
     const pid_t pid = spawn(args);
     std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(random)));
     ::kill(pid, SIGKILL);
-    wait_for(pid);
+    wait_exit(pid);
     for (const auto& e : fs::directory_iterator(dir / "points"))
       resumed_from_checkpoint += fs::exists(e.path() / "checkpoint.bin");
   }
   CHECK(resumed_from_checkpoint > 0);  // some point was caught in flight with a checkpoint
-  CHECK(wait_for(spawn(args)) == 0);
+  CHECK(wait_exit(spawn(args)) == 0);
   require_same(load_sweeps({ref.string()})[0], load_sweeps({dir.string()})[0]);
 }
 
