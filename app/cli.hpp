@@ -75,6 +75,7 @@ struct ViewArgs {
   unsigned long long exit_after_frames = 0;
   double tau_per_second = 50;
   std::string layout_file;
+  bool validate = false;
 };
 
 void add_view(CLI::App& app, ViewArgs& args);

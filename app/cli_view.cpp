@@ -43,6 +43,7 @@ void add_view(CLI::App& app, ViewArgs& args) {
   view->add_option("--tau-per-second", args.tau_per_second, "Simulation speed: collisions per particle per second")
       ->check(CLI::Range(1e-3, 1e6))->capture_default_str();
   view->add_option("--layout-file", args.layout_file, "Write the controls' screen rectangles here as JSON (tests)");
+  view->add_flag("--validate", args.validate, "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
 }
 
 namespace {
@@ -345,6 +346,7 @@ int do_view(const ViewArgs& args) {
         }
         st.step_once = false;
       }
+      if (args.validate) live.engine().validate();  // throws EngineError: exit 3
       const Snapshot snap = live.snapshot();
       if (history.tau.empty() || snap.tau > history.tau.back()) history.add(snap);
 

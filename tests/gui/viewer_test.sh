@@ -57,4 +57,20 @@ before=$("$check" piston-row "$tmp/resumed.png" 0 60)
 after=$("$check" piston-row "$tmp/heavy.png" 0 60)
 echo "piston row in the whole-column view: $before at M/m = 60, $after at M/m = 1000"
 [ "$after" -gt "$before" ] || { echo "FAIL: the heavier piston did not sink"; exit 1; }
+
+# a scripted session moving every slider through its range, the engine validated every frame
+{
+  frame=10
+  for v in 0.5 0.6 0.7 0.8 0.9 0.95 1; do echo "at $frame set alpha $v"; frame=$((frame + 15)); done
+  for v in 0.5 0.7 0.9 1; do echo "at $frame set alpha_p $v"; frame=$((frame + 15)); done
+  for v in 1 3 10 30 100 300 1000 60; do echo "at $frame set mass_ratio $v"; frame=$((frame + 15)); done
+  for v in 1 3 10 30 100 200 40; do echo "at $frame set v_wall $v"; frame=$((frame + 15)); done
+  for v in 0.1 0.3 1 3 10 1; do echo "at $frame set gravity $v"; frame=$((frame + 15)); done
+  echo "at $frame preset equilibrium"; frame=$((frame + 15))
+  echo "at $frame set mass_ratio 1000"; frame=$((frame + 15))
+  echo "at $frame quit"
+} > "$tmp/sliders.txt"
+"$bin" view --size 800x600 --validate --script "$tmp/sliders.txt" --tau-per-second 500 >"$tmp/sliders.log" 2>&1 ||
+  { echo "FAIL: the engine broke an invariant while the sliders moved"; cat "$tmp/sliders.log"; exit 1; }
+echo "every slider through its range: validate() held at every frame ($(tail -1 "$tmp/sliders.log"))"
 echo "viewer GUI test passed"
