@@ -175,11 +175,24 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
   fs::remove_all(ref);
   fs::remove_all(dir);
   REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  // Each kill comes a random 0-200 ms after the process has written a new checkpoint: a
+  // random moment that is never before the first checkpoint, and each life makes little
+  // progress, so the run cannot finish before the third kill however fast the machine.
   std::mt19937 random(20261212);
-  std::uniform_int_distribution<int> moment_ms(300, 1200);
+  std::uniform_int_distribution<int> moment_ms(0, 200);
+  auto after_next_checkpoint = [&](fs::file_time_type since) {
+    for (int waited = 0; waited < 60000; waited += 2) {
+      std::error_code ec;
+      const auto t = fs::last_write_time(dir / "checkpoint.bin", ec);
+      if (!ec && t > since) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  };
+  auto since = fs::file_time_type::clock::now();
   pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
   int kills = 0;
   for (int k = 0; k < 3; ++k) {
+    after_next_checkpoint(since);
     const int ms = moment_ms(random);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     ::kill(pid, SIGKILL);
@@ -187,6 +200,7 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
     INFO("kill " << k << " after " << ms << " ms: exit " << code);
     if (code == 128 + SIGKILL) ++kills;
     REQUIRE(fs::exists(dir / "checkpoint.bin"));
+    since = fs::last_write_time(dir / "checkpoint.bin");
     pid = spawn(with({"run", "--resume", dir.string()}, kLongRun));
   }
   CHECK(kills == 3);  // every kill landed mid-run
@@ -259,7 +273,8 @@ TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints
   const fs::path run = fs::temp_directory_path() / "vibropiston_hostile_run";
   fs::remove_all(run);
   const pid_t pid = spawn(with({"run", "--out", run.string()}, kLongRun));
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  for (int waited = 0; waited < 60000 && !fs::exists(run / "checkpoint.bin"); waited += 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // killed once it has a checkpoint
   ::kill(pid, SIGKILL);
   wait_exit(pid);
   REQUIRE(fs::exists(run / "checkpoint.bin"));
