@@ -6,7 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/scene.hpp"
+
 namespace vp::cli {
+
+// `base`, then the scene file (if any), then each --set KEY=VALUE in order, validated;
+// throws InputError naming the key.
+SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams base);
 
 struct RunArgs {
   std::string scene_file;

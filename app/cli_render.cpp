@@ -99,13 +99,7 @@ int do_render(const RenderArgs& args) {
     SceneParams base;
     base.trajectories = 1;
     base.duration = std::max(1.0, args.seconds * args.tau_per_second);
-    if (!args.scene_file.empty()) load_scene_file(base, args.scene_file);
-    for (const auto& kv : args.sets) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
-      set_scene_key(base, kv.substr(0, eq), kv.substr(eq + 1));
-    }
-    validate_scene(base);
+    base = resolve_scene(args.scene_file, args.sets, base);
     if (!base.has_piston()) throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
     if (args.panels.empty()) {
       scenes.push_back(base);

@@ -34,19 +34,18 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->capture_default_str();
 }
 
-namespace {
-
-SceneParams resolve_scene(const RunArgs& args, SceneParams scene) {
-  if (!args.scene_file.empty()) load_scene_file(scene, args.scene_file);
-  for (const auto& kv : args.sets) {
+SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
+  if (!scene_file.empty()) load_scene_file(scene, scene_file);
+  for (const auto& kv : sets) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--set '" + kv + "': expected KEY=VALUE");
+    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
     set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
   }
   validate_scene(scene);
   return scene;
 }
+
+namespace {
 
 bool complete_summary(const fs::path& dir) {
   std::error_code ec;
@@ -78,10 +77,10 @@ int do_run(const RunArgs& args) {
       if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
       const SceneParams saved = checkpoint_scene(checkpoint);
       // --scene/--set may restate the scene; they must agree with the checkpoint
-      scene = args.scene_file.empty() && args.sets.empty() ? saved : resolve_scene(args, SceneParams{});
+      scene = args.scene_file.empty() && args.sets.empty() ? saved : resolve_scene(args.scene_file, args.sets, SceneParams{});
       require_same_scene(saved, scene, checkpoint);
     } else {
-      scene = resolve_scene(args, SceneParams{});
+      scene = resolve_scene(args.scene_file, args.sets, SceneParams{});
     }
     if (!out_dir.empty()) {
       check_output_dir(out_dir);

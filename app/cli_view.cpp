@@ -134,13 +134,7 @@ int do_view(const ViewArgs& args) {
   std::vector<ScriptAction> script;
   int width = 1280, height = 720;
   try {
-    if (!args.scene_file.empty()) load_scene_file(scene, args.scene_file);
-    for (const auto& kv : args.sets) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
-      set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-    }
-    validate_scene(scene);
+    scene = resolve_scene(args.scene_file, args.sets, SceneParams{});
     if (!scene.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
     const auto x = args.size.find('x');
     if (x == std::string::npos) throw InputError("--size '" + args.size + "': expected WxH");
