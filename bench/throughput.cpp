@@ -6,7 +6,8 @@
 // Each figure is the median of --repeat runs, all measured in this one process; results
 // go to bench/results/throughput.csv and stdout.
 //
-//   build/bench/vibropiston_bench_throughput [--repeat 5] [--quick] [--out bench/results/throughput.csv]
+//   build/bench/vibropiston_bench_throughput [--repeat 5] [--quick] [--only NAME] [--out bench/results/throughput.csv]
+// --only bulk|piston|growth|threads runs one group (for profiling; the CSV then holds that group).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -29,6 +30,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct Sample {
   double collisions_per_second, events_per_second, bytes_per_disk;
+  double crossings_per_collision, stale_per_collision;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -44,8 +46,9 @@ Sample measure_engine(const SceneParams& s, double transient, double measure, st
   e.advance_collisions_per_particle(transient + measure);
   const double secs = seconds_since(t0);
   const Counters c1 = e.counters();
-  return {(c1.pair - c0.pair) / secs, (c1.events - c0.events) / secs,
-          static_cast<double>(e.memory_bytes()) / s.n};
+  const double pairs = static_cast<double>(c1.pair - c0.pair);
+  return {pairs / secs, (c1.events - c0.events) / secs, static_cast<double>(e.memory_bytes()) / s.n,
+          (c1.crossings - c0.crossings) / pairs, (c1.stale - c0.stale) / pairs};
 }
 
 double median(std::vector<double> v) {
@@ -66,28 +69,40 @@ int main(int argc, char** argv) {
   int repeat = 5;
   bool quick = false;
   std::string out = "bench/results/throughput.csv";
+  std::string only;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
     else if (!std::strcmp(argv[k], "--quick")) quick = true;
     else if (!std::strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
+    else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
     else {
-      std::fprintf(stderr, "usage: %s [--repeat N] [--quick] [--out FILE.csv]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads] [--out FILE.csv]\n",
+                   argv[0]);
       return 2;
     }
   }
+  if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads") {
+    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads\n", only.c_str());
+    return 2;
+  }
+  auto wanted = [&](const char* group) { return only.empty() || only == group; };
   const double scale = quick ? 0.2 : 1.0;
   std::vector<Row> rows;
   auto run = [&](const std::string& name, const SceneParams& s, double transient, double measure) {
-    std::vector<double> c, ev, b;
+    std::vector<double> c, ev, b, cross, stale;
     for (int r = 0; r < repeat; ++r) {
       const Sample x = measure_engine(s, transient, measure * scale, static_cast<std::uint64_t>(r));
       c.push_back(x.collisions_per_second);
       ev.push_back(x.events_per_second);
       b.push_back(x.bytes_per_disk);
+      cross.push_back(x.crossings_per_collision);
+      stale.push_back(x.stale_per_collision);
     }
     rows.push_back({name, s.n, 1, median(c), median(ev), median(b)});
-    std::printf("%-28s N=%-6d 1 thread : %6.3f M collisions/s  %6.3f M events/s  %5.0f bytes/disk\n", name.c_str(),
-                s.n, median(c) / 1e6, median(ev) / 1e6, median(b));
+    std::printf(
+        "%-28s N=%-6d 1 thread : %6.3f M collisions/s  %6.3f M events/s  %5.0f bytes/disk  per collision: %.2f "
+        "crossings, %.2f stale\n",
+        name.c_str(), s.n, median(c) / 1e6, median(ev) / 1e6, median(b), median(cross), median(stale));
     std::fflush(stdout);
   };
 
@@ -96,15 +111,15 @@ int main(int argc, char** argv) {
   bulk.alpha = 1;
   bulk.n = 10000;
   bulk.width = bulk.height = std::sqrt(bulk.n * kPi / 4 / 0.1);
-  run("bulk phi=0.1", bulk, 10, 200);
+  if (wanted("bulk")) run("bulk phi=0.1", bulk, 10, 200);
 
   SceneParams piston;  // the default scene
-  run("piston default", piston, 1000, 2000);
+  if (wanted("piston")) run("piston default", piston, 1000, 2000);
 
   // Growth, as asked (M/m = 60 fixed: the lid weighs ever less per width, the column grows
   // taller and more dilute) and with M/m scaled with N (the same state per unit width).
   for (bool scaled_lid : {false, true})
-    for (int n : {420, 4200, 42000}) {
+    for (int n : wanted("growth") ? std::vector<int>{420, 4200, 42000} : std::vector<int>{}) {
       SceneParams g;
       g.n = n;
       g.width = n / 6.0;
@@ -114,7 +129,7 @@ int main(int argc, char** argv) {
     }
 
   // Parallel trajectories: the same total work on 1 and 2 threads.
-  for (int threads : {1, 2}) {
+  for (int threads : wanted("threads") ? std::vector<int>{1, 2} : std::vector<int>{}) {
     std::vector<double> c;
     for (int r = 0; r < repeat; ++r) {
       SceneParams s;
@@ -131,8 +146,10 @@ int main(int argc, char** argv) {
                 piston.n, threads, threads > 1 ? "s" : " ", median(c) / 1e6);
     std::fflush(stdout);
   }
-  const double speedup = rows[rows.size() - 1].collisions_per_second / rows[rows.size() - 2].collisions_per_second;
-  std::printf("2 threads / 1 thread: %.2f\n", speedup);
+  if (wanted("threads")) {
+    const double speedup = rows[rows.size() - 1].collisions_per_second / rows[rows.size() - 2].collisions_per_second;
+    std::printf("2 threads / 1 thread: %.2f\n", speedup);
+  }
 
   std::ofstream csv(out);
   csv << "benchmark,n,threads,collisions_per_second,events_per_second,bytes_per_disk,repeats\n";

@@ -7,6 +7,7 @@
 
 #include "core/collide.hpp"
 #include "core/contact.hpp"
+#include "core/pair_scan.hpp"
 
 namespace vp {
 
@@ -397,51 +398,97 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   return best;
 }
 
-// Disk-disk candidates of disk i in the cell at (unwrapped) column `col`, row `row` of its
-// neighbourhood. With three or more columns the neighbour's image is the one in that cell:
-// shift by a period where the index wraps. With one column there are no x-crossings and
-// every image of the neighbour is considered at once (disk_disk_time_periodic_x). With two
-// columns both are scanned (col ignored) and each neighbour is tried through the images
-// dx - W, dx, dx + W: both disks stay in [0, W) until their next wrap, a crossing that
-// predicts again.
-void Engine::scan_cell(int i, int col, int row, const Kinematics& k, Event& best) const {
+// The cell at (unwrapped) column `col`, row `row` of a neighbourhood, with the shift that
+// brings its members' images next to the disk where the index wraps; false if there is no
+// such cell (below the wall or above the top row under a piston).
+bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   const GridShape& gs = grid_.shape();
-  double shift_z = 0;
+  ref.shift_x = ref.shift_z = 0;
   if (gs.periodic_z) {
-    if (row < 0) { row += gs.nz; shift_z = -gs.period_z; }
-    else if (row >= gs.nz) { row -= gs.nz; shift_z = gs.period_z; }
+    if (row < 0) { row += gs.nz; ref.shift_z = -gs.period_z; }
+    else if (row >= gs.nz) { row -= gs.nz; ref.shift_z = gs.period_z; }
   } else if (row < 0 || row >= gs.nz) {
-    return;
+    return false;
   }
-  const double d = scene_.diameter;
-  auto try_disk = [&](int j, double shift_x) {
-    double xj, zj, vxj, vzj;
-    disk_at(j, now_, xj, zj, vxj, vzj);
-    offer(best, disk_disk_time(xj + shift_x - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
-          EventKind::disk_disk, 0, j, count_[j]);
-  };
   if (gs.nx >= 3) {
-    double shift_x = 0;
-    if (col < 0) { col += gs.nx; shift_x = -scene_.width; }
-    else if (col >= gs.nx) { col -= gs.nx; shift_x = scene_.width; }
-    for (int j : grid_.members(grid_.cell(col, row)))
-      if (j != i) try_disk(j, shift_x);
+    if (col < 0) { col += gs.nx; ref.shift_x = -scene_.width; }
+    else if (col >= gs.nx) { col -= gs.nx; ref.shift_x = scene_.width; }
+  } else {
+    col = 0;
+  }
+  ref.cell = grid_.cell(col, row);
+  return true;
+}
+
+// Disk-disk candidates of disk i in the given cells of its neighbourhood. With three or more
+// columns a neighbour's image is the one in that cell (the cell's shift). With one column
+// there are no x-crossings and every image of the neighbour is considered at once
+// (disk_disk_time_periodic_x). With two columns both are scanned and each neighbour is tried
+// through the images dx - W, dx, dx + W: both disks stay in [0, W) until their next wrap, a
+// crossing that predicts again.
+//
+// All partners go through one batch: the vectorised filter (core/pair_scan.hpp) drops those
+// that certainly miss, the exact scalar solver decides the rest, offered in cell and member
+// order as a plain loop would (the earliest wins, ties to the first): the same trajectory.
+void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const {
+  const GridShape& gs = grid_.shape();
+  const double d = scene_.diameter, w = scene_.width;
+  if (gs.nx == 2) {
+    for (int c = 0; c < cell_count; ++c)
+      for (int cc = 0; cc < gs.nx; ++cc)
+        for (int j : grid_.members(grid_.cell(cc, grid_.row(cells[c].cell))))
+          if (j != i)
+            for (int image = -1; image <= 1; ++image) {
+              double xj, zj, vxj, vzj;
+              disk_at(j, now_, xj, zj, vxj, vzj);
+              offer(best,
+                    disk_disk_time(xj + image * w - k.x, zj + cells[c].shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
+                    EventKind::disk_disk, 0, j, count_[j]);
+            }
     return;
   }
-  if (gs.nx == 1) {
-    for (int j : grid_.members(grid_.cell(0, row))) {
-      if (j == i) continue;
+  const bool periodic_x = gs.nx == 1;
+  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
+  PartnerBatch batch;
+  int ids[PartnerBatch::kCapacity];
+  std::uint64_t candidate[PartnerBatch::kCapacity];
+  auto finish = [&] {
+    batch.pad();
+    if (periodic_x) periodic_x_candidates(o, batch, candidate);
+    else pair_candidates(o, batch, candidate);
+    // The few survivors as bits, visited without a branch per partner.
+    std::uint64_t survivors = 0;
+    for (int c = 0; c < batch.count; ++c) survivors |= candidate[c] << c;
+    for (; survivors; survivors &= survivors - 1) {
+      const int c = __builtin_ctzll(survivors);
+      const int j = ids[c];
       double xj, zj, vxj, vzj;
       disk_at(j, now_, xj, zj, vxj, vzj);
-      offer(best, disk_disk_time_periodic_x(xj - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d, scene_.width),
-            EventKind::disk_disk, 0, j, count_[j]);
+      const double t =
+          periodic_x ? disk_disk_time_periodic_x(xj - k.x, zj + batch.sz[c] - k.z, vxj - k.vx, vzj - k.vz, d, w)
+                     : disk_disk_time(xj + batch.sx[c] - k.x, zj + batch.sz[c] - k.z, vxj - k.vx, vzj - k.vz, d);
+      offer(best, t, EventKind::disk_disk, 0, j, count_[j]);
     }
-    return;
+    batch.count = 0;
+  };
+  for (int c = 0; c < cell_count; ++c) {
+    const CellRef& ref = cells[c];
+    for (int j : grid_.members(ref.cell)) {
+      if (j == i) continue;
+      if (batch.count == PartnerBatch::kCapacity) finish();
+      const DiskState& s = disk_[j];
+      const int n = batch.count++;
+      batch.x[n] = s.x;
+      batch.z[n] = s.z;
+      batch.vx[n] = s.vx;
+      batch.vz[n] = s.vz;
+      batch.t[n] = s.t;
+      batch.sx[n] = ref.shift_x;
+      batch.sz[n] = ref.shift_z;
+      ids[n] = j;
+    }
   }
-  for (int cc = 0; cc < gs.nx; ++cc)
-    for (int j : grid_.members(grid_.cell(cc, row)))
-      if (j != i)
-        for (int image = -1; image <= 1; ++image) try_disk(j, image * scene_.width);
+  if (batch.count) finish();
 }
 
 Engine::Kinematics Engine::kinematics(int i) const {
@@ -464,13 +511,13 @@ void Engine::predict(int i) {
   const Kinematics k = kinematics(i);
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
+  const int columns = grid_.shape().nx >= 3 ? 1 : 0;  // neighbour columns each side
+  CellRef cells[9];
+  int count = 0;
+  for (int oz = -1; oz <= 1; ++oz)
+    for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, row + oz, cells[count]);
   Event pair = no_event();
-  if (grid_.shape().nx >= 3) {
-    for (int oz = -1; oz <= 1; ++oz)
-      for (int ox = -1; ox <= 1; ++ox) scan_cell(i, col + ox, row + oz, k, pair);
-  } else {
-    for (int oz = -1; oz <= 1; ++oz) scan_cell(i, 0, row + oz, k, pair);
-  }
+  scan_cells(i, cells, count, k, pair);
   pair.time += now_;
   best_pair_[i] = pair;
   schedule(i, boundary_events(i, k));
@@ -486,21 +533,21 @@ void Engine::predict_after_crossing(int i, int side) {
     predict(i);
     return;
   }
-  pair.time -= now_;  // scan_cell works in times from now
+  pair.time -= now_;  // scan_cells works in times from now
   const Kinematics k = kinematics(i);
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
+  CellRef cells[3];
+  int count = 0;
   if (x_side) {
     const int new_col = col + (side == side_right ? 1 : -1);
-    for (int oz = -1; oz <= 1; ++oz) scan_cell(i, new_col, row + oz, k, pair);
+    for (int oz = -1; oz <= 1; ++oz) count += neighbour_cell(new_col, row + oz, cells[count]);
   } else {
     const int new_row = row + (side == side_up ? 1 : -1);
-    if (gs.nx >= 3) {
-      for (int ox = -1; ox <= 1; ++ox) scan_cell(i, col + ox, new_row, k, pair);
-    } else {
-      scan_cell(i, 0, new_row, k, pair);
-    }
+    const int columns = gs.nx >= 3 ? 1 : 0;
+    for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, new_row, cells[count]);
   }
+  scan_cells(i, cells, count, k, pair);
   pair.time += now_;
   best_pair_[i] = pair;
   schedule(i, boundary_events(i, k));

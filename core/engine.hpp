@@ -140,7 +140,12 @@ class Engine {
   };
   Kinematics kinematics(int i) const;
   Event boundary_events(int i, const Kinematics& k) const;
-  void scan_cell(int i, int col, int row, const Kinematics& k, Event& best) const;
+  struct CellRef {
+    int cell;
+    double shift_x, shift_z;  // image shift of the cell's members (periodic wraps)
+  };
+  bool neighbour_cell(int col, int row, CellRef& ref) const;
+  void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
   void schedule(int i, const Event& boundary);
   void predict(int i);
   void predict_after_crossing(int i, int side);

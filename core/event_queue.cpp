@@ -32,21 +32,34 @@ void EventQueue::sift_up(int pos, Entry e) {
   where_[e.slot] = pos;
 }
 
+// The index of the least of four adjacent entries, with selections instead of branches: which
+// child is least is a coin toss, so branches on it are mispredicted about half the time.
+static inline int least_of_four(const EventQueue::Entry* h, int first) {
+  const int a = first + EventQueue::less(h[first + 1], h[first]);
+  const int b = first + 2 + EventQueue::less(h[first + 3], h[first + 2]);
+  return EventQueue::less(h[b], h[a]) ? b : a;
+}
+
 void EventQueue::sift_down(int pos, Entry e) {
   const int n = size();
+  Entry* h = heap_.data();
   for (;;) {
     const int first = kArity * pos + 1;
     if (first >= n) break;
-    int child = first;
-    const int last = first + kArity < n ? first + kArity : n;
-    for (int c = first + 1; c < last; ++c)
-      if (less(heap_[c], heap_[child])) child = c;
-    if (!less(heap_[child], e)) break;
-    heap_[pos] = heap_[child];
-    where_[heap_[pos].slot] = pos;
+    int child;
+    if (first + kArity <= n) {
+      child = least_of_four(h, first);
+    } else {
+      child = first;
+      for (int c = first + 1; c < n; ++c)
+        if (less(h[c], h[child])) child = c;
+    }
+    if (!less(h[child], e)) break;
+    h[pos] = h[child];
+    where_[h[pos].slot] = pos;
     pos = child;
   }
-  heap_[pos] = e;
+  h[pos] = e;
   where_[e.slot] = pos;
 }
 

@@ -34,15 +34,17 @@ class EventQueue {
   }
   std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }  // heap property and index consistency, for tests
 
- private:
   struct Entry {
     double time;
     int slot;
   };
-  static constexpr int kArity = 4;
+  // Earlier time first, ties to the lower slot; evaluated without branches (see sift_down).
   static bool less(const Entry& a, const Entry& b) {
-    return a.time < b.time || (a.time == b.time && a.slot < b.slot);
+    return (a.time < b.time) | ((a.time == b.time) & (a.slot < b.slot));
   }
+
+ private:
+  static constexpr int kArity = 4;
   void sift_up(int pos, Entry e);
   void sift_down(int pos, Entry e);
   std::vector<Entry> heap_;

@@ -3,6 +3,7 @@ include(Catch)
 add_executable(vibropiston_tests
   test_main.cpp
   test_contact.cpp
+  test_pair_scan.cpp
   test_collide.cpp
   test_engine.cpp
   test_engine_hard.cpp

@@ -1,0 +1,106 @@
+// The batch filters of core/pair_scan.hpp against the scalar solvers they stand in front of:
+// a filter may keep a partner that misses (the scalar solver then says kNever), but it must
+// never drop one the scalar solver would hit. Both builds (AVX2 where the CPU has it, and the
+// generic one) must agree lane for lane.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/contact.hpp"
+#include "core/pair_scan.hpp"
+#include "core/rng.hpp"
+
+using namespace vp;
+
+namespace {
+
+struct Partner {
+  double x, z, vx, vz, t, sx, sz;
+};
+
+// One random partner around the origin disk, with the awkward cases mixed in: nearly
+// horizontal or vertical relative motion, tiny speeds, touching and overlapped pairs.
+Partner random_partner(Rng& rng, const ScanOrigin& o, double width) {
+  Partner p;
+  const double kind = rng.uniform();
+  p.t = o.now - 3 * rng.uniform();
+  p.vx = rng.normal() * 5;
+  p.vz = rng.normal() * 5;
+  if (kind < 0.1) p.vz = o.vz + 1e-9 * rng.normal() + o.gravity * (o.now - p.t);  // relative uz ~ 0
+  else if (kind < 0.2) p.vx = o.vx + 1e-9 * rng.normal();                          // relative ux ~ 0
+  else if (kind < 0.25) { p.vx = o.vx; p.vz = o.vz + o.gravity * (o.now - p.t); }  // no relative motion
+  // Place it so that at `now` it sits at a chosen offset from the origin disk.
+  double ox = (rng.uniform() - 0.5) * width, oz = (rng.uniform() - 0.5) * 8;
+  if (kind > 0.9) {  // touching or slightly overlapped (round-off), any direction
+    const double a = 2 * 3.14159265358979 * rng.uniform();
+    const double r = o.diameter * (1 + (rng.uniform() - 0.7) * 1e-12);
+    ox = r * std::cos(a);
+    oz = r * std::sin(a);
+  }
+  const double dt = o.now - p.t;
+  p.sx = (kind > 0.5 && kind < 0.7) ? (rng.uniform() < 0.5 ? -width : width) : 0;
+  p.sz = (kind > 0.6 && kind < 0.8) ? (rng.uniform() < 0.5 ? -40.0 : 40.0) : 0;
+  p.x = o.x + ox - p.sx - p.vx * dt;
+  p.z = o.z + oz - p.sz - p.vz * dt + 0.5 * o.gravity * dt * dt;
+  return p;
+}
+
+// Engine::disk_at's arithmetic, then the scalar solver, as Engine::scan_cells calls it.
+double scalar_time(const ScanOrigin& o, const Partner& p, bool periodic_x) {
+  const double dt = o.now - p.t;
+  const double x = p.x + p.vx * dt;
+  const double z = p.z + p.vz * dt - 0.5 * o.gravity * dt * dt;
+  const double vz = p.vz - o.gravity * dt;
+  if (periodic_x) return disk_disk_time_periodic_x(x - o.x, z + p.sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter, o.period);
+  return disk_disk_time(x + p.sx - o.x, z + p.sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter);
+}
+
+void fill(PartnerBatch& b, const std::vector<Partner>& ps) {
+  b.count = static_cast<int>(ps.size());
+  for (int k = 0; k < b.count; ++k) {
+    b.x[k] = ps[k].x, b.z[k] = ps[k].z, b.vx[k] = ps[k].vx, b.vz[k] = ps[k].vz, b.t[k] = ps[k].t;
+    b.sx[k] = ps[k].sx, b.sz[k] = ps[k].sz;
+  }
+  b.pad();
+}
+
+}  // namespace
+
+TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_scan]") {
+  Rng rng(17, 0);
+  long kept = 0, hits = 0, total = 0;
+  for (int round = 0; round < 20000; ++round) {
+    const double width = 3 + 100 * rng.uniform();
+    const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
+                       10 * rng.uniform(), round % 3 ? 1.0 : 0.0, 1.0, width};
+    std::vector<Partner> ps(1 + static_cast<int>(rng.uniform() * (PartnerBatch::kCapacity - 1)));
+    for (auto& p : ps) p = random_partner(rng, o, width);
+    PartnerBatch b;
+    fill(b, ps);
+    for (bool periodic_x : {false, true}) {
+      std::uint64_t flags[2][PartnerBatch::kCapacity];
+      for (int build = 0; build < 2; ++build) {
+        pair_scan_force_generic(build == 1);
+        if (periodic_x) periodic_x_candidates(o, b, flags[build]);
+        else pair_candidates(o, b, flags[build]);
+      }
+      pair_scan_force_generic(false);
+      for (int k = 0; k < b.count; ++k) {
+        INFO("round " << round << " partner " << k << " periodic " << periodic_x);
+        REQUIRE(flags[0][k] == flags[1][k]);  // both builds agree
+        const double t = scalar_time(o, ps[k], periodic_x);
+        ++total;
+        if (t < kNever) {
+          ++hits;
+          REQUIRE(flags[0][k] == 1);
+        }
+        kept += flags[0][k] == 1;
+      }
+    }
+  }
+  INFO("build " << pair_scan_isa());
+  CHECK(hits > 20000);      // the cases exercise real contacts
+  CHECK(kept < total / 2);  // and the filters do drop most partners
+}
