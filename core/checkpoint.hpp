@@ -18,7 +18,7 @@
 
 namespace vp {
 
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;  // 2: balance-ratio sums in the tally
 
 struct RunState {
   SceneParams scene;

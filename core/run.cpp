@@ -332,7 +332,18 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     }
     j["gas"]["layer"] = scene.layer;
     j["gas"]["layer_mean_count"] = all.samples > 0 ? all.layer_count / all.samples : 0.0;
-    const Estimate ewf = est([=](const Tally& t) { return mean(t.wall_momentum, t) / ((scene.n * m + M) * g); });
+    // Balance ratios: over a trajectory the wall's momentum minus weight x time is exactly the
+    // change of the total vertical momentum P (energy: input minus dissipation = change of E),
+    // so each ratio's deviation from 1 is a boundary term sum_k (X_end - X_start) / total, with
+    // variance 2 Var(X) per trajectory (ends far apart in time). Blocks would treat the
+    // telescoping pieces as independent and overstate the error about 5-fold.
+    auto boundary_error = [&](double sum, double sum2, double total) {
+      if (!(all.samples > 0) || !(total != 0)) return 0.0;
+      const double mean_x = sum / all.samples, var_x = std::max(0.0, sum2 / all.samples - mean_x * mean_x);
+      return std::sqrt(2.0 * n_traj * var_x) / std::fabs(total);
+    };
+    Estimate ewf = est([=](const Tally& t) { return mean(t.wall_momentum, t) / ((scene.n * m + M) * g); });
+    ewf.error = boundary_error(all.momentum_samples, all.momentum2_samples, (scene.n * m + M) * g * all.time);
     j["balance"]["wall_force_over_weight"] = value_error(ewf);
     row("wall force / weight", ewf);
     if (scene.wall == WallKind::sawtooth) {
@@ -348,7 +359,8 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
       row("sigma*_Z", ess);
       row("sigma_Z / L", esl);
       if (all.loss_pair + all.loss_piston > 0) {
-        const Estimate epw = est([](const Tally& t) { return t.wall_energy / (t.loss_pair + t.loss_piston); });
+        Estimate epw = est([](const Tally& t) { return t.wall_energy / (t.loss_pair + t.loss_piston); });
+        epw.error = boundary_error(all.energy_samples, all.energy2_samples, all.loss_pair + all.loss_piston);
         j["balance"]["power_in_over_dissipated"] = value_error(epw);
         row("power in / dissipated", epw);
       }

@@ -26,6 +26,12 @@ struct Tally {
   double layer_kx = 0;           // sum over samples and layer disks of m vx^2
   double layer_kz = 0;           // sum over samples and layer disks of m vz^2
   double kinetic_samples = 0;    // sum over samples of the total kinetic energy (bulk temperature)
+  // Sums over samples of the total vertical momentum P and energy E of disks and piston (and
+  // their squares): the errors of the balance ratios. Wall momentum - weight x time is exactly
+  // the change of P over the run (likewise energy), a boundary term: its spread comes from
+  // Var(P), not from blocks, which would see it telescope.
+  double momentum_samples = 0, momentum2_samples = 0;
+  double energy_samples = 0, energy2_samples = 0;
   std::uint64_t pair = 0, wall = 0, piston = 0, tc_elastic = 0, events = 0;
 
   Tally& operator+=(const Tally& o);

@@ -108,12 +108,14 @@ void Trajectory::sample(double t) {
   const SceneParams& s = e.scene();
   Tally& tally = e.tally();
   const double zp = s.has_piston() ? e.piston_height_at(t) : 0;
-  double kinetic = 0;
+  double kinetic = 0, momentum = 0, potential = 0;
   for (int i = 0; i < s.n; ++i) {
     double x, z, vx, vz;
     e.disk_at(i, t, x, z, vx, vz);
     const double kx = s.mass * vx * vx, kz = s.mass * vz * vz;
     kinetic += 0.5 * (kx + kz);
+    momentum += s.mass * vz;
+    potential += s.mass * z;
     if (s.has_piston() && zp - z <= s.layer) {
       tally.layer_count += 1;
       tally.layer_kx += kx;
@@ -132,6 +134,15 @@ void Trajectory::sample(double t) {
   }
   tally.samples += 1;
   tally.kinetic_samples += kinetic;
+  if (s.has_piston()) {
+    const double v = e.piston_velocity_at(t), big_m = s.piston_mass(), g = s.effective_gravity();
+    momentum += big_m * v;
+    const double energy = kinetic + 0.5 * big_m * v * v + g * (potential + big_m * zp);
+    tally.momentum_samples += momentum;
+    tally.momentum2_samples += momentum * momentum;
+    tally.energy_samples += energy;
+    tally.energy2_samples += energy * energy;
+  }
   if (s.has_piston()) out_.zv_samples.push_back({zp, e.piston_velocity_at(t)});
   out_.profiles.samples += 1;
 }

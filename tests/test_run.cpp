@@ -111,6 +111,32 @@ TEST_CASE("sawtooth balance: wall momentum = weight, power in = power dissipated
   }
 }
 
+// The balance ratios' deviations from 1 are boundary terms (stored momentum and energy at the
+// ends of each trajectory), whose reported error comes from Var(P) and Var(E). Checked against
+// an independent estimate: the spread of the 16 trajectories' own values / sqrt(16). With
+// 16 values that spread is known to ~18%, so the ratio must lie in [0.5, 1.6] (3 sigma); block
+// errors, blind to the telescoping, gave about 0.2.
+TEST_CASE("balance ratios: reported errors match the spread over trajectories", "[run][physics]") {
+  SceneParams s;
+  s.alpha = 0.9;
+  s.n = 100;
+  s.width = 20;
+  s.v_wall = 20;
+  s.transient = 500;
+  s.duration = 2000;
+  s.trajectories = 16;
+  s.seed = 11;
+  const RunOutput out = run(s);
+  for (const char* key : {"wall_force_over_weight", "power_in_over_dissipated"}) {
+    const auto& v = out.summary.at("balance").at(key);
+    const double error = v.at("error").get<double>(), spread = v.at("error_trajectories").get<double>();
+    INFO(key << ": " << v.at("value").get<double>() << " +- " << error << ", trajectories' spread / 4 = " << spread);
+    REQUIRE(error > 0);
+    CHECK(spread / error >= 0.5);
+    CHECK(spread / error <= 1.6);
+  }
+}
+
 TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of state", "[run][physics]") {
   for (double phi : {0.1, 0.3}) {
     SceneParams s;
