@@ -196,8 +196,10 @@ void Engine::build_grid() {
     shape.periodic_z = false;
   } else {
     const double density = scene_.n / (w * scene_.height);
-    // About half a disk per cell measured fastest for 10^4 disks at packing fraction 0.1.
-    const double side = std::max(d, tuning_.column_target > 0 ? tuning_.column_target : std::sqrt(0.5 / density));
+    // About one disk per cell measured fastest for 10^4 disks at packing fraction 0.1 once the
+    // pair scan was vectorised (0.78 against 0.74 M collisions/s with half a disk, 3.1 events
+    // per collision against 4.0; before, half a disk was best).
+    const double side = std::max(d, tuning_.column_target > 0 ? tuning_.column_target : std::sqrt(1.0 / density));
     shape.nx = std::max(3, static_cast<int>(w / side));
     shape.nz = std::max(3, static_cast<int>(scene_.height / side));
     shape.row_height = scene_.height / shape.nz;

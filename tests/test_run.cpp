@@ -101,7 +101,10 @@ TEST_CASE("sawtooth balance: wall momentum = weight, power in = power dissipated
     s.n = 100;
     s.width = 20;
     s.v_wall = alpha > 0.95 ? 2 : 20;  // near alpha = 1 the gas runs hot and tall: a smaller v_W keeps it short
-    s.transient = 1000;
+    // Near alpha = 1 the energy relaxes slowly: from the random start it takes ~2000
+    // collisions per particle to reach its plateau (at 1000 it is still 5% low, which biased
+    // power in / dissipated by +0.15%, 3.8 of the boundary-term errors).
+    s.transient = alpha > 0.95 ? 4000 : 1000;
     s.duration = 5000;
     s.seed = 4;
     const RunOutput out = run(s);
