@@ -207,7 +207,7 @@ void Engine::build_grid() {
     shape.period_z = scene_.height;
   }
   shape.cell_width = w / shape.nx;
-  grid_.build(shape, scene_.n);
+  grid_.build(shape, scene_.n, shape.nx == 1);
   for (int i = 0; i < scene_.n; ++i) {
     DiskState& s = disk_[i];
     s.x -= w * std::floor(s.x / w);
@@ -217,6 +217,7 @@ void Engine::build_grid() {
       if (s.z >= scene_.height) s.z = 0;
     }
     grid_.insert(i, grid_.cell(grid_.column_of(s.x), grid_.row_of(s.z)));
+    sync(i);
   }
   piston_row_ = scene_.has_piston() ? grid_.row_of(piston_.z - radius_) : 0;
   queue_.reset(scene_.n + 1);
@@ -307,8 +308,16 @@ void Engine::validate() const {
       if (zs[i] > zp - radius_ + tol)
         throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + num(zp) + when);
     }
-    // The disk must be in (or on the boundary of) the cell it is registered in.
+    // The disk must be in (or on the boundary of) the cell it is registered in, and its cell's
+    // mirror of its state (for the vectorised filters) must be exact.
     const int c = grid_.cell_of(i);
+    if (grid_.mirrored()) {
+      const PartnerStates m = grid_.states(c);
+      const int k = grid_.slot_of(i);
+      const DiskState& st = disk_[i];
+      if (m.x[k] != st.x || m.z[k] != st.z || m.vx[k] != st.vx || m.vz[k] != st.vz || m.t[k] != st.t)
+        throw EngineError("validate: the cell's copy of the state of " + describe(i) + " is out of date" + when);
+    }
     const int col = grid_.column(c), row = grid_.row(c);
     const double slack = 1e-7 * std::max(gs.cell_width, gs.row_height) + 1e-9 * scene_.width;
     if ((gs.nx > 1 && (xs[i] < grid_.x_lo(col) - slack || xs[i] > grid_.x_hi(col) + slack)) ||
@@ -449,48 +458,67 @@ void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinem
             }
     return;
   }
-  const bool periodic_x = gs.nx == 1;
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
-  PartnerBatch batch;
-  int ids[PartnerBatch::kCapacity];
-  std::uint64_t candidate[PartnerBatch::kCapacity];
+  constexpr int kChunk = 64;  // lanes per filter call: the survivors fit one 64-bit mask
+  if (gs.nx == 1) {
+    // Full-width rows of many disks: filter straight from the rows' mirrored states.
+    for (int c = 0; c < cell_count; ++c) {
+      const CellRef& ref = cells[c];
+      const PartnerStates all = grid_.states(ref.cell);
+      const std::vector<int>& members = grid_.members(ref.cell);
+      for (int start = 0; start < all.count; start += kChunk) {
+        const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
+                                 std::min(kChunk, all.count - start)};
+        // The few survivors as bits, visited without a branch per partner.
+        std::uint64_t survivors = periodic_x_candidates(o, part, ref.shift_z);
+        if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
+        for (; survivors; survivors &= survivors - 1) {
+          const int j = members[start + __builtin_ctzll(survivors)];
+          if (j == i) continue;  // the disk itself (no relative motion: filtered out anyway)
+          double xj, zj, vxj, vzj;
+          disk_at(j, now_, xj, zj, vxj, vzj);
+          offer(best, disk_disk_time_periodic_x(xj - k.x, zj + ref.shift_z - k.z, vxj - k.vx, vzj - k.vz, d, w),
+                EventKind::disk_disk, 0, j, count_[j]);
+        }
+      }
+    }
+    return;
+  }
+  // Small 2D cells (about one disk each): gather the whole neighbourhood into one batch.
+  struct Batch {
+    double x[kChunk], z[kChunk], vx[kChunk], vz[kChunk], t[kChunk], sx[kChunk], sz[kChunk];
+    int id[kChunk];
+    int count = 0;
+  } b;
   auto finish = [&] {
-    batch.pad();
-    if (periodic_x) periodic_x_candidates(o, batch, candidate);
-    else pair_candidates(o, batch, candidate);
-    // The few survivors as bits, visited without a branch per partner.
-    std::uint64_t survivors = 0;
-    for (int c = 0; c < batch.count; ++c) survivors |= candidate[c] << c;
+    for (int n = b.count; n % PartnerStates::kLanes; ++n)  // whole vectors: copies of lane 0
+      b.x[n] = b.x[0], b.z[n] = b.z[0], b.vx[n] = b.vx[0], b.vz[n] = b.vz[0], b.t[n] = b.t[0], b.sx[n] = b.sx[0],
+      b.sz[n] = b.sz[0];
+    std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
+    if (b.count < kChunk) survivors &= (std::uint64_t{1} << b.count) - 1;
     for (; survivors; survivors &= survivors - 1) {
-      const int c = __builtin_ctzll(survivors);
-      const int j = ids[c];
+      const int n = __builtin_ctzll(survivors);
+      const int j = b.id[n];
       double xj, zj, vxj, vzj;
       disk_at(j, now_, xj, zj, vxj, vzj);
-      const double t =
-          periodic_x ? disk_disk_time_periodic_x(xj - k.x, zj + batch.sz[c] - k.z, vxj - k.vx, vzj - k.vz, d, w)
-                     : disk_disk_time(xj + batch.sx[c] - k.x, zj + batch.sz[c] - k.z, vxj - k.vx, vzj - k.vz, d);
-      offer(best, t, EventKind::disk_disk, 0, j, count_[j]);
+      offer(best, disk_disk_time(xj + b.sx[n] - k.x, zj + b.sz[n] - k.z, vxj - k.vx, vzj - k.vz, d),
+            EventKind::disk_disk, 0, j, count_[j]);
     }
-    batch.count = 0;
+    b.count = 0;
   };
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
     for (int j : grid_.members(ref.cell)) {
       if (j == i) continue;
-      if (batch.count == PartnerBatch::kCapacity) finish();
+      if (b.count == kChunk) finish();
       const DiskState& s = disk_[j];
-      const int n = batch.count++;
-      batch.x[n] = s.x;
-      batch.z[n] = s.z;
-      batch.vx[n] = s.vx;
-      batch.vz[n] = s.vz;
-      batch.t[n] = s.t;
-      batch.sx[n] = ref.shift_x;
-      batch.sz[n] = ref.shift_z;
-      ids[n] = j;
+      const int n = b.count++;
+      b.x[n] = s.x, b.z[n] = s.z, b.vx[n] = s.vx, b.vz[n] = s.vz, b.t[n] = s.t;
+      b.sx[n] = ref.shift_x, b.sz[n] = ref.shift_z;
+      b.id[n] = j;
     }
   }
-  if (batch.count) finish();
+  if (b.count) finish();
 }
 
 Engine::Kinematics Engine::kinematics(int i) const {
@@ -602,6 +630,15 @@ void Engine::reset_predictions() {
 
 // ---------------------------------------------------------------------------------------
 // Events
+
+void Engine::sync(int i) {
+  const DiskState& s = disk_[i];
+  grid_.set_state(i, s.x, s.z, s.vx, s.vz, s.t);
+}
+
+void Engine::sync_all() {
+  for (int i = 0; i < scene_.n; ++i) sync(i);
+}
 
 void Engine::advance_disk(int i, double time) {
   DiskState& s = disk_[i];
@@ -752,6 +789,8 @@ void Engine::do_pair(int i, int j) {
     ++count_[i];
     ++count_[j];
   }
+  sync(i);
+  sync(j);
   predict(i);
   predict(j);
 }
@@ -782,6 +821,7 @@ void Engine::do_wall(int i) {
       tally_.wall_energy += energy;
     }
   }
+  sync(i);
   predict(i);
 }
 
@@ -800,6 +840,7 @@ void Engine::do_piston(int i) {
       tally_.loss_piston += pc.energy_loss;
     }
   }
+  sync(i);
   predict(i);
   predict_piston_row();
   const GridShape& gs = grid_.shape();
@@ -831,6 +872,7 @@ void Engine::do_crossing(int i, int side) {
     default: throw EngineError("crossing with bad side for " + describe(i));
   }
   grid_.move(i, grid_.cell(col, row));
+  sync(i);
   ++counters_.crossings;
   predict_after_crossing(i, side);
 }
@@ -872,6 +914,7 @@ void Engine::rebase() {
     advance_disk(i, now_);
     disk_[i].t = 0;
     last_collision_[i] -= shift;
+    sync(i);
   }
   if (scene_.has_piston()) advance_piston(now_);
   piston_.t = 0;

@@ -155,6 +155,8 @@ class Engine {
   void refresh_piston_contact(int i);
   double piston_contact_time(int i) const;
   void advance_disk(int i, double time);
+  void sync(int i);  // copy the disk's state to its cell's mirror (after every change)
+  void sync_all();
   void advance_piston(double time);
   void do_pair(int i, int j);
   void do_wall(int i);
@@ -267,6 +269,7 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
   if (e->piston_row_ < 0 || e->piston_row_ >= e->grid_.shape().nz || e->last_event_body_ < -1 ||
       e->last_event_body_ > scene.n)
     throw CheckpointError("engine state: index out of range");
+  e->sync_all();  // the cells' mirrors of the disk states are derived data
   try {
     e->validate();
   } catch (const EngineError& err) {

@@ -8,14 +8,14 @@ void EventQueue::reset(int slots) {
   heap_.resize(slots);
   where_.resize(slots);
   for (int s = 0; s < slots; ++s) {
-    heap_[s] = {std::numeric_limits<double>::infinity(), s};
+    heap_[s] = {key_from_time(std::numeric_limits<double>::infinity()), s};
     where_[s] = s;
   }
 }
 
 void EventQueue::update(int slot, double time) {
   const int pos = where_[slot];
-  const Entry e{time, slot};
+  const Entry e{key_from_time(time), slot};
   if (less(e, heap_[pos])) sift_up(pos, e);
   else sift_down(pos, e);
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace vp {
@@ -16,8 +17,8 @@ class EventQueue {
   void reset(int slots);
   void update(int slot, double time);  // set the slot's key and restore heap order
   int top() const { return heap_[0].slot; }
-  double top_time() const { return heap_[0].time; }
-  double time_of(int slot) const { return heap_[where_[slot]].time; }
+  double top_time() const { return time_from_key(heap_[0].key); }
+  double time_of(int slot) const { return time_from_key(heap_[where_[slot]].key); }
   int size() const { return static_cast<int>(heap_.size()); }
   bool check() const;
   // check(), with every index bounds-checked first (state read from a file).
@@ -34,13 +35,28 @@ class EventQueue {
   }
   std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }  // heap property and index consistency, for tests
 
-  struct Entry {
+  // The time as an unsigned integer with the same order (sign bit flipped for positives, all
+  // bits for negatives; -0 and +0 both map next to each other, NaN never occurs): the heap's
+  // comparisons become integer compares, cheaper than floating-point ones with their
+  // unordered cases, and easy to combine without branches.
+  static std::uint64_t key_from_time(double time) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &time, sizeof bits);
+    return bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
+  }
+  static double time_from_key(std::uint64_t key) {
+    const std::uint64_t bits = key >> 63 ? key & ~(std::uint64_t{1} << 63) : ~key;
     double time;
-    int slot;
+    std::memcpy(&time, &bits, sizeof time);
+    return time;
+  }
+  struct Entry {
+    std::uint64_t key;  // key_from_time(time)
+    std::int32_t slot;
   };
   // Earlier time first, ties to the lower slot; evaluated without branches (see sift_down).
   static bool less(const Entry& a, const Entry& b) {
-    return (a.time < b.time) | ((a.time == b.time) & (a.slot < b.slot));
+    return (a.key < b.key) | ((a.key == b.key) & (a.slot < b.slot));
   }
 
  private:

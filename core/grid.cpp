@@ -4,11 +4,34 @@
 
 namespace vp {
 
-void Grid::build(const GridShape& shape, int disks) {
+void Grid::build(const GridShape& shape, int disks, bool mirrored) {
   shape_ = shape;
+  mirrored_ = mirrored;
   members_.assign(cells(), {});
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
+  mirror_.assign(mirrored ? cells() : 0, {});
+}
+
+void Grid::reset_mirror() {
+  mirror_.assign(mirrored_ ? members_.size() : 0, {});
+  for (std::size_t c = 0; c < mirror_.size(); ++c) {
+    Mirror& m = mirror_[c];
+    m.stride = (members_[c].size() + 3) / 4 * 4;
+    m.data.assign(5 * m.stride, 0.0);
+  }
+}
+
+// Room for one more member: twice the lanes, rounded to whole vectors of 4.
+void Grid::grow_mirror(int cell) {
+  Mirror& m = mirror_[cell];
+  const std::size_t stride = std::max<std::size_t>(4, (2 * members_[cell].size() + 3) / 4 * 4);
+  std::vector<double> data(5 * stride, 0.0);
+  for (int a = 0; a < 5; ++a)
+    std::copy(m.data.begin() + a * m.stride, m.data.begin() + a * m.stride + members_[cell].size(),
+              data.begin() + a * stride);
+  m.data.swap(data);
+  m.stride = stride;
 }
 
 int Grid::column_of(double x) const {
@@ -23,17 +46,24 @@ int Grid::row_of(double z) const {
 }
 
 void Grid::insert(int disk, int cell) {
+  if (mirrored_ && members_[cell].size() + 1 > mirror_[cell].stride) grow_mirror(cell);
   cell_of_[disk] = cell;
   slot_in_cell_[disk] = static_cast<int>(members_[cell].size());
   members_[cell].push_back(disk);
 }
 
 void Grid::remove(int disk) {
-  auto& list = members_[cell_of_[disk]];
+  const int cell = cell_of_[disk];
+  auto& list = members_[cell];
   const int slot = slot_in_cell_[disk];
   const int last = list.back();
   list[slot] = last;
   slot_in_cell_[last] = slot;
+  if (mirrored_) {
+    Mirror& m = mirror_[cell];
+    const std::size_t from = list.size() - 1;
+    for (int a = 0; a < 5; ++a) m.data[a * m.stride + slot] = m.data[a * m.stride + from];
+  }
   list.pop_back();
 }
 

@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/pair_scan.hpp"
+
 namespace vp {
 
 struct GridShape {
@@ -22,7 +24,10 @@ struct GridShape {
 
 class Grid {
  public:
-  void build(const GridShape& shape, int disks);
+  // `mirrored`: keep each cell's member states as arrays (see set_state), worth it for cells of
+  // many disks (full-width rows); small 2D cells are cheaper without.
+  void build(const GridShape& shape, int disks, bool mirrored);
+  bool mirrored() const { return mirrored_; }
   const GridShape& shape() const { return shape_; }
   int cells() const { return shape_.nx * shape_.nz; }
   int column_of(double x) const;
@@ -39,7 +44,28 @@ class Grid {
   }
   void insert(int disk, int cell);
   void move(int disk, int cell);
+  // The mirror of a disk's state in its cell's arrays; the engine calls it whenever the state
+  // changes (the mirror is derived data: not serialized, rebuilt after a restore).
+  void set_state(int disk, double x, double z, double vx, double vz, double t) {
+    if (!mirrored_) return;
+    Mirror& m = mirror_[cell_of_[disk]];
+    const std::size_t k = static_cast<std::size_t>(slot_in_cell_[disk]), s = m.stride;
+    double* d = m.data.data();
+    d[k] = x;
+    d[s + k] = z;
+    d[2 * s + k] = vx;
+    d[3 * s + k] = vz;
+    d[4 * s + k] = t;
+  }
+  // The members' mirrored states: arrays of stride >= count rounded up to 4 (PartnerStates).
+  PartnerStates states(int cell) const {
+    const Mirror& m = mirror_[cell];
+    const double* d = m.data.data();
+    const std::size_t s = m.stride;
+    return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
+  }
   int cell_of(int disk) const { return cell_of_[disk]; }
+  int slot_of(int disk) const { return slot_in_cell_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
   // Shape and membership consistent for `disks` disks in a box of width `width` (checks
   // every index before using it: for state read from a file).
@@ -76,16 +102,30 @@ class Grid {
     a.io(members_);
     a.io(cell_of_);
     a.io(slot_in_cell_);
+    if constexpr (Archive::reading) {
+      mirrored_ = shape_.nx == 1;  // as Engine::build_grid chooses
+      reset_mirror();
+    }
   }
   std::size_t memory_bytes() const {
     std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
     for (const auto& m : members_) b += m.capacity() * sizeof(int);
+    b += mirror_.capacity() * sizeof(Mirror);
+    for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double);
     return b;
   }
 
  private:
+  struct Mirror {
+    std::vector<double> data;  // 5 arrays of `stride`
+    std::size_t stride = 0;
+  };
+  void reset_mirror();  // sized for the members; states to be set again by the engine
+  void grow_mirror(int cell);
   GridShape shape_;
+  bool mirrored_ = false;
   std::vector<std::vector<int>> members_;
+  std::vector<Mirror> mirror_;
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
   void remove(int disk);

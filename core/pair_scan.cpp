@@ -8,39 +8,52 @@ namespace vp {
 
 namespace {
 
-// The count rounded up to whole vectors (PartnerBatch::kLanes): the lanes past the count hold
-// harmless values (PartnerBatch::pad) and their results are ignored. Without this, small
-// batches spend most of their time in the compiler's scalar remainder loop.
-[[gnu::always_inline]] inline int padded_count(const PartnerBatch& b) {
-  return (b.count + PartnerBatch::kLanes - 1) / PartnerBatch::kLanes * PartnerBatch::kLanes;
+// The count rounded up to whole vectors: without this, small cells spend most of their time in
+// the compiler's scalar remainder loop.
+[[gnu::always_inline]] inline int padded_count(const PartnerStates& p) {
+  return (p.count + PartnerStates::kLanes - 1) / PartnerStates::kLanes * PartnerStates::kLanes;
 }
 
+// kBit[k] = 1 << k: a table, so the mask is an OR of loaded values, which vectorises (a shift
+// by the lane index does not).
+struct BitTable {
+  std::uint64_t bit[64];
+  constexpr BitTable() : bit() {
+    for (int k = 0; k < 64; ++k) bit[k] = std::uint64_t{1} << k;
+  }
+};
+constexpr BitTable kBits;
+constexpr const std::uint64_t* kBit = kBits.bit;
+
 // Partner k moved to `now` (Engine::disk_at's arithmetic).
-[[gnu::always_inline]] inline void partner_now(const ScanOrigin& o, const PartnerBatch& b, int k, double& x, double& z,
-                                               double& vx, double& vz) {
-  const double dt = o.now - b.t[k];
-  x = b.x[k] + b.vx[k] * dt;
-  z = b.z[k] + b.vz[k] * dt - 0.5 * o.gravity * dt * dt;
-  vx = b.vx[k];
-  vz = b.vz[k] - o.gravity * dt;
+[[gnu::always_inline]] inline void partner_now(const ScanOrigin& o, const PartnerStates& p, int k, double& x,
+                                               double& z, double& vx, double& vz) {
+  const double dt = o.now - p.t[k];
+  x = p.x[k] + p.vx[k] * dt;
+  z = p.z[k] + p.vz[k] * dt - 0.5 * o.gravity * dt * dt;
+  vx = p.vx[k];
+  vz = p.vz[k] - o.gravity * dt;
 }
 
 // disk_disk_time's two rejections (receding: b >= 0; missing: disc <= 0 unless overlapped),
 // with its operations.
-[[gnu::always_inline]] inline void pair_body(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
-  const int n = padded_count(b);
+[[gnu::always_inline]] inline std::uint64_t pair_body(const ScanOrigin& o, const PartnerStates& p,
+                                                      const double* shift_x, const double* shift_z) {
+  const int n = padded_count(p);
+  std::uint64_t mask = 0;
   const double d = o.diameter;
   for (int k = 0; k < n; ++k) {
     double x, z, vx, vz;
-    partner_now(o, b, k, x, z, vx, vz);
-    const double dx = x + b.sx[k] - o.x, dz = z + b.sz[k] - o.z, dvx = vx - o.vx, dvz = vz - o.vz;
+    partner_now(o, p, k, x, z, vx, vz);
+    const double dx = x + shift_x[k] - o.x, dz = z + shift_z[k] - o.z, dvx = vx - o.vx, dvz = vz - o.vz;
     const double ahead = dx * dvx + dz * dvz;
     const double v2 = dvx * dvx + dvz * dvz;
     const double excess = dx * dx + dz * dz - d * d;
     const double cross = dx * dvz - dz * dvx;
     const double disc = v2 * d * d - cross * cross;
-    out[k] = (ahead < 0 && (excess <= 0 || disc > 0)) ? 1 : 0;
+    mask |= (ahead < 0 && (excess <= 0 || disc > 0)) ? kBit[k] : 0;
   }
+  return mask;
 }
 
 // The first step of disk_disk_time_periodic_x, the one that rejects nearly every partner:
@@ -48,13 +61,15 @@ namespace {
 // where it certainly returns kNever (no relative motion; or steep motion whose nearest image
 // line passes d or more away, or lies behind). The same operations as the solver, so the
 // filter never drops a contact the solver would find.
-[[gnu::always_inline]] inline void periodic_body(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
-  const int n = padded_count(b);
+[[gnu::always_inline]] inline std::uint64_t periodic_body(const ScanOrigin& o, const PartnerStates& p,
+                                                          double shift_z) {
+  const int n = padded_count(p);
+  std::uint64_t mask = 0;
   const double d = o.diameter, period = o.period;
   for (int k = 0; k < n; ++k) {
     double x, z, vx, vz;
-    partner_now(o, b, k, x, z, vx, vz);
-    const double dx = x - o.x, dz = z + b.sz[k] - o.z, ux = vx - o.vx, uz = vz - o.vz;
+    partner_now(o, p, k, x, z, vx, vz);
+    const double dx = x - o.x, dz = z + shift_z - o.z, ux = vx - o.vx, uz = vz - o.vz;
     const double speed2 = ux * ux + uz * uz;
     const double cross0 = dx * uz - dz * ux;
     const double d2v2 = d * d * speed2;
@@ -65,20 +80,26 @@ namespace {
     const double cross = cross0 + image * period * uz;
     const double ahead = (dx + image * period) * ux + dz * uz;  // disk_disk_time's b for that image
     const bool miss = speed2 == 0 || (steep && (!near || cross * cross >= d2v2 || ahead >= 0));
-    out[k] = miss ? 0 : 1;
+    mask |= miss ? 0 : kBit[k];
   }
+  return mask;
 }
 
-void pair_generic(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) { pair_body(o, b, out); }
-void periodic_generic(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) { periodic_body(o, b, out); }
+std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const double* sx, const double* sz) {
+  return pair_body(o, p, sx, sz);
+}
+std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, double sz) {
+  return periodic_body(o, p, sz);
+}
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define VP_HAVE_AVX2_BUILD 1
-[[gnu::target("avx2")]] void pair_avx2(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
-  pair_body(o, b, out);
+[[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
+                                                 const double* sz) {
+  return pair_body(o, p, sx, sz);
 }
-[[gnu::target("avx2")]] void periodic_avx2(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
-  periodic_body(o, b, out);
+[[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p, double sz) {
+  return periodic_body(o, p, sz);
 }
 bool cpu_has_avx2() {
   __builtin_cpu_init();
@@ -96,18 +117,19 @@ bool use_avx2() { return have_avx2 && !force_generic.load(std::memory_order_rela
 
 }  // namespace
 
-void pair_candidates(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
+std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x,
+                              const double* shift_z) {
 #if VP_HAVE_AVX2_BUILD
-  if (use_avx2()) return pair_avx2(o, b, out);
+  if (use_avx2()) return pair_avx2(o, p, shift_x, shift_z);
 #endif
-  pair_generic(o, b, out);
+  return pair_generic(o, p, shift_x, shift_z);
 }
 
-void periodic_x_candidates(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out) {
+std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z) {
 #if VP_HAVE_AVX2_BUILD
-  if (use_avx2()) return periodic_avx2(o, b, out);
+  if (use_avx2()) return periodic_avx2(o, p, shift_z);
 #endif
-  periodic_generic(o, b, out);
+  return periodic_generic(o, p, shift_z);
 }
 
 const char* pair_scan_isa() { return use_avx2() ? "avx2" : "generic"; }

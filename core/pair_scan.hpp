@@ -14,20 +14,17 @@
 
 namespace vp {
 
-// Partners' states (each at its own clock t), structure-of-arrays, `count` entries.
-struct PartnerBatch {
-  static constexpr int kCapacity = 64;
-  static constexpr int kLanes = 4;  // the filters work in whole groups of this many partners
-  double x[kCapacity], z[kCapacity], vx[kCapacity], vz[kCapacity], t[kCapacity];
-  double sx[kCapacity], sz[kCapacity];  // image shift of each partner (periodic wraps)
-  int count = 0;
-  // Fills the lanes from count up to the next multiple of kLanes with a copy of lane 0
-  // (call before a filter; count stays).
-  void pad() {
-    for (int k = count; k % kLanes; ++k) {
-      x[k] = x[0], z[k] = z[0], vx[k] = vx[0], vz[k] = vz[0], t[k] = t[0], sx[k] = sx[0], sz[k] = sz[0];
-    }
-  }
+// Partners' states (each at its own clock t), structure-of-arrays, `count` entries. The
+// arrays must be readable up to `count` rounded up to a multiple of kLanes, with finite values
+// there (their results are ignored): the filters work in whole vectors.
+struct PartnerStates {
+  static constexpr int kLanes = 4;
+  const double* x;
+  const double* z;
+  const double* vx;
+  const double* vz;
+  const double* t;
+  int count;
 };
 
 // The disk being predicted, at `now`.
@@ -39,13 +36,14 @@ struct ScanOrigin {
   double period;            // x period for the periodic-image solver
 };
 
-// out[k] = 0 where disk_disk_time(partner k at `now`, shifted by its (sx, sz)) is certainly
-// kNever (receding, or passing more than d away), 1 where the scalar solver must decide.
-void pair_candidates(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out);
-// out[k] = 0 where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever
-// (nearly every partner: steep relative motion whose nearest image is missed or behind), 1
-// where the scalar solver must decide. Never 0 for a partner the solver would hit.
-void periodic_x_candidates(const ScanOrigin& o, const PartnerBatch& b, std::uint64_t* out);
+// Bit k (count <= 64) clear where disk_disk_time(partner k at `now`, shifted by (shift_x[k],
+// shift_z[k])) is certainly kNever (receding, or passing more than d away), set where the
+// scalar solver must decide. Bits past the count are garbage: mask them.
+std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x, const double* shift_z);
+// Bit k clear where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever
+// (nearly every partner: steep relative motion whose nearest image is missed or behind), set
+// where the scalar solver must decide; never clear for a partner the solver would hit.
+std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z);
 
 // Which build runs ("avx2" or "generic"), for benchmarks and tests.
 const char* pair_scan_isa();

@@ -17,12 +17,24 @@ using namespace vp;
 namespace {
 
 struct Partner {
-  double x, z, vx, vz, t, sx, sz;
+  double x, z, vx, vz, t;
+};
+
+// A cell's structure-of-arrays, padded to whole vectors with zeros (as the grid keeps them).
+struct Cell {
+  std::vector<double> x, z, vx, vz, t;
+  explicit Cell(const std::vector<Partner>& ps) {
+    const std::size_t n = (ps.size() + 3) / 4 * 4;
+    for (auto* a : {&x, &z, &vx, &vz, &t}) a->assign(n, 0.0);
+    for (std::size_t k = 0; k < ps.size(); ++k)
+      x[k] = ps[k].x, z[k] = ps[k].z, vx[k] = ps[k].vx, vz[k] = ps[k].vz, t[k] = ps[k].t;
+  }
+  PartnerStates states(int count) const { return {x.data(), z.data(), vx.data(), vz.data(), t.data(), count}; }
 };
 
 // One random partner around the origin disk, with the awkward cases mixed in: nearly
 // horizontal or vertical relative motion, tiny speeds, touching and overlapped pairs.
-Partner random_partner(Rng& rng, const ScanOrigin& o, double width) {
+Partner random_partner(Rng& rng, const ScanOrigin& o, double width, double sx, double sz) {
   Partner p;
   const double kind = rng.uniform();
   p.t = o.now - 3 * rng.uniform();
@@ -40,30 +52,19 @@ Partner random_partner(Rng& rng, const ScanOrigin& o, double width) {
     oz = r * std::sin(a);
   }
   const double dt = o.now - p.t;
-  p.sx = (kind > 0.5 && kind < 0.7) ? (rng.uniform() < 0.5 ? -width : width) : 0;
-  p.sz = (kind > 0.6 && kind < 0.8) ? (rng.uniform() < 0.5 ? -40.0 : 40.0) : 0;
-  p.x = o.x + ox - p.sx - p.vx * dt;
-  p.z = o.z + oz - p.sz - p.vz * dt + 0.5 * o.gravity * dt * dt;
+  p.x = o.x + ox - sx - p.vx * dt;
+  p.z = o.z + oz - sz - p.vz * dt + 0.5 * o.gravity * dt * dt;
   return p;
 }
 
 // Engine::disk_at's arithmetic, then the scalar solver, as Engine::scan_cells calls it.
-double scalar_time(const ScanOrigin& o, const Partner& p, bool periodic_x) {
+double scalar_time(const ScanOrigin& o, const Partner& p, double sx, double sz, bool periodic_x) {
   const double dt = o.now - p.t;
   const double x = p.x + p.vx * dt;
   const double z = p.z + p.vz * dt - 0.5 * o.gravity * dt * dt;
   const double vz = p.vz - o.gravity * dt;
-  if (periodic_x) return disk_disk_time_periodic_x(x - o.x, z + p.sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter, o.period);
-  return disk_disk_time(x + p.sx - o.x, z + p.sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter);
-}
-
-void fill(PartnerBatch& b, const std::vector<Partner>& ps) {
-  b.count = static_cast<int>(ps.size());
-  for (int k = 0; k < b.count; ++k) {
-    b.x[k] = ps[k].x, b.z[k] = ps[k].z, b.vx[k] = ps[k].vx, b.vz[k] = ps[k].vz, b.t[k] = ps[k].t;
-    b.sx[k] = ps[k].sx, b.sz[k] = ps[k].sz;
-  }
-  b.pad();
+  if (periodic_x) return disk_disk_time_periodic_x(x - o.x, z + sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter, o.period);
+  return disk_disk_time(x + sx - o.x, z + sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter);
 }
 
 }  // namespace
@@ -75,28 +76,35 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
     const double width = 3 + 100 * rng.uniform();
     const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
                        10 * rng.uniform(), round % 3 ? 1.0 : 0.0, 1.0, width};
-    std::vector<Partner> ps(1 + static_cast<int>(rng.uniform() * (PartnerBatch::kCapacity - 1)));
-    for (auto& p : ps) p = random_partner(rng, o, width);
-    PartnerBatch b;
-    fill(b, ps);
+    // the cell's image shift (periodic wraps), as the engine passes it
+    const double kind = rng.uniform();
+    const double sx = kind < 0.3 ? (rng.uniform() < 0.5 ? -width : width) : 0;
+    const double sz = kind > 0.6 ? (rng.uniform() < 0.5 ? -40.0 : 40.0) : 0;
+    std::vector<Partner> ps(1 + static_cast<int>(rng.uniform() * 63));
+    for (auto& p : ps) p = random_partner(rng, o, width, sx, sz);
+    const Cell cell(ps);
+    const PartnerStates states = cell.states(static_cast<int>(ps.size()));
+    const std::vector<double> shift_x(cell.x.size(), sx), shift_z(cell.x.size(), sz);
     for (bool periodic_x : {false, true}) {
-      std::uint64_t flags[2][PartnerBatch::kCapacity];
+      std::uint64_t masks[2];
       for (int build = 0; build < 2; ++build) {
         pair_scan_force_generic(build == 1);
-        if (periodic_x) periodic_x_candidates(o, b, flags[build]);
-        else pair_candidates(o, b, flags[build]);
+        masks[build] = periodic_x ? periodic_x_candidates(o, states, sz)
+                                  : pair_candidates(o, states, shift_x.data(), shift_z.data());
+        if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
       }
       pair_scan_force_generic(false);
-      for (int k = 0; k < b.count; ++k) {
+      REQUIRE(masks[0] == masks[1]);  // both builds agree
+      for (int k = 0; k < states.count; ++k) {
         INFO("round " << round << " partner " << k << " periodic " << periodic_x);
-        REQUIRE(flags[0][k] == flags[1][k]);  // both builds agree
-        const double t = scalar_time(o, ps[k], periodic_x);
+        const bool kept_k = (masks[0] >> k) & 1;
+        const double t = scalar_time(o, ps[k], periodic_x ? 0 : sx, sz, periodic_x);
         ++total;
         if (t < kNever) {
           ++hits;
-          REQUIRE(flags[0][k] == 1);
+          REQUIRE(kept_k);
         }
-        kept += flags[0][k] == 1;
+        kept += kept_k;
       }
     }
   }
