@@ -37,7 +37,9 @@ void EventQueue::sift_up(int pos, Entry e) {
 static inline int least_of_four(const EventQueue::Entry* h, int first) {
   const int a = first + EventQueue::less(h[first + 1], h[first]);
   const int b = first + 2 + EventQueue::less(h[first + 3], h[first + 2]);
-  return EventQueue::less(h[b], h[a]) ? b : a;
+  // a + (b - a) * take_b, not `take_b ? b : a`: the compiler turns that into a branch.
+  const int take_b = EventQueue::less(h[b], h[a]);
+  return a + (b - a) * take_b;
 }
 
 void EventQueue::sift_down(int pos, Entry e) {

@@ -4,6 +4,13 @@
 
 namespace vp {
 
+namespace {
+std::size_t round_to_lanes(std::size_t n) {
+  constexpr std::size_t lanes = PartnerStates::kLanes;
+  return (n + lanes - 1) / lanes * lanes;
+}
+}  // namespace
+
 void Grid::build(const GridShape& shape, int disks, bool mirrored) {
   shape_ = shape;
   mirrored_ = mirrored;
@@ -17,15 +24,15 @@ void Grid::reset_mirror() {
   mirror_.assign(mirrored_ ? members_.size() : 0, {});
   for (std::size_t c = 0; c < mirror_.size(); ++c) {
     Mirror& m = mirror_[c];
-    m.stride = (members_[c].size() + 3) / 4 * 4;
+    m.stride = round_to_lanes(members_[c].size());
     m.data.assign(5 * m.stride, 0.0);
   }
 }
 
-// Room for one more member: twice the lanes, rounded to whole vectors of 4.
+// Room for one more member: twice the lanes, in whole vectors.
 void Grid::grow_mirror(int cell) {
   Mirror& m = mirror_[cell];
-  const std::size_t stride = std::max<std::size_t>(4, (2 * members_[cell].size() + 3) / 4 * 4);
+  const std::size_t stride = std::max(round_to_lanes(1), round_to_lanes(2 * members_[cell].size()));
   std::vector<double> data(5 * stride, 0.0);
   for (int a = 0; a < 5; ++a)
     std::copy(m.data.begin() + a * m.stride, m.data.begin() + a * m.stride + members_[cell].size(),

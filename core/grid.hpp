@@ -57,7 +57,7 @@ class Grid {
     d[3 * s + k] = vz;
     d[4 * s + k] = t;
   }
-  // The members' mirrored states: arrays of stride >= count rounded up to 4 (PartnerStates).
+  // The members' mirrored states: arrays of stride >= count rounded up to whole vectors.
   PartnerStates states(int cell) const {
     const Mirror& m = mirror_[cell];
     const double* d = m.data.data();

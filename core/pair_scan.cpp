@@ -92,8 +92,13 @@ std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, doub
   return periodic_body(o, p, sz);
 }
 
+// Builds of the same loops for wider vectors, chosen once by what the CPU has. (An AVX-512
+// build measured 8% slower than AVX2 on the development machine's Xeon: rows of 8 to 24
+// partners fill few 8-lane vectors.)
+enum class Isa { generic, avx2 };
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define VP_HAVE_AVX2_BUILD 1
+#define VP_HAVE_X86_BUILDS 1
 [[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
                                                  const double* sz) {
   return pair_body(o, p, sx, sz);
@@ -101,38 +106,53 @@ std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, doub
 [[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p, double sz) {
   return periodic_body(o, p, sz);
 }
-bool cpu_has_avx2() {
+Isa best_isa() {
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
+  if (__builtin_cpu_supports("avx2")) return Isa::avx2;
+  return Isa::generic;
 }
 #else
-#define VP_HAVE_AVX2_BUILD 0
-bool cpu_has_avx2() { return false; }
+#define VP_HAVE_X86_BUILDS 0
+Isa best_isa() { return Isa::generic; }
 #endif
 
-std::atomic<bool> force_generic{false};
-const bool have_avx2 = cpu_has_avx2();
+const Isa available = best_isa();
+std::atomic<int> forced{-1};  // tests: a build to use instead (-1: the best available)
 
-bool use_avx2() { return have_avx2 && !force_generic.load(std::memory_order_relaxed); }
+Isa isa() {
+  const int f = forced.load(std::memory_order_relaxed);
+  return f < 0 ? available : static_cast<Isa>(f);
+}
 
 }  // namespace
 
 std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x,
                               const double* shift_z) {
-#if VP_HAVE_AVX2_BUILD
-  if (use_avx2()) return pair_avx2(o, p, shift_x, shift_z);
+  switch (isa()) {
+#if VP_HAVE_X86_BUILDS
+    case Isa::avx2: return pair_avx2(o, p, shift_x, shift_z);
 #endif
-  return pair_generic(o, p, shift_x, shift_z);
+    default: return pair_generic(o, p, shift_x, shift_z);
+  }
 }
 
 std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z) {
-#if VP_HAVE_AVX2_BUILD
-  if (use_avx2()) return periodic_avx2(o, p, shift_z);
+  switch (isa()) {
+#if VP_HAVE_X86_BUILDS
+    case Isa::avx2: return periodic_avx2(o, p, shift_z);
 #endif
-  return periodic_generic(o, p, shift_z);
+    default: return periodic_generic(o, p, shift_z);
+  }
 }
 
-const char* pair_scan_isa() { return use_avx2() ? "avx2" : "generic"; }
-void pair_scan_force_generic(bool generic) { force_generic = generic; }
+const char* pair_scan_isa() {
+  switch (isa()) {
+    case Isa::avx2: return "avx2";
+    default: return "generic";
+  }
+}
+
+int pair_scan_builds() { return static_cast<int>(available) + 1; }
+void pair_scan_force_build(int build) { forced = build < 0 || build > static_cast<int>(available) ? -1 : build; }
 
 }  // namespace vp

@@ -18,7 +18,7 @@ namespace vp {
 // arrays must be readable up to `count` rounded up to a multiple of kLanes, with finite values
 // there (their results are ignored): the filters work in whole vectors.
 struct PartnerStates {
-  static constexpr int kLanes = 4;
+  static constexpr int kLanes = 4;  // an AVX2 vector of doubles
   const double* x;
   const double* z;
   const double* vx;
@@ -47,7 +47,9 @@ std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p,
 
 // Which build runs ("avx2" or "generic"), for benchmarks and tests.
 const char* pair_scan_isa();
-// For tests: force the generic build (false: choose by CPU again).
-void pair_scan_force_generic(bool generic);
+// For tests: builds this CPU can run (0 generic, 1 avx2: 1 or 2 of them), and forcing one
+// (-1: the best again).
+int pair_scan_builds();
+void pair_scan_force_build(int build);
 
 }  // namespace vp

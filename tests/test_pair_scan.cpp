@@ -1,7 +1,7 @@
 // The batch filters of core/pair_scan.hpp against the scalar solvers they stand in front of:
 // a filter may keep a partner that misses (the scalar solver then says kNever), but it must
-// never drop one the scalar solver would hit. Both builds (AVX2 where the CPU has it, and the
-// generic one) must agree lane for lane.
+// never drop one the scalar solver would hit. Every build the CPU can run (generic, AVX2) must
+// agree lane for lane.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -24,7 +24,7 @@ struct Partner {
 struct Cell {
   std::vector<double> x, z, vx, vz, t;
   explicit Cell(const std::vector<Partner>& ps) {
-    const std::size_t n = (ps.size() + 3) / 4 * 4;
+    const std::size_t n = (ps.size() + PartnerStates::kLanes - 1) / PartnerStates::kLanes * PartnerStates::kLanes;
     for (auto* a : {&x, &z, &vx, &vz, &t}) a->assign(n, 0.0);
     for (std::size_t k = 0; k < ps.size(); ++k)
       x[k] = ps[k].x, z[k] = ps[k].z, vx[k] = ps[k].vx, vz[k] = ps[k].vz, t[k] = ps[k].t;
@@ -87,14 +87,14 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
     const std::vector<double> shift_x(cell.x.size(), sx), shift_z(cell.x.size(), sz);
     for (bool periodic_x : {false, true}) {
       std::uint64_t masks[2];
-      for (int build = 0; build < 2; ++build) {
-        pair_scan_force_generic(build == 1);
+      for (int build = 0; build < pair_scan_builds(); ++build) {
+        pair_scan_force_build(build);
         masks[build] = periodic_x ? periodic_x_candidates(o, states, sz)
                                   : pair_candidates(o, states, shift_x.data(), shift_z.data());
         if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
+        REQUIRE(masks[build] == masks[0]);  // every build agrees with the generic one
       }
-      pair_scan_force_generic(false);
-      REQUIRE(masks[0] == masks[1]);  // both builds agree
+      pair_scan_force_build(-1);
       for (int k = 0; k < states.count; ++k) {
         INFO("round " << round << " partner " << k << " periodic " << periodic_x);
         const bool kept_k = (masks[0] >> k) & 1;
@@ -108,7 +108,7 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
       }
     }
   }
-  INFO("build " << pair_scan_isa());
+  INFO("best build " << pair_scan_isa() << ", " << pair_scan_builds() << " builds compared");
   CHECK(hits > 20000);      // the cases exercise real contacts
   CHECK(kept < total / 2);  // and the filters do drop most partners
 }
