@@ -175,13 +175,24 @@ void Engine::build_grid() {
     double seen = 0;  // sum over disks of the number density in their bin
     for (double c : counts) seen += c * c / (w * piston_.z / kBins);
     const double per_disk = scene_.n / std::max(seen, 1e-300);  // area per disk, as seen by the disks
-    // One full-width row of kDisksPerCell disks if the width allows; otherwise a 3x3
-    // neighbourhood of cells holding as many disks in all as three such rows.
+    // Full-width rows if the width allows or if the gas is so dilute that a disk flies across
+    // more than half the width between collisions (mean free path ~ area per disk / 2d): then
+    // 2D cells pay many x-crossings per collision (22 at W = 210 d, 35 d columns, 0.20 M
+    // collisions/s) while a row needs none (0.44 M/s). Rows hold kDisksPerCell disks at
+    // W = 70 d and more in wider systems, (W/70)^(2/3) as many: measured best at W = 210 and
+    // near best at 700. Otherwise (dense and wide) a 3x3 neighbourhood of 2D cells holding as
+    // many disks in all as three rows.
     double area = kDisksPerCell * per_disk;
     double row = std::sqrt(area / kCellAspect);
-    if (tuning_.column_target <= 0 && w < 1.5 * kCellAspect * row) {
+    const double free_path = per_disk / (2 * d);
+    if (tuning_.column_target <= 0 && (w < 1.5 * kCellAspect * row || w <= 2 * free_path)) {
       shape.nx = 1;
-      row = area / w;
+      row = area * std::max(1.0, std::pow(w / (70 * d), 2.0 / 3.0)) / w;
+    } else if (tuning_.column_target <= 0 && 2 * kCellAspect * std::sqrt(area / 3 / kCellAspect) < free_path) {
+      // Wide and dilute: cells of twice kDisksPerCell disks, 1.5 times wider than tall, cut
+      // the x-crossings (at W = 7000 d: 140 x 95 d cells 0.110 M collisions/s, 34 x 68 d 0.098).
+      row = std::sqrt(2 * area / 1.5);
+      shape.nx = std::max(3, static_cast<int>(w / (1.5 * row)));
     } else {
       area /= 3;
       row = std::sqrt(area / kCellAspect);
