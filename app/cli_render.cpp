@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "app/failure.hpp"
 #include "core/atomic_file.hpp"
 #include "core/engine.hpp"
 #include "core/scene.hpp"
@@ -157,18 +158,8 @@ int do_render(const RenderArgs& args) {
   render::MovieResult result;
   try {
     result = render::render_movie(scenes, o);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 2;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 2;
-  } catch (const EngineError& e) {
-    std::fprintf(stderr, "%svibropiston: engine error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 3;
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "%svibropiston: render error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 4;
+  } catch (...) {
+    return report_failure(progress_shown);
   }
   if (!args.quiet) std::fprintf(stderr, "\r%80s\r", "");
   std::cout << "render: " << result.frames << " frames (" << scenes.size() << " panel" << (scenes.size() > 1 ? "s" : "")

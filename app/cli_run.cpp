@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "app/cli.hpp"
+#include "app/failure.hpp"
 #include "app/signals.hpp"
 #include "core/atomic_file.hpp"
 #include "core/checkpoint.hpp"
@@ -151,18 +152,8 @@ int do_run(const RunArgs& args) {
                    nl, name, 100 * e.fraction, out_dir.c_str(), out_dir.c_str());
     }
     return 128 + e.signal;
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 2;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 2;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "%svibropiston: error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 2;
-  } catch (const EngineError& e) {
-    std::fprintf(stderr, "%svibropiston: engine error: %s\n", progress_shown ? "\n" : "", e.what());
-    return 3;
+  } catch (...) {
+    return report_failure(progress_shown);
   }
   if (!args.quiet) std::fprintf(stderr, "\r%60s\r", "");
   std::cout << out.table << std::flush;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "app/failure.hpp"
 #include "app/signals.hpp"
 #include "core/atomic_file.hpp"
 #include "core/engine.hpp"
@@ -118,15 +119,8 @@ int do_sweep(const SweepArgs& args) {
     std::fprintf(stderr, "\nvibropiston: interrupted by %s: the point in flight checkpointed; rerun the same command to "
                          "continue\n", e.signal == SIGTERM ? "SIGTERM" : "SIGINT");
     return 128 + e.signal;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
-    return 2;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "\nvibropiston: error: %s\n", e.what());
-    return 2;
-  } catch (const EngineError& e) {
-    std::fprintf(stderr, "\nvibropiston: engine error: %s\n", e.what());
-    return 3;
+  } catch (...) {
+    return report_failure(true);
   }
   if (!args.quiet) std::fprintf(stderr, "\r%130s\r", "");
   std::cout << "sweep " << plan.name << " (" << args.profile << "): " << r.points << " points in shard "

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/cli.hpp"
+#include "app/failure.hpp"
 #include "app/viewer_script.hpp"
 #include "core/atomic_file.hpp"
 #include "core/engine.hpp"
@@ -478,18 +479,8 @@ int do_view(const ViewArgs& args) {
     }
     if (st.recording) st.recording->finish();
     std::cout << "view: " << frame << " frames\n";
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-    code = 2;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-    code = 2;
-  } catch (const EngineError& e) {
-    std::fprintf(stderr, "vibropiston: engine error: %s\n", e.what());
-    code = 3;
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "vibropiston: render error: %s\n", e.what());
-    code = 4;
+  } catch (...) {
+    code = report_failure(false);
   }
   SDL_DestroyRenderer(sdl);
   SDL_DestroyWindow(window);

@@ -1,0 +1,41 @@
+#include "app/failure.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "core/archive.hpp"
+#include "core/atomic_file.hpp"
+#include "core/engine.hpp"
+#include "core/scene.hpp"
+#ifdef VIBROPISTON_HAVE_RENDER
+#include "render/gl.hpp"
+#endif
+
+namespace vp::cli {
+
+namespace {
+int say(bool progress_shown, const char* kind, const std::exception& e, int code) {
+  std::fprintf(stderr, "%svibropiston: %s: %s\n", progress_shown ? "\n" : "", kind, e.what());
+  return code;
+}
+}  // namespace
+
+int report_failure(bool progress_shown) {
+  try {
+    throw;
+  } catch (const CheckpointError& e) {
+    return say(progress_shown, "error", e, 2);
+  } catch (const InputError& e) {
+    return say(progress_shown, "error", e, 2);
+  } catch (const OutputError& e) {
+    return say(progress_shown, "error", e, 2);
+  } catch (const EngineError& e) {
+    return say(progress_shown, "engine error", e, 3);
+#ifdef VIBROPISTON_HAVE_RENDER
+  } catch (const render::RenderError& e) {
+    return say(progress_shown, "render error", e, 4);
+#endif
+  }
+}
+
+}  // namespace vp::cli
