@@ -26,6 +26,18 @@ std::string name_lines(const std::string& log, const std::string& file_name) {
 
 }  // namespace
 
+namespace {
+// The info log of a shader or a program (glGetShaderiv + glGetShaderInfoLog, or the Program pair).
+template <class GetParameter, class GetLog>
+std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) {
+  GLint size = 0;
+  get_parameter(object, GL_INFO_LOG_LENGTH, &size);
+  std::vector<char> log(static_cast<std::size_t>(std::max(size, 1)), '\0');
+  get_log(object, size, nullptr, log.data());
+  return log.data();
+}
+}  // namespace
+
 GLuint compile_shader(GLenum stage, const std::string& file_name, const std::string& source) {
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
@@ -35,12 +47,9 @@ GLuint compile_shader(GLenum stage, const std::string& file_name, const std::str
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint size = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &size);
-    std::vector<char> log(static_cast<std::size_t>(std::max(size, 1)), '\0');
-    glGetShaderInfoLog(shader, size, nullptr, log.data());
+    const std::string log = info_log(shader, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(shader);
-    throw RenderError("shader compile error: " + name_lines(log.data(), "shaders/" + file_name));
+    throw RenderError("shader compile error: " + name_lines(log, "shaders/" + file_name));
   }
   return shader;
 }
@@ -63,12 +72,9 @@ Program::Program(const std::string& vertex_file, const std::string& fragment_fil
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint size = 0;
-    glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &size);
-    std::vector<char> log(static_cast<std::size_t>(std::max(size, 1)), '\0');
-    glGetProgramInfoLog(id_, size, nullptr, log.data());
+    const std::string log = info_log(id_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(id_);
-    throw RenderError("shader link error (shaders/" + vertex_file + " + shaders/" + fragment_file + "): " + log.data());
+    throw RenderError("shader link error (shaders/" + vertex_file + " + shaders/" + fragment_file + "): " + log);
   }
 }
 
