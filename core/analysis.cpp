@@ -135,6 +135,15 @@ std::string gnuplot(std::vector<Plot> plots) {
   return gp.str();
 }
 
+// A figure's files: its CSV and the gnuplot script drawing `plots`, named after the figure,
+// and the PNGs that script writes.
+void add_plot_files(FigureOutput& out, const std::string& csv, const std::vector<Plot>& plots) {
+  out.files.push_back({out.id + ".csv", csv});
+  out.files.push_back({out.id + ".gp", gnuplot(plots)});
+  out.gnuplot_script = out.id + ".gp";
+  for (const auto& plot : plots) out.pngs.push_back(plot.png);
+}
+
 std::string csv_line(const std::vector<double>& v) {
   std::ostringstream os;
   os << std::setprecision(10);
@@ -270,10 +279,7 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
     }
     plot.series.push_back(s);
   }
-  out.files.push_back({out.id + ".csv", csv.str()});
-  out.files.push_back({out.id + ".gp", gnuplot({plot})});
-  out.gnuplot_script = out.id + ".gp";
-  out.pngs.push_back(png);
+  add_plot_files(out, csv.str(), {plot});
   out.markdown += md.str();
 }
 
@@ -298,10 +304,7 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
     out.markdown += "- " + p.name + ": L* = " + pm(p.value("piston", "L") / u.length, p.error("piston", "L") / u.length) +
                     ", σ*_Z = " + pm(p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length) + "\n";
   }
-  out.files.push_back({"fig1.csv", csv.str()});
-  out.files.push_back({"fig1.gp", gnuplot({plot})});
-  out.gnuplot_script = "fig1.gp";
-  out.pngs = {"fig1_traces.png"};
+  add_plot_files(out, csv.str(), {plot});
 }
 
 void figure_pdf(const SweepData& d, FigureOutput& out) {
@@ -326,10 +329,7 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
     out.markdown += "- " + p.name + ": <ℓ³> = " + pm(p.value("piston", "ell3"), p.error("piston", "ell3")) +
                     ", <ℓ⁴> = " + pm(p.value("piston", "ell4"), p.error("piston", "ell4")) + "\n";
   }
-  out.files.push_back({"fig2.csv", csv.str()});
-  out.files.push_back({"fig2.gp", gnuplot({lin, log})});
-  out.gnuplot_script = "fig2.gp";
-  out.pngs = {"fig2_linear.png", "fig2_log.png"};
+  add_plot_files(out, csv.str(), {lin, log});
 }
 
 void table_moments(const SweepData& d, FigureOutput& out) {
@@ -353,10 +353,7 @@ void table_moments(const SweepData& d, FigureOutput& out) {
     p3.series.push_back(s3);
     p4.series.push_back(s4);
   }
-  out.files.push_back({"table3.csv", csv.str()});
-  out.files.push_back({"table3.gp", gnuplot({p3, p4})});
-  out.gnuplot_script = "table3.gp";
-  out.pngs = {"table3_ell3.png", "table3_ell4.png"};
+  add_plot_files(out, csv.str(), {p3, p4});
   out.markdown += md.str();
 }
 
@@ -384,10 +381,7 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
   }
   ps.series = {ss};
   pl.series = {sl};
-  out.files.push_back({"fig4.csv", csv.str()});
-  out.files.push_back({"fig4.gp", gnuplot({ps, pl})});
-  out.gnuplot_script = "fig4.gp";
-  out.pngs = {"fig4_sigma_star.png", "fig4_L_star.png"};
+  add_plot_files(out, csv.str(), {ps, pl});
   if (ys.size() >= 2) {
     const auto ms = weighted_mean(ys, es), ml = weighted_mean(yl, el);
     const int dof = static_cast<int>(ys.size()) - 1;
@@ -429,10 +423,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
     pTL.series.push_back(stl);
     pTP.series.push_back(stp);
   }
-  out.files.push_back({"fig8.csv", csv.str()});
-  out.files.push_back({"fig8.gp", gnuplot({pL, pTL, pTP})});
-  out.gnuplot_script = "fig8.gp";
-  out.pngs = {"fig8_fit.png", "fig8_Teff_over_TL.png", "fig8_Teff_over_TP.png"};
+  add_plot_files(out, csv.str(), {pL, pTL, pTP});
 }
 
 // The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: weighted mean, its error
@@ -498,10 +489,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
                                         {"chi2", f.chi2},
                                         {"dof", f.dof}});
   }
-  out.files.push_back({"fig9.csv", csv.str()});
-  out.files.push_back({"fig9.gp", gnuplot({p})});
-  out.gnuplot_script = "fig9.gp";
-  out.pngs = {"fig9_plateau.png"};
+  add_plot_files(out, csv.str(), {p});
 }
 
 void figure_kappa(const SweepData& d, FigureOutput& out) {
@@ -549,10 +537,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
       pk.functions.push_back(num(kmid * std::pow(mid, 0.75), 10) +
                              "*x**(-0.75) with lines dt 2 lc rgb 'black' title '(M/m)^{-3/4}'");
   }
-  out.files.push_back({"fig10.csv", csv.str()});
-  out.files.push_back({"fig10.gp", gnuplot({pk, pr})});
-  out.gnuplot_script = "fig10.gp";
-  out.pngs = {"fig10_kappa.png", "fig10_ratio.png"};
+  add_plot_files(out, csv.str(), {pk, pr});
 }
 
 void figure_joint(const SweepData& d, FigureOutput& out) {
@@ -627,10 +612,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
   out.numbers["pass"] = all_ok;
   out.markdown += std::string("\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 SE and error < 5% at every M/m): ") +
                   (all_ok ? "**pass**" : "**FAIL**") + "\n";
-  out.files.push_back({"fdt.csv", csv.str()});
-  out.files.push_back({"fdt.gp", gnuplot({p})});
-  out.gnuplot_script = "fdt.gp";
-  out.pngs = {"fdt_Teff.png"};
+  add_plot_files(out, csv.str(), {p});
 }
 
 }  // namespace
