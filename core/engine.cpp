@@ -316,7 +316,8 @@ void Engine::validate() const {
       throw EngineError("validate: non-finite state of " + describe(i) + when);
     if (scene_.has_piston()) {
       if (zs[i] < radius_ - tol) throw EngineError("validate: " + describe(i) + " is below the wall" + when);
-      if (zs[i] > zp - radius_ + tol)
+      const double piston_tol = tol + 8 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(zs[i]), std::fabs(zp));
+      if (zs[i] > zp - radius_ + piston_tol)
         throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + num(zp) + when);
     }
     // The disk must be in (or on the boundary of) the cell it is registered in, and its cell's
@@ -350,7 +351,11 @@ void Engine::validate() const {
           double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
           dx -= scene_.width * std::round(dx / scene_.width);
           if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
-          if (dx * dx + dz * dz < min_d2)
+          // Beyond 1e-9 d and beyond the coordinates' own round-off: a position of size z
+          // holds only ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8).
+          const double size = std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width});
+          const double limit = std::max(0.0, d - tol - 8 * std::numeric_limits<double>::epsilon() * size);
+          if (dx * dx + dz * dz < std::min(min_d2, limit * limit))
             throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
                               num(std::sqrt(dx * dx + dz * dz)) + when);
         }

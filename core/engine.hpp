@@ -106,7 +106,8 @@ class Engine {
   std::uint64_t state_hash() const;
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
 
-  // Overlaps beyond 1e-9 d, disks outside wall..piston, cell bookkeeping, heap order.
+  // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
+  // disks outside wall..piston, cell bookkeeping, heap order.
   void validate() const;  // throws EngineError
 
   // ---- checkpoints ------------------------------------------------------------------

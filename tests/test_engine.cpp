@@ -170,6 +170,21 @@ TEST_CASE("validate() catches an overlap and a disk above the piston", "[engine]
   CHECK_THROWS_AS(Engine(s, disks, PistonState{5, 0, 0}, 0), EngineError);
 }
 
+// A sawtooth-heated elastic gas has no steady state: in the viewer's slider test it climbed to
+// 6.8e7 d, where a coordinate holds only ~1.5e-8 d and two touching disks read 6e-9 d apart
+// too close. validate() allows that round-off, and still catches a real overlap up there.
+TEST_CASE("validate() at huge heights: round-off allowed, overlaps caught", "[engine][validate]") {
+  SceneParams s = small_piston_scene(1, 10);
+  s.n = 2;
+  const double z = 6.8e7, gap = 1.2e-8;  // stored as one ulp(z) = 1.5e-8 d too close: round-off
+  std::vector<DiskState> disks = {{1, z, 0, 0, 0}, {1, z + 1 - gap, 0, 0, 0}};
+  CHECK_NOTHROW(Engine(s, disks, PistonState{z + 10, 0, 0}, 0));
+  disks = {{1, z, 0, 0, 0}, {1, z + 1 - 1e-6, 0, 0, 0}};  // a real overlap of 1e-6 d
+  CHECK_THROWS_AS(Engine(s, disks, PistonState{z + 10, 0, 0}, 0), EngineError);
+  disks = {{1, 0.5, 0, 0, 0}, {1, 1.5 - gap, 0, 0, 0}};  // near the floor the same gap is a real overlap
+  CHECK_THROWS_AS(Engine(s, disks, PistonState{5, 0, 0}, 0), EngineError);
+}
+
 TEST_CASE("disks and piston starting in contact", "[engine][hard]") {
   SceneParams s = small_piston_scene(0.95, 24);
   s.n = 3;
