@@ -412,9 +412,11 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
     else if (k.vz < 0) offer(best, linear_time(k.z - grid_.z_lo(row), -k.vz), EventKind::cell_crossing, side_down, -1, 0);
     return best;
   }
-  if (row < gs.nz - 1)
-    offer(best, rise_to_level_time(grid_.z_hi(row) - k.z, k.vz, g_), EventKind::cell_crossing, side_up, -1, 0);
-  if (row > 0)
+  // A disk that reaches the row above does so before its apex, so before any fall: the fall
+  // (a square root and a division) is needed only when it cannot rise out of the row.
+  const double up = row < gs.nz - 1 ? rise_to_level_time(grid_.z_hi(row) - k.z, k.vz, g_) : kNever;
+  if (up < kNever) offer(best, up, EventKind::cell_crossing, side_up, -1, 0);
+  else if (row > 0)
     offer(best, fall_to_level_time(k.z - grid_.z_lo(row), k.vz, g_), EventKind::cell_crossing, side_down, -1, 0);
   else
     offer(best, fall_to_level_time(k.z - radius_, k.vz, g_), EventKind::disk_wall, 0, -1, 0);
