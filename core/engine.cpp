@@ -218,7 +218,7 @@ void Engine::build_grid() {
     shape.period_z = scene_.height;
   }
   shape.cell_width = w / shape.nx;
-  grid_.build(shape, scene_.n, shape.nx == 1);
+  grid_.build(shape, scene_.n);
   for (int i = 0; i < scene_.n; ++i) {
     DiskState& s = disk_[i];
     s.x -= w * std::floor(s.x / w);
@@ -304,7 +304,9 @@ std::string Engine::describe(int i) const {
 void Engine::validate() const {
   const double d = scene_.diameter;
   const double tol = 1e-9 * d;
-  const double min_d2 = (d - tol) * (d - tol);
+  // Beyond tol, a check allows the coordinates' own round-off: a position of size z holds only
+  // ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8 d).
+  auto roundoff = [](double size) { return 8 * std::numeric_limits<double>::epsilon() * size; };
   const GridShape& gs = grid_.shape();
   const double zp = scene_.has_piston() ? piston_height_at(now_) : 0;
   const std::string when = " at t = " + num(now_) + " after " + std::to_string(counters_.events) + " events";
@@ -316,8 +318,7 @@ void Engine::validate() const {
       throw EngineError("validate: non-finite state of " + describe(i) + when);
     if (scene_.has_piston()) {
       if (zs[i] < radius_ - tol) throw EngineError("validate: " + describe(i) + " is below the wall" + when);
-      const double piston_tol = tol + 8 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(zs[i]), std::fabs(zp));
-      if (zs[i] > zp - radius_ + piston_tol)
+      if (zs[i] > zp - radius_ + tol + roundoff(std::max(std::fabs(zs[i]), std::fabs(zp))))
         throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + num(zp) + when);
     }
     // The disk must be in (or on the boundary of) the cell it is registered in, and its cell's
@@ -351,11 +352,9 @@ void Engine::validate() const {
           double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
           dx -= scene_.width * std::round(dx / scene_.width);
           if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
-          // Beyond 1e-9 d and beyond the coordinates' own round-off: a position of size z
-          // holds only ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8).
-          const double size = std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width});
-          const double limit = std::max(0.0, d - tol - 8 * std::numeric_limits<double>::epsilon() * size);
-          if (dx * dx + dz * dz < std::min(min_d2, limit * limit))
+          const double limit =
+              std::max(0.0, d - tol - roundoff(std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width})));
+          if (dx * dx + dz * dz < limit * limit)
             throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
                               num(std::sqrt(dx * dx + dz * dz)) + when);
         }

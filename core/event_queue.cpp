@@ -34,11 +34,11 @@ void EventQueue::sift_up(int pos, Entry e) {
 
 // The index of the least of four adjacent entries, with selections instead of branches: which
 // child is least is a coin toss, so branches on it are mispredicted about half the time.
-static inline int least_of_four(const EventQueue::Entry* h, int first) {
-  const int a = first + EventQueue::less(h[first + 1], h[first]);
-  const int b = first + 2 + EventQueue::less(h[first + 3], h[first + 2]);
+inline int EventQueue::least_of_four(const Entry* h, int first) {
+  const int a = first + less(h[first + 1], h[first]);
+  const int b = first + 2 + less(h[first + 3], h[first + 2]);
   // a + (b - a) * take_b, not `take_b ? b : a`: the compiler turns that into a branch.
-  const int take_b = EventQueue::less(h[b], h[a]);
+  const int take_b = less(h[b], h[a]);
   return a + (b - a) * take_b;
 }
 

@@ -20,7 +20,7 @@ class EventQueue {
   double top_time() const { return time_from_key(heap_[0].key); }
   double time_of(int slot) const { return time_from_key(heap_[where_[slot]].key); }
   int size() const { return static_cast<int>(heap_.size()); }
-  bool check() const;
+  bool check() const;  // heap property and index consistency, for tests
   // check(), with every index bounds-checked first (state read from a file).
   bool consistent(int slots) const {
     if (heap_.size() != static_cast<std::size_t>(slots) || where_.size() != static_cast<std::size_t>(slots)) return false;
@@ -33,8 +33,9 @@ class EventQueue {
     a.io(heap_);
     a.io(where_);
   }
-  std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }  // heap property and index consistency, for tests
+  std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }
 
+ private:
   // The time as an unsigned integer with the same order (sign bit flipped for positives, all
   // bits for negatives; -0 and +0 both map next to each other, NaN never occurs): the heap's
   // comparisons become integer compares, cheaper than floating-point ones with their
@@ -58,9 +59,8 @@ class EventQueue {
   static bool less(const Entry& a, const Entry& b) {
     return (a.key < b.key) | ((a.key == b.key) & (a.slot < b.slot));
   }
-
- private:
   static constexpr int kArity = 4;
+  static int least_of_four(const Entry* h, int first);
   void sift_up(int pos, Entry e);
   void sift_down(int pos, Entry e);
   std::vector<Entry> heap_;

@@ -4,27 +4,19 @@
 
 namespace vp {
 
-namespace {
-std::size_t round_to_lanes(std::size_t n) {
-  constexpr std::size_t lanes = PartnerStates::kLanes;
-  return (n + lanes - 1) / lanes * lanes;
-}
-}  // namespace
-
-void Grid::build(const GridShape& shape, int disks, bool mirrored) {
+void Grid::build(const GridShape& shape, int disks) {
   shape_ = shape;
-  mirrored_ = mirrored;
   members_.assign(cells(), {});
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
-  mirror_.assign(mirrored ? cells() : 0, {});
+  mirror_.assign(mirrored() ? cells() : 0, {});
 }
 
 void Grid::reset_mirror() {
-  mirror_.assign(mirrored_ ? members_.size() : 0, {});
+  mirror_.assign(mirrored() ? members_.size() : 0, {});
   for (std::size_t c = 0; c < mirror_.size(); ++c) {
     Mirror& m = mirror_[c];
-    m.stride = round_to_lanes(members_[c].size());
+    m.stride = static_cast<std::size_t>(PartnerStates::padded(static_cast<int>(members_[c].size())));
     m.data.assign(5 * m.stride, 0.0);
   }
 }
@@ -32,7 +24,8 @@ void Grid::reset_mirror() {
 // Room for one more member: twice the lanes, in whole vectors.
 void Grid::grow_mirror(int cell) {
   Mirror& m = mirror_[cell];
-  const std::size_t stride = std::max(round_to_lanes(1), round_to_lanes(2 * members_[cell].size()));
+  const std::size_t stride =
+      static_cast<std::size_t>(PartnerStates::padded(std::max(1, 2 * static_cast<int>(members_[cell].size()))));
   std::vector<double> data(5 * stride, 0.0);
   for (int a = 0; a < 5; ++a)
     std::copy(m.data.begin() + a * m.stride, m.data.begin() + a * m.stride + members_[cell].size(),
@@ -53,7 +46,7 @@ int Grid::row_of(double z) const {
 }
 
 void Grid::insert(int disk, int cell) {
-  if (mirrored_ && members_[cell].size() + 1 > mirror_[cell].stride) grow_mirror(cell);
+  if (mirrored() && members_[cell].size() + 1 > mirror_[cell].stride) grow_mirror(cell);
   cell_of_[disk] = cell;
   slot_in_cell_[disk] = static_cast<int>(members_[cell].size());
   members_[cell].push_back(disk);
@@ -66,7 +59,7 @@ void Grid::remove(int disk) {
   const int last = list.back();
   list[slot] = last;
   slot_in_cell_[last] = slot;
-  if (mirrored_) {
+  if (mirrored()) {
     Mirror& m = mirror_[cell];
     const std::size_t from = list.size() - 1;
     for (int a = 0; a < 5; ++a) m.data[a * m.stride + slot] = m.data[a * m.stride + from];

@@ -24,10 +24,10 @@ struct GridShape {
 
 class Grid {
  public:
-  // `mirrored`: keep each cell's member states as arrays (see set_state), worth it for cells of
-  // many disks (full-width rows); small 2D cells are cheaper without.
-  void build(const GridShape& shape, int disks, bool mirrored);
-  bool mirrored() const { return mirrored_; }
+  void build(const GridShape& shape, int disks);
+  // Full-width rows (one column) keep their members' states as arrays too (see set_state):
+  // worth it for cells of many disks; small 2D cells are cheaper without.
+  bool mirrored() const { return shape_.nx == 1; }
   const GridShape& shape() const { return shape_; }
   int cells() const { return shape_.nx * shape_.nz; }
   int column_of(double x) const;
@@ -47,7 +47,7 @@ class Grid {
   // The mirror of a disk's state in its cell's arrays; the engine calls it whenever the state
   // changes (the mirror is derived data: not serialized, rebuilt after a restore).
   void set_state(int disk, double x, double z, double vx, double vz, double t) {
-    if (!mirrored_) return;
+    if (!mirrored()) return;
     Mirror& m = mirror_[cell_of_[disk]];
     const std::size_t k = static_cast<std::size_t>(slot_in_cell_[disk]), s = m.stride;
     double* d = m.data.data();
@@ -102,10 +102,7 @@ class Grid {
     a.io(members_);
     a.io(cell_of_);
     a.io(slot_in_cell_);
-    if constexpr (Archive::reading) {
-      mirrored_ = shape_.nx == 1;  // as Engine::build_grid chooses
-      reset_mirror();
-    }
+    if constexpr (Archive::reading) reset_mirror();
   }
   std::size_t memory_bytes() const {
     std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
@@ -123,7 +120,6 @@ class Grid {
   void reset_mirror();  // sized for the members; states to be set again by the engine
   void grow_mirror(int cell);
   GridShape shape_;
-  bool mirrored_ = false;
   std::vector<std::vector<int>> members_;
   std::vector<Mirror> mirror_;
   std::vector<int> cell_of_;

@@ -8,12 +8,6 @@ namespace vp {
 
 namespace {
 
-// The count rounded up to whole vectors: without this, small cells spend most of their time in
-// the compiler's scalar remainder loop.
-[[gnu::always_inline]] inline int padded_count(const PartnerStates& p) {
-  return (p.count + PartnerStates::kLanes - 1) / PartnerStates::kLanes * PartnerStates::kLanes;
-}
-
 // kBit[k] = 1 << k: a table, so the mask is an OR of loaded values, which vectorises (a shift
 // by the lane index does not).
 struct BitTable {
@@ -39,7 +33,8 @@ constexpr const std::uint64_t* kBit = kBits.bit;
 // with its operations.
 [[gnu::always_inline]] inline std::uint64_t pair_body(const ScanOrigin& o, const PartnerStates& p,
                                                       const double* shift_x, const double* shift_z) {
-  const int n = padded_count(p);
+  // whole vectors: without that, small cells spend most of their time in the remainder loop
+  const int n = PartnerStates::padded(p.count);
   std::uint64_t mask = 0;
   const double d = o.diameter;
   for (int k = 0; k < n; ++k) {
@@ -63,7 +58,8 @@ constexpr const std::uint64_t* kBit = kBits.bit;
 // filter never drops a contact the solver would find.
 [[gnu::always_inline]] inline std::uint64_t periodic_body(const ScanOrigin& o, const PartnerStates& p,
                                                           double shift_z) {
-  const int n = padded_count(p);
+  // whole vectors: without that, small cells spend most of their time in the remainder loop
+  const int n = PartnerStates::padded(p.count);
   std::uint64_t mask = 0;
   const double d = o.diameter, period = o.period;
   for (int k = 0; k < n; ++k) {

@@ -1,13 +1,13 @@
-// Batch form of the disk-disk contact solvers for the engine's innermost loop: one disk
-// against every member of a cell, all partners at once.
+// Batch filters in front of the disk-disk contact solvers, for the engine's innermost loop:
+// one disk against every member of a cell, all partners at once.
 //
-// Why: in the piston column a prediction tries 20 to 40 partners and nearly all miss; the
-// scalar solver spends most of its time in unpredictable branches. Here every partner takes
-// the same branch-free arithmetic (misses become kNever by selection), which the compiler
-// vectorises, with an AVX2 build of the same loop chosen at run time where the CPU has it.
-// Both builds do the same IEEE operations in the same order (no FMA: -ffp-contract=off), so
-// the times are bit-identical to disk_disk_time / disk_disk_time_periodic_x on every machine
-// (tests/test_pair_scan.cpp checks this on random and edge cases).
+// Why: in the piston column a prediction tries 20 to 40 partners and about 95% miss; the
+// scalar solver spends most of its time rejecting them in unpredictable branches. Here every
+// partner takes the same branch-free arithmetic of the solvers' rejecting steps, which the
+// compiler vectorises (an AVX2 build of the same loop is chosen at run time where the CPU has
+// it), and only the survivors go to the exact scalar solver. The same IEEE operations in the
+// same order (no FMA: -ffp-contract=off) make the filter's decisions those of the solvers on
+// every machine (tests/test_pair_scan.cpp checks it on random and edge cases).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +19,8 @@ namespace vp {
 // there (their results are ignored): the filters work in whole vectors.
 struct PartnerStates {
   static constexpr int kLanes = 4;  // an AVX2 vector of doubles
+  // `n` rounded up to whole vectors: the readable length for n partners.
+  static constexpr int padded(int n) { return (n + kLanes - 1) / kLanes * kLanes; }
   const double* x;
   const double* z;
   const double* vx;

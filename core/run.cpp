@@ -338,7 +338,7 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
     // variance 2 Var(X) per trajectory (ends far apart in time). Blocks would treat the
     // telescoping pieces as independent and overstate the error about 5-fold.
     auto boundary_error = [&](double sum, double sum2, double total) {
-      if (!(all.samples > 0) || !(total != 0)) return 0.0;
+      if (!(all.samples > 0) || total == 0) return 0.0;
       const double mean_x = sum / all.samples, var_x = std::max(0.0, sum2 / all.samples - mean_x * mean_x);
       return std::sqrt(2.0 * n_traj * var_x) / std::fabs(total);
     };

@@ -24,7 +24,7 @@ struct Partner {
 struct Cell {
   std::vector<double> x, z, vx, vz, t;
   explicit Cell(const std::vector<Partner>& ps) {
-    const std::size_t n = (ps.size() + PartnerStates::kLanes - 1) / PartnerStates::kLanes * PartnerStates::kLanes;
+    const std::size_t n = static_cast<std::size_t>(PartnerStates::padded(static_cast<int>(ps.size())));
     for (auto* a : {&x, &z, &vx, &vz, &t}) a->assign(n, 0.0);
     for (std::size_t k = 0; k < ps.size(); ++k)
       x[k] = ps[k].x, z[k] = ps[k].z, vx[k] = ps[k].vx, vz[k] = ps[k].vz, t[k] = ps[k].t;
