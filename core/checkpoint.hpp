@@ -18,7 +18,7 @@
 
 namespace vp {
 
-constexpr std::uint32_t kCheckpointVersion = 2;  // 2: balance-ratio sums in the tally
+constexpr std::uint32_t kCheckpointVersion = 3;  // 2: balance-ratio sums in the tally; 3: event queue as times
 
 struct RunState {
   SceneParams scene;

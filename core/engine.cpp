@@ -234,6 +234,7 @@ void Engine::build_grid() {
   queue_.reset(scene_.n + 1);
   for (int i = 0; i < scene_.n; ++i) predict(i);
   predict_piston_row();
+  queue_.rebuild();  // bucket width for the events now at hand
 }
 
 // ---------------------------------------------------------------------------------------
@@ -361,7 +362,7 @@ void Engine::validate() const {
       }
     }
   }
-  if (!queue_.check()) throw EngineError("validate: event queue out of heap order" + when);
+  if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -643,6 +644,7 @@ void Engine::refresh_piston_contact(int i) {
 void Engine::reset_predictions() {
   for (int i = 0; i < scene_.n; ++i) predict(i);
   predict_piston_row();
+  queue_.rebuild();  // bucket width for the events now at hand (times moved in a rebase)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -661,7 +663,12 @@ void Engine::advance_disk(int i, double time) {
   DiskState& s = disk_[i];
   const double dt = time - s.t;
   s.x += s.vx * dt;
-  if (grid_.shape().nx == 1) s.x -= scene_.width * std::floor(s.x / scene_.width);  // no wrap events: keep digits
+  if (grid_.shape().nx == 1) {  // no wrap events: keep digits
+    // floor() is a call into libm on baseline x86-64; skip it where it is 0 (q = 0 goes the
+    // long way, which turns -0 into +0 as it always did).
+    const double q = s.x / scene_.width;
+    if (!(q > 0 && q < 1)) s.x -= scene_.width * std::floor(q);
+  }
   s.z += s.vz * dt - 0.5 * g_ * dt * dt;
   s.vz -= g_ * dt;
   s.t = time;

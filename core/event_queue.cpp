@@ -1,23 +1,188 @@
 #include "core/event_queue.hpp"
 
-#include <limits>
+#include <algorithm>
+#include <cmath>
 
 namespace vp {
 
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Events per bucket the width aims at: fewer leaves more empty buckets to step over, more
+// makes the near heap deeper.
+constexpr double kEventsPerBucket = 2.0;
+// Ring buckets per slot: the ring spans kRingPerSlot * kEventsPerBucket typical horizons, so
+// only a far tail of events waits in the overflow list.
+constexpr int kRingPerSlot = 4;
+constexpr double kFar = 4611686018427387904.0;  // 2^62: bucket indices are clamped to +-2^62
+constexpr std::int64_t kFarBucket = std::int64_t{1} << 62;
+// A near heap deeper than this, or more buckets stepped (or overflow entries moved) than this
+// many per update, since a rebuild at least one update per slot ago: the width is poor.
+constexpr std::size_t kDeepHeap = 64;
+constexpr std::uint64_t kStepsPerUpdate = 16;
+
+}  // namespace
+
 void EventQueue::reset(int slots) {
-  heap_.resize(slots);
-  where_.resize(slots);
-  for (int s = 0; s < slots; ++s) {
-    heap_[s] = {key_from_time(std::numeric_limits<double>::infinity()), s};
-    where_[s] = s;
+  time_.assign(static_cast<std::size_t>(std::max(slots, 0)), kInf);
+  rebuild();
+}
+
+// Truncation, not floor: monotone all the same (bucket 0 reaches a width below the origin
+// too), and one conversion instead of a call into libm.
+std::int64_t EventQueue::bucket(double time) const {
+  const double b = (time - origin_) * inv_width_;
+  if (!(b < kFar)) return kFarBucket;
+  if (b < -kFar) return -kFarBucket;
+  return static_cast<std::int64_t>(b);
+}
+
+void EventQueue::rebuild() {
+  const int slots = size();
+  std::uint64_t ring = 4;
+  while (ring < static_cast<std::uint64_t>(kRingPerSlot) * static_cast<std::uint64_t>(slots)) ring *= 2;
+  mask_ = ring - 1;
+  head_.assign(ring + 2, -1);
+  loc_.assign(slots, 0);
+  next_.assign(slots, -1);
+  prev_.assign(slots, -1);
+  heap_.clear();
+  ring_count_ = overflow_count_ = 0;
+  overflow_min_ = kFarBucket;
+  updates_ = steps_ = 0;
+  // The width: the events at the front arrive at about (count / mean horizon) per unit time,
+  // and the mean horizon of exponentially spread times is median / ln 2 (the median, unlike
+  // the mean, ignores a far tail).
+  std::vector<double> ahead;
+  ahead.reserve(slots);
+  double earliest = kInf;
+  for (double t : time_)
+    if (std::isfinite(t)) earliest = std::min(earliest, t);
+  for (double t : time_)
+    if (std::isfinite(t)) ahead.push_back(t - earliest);
+  origin_ = std::isfinite(earliest) ? earliest : 0;
+  double width = 0;
+  if (!ahead.empty()) {
+    auto mid = ahead.begin() + static_cast<std::ptrdiff_t>(ahead.size() / 2);
+    std::nth_element(ahead.begin(), mid, ahead.end());
+    width = kEventsPerBucket * (*mid / std::log(2.0)) / static_cast<double>(ahead.size());
   }
+  // Any positive width is correct; this one only when the times give none (all equal).
+  if (!(width > 0) || !std::isfinite(1 / width)) width = std::max(1.0, std::fabs(origin_)) * 1e-9;
+  inv_width_ = 1 / width;
+  current_ = 0;
+  for (int s = 0; s < slots; ++s) place(s, bucket(time_[s]));
+  advance();
+  updates_ = steps_ = 0;
 }
 
 void EventQueue::update(int slot, double time) {
-  const int pos = where_[slot];
-  const Entry e{key_from_time(time), slot};
-  if (less(e, heap_[pos])) sift_up(pos, e);
-  else sift_down(pos, e);
+  time_[slot] = time;
+  const int loc = loc_[slot];
+  const std::int64_t k = bucket(time);
+  if (loc >= 0) {
+    if (k <= current_ && time != kInf) {  // stays in the near heap: restore its order
+      const Entry e{key_from_time(time), slot};
+      if (less(e, heap_[loc])) sift_up(loc, e);
+      else sift_down(loc, e);
+      return;
+    }
+    heap_remove(loc);
+  } else {
+    unlink(slot);
+  }
+  place(slot, k);
+  if (heap_.empty()) advance();
+  ++updates_;
+  retune_if_needed();
+}
+
+void EventQueue::retune_if_needed() {
+  if (updates_ < static_cast<std::uint64_t>(size())) return;  // a rebuild costs O(slots): amortised O(1)
+  if (heap_.size() > kDeepHeap || steps_ > kStepsPerUpdate * updates_) rebuild();
+}
+
+void EventQueue::place(int slot, std::int64_t k) {
+  if (time_[slot] == kInf) {
+    link(slot, never_list());
+  } else if (k <= current_) {
+    heap_push(slot);
+  } else if (k - current_ <= static_cast<std::int64_t>(mask_)) {
+    link(slot, static_cast<int>(static_cast<std::uint64_t>(k) & mask_));
+    ++ring_count_;
+  } else {
+    link(slot, overflow_list());
+    ++overflow_count_;
+    overflow_min_ = std::min(overflow_min_, k);
+  }
+}
+
+void EventQueue::advance() {
+  while (heap_.empty()) {
+    if (ring_count_ == 0) {
+      if (overflow_count_ == 0) return;  // nothing left but `never`
+      current_ = overflow_min_ - 1;      // jump over the empty ring to the overflow's first bucket
+    }
+    ++current_;
+    ++steps_;
+    if (overflow_count_ > 0 && overflow_min_ - current_ <= static_cast<std::int64_t>(mask_)) redistribute();
+    const int list = static_cast<int>(static_cast<std::uint64_t>(current_) & mask_);
+    // Every member is of bucket current_ (the ring spans fewer buckets than it has): all go.
+    for (int s = head_[list]; s >= 0; s = next_[s]) {
+      --ring_count_;
+      heap_push(s);
+    }
+    head_[list] = -1;
+  }
+}
+
+void EventQueue::redistribute() {
+  std::int64_t least = kFarBucket;
+  for (int s = head_[overflow_list()]; s >= 0;) {
+    const int following = next_[s];
+    const std::int64_t k = bucket(time_[s]);
+    ++steps_;
+    if (k - current_ <= static_cast<std::int64_t>(mask_)) {
+      unlink(s);
+      place(s, k);
+    } else {
+      least = std::min(least, k);
+    }
+    s = following;
+  }
+  overflow_min_ = least;
+}
+
+void EventQueue::link(int slot, int list) {
+  const int first = head_[list];
+  next_[slot] = first;
+  prev_[slot] = -1;
+  if (first >= 0) prev_[first] = slot;
+  head_[list] = slot;
+  loc_[slot] = -1 - list;
+}
+
+void EventQueue::unlink(int slot) {
+  const int list = -1 - loc_[slot];
+  const int before = prev_[slot], after = next_[slot];
+  if (before >= 0) next_[before] = after;
+  else head_[list] = after;
+  if (after >= 0) prev_[after] = before;
+  if (list < buckets()) --ring_count_;
+  else if (list == overflow_list()) --overflow_count_;
+}
+
+void EventQueue::heap_push(int slot) {
+  heap_.push_back({});
+  sift_up(static_cast<int>(heap_.size()) - 1, {key_from_time(time_[slot]), slot});
+}
+
+void EventQueue::heap_remove(int pos) {
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  if (pos == static_cast<int>(heap_.size())) return;
+  if (pos > 0 && less(last, heap_[(pos - 1) / kArity])) sift_up(pos, last);
+  else sift_down(pos, last);
 }
 
 void EventQueue::sift_up(int pos, Entry e) {
@@ -25,11 +190,11 @@ void EventQueue::sift_up(int pos, Entry e) {
     const int parent = (pos - 1) / kArity;
     if (!less(e, heap_[parent])) break;
     heap_[pos] = heap_[parent];
-    where_[heap_[pos].slot] = pos;
+    loc_[heap_[pos].slot] = pos;
     pos = parent;
   }
   heap_[pos] = e;
-  where_[e.slot] = pos;
+  loc_[e.slot] = pos;
 }
 
 // The index of the least of four adjacent entries, with selections instead of branches: which
@@ -43,7 +208,7 @@ inline int EventQueue::least_of_four(const Entry* h, int first) {
 }
 
 void EventQueue::sift_down(int pos, Entry e) {
-  const int n = size();
+  const int n = static_cast<int>(heap_.size());
   Entry* h = heap_.data();
   for (;;) {
     const int first = kArity * pos + 1;
@@ -58,19 +223,65 @@ void EventQueue::sift_down(int pos, Entry e) {
     }
     if (!less(h[child], e)) break;
     h[pos] = h[child];
-    where_[h[pos].slot] = pos;
+    loc_[h[pos].slot] = pos;
     pos = child;
   }
   h[pos] = e;
-  where_[e.slot] = pos;
+  loc_[e.slot] = pos;
 }
 
 bool EventQueue::check() const {
-  for (int p = 1; p < size(); ++p)
-    if (less(heap_[p], heap_[(p - 1) / kArity])) return false;
-  for (int s = 0; s < size(); ++s)
-    if (heap_[where_[s]].slot != s) return false;
-  return true;
+  const int slots = size();
+  if (loc_.size() != time_.size() || next_.size() != time_.size() || prev_.size() != time_.size() ||
+      head_.size() != static_cast<std::size_t>(buckets()) + 2)
+    return false;
+  // The near heap: in order, each entry's key its slot's time, every bucket <= current_.
+  for (std::size_t p = 0; p < heap_.size(); ++p) {
+    const Entry& e = heap_[p];
+    if (e.slot < 0 || e.slot >= slots || loc_[e.slot] != static_cast<int>(p)) return false;
+    if (e.key != key_from_time(time_[e.slot]) || time_[e.slot] == kInf || bucket(time_[e.slot]) > current_)
+      return false;
+    if (p > 0 && less(e, heap_[(p - 1) / kArity])) return false;
+  }
+  // The lists: linked both ways, each member where its time belongs.
+  std::size_t listed = 0;
+  int ring = 0, overflow = 0;
+  for (int list = 0; list <= never_list(); ++list) {
+    int before = -1;
+    for (int s = head_[list]; s >= 0; before = s, s = next_[s]) {
+      if (s >= slots || loc_[s] != -1 - list || prev_[s] != before || ++listed > time_.size()) return false;
+      const double t = time_[s];
+      const std::int64_t k = bucket(t);
+      if (list == never_list()) {
+        if (t != kInf) return false;
+      } else if (t == kInf || std::isnan(t)) {
+        return false;
+      } else if (list == overflow_list()) {
+        if (k - current_ <= static_cast<std::int64_t>(mask_) || k < overflow_min_) return false;
+        ++overflow;
+      } else {
+        if (k <= current_ || k - current_ > static_cast<std::int64_t>(mask_) ||
+            (static_cast<std::uint64_t>(k) & mask_) != static_cast<std::uint64_t>(list))
+          return false;
+        ++ring;
+      }
+    }
+  }
+  if (listed + heap_.size() != time_.size() || ring != ring_count_ || overflow != overflow_count_) return false;
+  return !heap_.empty() || ring + overflow == 0;  // the earliest finite event is at hand
+}
+
+bool EventQueue::consistent(int slots) const {
+  if (time_.size() != static_cast<std::size_t>(slots)) return false;
+  for (double t : time_)
+    if (std::isnan(t)) return false;
+  return check();
+}
+
+std::size_t EventQueue::memory_bytes() const {
+  return time_.capacity() * sizeof(double) +
+         (loc_.capacity() + next_.capacity() + prev_.capacity() + head_.capacity()) * sizeof(std::int32_t) +
+         heap_.capacity() * sizeof(Entry);
 }
 
 }  // namespace vp

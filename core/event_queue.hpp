@@ -1,39 +1,48 @@
-// Indexed 4-ary min-heap with one slot per body: each body holds exactly its earliest
-// predicted event, so an update is O(log N) and the queue never fills with stale entries.
-// Keys live in the heap array beside their slot and a node's four children are adjacent, so
-// the common update (the top event's body predicted again, pushed down) touches half the
-// levels of a binary heap, one cache line each.
-// Ties in time break on the slot index, which keeps the event order deterministic.
+// The event calendar: one slot per body holding its earliest predicted event, the earliest of
+// all at hand, and an update in O(1) amortised time whatever the number of bodies.
+//
+// A calendar queue (Brown 1988; the structure EDMD codes use since Paul 2007): time is cut into
+// buckets of one width. Events of the current bucket and earlier sit in a small indexed 4-ary
+// heap, the `near` heap; later events in a ring of bucket lists (doubly linked through the
+// slots, so moving a slot costs O(1)); events beyond the ring's span in an overflow list;
+// events that never happen in a list of their own. When the near heap empties, the next
+// bucket is poured into it. rebuild() chooses the width from the events at hand so a bucket
+// holds about two: the heap stays a few entries deep instead of log4(N) levels, which had cost
+// a quarter of all instructions for 10^4 disks.
+//
+// The order is earlier time first, ties to the lower slot, whatever the width and the layout,
+// so the structure never changes a trajectory (and a checkpoint needs only the times).
 #pragma once
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace vp {
 
 class EventQueue {
  public:
-  void reset(int slots);
-  void update(int slot, double time);  // set the slot's key and restore heap order
-  int top() const { return heap_[0].slot; }
-  double top_time() const { return time_from_key(heap_[0].key); }
-  double time_of(int slot) const { return time_from_key(heap_[where_[slot]].key); }
-  int size() const { return static_cast<int>(heap_.size()); }
-  bool check() const;  // heap property and index consistency, for tests
-  // check(), with every index bounds-checked first (state read from a file).
-  bool consistent(int slots) const {
-    if (heap_.size() != static_cast<std::size_t>(slots) || where_.size() != static_cast<std::size_t>(slots)) return false;
-    for (int s = 0; s < slots; ++s)
-      if (where_[s] < 0 || where_[s] >= slots || heap_[where_[s]].slot != s) return false;
-    return check();
+  void reset(int slots);                // every slot at `never` (infinite time)
+  void update(int slot, double time);   // set the slot's time
+  // Chooses the bucket width again from the times at hand (after a full prediction pass).
+  void rebuild();
+  int top() const { return heap_.empty() ? head_[never_list()] : heap_[0].slot; }
+  // With the heap empty every event is `never` (infinity).
+  double top_time() const {
+    return heap_.empty() ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key);
   }
+  double time_of(int slot) const { return time_[slot]; }
+  int size() const { return static_cast<int>(time_.size()); }
+  bool check() const;  // order and bookkeeping, for tests and validate()
+  // Sizes and times sane and check() true (state read from a file).
+  bool consistent(int slots) const;
   template <class Archive>
   void serialize(Archive& a) {
-    a.io(heap_);
-    a.io(where_);
+    a.io(time_);
+    if constexpr (Archive::reading) rebuild();
   }
-  std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry) + where_.capacity() * sizeof(int); }
+  std::size_t memory_bytes() const;
 
  private:
   // The time as an unsigned integer with the same order (sign bit flipped for positives, all
@@ -63,8 +72,32 @@ class EventQueue {
   static int least_of_four(const Entry* h, int first);
   void sift_up(int pos, Entry e);
   void sift_down(int pos, Entry e);
+  void heap_push(int slot);
+  void heap_remove(int pos);
+
+  // Lists: ring buckets 0 .. buckets()-1, then overflow, then never.
+  int buckets() const { return static_cast<int>(mask_) + 1; }
+  int overflow_list() const { return buckets(); }
+  int never_list() const { return buckets() + 1; }
+  std::int64_t bucket(double time) const;  // monotone in time
+  void link(int slot, int list);
+  void unlink(int slot);
+  void place(int slot, std::int64_t k);  // into the heap or the list its time (of bucket k) belongs to
+  void advance();           // while the heap is empty and finite events exist: pour the next bucket
+  void redistribute();      // overflow events now within the ring's span move in
+  void retune_if_needed();  // the width measured poor since the last rebuild: rebuild
+
+  std::vector<double> time_;       // per slot
+  std::vector<std::int32_t> loc_;  // per slot: heap position (>= 0) or -1 - list
+  std::vector<std::int32_t> next_, prev_;  // per slot, within its list (-1: none)
+  std::vector<std::int32_t> head_;         // per list
   std::vector<Entry> heap_;
-  std::vector<int> where_;  // slot -> heap position
+  std::uint64_t mask_ = 0;         // buckets - 1 (a power of two)
+  double origin_ = 0, inv_width_ = 1;
+  std::int64_t current_ = 0;       // the near heap holds every event of bucket <= current_
+  std::int64_t overflow_min_ = 0;  // least bucket in the overflow list (if any)
+  int ring_count_ = 0, overflow_count_ = 0;
+  std::uint64_t updates_ = 0, steps_ = 0;  // since the last rebuild: updates, buckets stepped or entries moved
 };
 
 }  // namespace vp

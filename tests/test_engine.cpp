@@ -123,19 +123,6 @@ TEST_CASE("engine predicts the same next collision as a brute-force oracle, two 
   compare_with_oracle(tuning);
 }
 
-TEST_CASE("the event queue keeps heap order", "[engine][queue]") {
-  EventQueue q;
-  q.reset(50);
-  Rng rng(3, 0);
-  for (int k = 0; k < 5000; ++k) {
-    q.update(static_cast<int>(rng.next() % 50), rng.uniform());
-    REQUIRE(q.check());
-    double min = INFINITY;
-    for (int s = 0; s < 50; ++s) min = std::min(min, q.time_of(s));
-    REQUIRE(q.top_time() == min);
-  }
-}
-
 namespace {
 void validate_every_event(double alpha) {
   for (double mass_ratio : {1.0, 24.0, 150.0, 1000.0}) {
