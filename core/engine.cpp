@@ -205,6 +205,10 @@ void Engine::build_grid() {
     grid_built_z_ = piston_.z;
     shape.nz = std::max(1, static_cast<int>(std::ceil((1.5 * piston_.z + shape.row_height) / shape.row_height)));
     shape.periodic_z = false;
+    if (shape.nx == 1 && tuning_.row_target <= 0) {
+      shape.row_lo = equal_count_rows(shape.row_height * w / per_disk, shape.row_height);
+      shape.nz = static_cast<int>(shape.row_lo.size());
+    }
   } else {
     const double density = scene_.n / (w * scene_.height);
     // About one disk per cell measured fastest for 10^4 disks at packing fraction 0.1 once the
@@ -235,6 +239,41 @@ void Engine::build_grid() {
   for (int i = 0; i < scene_.n; ++i) predict(i);
   predict_piston_row();
   queue_.rebuild();  // bucket width for the events now at hand
+}
+
+// Lower edges of full-width rows holding about `per_row` disks each, so that their heights
+// follow the density: a disk then crosses about as many rows per free path (~ 1 / (2 n d))
+// wherever it flies. Rows of one height, sized by the mean density the disks see, make the
+// disks of the dilute parts cross more (default scene: 5.4 rows per free path against 4.4).
+// The count is read off the sorted heights through knots every 4 rows, which smooths the
+// noise of a single snapshot; above the gas, rows of the nominal height reach 1.5 Z.
+std::vector<double> Engine::equal_count_rows(double per_row, double nominal) const {
+  const int n = scene_.n;
+  std::vector<double> heights(n);
+  for (int i = 0; i < n; ++i) heights[i] = disk_[i].z;
+  std::sort(heights.begin(), heights.end());
+  const int knot = std::max(1, static_cast<int>(4 * per_row));
+  std::vector<double> knot_z{0}, knot_count{0};
+  for (int m = knot; m < n; m += knot) {
+    knot_z.push_back(heights[m - 1]);
+    knot_count.push_back(m);
+  }
+  knot_z.push_back(heights[n - 1]);
+  knot_count.push_back(n);
+  // Rows no thinner than a quarter of the nominal height (nor a diameter): a dense spot of
+  // the snapshot must not leave a stack of thin rows behind.
+  const double thinnest = std::max(scene_.diameter, 0.25 * nominal);
+  std::vector<double> lo{0};
+  std::size_t seg = 1;
+  for (double count = per_row; count < n; count += per_row) {
+    while (knot_count[seg] < count) ++seg;
+    const double f = (count - knot_count[seg - 1]) / (knot_count[seg] - knot_count[seg - 1]);
+    const double z = knot_z[seg - 1] + f * (knot_z[seg] - knot_z[seg - 1]);
+    if (z - lo.back() >= thinnest) lo.push_back(z);
+  }
+  const double top = 1.5 * piston_.z + nominal;
+  while (lo.back() + nominal < top) lo.push_back(lo.back() + nominal);
+  return lo;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -949,9 +988,11 @@ void Engine::rebase() {
   events_since_rebase_ = 0;
   ++counters_.rebases;
   set_rebase_horizon();
-  // The grid follows the piston: rebuild when the piston has left the rows' comfortable range.
+  // The grid follows the piston: rebuild when the piston has left the rows' comfortable range,
+  // and at every rebase where the rows follow the density (O(N), as the predictions made anyway).
   const double z = piston_.z;
-  if (scene_.has_piston() && (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5)) {
+  if (scene_.has_piston() &&
+      (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5 || !grid_.shape().row_lo.empty())) {
     build_grid();
   } else {
     reset_predictions();

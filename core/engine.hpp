@@ -136,6 +136,7 @@ class Engine {
   void init_common();
   void place_random(Rng& rng);
   void build_grid();
+  std::vector<double> equal_count_rows(double per_row, double nominal) const;
   struct Kinematics {
     double x, z, vx, vz;  // at now()
   };
@@ -267,6 +268,8 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
     if (bad_event(ev)) throw CheckpointError("engine state: impossible predicted event");
   for (const auto& ev : e->best_pair_)
     if (bad_event(ev)) throw CheckpointError("engine state: impossible pair candidate");
+  if (e->grid_.min_row_height() < scene.diameter)
+    throw CheckpointError("engine state: a grid row thinner than a diameter");
   if (e->piston_row_ < 0 || e->piston_row_ >= e->grid_.shape().nz || e->last_event_body_ < -1 ||
       e->last_event_body_ > scene.n)
     throw CheckpointError("engine state: index out of range");

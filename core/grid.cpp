@@ -6,6 +6,7 @@ namespace vp {
 
 void Grid::build(const GridShape& shape, int disks) {
   shape_ = shape;
+  set_edges();
   members_.assign(cells(), {});
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
@@ -39,7 +40,24 @@ int Grid::column_of(double x) const {
   return std::clamp(c, 0, shape_.nx - 1);
 }
 
+void Grid::set_edges() {
+  const int nz = shape_.nz;
+  edge_.resize(static_cast<std::size_t>(nz) + 1);
+  for (int r = 0; r < nz; ++r) edge_[r] = shape_.row_lo.empty() ? r * shape_.row_height : shape_.row_lo[r];
+  edge_[nz] = shape_.periodic_z ? nz * shape_.row_height : std::numeric_limits<double>::infinity();
+}
+
+double Grid::min_row_height() const {
+  double least = std::numeric_limits<double>::infinity();
+  for (int r = 0; r + 1 < shape_.nz; ++r) least = std::min(least, edge_[r + 1] - edge_[r]);
+  return least;
+}
+
 int Grid::row_of(double z) const {
+  if (!shape_.row_lo.empty()) {  // the last row whose lower edge is at or below z
+    const auto first = edge_.begin() + 1, last = edge_.begin() + shape_.nz;
+    return static_cast<int>(std::upper_bound(first, last, z) - first);
+  }
   const double r = std::floor(z / shape_.row_height);
   if (!(r < shape_.nz - 1)) return shape_.nz - 1;
   return r < 0 ? 0 : static_cast<int>(r);

@@ -17,9 +17,12 @@ struct GridShape {
   int nx = 3;             // columns (1 or more; with fewer than 3, pairs are tried through 3 images)
   int nz = 1;             // rows
   double cell_width = 1;  // W / nx
-  double row_height = 1;  // height of every row but an open-ended top row
+  double row_height = 1;  // height of every row but an open-ended top row (nominal if row_lo is given)
   bool periodic_z = false;
   double period_z = 0;    // periodic box height (periodic_z only)
+  // Rows of unequal heights (under a piston only): the lower edge of each row, row_lo[0] = 0,
+  // increasing by at least a diameter. Empty: rows of row_height.
+  std::vector<double> row_lo;
 };
 
 class Grid {
@@ -37,11 +40,9 @@ class Grid {
   int row(int cell) const { return cell / shape_.nx; }
   double x_lo(int column) const { return column * shape_.cell_width; }
   double x_hi(int column) const { return (column + 1) * shape_.cell_width; }
-  double z_lo(int row) const { return row * shape_.row_height; }
-  double z_hi(int row) const {
-    return (!shape_.periodic_z && row == shape_.nz - 1) ? std::numeric_limits<double>::infinity()
-                                                        : (row + 1) * shape_.row_height;
-  }
+  double z_lo(int row) const { return edge_[row]; }
+  double z_hi(int row) const { return edge_[row + 1]; }  // infinite for an open-ended top row
+  double min_row_height() const;
   void insert(int disk, int cell);
   void move(int disk, int cell);
   // The mirror of a disk's state in its cell's arrays; the engine calls it whenever the state
@@ -73,7 +74,13 @@ class Grid {
     const GridShape& g = shape_;
     if (g.nx < 1 || g.nz < 1 || static_cast<long long>(g.nx) * g.nz > 100000000LL) return false;
     if (!(g.row_height > 0) || !(g.cell_width > 0) || std::abs(g.cell_width * g.nx - width) > 1e-9 * width) return false;
-    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz || cell_of_.size() != static_cast<std::size_t>(disks) ||
+    if (!g.row_lo.empty()) {
+      if (g.periodic_z || g.row_lo.size() != static_cast<std::size_t>(g.nz) || g.row_lo[0] != 0) return false;
+      for (std::size_t r = 1; r < g.row_lo.size(); ++r)
+        if (!(g.row_lo[r] > g.row_lo[r - 1]) || !std::isfinite(g.row_lo[r])) return false;
+    }
+    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz || edge_.size() != static_cast<std::size_t>(g.nz) + 1 ||
+        cell_of_.size() != static_cast<std::size_t>(disks) ||
         slot_in_cell_.size() != static_cast<std::size_t>(disks))
       return false;
     std::size_t total = 0;
@@ -99,15 +106,23 @@ class Grid {
     a.io(shape_.row_height);
     a.io(shape_.periodic_z);
     a.io(shape_.period_z);
+    a.io(shape_.row_lo);
     a.io(members_);
     a.io(cell_of_);
     a.io(slot_in_cell_);
-    if constexpr (Archive::reading) reset_mirror();
+    if constexpr (Archive::reading) {
+      reset_mirror();
+      // (only for a shape that matches the members read: a corrupted nz must not size the edges)
+      if (shape_.nz > 0 && shape_.nx > 0 &&
+          members_.size() == static_cast<std::size_t>(shape_.nx) * static_cast<std::size_t>(shape_.nz) &&
+          (shape_.row_lo.empty() || shape_.row_lo.size() == static_cast<std::size_t>(shape_.nz)))
+        set_edges();
+    }
   }
   std::size_t memory_bytes() const {
     std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
     for (const auto& m : members_) b += m.capacity() * sizeof(int);
-    b += mirror_.capacity() * sizeof(Mirror);
+    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double);
     for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double);
     return b;
   }
@@ -118,8 +133,10 @@ class Grid {
     std::size_t stride = 0;
   };
   void reset_mirror();  // sized for the members; states to be set again by the engine
+  void set_edges();     // edge_ from the shape
   void grow_mirror(int cell);
   GridShape shape_;
+  std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
   std::vector<std::vector<int>> members_;
   std::vector<Mirror> mirror_;
   std::vector<int> cell_of_;

@@ -46,7 +46,8 @@ constexpr const std::uint64_t* kBit = kBits.bit;
     const double excess = dx * dx + dz * dz - d * d;
     const double cross = dx * dvz - dz * dvx;
     const double disc = v2 * d * d - cross * cross;
-    mask |= (ahead < 0 && (excess <= 0 || disc > 0)) ? kBit[k] : 0;
+    const bool may_hit = (ahead < 0) & ((excess <= 0) | (disc > 0));  // bitwise: no masked loads
+    mask |= kBit[k] & (0 - static_cast<std::uint64_t>(may_hit));
   }
   return mask;
 }
@@ -75,8 +76,9 @@ constexpr const std::uint64_t* kBit = kBits.bit;
     const double image = std::trunc(centre + std::copysign(0.5, centre));
     const double cross = cross0 + image * period * uz;
     const double ahead = (dx + image * period) * ux + dz * uz;  // disk_disk_time's b for that image
-    const bool miss = speed2 == 0 || (steep && (!near || cross * cross >= d2v2 || ahead >= 0));
-    mask |= miss ? 0 : kBit[k];
+    // Bitwise, not short-circuit: the partners' positions are then plain (not masked) vector loads.
+    const bool miss = (speed2 == 0) | (steep & (!near | (cross * cross >= d2v2) | (ahead >= 0)));
+    mask |= kBit[k] & (0 - static_cast<std::uint64_t>(!miss));  // a plain load and an AND, not a masked load
   }
   return mask;
 }

@@ -7,6 +7,7 @@ add_executable(vibropiston_tests
   test_collide.cpp
   test_engine.cpp
   test_event_queue.cpp
+  test_grid.cpp
   test_engine_hard.cpp
   test_exact.cpp
   test_run.cpp

@@ -48,17 +48,34 @@ Prediction oracle(const Engine& e) {
     offer((vz[i] + std::sqrt(vz[i] * vz[i] + 2 * g * std::max(h, 0.0))) / g, EventKind::disk_wall, i, -1);
     // piston: linear relative motion
     if (vz[i] > V) offer((Z - d / 2 - z[i]) / (vz[i] - V), EventKind::disk_piston, i, -1);
-    for (int j = i + 1; j < n; ++j)
-      for (int image = -10; image <= 10; ++image) {  // fast pairs wrap round the box several times
-        const double dx = x[j] + image * s.width - x[i], dz = z[j] - z[i];
-        const double ux = vx[j] - vx[i], uz = vz[j] - vz[i];
-        const double a = ux * ux + uz * uz, b = dx * ux + dz * uz, c = dx * dx + dz * dz - d * d;
-        if (b >= 0) continue;
-        const double disc = b * b - a * c;
-        if (disc <= 0) continue;
-        offer((-b - std::sqrt(disc)) / a, EventKind::disk_disk, i, j);
-      }
   }
+  // Pairs: every periodic image the relative motion can reach before the earliest event found
+  // so far (nearly horizontal pairs wrap round the box many times), in two passes: the images
+  // next to each other first, which bound the horizon for the second.
+  auto pairs = [&](bool all_reachable) {
+    const double horizon = best.time;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const double dx0 = x[j] - x[i], dz = z[j] - z[i];
+        const double ux = vx[j] - vx[i], uz = vz[j] - vz[i];
+        int lo = -1, hi = 1;
+        if (all_reachable && std::isfinite(horizon)) {  // (the wall's event always is, under gravity)
+          const double reach = std::fabs(ux) * horizon + d;  // |x travel| before the horizon, and a diameter
+          lo = static_cast<int>(std::floor((-dx0 - reach) / s.width)) - 1;
+          hi = static_cast<int>(std::ceil((-dx0 + reach) / s.width)) + 1;
+        }
+        for (int image = lo; image <= hi; ++image) {
+          const double dx = dx0 + image * s.width;
+          const double a = ux * ux + uz * uz, b = dx * ux + dz * uz, c = dx * dx + dz * dz - d * d;
+          if (b >= 0) continue;
+          const double disc = b * b - a * c;
+          if (disc <= 0) continue;
+          offer((-b - std::sqrt(disc)) / a, EventKind::disk_disk, i, j);
+        }
+      }
+  };
+  pairs(false);
+  pairs(true);
   best.time += t0;
   return best;
 }
@@ -114,6 +131,17 @@ TEST_CASE("engine predicts the same next collision as a brute-force oracle, one 
   tuning.column_target = 1e9;  // nx = 1: neighbours through periodic images
   tuning.row_target = 3.0;
   compare_with_oracle(tuning);
+}
+
+TEST_CASE("engine predicts the same next collision as a brute-force oracle, rows following the density",
+          "[engine][oracle]") {
+  {  // the default grid of this scene: full-width rows of unequal heights, rebuilt at every rebase
+    Engine e(small_piston_scene(0.9, 5), 0);
+    e.advance_events(2000);
+    REQUIRE(e.grid().shape().nx == 1);
+    REQUIRE_FALSE(e.grid().shape().row_lo.empty());
+  }
+  compare_with_oracle(EngineTuning{});
 }
 
 TEST_CASE("engine predicts the same next collision as a brute-force oracle, two columns", "[engine][oracle]") {

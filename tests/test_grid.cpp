@@ -1,0 +1,83 @@
+// The cell grid: rows of one height and rows of unequal heights agree on which row holds a
+// height, their edges, and what a consistent shape is.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "core/engine.hpp"
+#include "core/grid.hpp"
+
+using namespace vp;
+
+TEST_CASE("grid: rows of unequal heights", "[grid]") {
+  GridShape shape;
+  shape.nx = 1;
+  shape.nz = 4;
+  shape.cell_width = 10;
+  shape.row_height = 2;
+  shape.row_lo = {0, 1.5, 4, 4.5};
+  Grid g;
+  g.build(shape, 3);
+  CHECK(g.z_lo(1) == 1.5);
+  CHECK(g.z_hi(1) == 4);
+  CHECK(g.z_hi(3) == std::numeric_limits<double>::infinity());  // open-ended top row
+  CHECK(g.min_row_height() == 0.5);
+  CHECK(g.row_of(-1) == 0);
+  CHECK(g.row_of(0) == 0);
+  CHECK(g.row_of(1.4999) == 0);
+  CHECK(g.row_of(1.5) == 1);  // an edge belongs to the row above it, as with floor()
+  CHECK(g.row_of(4.2) == 2);
+  CHECK(g.row_of(1e300) == 3);
+  for (int d = 0; d < 3; ++d) g.insert(d, g.cell(0, g.row_of(1.0 + 1.5 * d)));
+  CHECK(g.consistent(3, 10));
+  shape.row_lo = {0, 1.5, 1.5, 4.5};  // a row of no height
+  Grid bad;
+  bad.build(shape, 3);
+  for (int d = 0; d < 3; ++d) bad.insert(d, 0);
+  CHECK_FALSE(bad.consistent(3, 10));
+}
+
+TEST_CASE("grid: rows of one height match floor(z / h)", "[grid]") {
+  GridShape shape;
+  shape.nx = 1;
+  shape.nz = 5;
+  shape.cell_width = 10;
+  shape.row_height = 1.75;
+  Grid g;
+  g.build(shape, 1);
+  for (double z : {0.0, 1.7499, 1.75, 3.6, 6.9, 7.0, 8.75, 1e9}) {
+    const int expected = std::min(4, static_cast<int>(std::floor(z / 1.75)));
+    CHECK(g.row_of(z) == expected);
+  }
+  CHECK(g.z_lo(3) == 3 * 1.75);
+  CHECK(g.z_hi(2) == 3 * 1.75);
+}
+
+TEST_CASE("grid: under a piston, full-width rows hold about equal counts", "[grid][engine]") {
+  SceneParams s;  // the default scene: dilute, its density varies along the column
+  Engine e(s, 0);
+  e.advance_collisions_per_particle(300);  // the grid has been rebuilt from a spread-out gas
+  const Grid& g = e.grid();
+  REQUIRE(g.shape().nx == 1);
+  REQUIRE_FALSE(g.shape().row_lo.empty());
+  CHECK(g.min_row_height() >= s.diameter);
+  CHECK(g.z_lo(g.shape().nz - 1) >= e.piston_height_at(e.now()));  // rows reach above the piston
+  // The rows holding gas hold about the same number of disks: with rows of one height the
+  // counts would follow the density profile (several times more in the middle than at the top).
+  int rows = 0;
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < g.shape().nz; ++r) {
+    const double m = static_cast<double>(g.members(r).size());
+    if (g.z_lo(r) > e.piston_height_at(e.now()) * 0.8) break;  // below the thin top of the gas
+    ++rows;
+    sum += m;
+    sum2 += m * m;
+  }
+  REQUIRE(rows > 10);
+  const double mean = sum / rows, spread = std::sqrt(sum2 / rows - mean * mean);
+  INFO("rows " << rows << " mean " << mean << " spread " << spread);
+  CHECK(mean > 5);
+  CHECK(mean < 12);
+  CHECK(spread < 0.6 * mean);  // Poisson-like scatter only (sqrt(8) / 8 = 0.35)
+}
