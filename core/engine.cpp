@@ -498,7 +498,11 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
 // All partners go through one batch: the vectorised filter (core/pair_scan.hpp) drops those
 // that certainly miss, the exact scalar solver decides the rest, offered in cell and member
 // order as a plain loop would (the earliest wins, ties to the first): the same trajectory.
-void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const {
+//
+// Inlined into each caller: the loops' trip counts (3 rows in a prediction, 1 after a
+// crossing) are then predictable per call site, as one shared loop's were not.
+[[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k,
+                                                      Event& best) const {
   const GridShape& gs = grid_.shape();
   const double d = scene_.diameter, w = scene_.width;
   if (gs.nx == 2) {
@@ -703,10 +707,18 @@ void Engine::advance_disk(int i, double time) {
   const double dt = time - s.t;
   s.x += s.vx * dt;
   if (grid_.shape().nx == 1) {  // no wrap events: keep digits
-    // floor() is a call into libm on baseline x86-64; skip it where it is 0 (q = 0 goes the
-    // long way, which turns -0 into +0 as it always did).
+    // floor(q) without a call into libm (baseline x86-64 has no rounding instruction) and
+    // without a branch on whether the disk wrapped (a coin toss in a narrow box): truncate,
+    // then step down below zero. Exact for |q| < 2^52, which a flight between events never nears.
     const double q = s.x / scene_.width;
-    if (!(q > 0 && q < 1)) s.x -= scene_.width * std::floor(q);
+    double whole;
+    if (std::fabs(q) < 4503599627370496.0) {
+      whole = static_cast<double>(static_cast<long long>(q));
+      whole -= static_cast<double>(whole > q);
+    } else {
+      whole = std::floor(q);
+    }
+    s.x -= scene_.width * whole;
   }
   s.z += s.vz * dt - 0.5 * g_ * dt * dt;
   s.vz -= g_ * dt;

@@ -42,10 +42,11 @@ void EventQueue::rebuild() {
   std::uint64_t ring = 4;
   while (ring < static_cast<std::uint64_t>(kRingPerSlot) * static_cast<std::uint64_t>(slots)) ring *= 2;
   mask_ = ring - 1;
-  head_.assign(ring + 2, -1);
   loc_.assign(slots, 0);
-  next_.assign(slots, -1);
-  prev_.assign(slots, -1);
+  const std::size_t nodes = static_cast<std::size_t>(slots) + ring + 2;
+  next_.resize(nodes);
+  prev_.resize(nodes);
+  for (std::size_t v = 0; v < nodes; ++v) next_[v] = prev_[v] = static_cast<std::int32_t>(v);  // every list empty
   heap_.clear();
   ring_count_ = overflow_count_ = 0;
   overflow_min_ = kFarBucket;
@@ -128,17 +129,19 @@ void EventQueue::advance() {
     if (overflow_count_ > 0 && overflow_min_ - current_ <= static_cast<std::int64_t>(mask_)) redistribute();
     const int list = static_cast<int>(static_cast<std::uint64_t>(current_) & mask_);
     // Every member is of bucket current_ (the ring spans fewer buckets than it has): all go.
-    for (int s = head_[list]; s >= 0; s = next_[s]) {
+    const int end = sentinel(list);
+    for (int s = next_[end]; s != end; s = next_[s]) {
       --ring_count_;
       heap_push(s);
     }
-    head_[list] = -1;
+    next_[end] = prev_[end] = end;
   }
 }
 
 void EventQueue::redistribute() {
   std::int64_t least = kFarBucket;
-  for (int s = head_[overflow_list()]; s >= 0;) {
+  const int end = sentinel(overflow_list());
+  for (int s = next_[end]; s != end;) {
     const int following = next_[s];
     const std::int64_t k = bucket(time_[s]);
     ++steps_;
@@ -154,22 +157,27 @@ void EventQueue::redistribute() {
 }
 
 void EventQueue::link(int slot, int list) {
-  const int first = head_[list];
+  const int end = sentinel(list), first = next_[end];
   next_[slot] = first;
-  prev_[slot] = -1;
-  if (first >= 0) prev_[first] = slot;
-  head_[list] = slot;
+  prev_[slot] = end;
+  prev_[first] = slot;
+  next_[end] = slot;
   loc_[slot] = -1 - list;
 }
 
 void EventQueue::unlink(int slot) {
   const int list = -1 - loc_[slot];
   const int before = prev_[slot], after = next_[slot];
-  if (before >= 0) next_[before] = after;
-  else head_[list] = after;
-  if (after >= 0) prev_[after] = before;
-  if (list < buckets()) --ring_count_;
-  else if (list == overflow_list()) --overflow_count_;
+  next_[before] = after;
+  prev_[after] = before;
+  ring_count_ -= list < buckets();
+  overflow_count_ -= list == overflow_list();
+}
+
+int EventQueue::first_never() const {
+  if (time_.empty()) return -1;
+  const int end = sentinel(never_list()), first = next_[end];
+  return first == end ? -1 : first;
 }
 
 void EventQueue::heap_push(int slot) {
@@ -232,9 +240,8 @@ void EventQueue::sift_down(int pos, Entry e) {
 
 bool EventQueue::check() const {
   const int slots = size();
-  if (loc_.size() != time_.size() || next_.size() != time_.size() || prev_.size() != time_.size() ||
-      head_.size() != static_cast<std::size_t>(buckets()) + 2)
-    return false;
+  const std::size_t nodes = time_.size() + static_cast<std::size_t>(buckets()) + 2;
+  if (loc_.size() != time_.size() || next_.size() != nodes || prev_.size() != nodes) return false;
   // The near heap: in order, each entry's key its slot's time, every bucket <= current_.
   for (std::size_t p = 0; p < heap_.size(); ++p) {
     const Entry& e = heap_[p];
@@ -247,9 +254,11 @@ bool EventQueue::check() const {
   std::size_t listed = 0;
   int ring = 0, overflow = 0;
   for (int list = 0; list <= never_list(); ++list) {
-    int before = -1;
-    for (int s = head_[list]; s >= 0; before = s, s = next_[s]) {
-      if (s >= slots || loc_[s] != -1 - list || prev_[s] != before || ++listed > time_.size()) return false;
+    const int end = sentinel(list);
+    if (next_[end] < 0 || next_[end] >= static_cast<int>(nodes) || prev_[next_[end]] != end) return false;
+    int before = end;
+    for (int s = next_[end]; s != end; before = s, s = next_[s]) {
+      if (s < 0 || s >= slots || loc_[s] != -1 - list || prev_[s] != before || ++listed > time_.size()) return false;
       const double t = time_[s];
       const std::int64_t k = bucket(t);
       if (list == never_list()) {
@@ -266,6 +275,7 @@ bool EventQueue::check() const {
         ++ring;
       }
     }
+    if (prev_[end] != before) return false;
   }
   if (listed + heap_.size() != time_.size() || ring != ring_count_ || overflow != overflow_count_) return false;
   return !heap_.empty() || ring + overflow == 0;  // the earliest finite event is at hand
@@ -280,7 +290,7 @@ bool EventQueue::consistent(int slots) const {
 
 std::size_t EventQueue::memory_bytes() const {
   return time_.capacity() * sizeof(double) +
-         (loc_.capacity() + next_.capacity() + prev_.capacity() + head_.capacity()) * sizeof(std::int32_t) +
+         (loc_.capacity() + next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) +
          heap_.capacity() * sizeof(Entry);
 }
 

@@ -27,7 +27,7 @@ class EventQueue {
   void update(int slot, double time);   // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
-  int top() const { return heap_.empty() ? head_[never_list()] : heap_[0].slot; }
+  int top() const { return heap_.empty() ? first_never() : heap_[0].slot; }
   // With the heap empty every event is `never` (infinity).
   double top_time() const {
     return heap_.empty() ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key);
@@ -89,8 +89,11 @@ class EventQueue {
 
   std::vector<double> time_;       // per slot
   std::vector<std::int32_t> loc_;  // per slot: heap position (>= 0) or -1 - list
-  std::vector<std::int32_t> next_, prev_;  // per slot, within its list (-1: none)
-  std::vector<std::int32_t> head_;         // per list
+  // Circular doubly linked lists, each through a sentinel node of its own (node size() + list):
+  // linking and unlinking then take no branch on whether a list is empty.
+  std::vector<std::int32_t> next_, prev_;  // per node: slots, then one sentinel per list
+  int sentinel(int list) const { return size() + list; }
+  int first_never() const;  // a slot of the never list (-1 if none)
   std::vector<Entry> heap_;
   std::uint64_t mask_ = 0;         // buckets - 1 (a power of two)
   double origin_ = 0, inv_width_ = 1;
