@@ -523,6 +523,35 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   constexpr int kChunk = 64;  // lanes per filter call: the survivors fit one 64-bit mask
   if (gs.nx == 1) {
     // Full-width rows of many disks: filter straight from the rows' mirrored states.
+    auto try_partner = [&](int j, double shift_z) {
+      if (j == i) return;  // the disk itself (no relative motion: filtered out anyway)
+      double xj, zj, vxj, vzj;
+      disk_at(j, now_, xj, zj, vxj, vzj);
+      offer(best, disk_disk_time_periodic_x(xj - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d, w),
+            EventKind::disk_disk, 0, j, count_[j]);
+    };
+    int total = 0;
+    for (int c = 0; c < cell_count; ++c) total += static_cast<int>(grid_.members(cells[c].cell).size());
+    if (total <= kChunk && cell_count <= 3) {
+      // The usual case: the rows' survivors side by side in one mask, visited in one loop, in
+      // row and member order as below (a loop per row mispredicted its exit once per row).
+      std::uint64_t survivors = 0;
+      int first[4] = {kChunk, kChunk, kChunk, kChunk};  // bit of each row's first member
+      for (int c = 0, base = 0; c < cell_count; ++c) {
+        const PartnerStates part = grid_.states(cells[c].cell);
+        std::uint64_t mask = periodic_x_candidates(o, part, cells[c].shift_z);
+        if (part.count < kChunk) mask &= (std::uint64_t{1} << part.count) - 1;
+        first[c] = base;
+        if (base < kChunk) survivors |= mask << base;
+        base += part.count;
+      }
+      for (; survivors; survivors &= survivors - 1) {
+        const int bit = __builtin_ctzll(survivors);
+        const int c = (bit >= first[1]) + (bit >= first[2]);
+        try_partner(grid_.members(cells[c].cell)[bit - first[c]], cells[c].shift_z);
+      }
+      return;
+    }
     for (int c = 0; c < cell_count; ++c) {
       const CellRef& ref = cells[c];
       const PartnerStates all = grid_.states(ref.cell);
@@ -533,14 +562,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
         // The few survivors as bits, visited without a branch per partner.
         std::uint64_t survivors = periodic_x_candidates(o, part, ref.shift_z);
         if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
-        for (; survivors; survivors &= survivors - 1) {
-          const int j = members[start + __builtin_ctzll(survivors)];
-          if (j == i) continue;  // the disk itself (no relative motion: filtered out anyway)
-          double xj, zj, vxj, vzj;
-          disk_at(j, now_, xj, zj, vxj, vzj);
-          offer(best, disk_disk_time_periodic_x(xj - k.x, zj + ref.shift_z - k.z, vxj - k.vx, vzj - k.vz, d, w),
-                EventKind::disk_disk, 0, j, count_[j]);
-        }
+        for (; survivors; survivors &= survivors - 1) try_partner(members[start + __builtin_ctzll(survivors)], ref.shift_z);
       }
     }
     return;
@@ -713,8 +735,9 @@ void Engine::advance_disk(int i, double time) {
     const double q = s.x / scene_.width;
     double whole;
     if (std::fabs(q) < 4503599627370496.0) {
-      whole = static_cast<double>(static_cast<long long>(q));
-      whole -= static_cast<double>(whole > q);
+      long long truncated = static_cast<long long>(q);
+      truncated -= static_cast<double>(truncated) > q;  // an integer subtract of a flag: no branch
+      whole = static_cast<double>(truncated);
     } else {
       whole = std::floor(q);
     }
