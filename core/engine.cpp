@@ -567,14 +567,22 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     }
     return;
   }
-  // Small 2D cells (about one disk each): gather the whole neighbourhood into one batch.
+  // Small 2D cells (about one disk each): gather the whole neighbourhood into one batch. Each
+  // cell's first members are copied as a block of Grid::kFirst and its count added: a loop
+  // over a cell's 0, 1 or 2 members mispredicted its exit in most cells. The disk itself goes
+  // along (the filter drops it: no relative motion), and the states are gathered in one loop.
+  constexpr int kRoom = kChunk + Grid::kFirst + PartnerStates::kLanes;  // a block and padding past the last lane
   struct Batch {
-    double x[kChunk], z[kChunk], vx[kChunk], vz[kChunk], t[kChunk], sx[kChunk], sz[kChunk];
-    int id[kChunk];
+    double x[kRoom], z[kRoom], vx[kRoom], vz[kRoom], t[kRoom], sx[kRoom], sz[kRoom];
+    int id[kRoom];
     int count = 0;
   } b;
   auto finish = [&] {
-    for (int n = b.count; n % PartnerStates::kLanes; ++n)  // whole vectors: copies of lane 0
+    for (int n = 0; n < b.count; ++n) {
+      const DiskState& s = disk_[b.id[n]];
+      b.x[n] = s.x, b.z[n] = s.z, b.vx[n] = s.vx, b.vz[n] = s.vz, b.t[n] = s.t;
+    }
+    for (int n = b.count; n < b.count + PartnerStates::kLanes - 1; ++n)  // on to whole vectors: copies of lane 0
       b.x[n] = b.x[0], b.z[n] = b.z[0], b.vx[n] = b.vx[0], b.vz[n] = b.vz[0], b.t[n] = b.t[0], b.sx[n] = b.sx[0],
       b.sz[n] = b.sz[0];
     std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
@@ -582,6 +590,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     for (; survivors; survivors &= survivors - 1) {
       const int n = __builtin_ctzll(survivors);
       const int j = b.id[n];
+      if (j == i) continue;  // (filtered out anyway)
       double xj, zj, vxj, vzj;
       disk_at(j, now_, xj, zj, vxj, vzj);
       offer(best, disk_disk_time(xj + b.sx[n] - k.x, zj + b.sz[n] - k.z, vxj - k.vx, vzj - k.vz, d),
@@ -591,14 +600,20 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   };
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
-    for (int j : grid_.members(ref.cell)) {
-      if (j == i) continue;
-      if (b.count == kChunk) finish();
-      const DiskState& s = disk_[j];
-      const int n = b.count++;
-      b.x[n] = s.x, b.z[n] = s.z, b.vx[n] = s.vx, b.vz[n] = s.vz, b.t[n] = s.t;
-      b.sx[n] = ref.shift_x, b.sz[n] = ref.shift_z;
-      b.id[n] = j;
+    const std::vector<int>& members = grid_.members(ref.cell);
+    const int count = static_cast<int>(members.size());
+    if (count <= Grid::kFirst) {
+      if (b.count + Grid::kFirst > kChunk) finish();
+      const int* first = grid_.first_members(ref.cell);
+      for (int q = 0; q < Grid::kFirst; ++q)
+        b.id[b.count + q] = first[q], b.sx[b.count + q] = ref.shift_x, b.sz[b.count + q] = ref.shift_z;
+      b.count += count;
+    } else {
+      for (int j : members) {
+        if (b.count == kChunk) finish();
+        const int n = b.count++;
+        b.id[n] = j, b.sx[n] = ref.shift_x, b.sz[n] = ref.shift_z;
+      }
     }
   }
   if (b.count) finish();

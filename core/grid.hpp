@@ -65,6 +65,10 @@ class Grid {
     const std::size_t s = m.stride;
     return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
   }
+  // The first kFirst members of a cell side by side (entries past its count are stale): a
+  // scan copies them as a block, without a loop over the cell's few members.
+  static constexpr int kFirst = 4;
+  const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirst; }
   int cell_of(int disk) const { return cell_of_[disk]; }
   int slot_of(int disk) const { return slot_in_cell_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
@@ -112,6 +116,7 @@ class Grid {
     a.io(slot_in_cell_);
     if constexpr (Archive::reading) {
       reset_mirror();
+      reset_first();
       // (only for a shape that matches the members read: a corrupted nz must not size the edges)
       if (shape_.nz > 0 && shape_.nx > 0 &&
           members_.size() == static_cast<std::size_t>(shape_.nx) * static_cast<std::size_t>(shape_.nz) &&
@@ -122,7 +127,8 @@ class Grid {
   std::size_t memory_bytes() const {
     std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
     for (const auto& m : members_) b += m.capacity() * sizeof(int);
-    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double);
+    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double) +
+         first_.capacity() * sizeof(int);
     for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double);
     return b;
   }
@@ -134,11 +140,13 @@ class Grid {
   };
   void reset_mirror();  // sized for the members; states to be set again by the engine
   void set_edges();     // edge_ from the shape
+  void reset_first();   // first_ from the members
   void grow_mirror(int cell);
   GridShape shape_;
   std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
   std::vector<std::vector<int>> members_;
   std::vector<Mirror> mirror_;
+  std::vector<int> first_;  // kFirst per cell
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
   void remove(int disk);
