@@ -582,9 +582,10 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
       const DiskState& s = disk_[b.id[n]];
       b.x[n] = s.x, b.z[n] = s.z, b.vx[n] = s.vx, b.vz[n] = s.vz, b.t[n] = s.t;
     }
-    for (int n = b.count; n < b.count + PartnerStates::kLanes - 1; ++n)  // on to whole vectors: copies of lane 0
-      b.x[n] = b.x[0], b.z[n] = b.z[0], b.vx[n] = b.vx[0], b.vz[n] = b.vz[0], b.t[n] = b.t[0], b.sx[n] = b.sx[0],
-      b.sz[n] = b.sz[0];
+    // On to whole vectors: copies of lane 0 in the next kLanes - 1 lanes (straight-line stores).
+    static_assert(PartnerStates::kLanes == 4, "three lanes of padding");
+    const int end = b.count;
+    for (double* a : {b.x, b.z, b.vx, b.vz, b.t, b.sx, b.sz}) a[end] = a[end + 1] = a[end + 2] = a[0];
     std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
     if (b.count < kChunk) survivors &= (std::uint64_t{1} << b.count) - 1;
     for (; survivors; survivors &= survivors - 1) {
@@ -604,9 +605,11 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     const int count = static_cast<int>(members.size());
     if (count <= Grid::kFirst) {
       if (b.count + Grid::kFirst > kChunk) finish();
-      const int* first = grid_.first_members(ref.cell);
-      for (int q = 0; q < Grid::kFirst; ++q)
-        b.id[b.count + q] = first[q], b.sx[b.count + q] = ref.shift_x, b.sz[b.count + q] = ref.shift_z;
+      std::memcpy(b.id + b.count, grid_.first_members(ref.cell), sizeof(int) * Grid::kFirst);
+      double* sx = b.sx + b.count;
+      double* sz = b.sz + b.count;
+      for (int q = 0; q < Grid::kFirst; ++q) sx[q] = ref.shift_x;
+      for (int q = 0; q < Grid::kFirst; ++q) sz[q] = ref.shift_z;
       b.count += count;
     } else {
       for (int j : members) {
