@@ -441,6 +441,23 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
   const GridShape& gs = grid_.shape();
+  if (gs.periodic_z && gs.nx > 1) {
+    // The bulk box: the crossings ahead in x and in z, chosen without branches (the directions
+    // are coin tosses: branches on them were mispredicted half the time). The same times and
+    // the same choice as the offers below (x first, z only if strictly earlier).
+    const double gap_x = k.vx > 0 ? grid_.x_hi(col) - k.x : k.x - grid_.x_lo(col);
+    const double gap_z = k.vz > 0 ? grid_.z_hi(row) - k.z : k.z - grid_.z_lo(row);
+    const double tx = linear_time(gap_x, std::fabs(k.vx)), tz = linear_time(gap_z, std::fabs(k.vz));
+    const int side_x = k.vx > 0 ? side_right : side_left, side_z = k.vz > 0 ? side_up : side_down;
+    const bool z_first = tz < tx;
+    const double t = z_first ? tz : tx;
+    if (t < kNever) {
+      best.time = t;
+      best.kind = EventKind::cell_crossing;
+      best.side = static_cast<std::uint8_t>(z_first ? side_z : side_x);
+    }
+    return best;
+  }
   // One column: no x-crossings at all; pairs are predicted through every periodic image.
   if (gs.nx > 1) {
     if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
@@ -642,11 +659,18 @@ void Engine::predict(int i) {
   const Kinematics k = kinematics(i);
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
-  const int columns = grid_.shape().nx >= 3 ? 1 : 0;  // neighbour columns each side
+  const GridShape& gs = grid_.shape();
+  const int columns = gs.nx >= 3 ? 1 : 0;  // neighbour columns each side
   CellRef cells[9];
   int count = 0;
-  for (int oz = -1; oz <= 1; ++oz)
-    for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, row + oz, cells[count]);
+  if (columns && col > 0 && col < gs.nx - 1 && row > 0 && row < gs.nz - 1) {
+    // Away from the edges (most cells of the bulk box): no wraps, no shifts.
+    for (int oz = -1; oz <= 1; ++oz)
+      for (int ox = -1; ox <= 1; ++ox) cells[count++] = {c + oz * gs.nx + ox, 0.0, 0.0};
+  } else {
+    for (int oz = -1; oz <= 1; ++oz)
+      for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, row + oz, cells[count]);
+  }
   Event pair = no_event();
   scan_cells(i, cells, count, k, pair);
   pair.time += now_;
