@@ -11,14 +11,14 @@ void Grid::build(const GridShape& shape, int disks) {
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
   mirror_.assign(mirrored() ? cells() : 0, {});
-  first_.assign(static_cast<std::size_t>(cells()) * kFirst, 0);
+  first_.assign(static_cast<std::size_t>(cells()) * kFirstStride, 0);
 }
 
 void Grid::reset_first() {
-  first_.assign(members_.size() * kFirst, 0);
+  first_.assign(members_.size() * kFirstStride, 0);
   for (std::size_t c = 0; c < members_.size(); ++c)
     for (std::size_t k = 0; k < members_[c].size() && k < static_cast<std::size_t>(kFirst); ++k)
-      first_[c * kFirst + k] = members_[c][k];
+      first_[c * kFirstStride + k] = members_[c][k];
 }
 
 void Grid::reset_mirror() {
@@ -77,7 +77,7 @@ void Grid::insert(int disk, int cell) {
   const int slot = static_cast<int>(members_[cell].size());
   slot_in_cell_[disk] = slot;
   members_[cell].push_back(disk);
-  if (slot < kFirst) first_[static_cast<std::size_t>(cell) * kFirst + slot] = disk;
+  set_first(cell, slot, disk);
 }
 
 void Grid::remove(int disk) {
@@ -87,7 +87,7 @@ void Grid::remove(int disk) {
   const int last = list.back();
   list[slot] = last;
   slot_in_cell_[last] = slot;
-  if (slot < kFirst) first_[static_cast<std::size_t>(cell) * kFirst + slot] = last;
+  set_first(cell, slot, last);
   if (mirrored()) {
     Mirror& m = mirror_[cell];
     const std::size_t from = list.size() - 1;

@@ -5,6 +5,7 @@
 // moves (see Engine::rebase). In the periodic bulk box the rows are periodic too.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -68,7 +69,7 @@ class Grid {
   // The first kFirst members of a cell side by side (entries past its count are stale): a
   // scan copies them as a block, without a loop over the cell's few members.
   static constexpr int kFirst = 4;
-  const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirst; }
+  const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
   int cell_of(int disk) const { return cell_of_[disk]; }
   int slot_of(int disk) const { return slot_in_cell_[disk]; }
   const std::vector<int>& members(int cell) const { return members_[cell]; }
@@ -146,7 +147,13 @@ class Grid {
   std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
   std::vector<std::vector<int>> members_;
   std::vector<Mirror> mirror_;
-  std::vector<int> first_;  // kFirst per cell
+  // kFirst per cell and one spare that takes the writes for later members, so that keeping
+  // first_ needs no branch on the slot (in full-width rows that was a coin toss).
+  static constexpr int kFirstStride = kFirst + 1;
+  std::vector<int> first_;
+  void set_first(int cell, int slot, int disk) {
+    first_[static_cast<std::size_t>(cell) * kFirstStride + static_cast<std::size_t>(std::min(slot, kFirst))] = disk;
+  }
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
   void remove(int disk);
