@@ -426,6 +426,19 @@ void offer(Event& best, double dt, EventKind kind, int side, int partner, std::u
   }
 }
 
+// `pick ? a : b` on the bits: the compiler makes a branch of a ternary on doubles (baseline
+// x86-64 has no blend), which is mispredicted where `pick` is a coin toss.
+double select(bool pick, double a, double b) {
+  std::uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(pick);
+  const std::uint64_t r = (ua & mask) | (ub & ~mask);
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
 Event no_event() {
   Event e;
   e.time = kNever;
@@ -445,12 +458,12 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
     // The bulk box: the crossings ahead in x and in z, chosen without branches (the directions
     // are coin tosses: branches on them were mispredicted half the time). The same times and
     // the same choice as the offers below (x first, z only if strictly earlier).
-    const double gap_x = k.vx > 0 ? grid_.x_hi(col) - k.x : k.x - grid_.x_lo(col);
-    const double gap_z = k.vz > 0 ? grid_.z_hi(row) - k.z : k.z - grid_.z_lo(row);
+    const double gap_x = select(k.vx > 0, grid_.x_hi(col) - k.x, k.x - grid_.x_lo(col));
+    const double gap_z = select(k.vz > 0, grid_.z_hi(row) - k.z, k.z - grid_.z_lo(row));
     const double tx = linear_time(gap_x, std::fabs(k.vx)), tz = linear_time(gap_z, std::fabs(k.vz));
     const int side_x = k.vx > 0 ? side_right : side_left, side_z = k.vz > 0 ? side_up : side_down;
     const bool z_first = tz < tx;
-    const double t = z_first ? tz : tx;
+    const double t = select(z_first, tz, tx);
     if (t < kNever) {
       best.time = t;
       best.kind = EventKind::cell_crossing;

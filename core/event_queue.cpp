@@ -47,7 +47,8 @@ void EventQueue::rebuild() {
   next_.resize(nodes);
   prev_.resize(nodes);
   for (std::size_t v = 0; v < nodes; ++v) next_[v] = prev_[v] = static_cast<std::int32_t>(v);  // every list empty
-  heap_.clear();
+  heap_.assign(kArity + 1, kSentinel);
+  near_ = 0;
   ring_count_ = overflow_count_ = 0;
   overflow_min_ = kFarBucket;
   updates_ = steps_ = 0;
@@ -93,14 +94,14 @@ void EventQueue::update(int slot, double time) {
     unlink(slot);
   }
   place(slot, k);
-  if (heap_.empty()) advance();
+  if (near_ == 0) advance();
   ++updates_;
   retune_if_needed();
 }
 
 void EventQueue::retune_if_needed() {
   if (updates_ < static_cast<std::uint64_t>(size())) return;  // a rebuild costs O(slots): amortised O(1)
-  if (heap_.size() > kDeepHeap || steps_ > kStepsPerUpdate * updates_) rebuild();
+  if (static_cast<std::size_t>(near_) > kDeepHeap || steps_ > kStepsPerUpdate * updates_) rebuild();
 }
 
 void EventQueue::place(int slot, std::int64_t k) {
@@ -119,7 +120,7 @@ void EventQueue::place(int slot, std::int64_t k) {
 }
 
 void EventQueue::advance() {
-  while (heap_.empty()) {
+  while (near_ == 0) {
     if (ring_count_ == 0) {
       if (overflow_count_ == 0) return;  // nothing left but `never`
       current_ = overflow_min_ - 1;      // jump over the empty ring to the overflow's first bucket
@@ -181,14 +182,15 @@ int EventQueue::first_never() const {
 }
 
 void EventQueue::heap_push(int slot) {
-  heap_.push_back({});
-  sift_up(static_cast<int>(heap_.size()) - 1, {key_from_time(time_[slot]), slot});
+  const int pos = near_++;
+  if (static_cast<std::size_t>(near_ + kArity) > heap_.size()) heap_.resize(2 * heap_.size() + kArity, kSentinel);
+  sift_up(pos, {key_from_time(time_[slot]), slot});
 }
 
 void EventQueue::heap_remove(int pos) {
-  const Entry last = heap_.back();
-  heap_.pop_back();
-  if (pos == static_cast<int>(heap_.size())) return;
+  const Entry last = heap_[--near_];
+  heap_[near_] = kSentinel;
+  if (pos == near_) return;
   if (pos > 0 && less(last, heap_[(pos - 1) / kArity])) sift_up(pos, last);
   else sift_down(pos, last);
 }
@@ -216,19 +218,11 @@ inline int EventQueue::least_of_four(const Entry* h, int first) {
 }
 
 void EventQueue::sift_down(int pos, Entry e) {
-  const int n = static_cast<int>(heap_.size());
   Entry* h = heap_.data();
   for (;;) {
     const int first = kArity * pos + 1;
-    if (first >= n) break;
-    int child;
-    if (first + kArity <= n) {
-      child = least_of_four(h, first);
-    } else {
-      child = first;
-      for (int c = first + 1; c < n; ++c)
-        if (less(h[c], h[child])) child = c;
-    }
+    if (first >= near_) break;
+    const int child = least_of_four(h, first);  // sentinels past near_ never win
     if (!less(h[child], e)) break;
     h[pos] = h[child];
     loc_[h[pos].slot] = pos;
@@ -243,7 +237,10 @@ bool EventQueue::check() const {
   const std::size_t nodes = time_.size() + static_cast<std::size_t>(buckets()) + 2;
   if (loc_.size() != time_.size() || next_.size() != nodes || prev_.size() != nodes) return false;
   // The near heap: in order, each entry's key its slot's time, every bucket <= current_.
-  for (std::size_t p = 0; p < heap_.size(); ++p) {
+  if (near_ < 0 || heap_.size() < static_cast<std::size_t>(near_) + kArity) return false;
+  for (std::size_t p = static_cast<std::size_t>(near_); p < heap_.size(); ++p)
+    if (heap_[p].key != kSentinel.key || heap_[p].slot != kSentinel.slot) return false;
+  for (std::size_t p = 0; p < static_cast<std::size_t>(near_); ++p) {
     const Entry& e = heap_[p];
     if (e.slot < 0 || e.slot >= slots || loc_[e.slot] != static_cast<int>(p)) return false;
     if (e.key != key_from_time(time_[e.slot]) || time_[e.slot] == kInf || bucket(time_[e.slot]) > current_)
@@ -277,8 +274,9 @@ bool EventQueue::check() const {
     }
     if (prev_[end] != before) return false;
   }
-  if (listed + heap_.size() != time_.size() || ring != ring_count_ || overflow != overflow_count_) return false;
-  return !heap_.empty() || ring + overflow == 0;  // the earliest finite event is at hand
+  if (listed + static_cast<std::size_t>(near_) != time_.size() || ring != ring_count_ || overflow != overflow_count_)
+    return false;
+  return near_ > 0 || ring + overflow == 0;  // the earliest finite event is at hand
 }
 
 bool EventQueue::consistent(int slots) const {

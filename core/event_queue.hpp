@@ -27,10 +27,10 @@ class EventQueue {
   void update(int slot, double time);   // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
-  int top() const { return heap_.empty() ? first_never() : heap_[0].slot; }
+  int top() const { return near_ == 0 ? first_never() : heap_[0].slot; }
   // With the heap empty every event is `never` (infinity).
   double top_time() const {
-    return heap_.empty() ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key);
+    return near_ == 0 ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key);
   }
   double time_of(int slot) const { return time_[slot]; }
   int size() const { return static_cast<int>(time_.size()); }
@@ -94,7 +94,11 @@ class EventQueue {
   std::vector<std::int32_t> next_, prev_;  // per node: slots, then one sentinel per list
   int sentinel(int list) const { return size() + list; }
   int first_never() const;  // a slot of the never list (-1 if none)
+  // The near heap: near_ entries, then at least kArity sentinels (later than any event), so a
+  // node's four children can always be compared without a branch on how many there are.
   std::vector<Entry> heap_;
+  int near_ = 0;
+  static constexpr Entry kSentinel{~std::uint64_t{0}, 0x7fffffff};
   std::uint64_t mask_ = 0;         // buckets - 1 (a power of two)
   double origin_ = 0, inv_width_ = 1;
   std::int64_t current_ = 0;       // the near heap holds every event of bucket <= current_
