@@ -2,11 +2,12 @@
 // a piston (or a bulk box periodic in z), advanced from event to event.
 //
 // Design: every body keeps a local clock (its state is exact at its own time t and is moved
-// on only when it takes part in an event), so an event costs O(neighbours + log N), never O(N).
-// Each body holds one slot in an indexed heap: its earliest predicted event. A prediction
-// involving a partner records the partner's collision count; a popped event whose partner
-// has collided since is stale and the body is simply predicted again. The clock is rebased
-// to zero periodically so event times keep their digits in long runs.
+// on only when it takes part in an event), so an event costs O(neighbours) (the event
+// calendar is O(1) per update), never O(N). Each body holds one slot in the calendar
+// (core/event_queue.hpp): its earliest predicted event. A prediction involving a partner
+// records the partner's collision count; a popped event whose partner has collided since is
+// stale and the body is simply predicted again. The clock is rebased to zero periodically so
+// event times keep their digits in long runs.
 #pragma once
 
 #include <algorithm>
@@ -107,7 +108,7 @@ class Engine {
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
 
   // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
-  // disks outside wall..piston, cell bookkeeping, heap order.
+  // disks outside wall..piston, cell bookkeeping, queue order.
   void validate() const;  // throws EngineError
 
   // ---- checkpoints ------------------------------------------------------------------

@@ -4,19 +4,30 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/engine.hpp"
 #include "core/grid.hpp"
 
 using namespace vp;
 
-TEST_CASE("grid: rows of unequal heights", "[grid]") {
+namespace {
+
+// Full-width rows in a column 10 wide under a piston.
+GridShape rows(int nz, double row_height, std::vector<double> row_lo = {}) {
   GridShape shape;
   shape.nx = 1;
-  shape.nz = 4;
+  shape.nz = nz;
   shape.cell_width = 10;
-  shape.row_height = 2;
-  shape.row_lo = {0, 1.5, 4, 4.5};
+  shape.row_height = row_height;
+  shape.row_lo = std::move(row_lo);
+  return shape;
+}
+
+}  // namespace
+
+TEST_CASE("grid: rows of unequal heights", "[grid]") {
+  GridShape shape = rows(4, 2, {0, 1.5, 4, 4.5});
   Grid g;
   g.build(shape, 3);
   CHECK(g.z_lo(1) == 1.5);
@@ -39,13 +50,8 @@ TEST_CASE("grid: rows of unequal heights", "[grid]") {
 }
 
 TEST_CASE("grid: rows of one height match floor(z / h)", "[grid]") {
-  GridShape shape;
-  shape.nx = 1;
-  shape.nz = 5;
-  shape.cell_width = 10;
-  shape.row_height = 1.75;
   Grid g;
-  g.build(shape, 1);
+  g.build(rows(5, 1.75), 1);
   for (double z : {0.0, 1.7499, 1.75, 3.6, 6.9, 7.0, 8.75, 1e9}) {
     const int expected = std::min(4, static_cast<int>(std::floor(z / 1.75)));
     CHECK(g.row_of(z) == expected);
