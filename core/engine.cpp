@@ -21,6 +21,9 @@ constexpr double kCellAspect = 0.5;    // cell width over row height under the p
 // context rather than spin.
 constexpr std::uint64_t kMaxEventsAtOneTime = 1000000;
 constexpr double kClockTolerance = 1e-11;  // position error from the clock's digits, in diameters
+// Rows that follow the density are cut again every this many rebases (the profile drifts
+// slowly; a cut costs a prediction of every body).
+constexpr std::uint64_t kRebasesPerGrid = 4;
 // Inelastic collapse watchdog: a disk whose successive disk-disk collisions come within
 // kRapidGap d / |s . v_ij| of each other this many times in a row is in a collapsing cluster
 // (the gaps shrink geometrically). A gas, even a dense elastic one, never does this.
@@ -1079,14 +1082,20 @@ void Engine::rebase() {
   ++counters_.rebases;
   set_rebase_horizon();
   // The grid follows the piston: rebuild when the piston has left the rows' comfortable range,
-  // and at every rebase where the rows follow the density (O(N), as the predictions made anyway).
+  // and every kRebasesPerGrid rebases where the rows follow the density.
   const double z = piston_.z;
-  if (scene_.has_piston() &&
-      (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5 || !grid_.shape().row_lo.empty())) {
+  if (scene_.has_piston() && (z > 1.5 * grid_built_z_ || z < grid_built_z_ / 1.5 ||
+                              (!grid_.shape().row_lo.empty() && counters_.rebases % kRebasesPerGrid == 0))) {
     build_grid();
-  } else {
-    reset_predictions();
+    return;
   }
+  // Otherwise every prediction still holds (the bodies only moved on to the new origin, the
+  // cells are the same): the times move with the clock. The subtraction is exact for every
+  // event before 2 * shift (Sterbenz), and it spares a prediction of every body, which cost
+  // ~6% of a run at a rebase every ~7000 events of the default scene.
+  for (Event& e : events_) e.time -= shift;
+  for (Event& e : best_pair_) e.time -= shift;
+  queue_.shift(shift);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -27,6 +27,11 @@ class EventQueue {
   void update(int slot, double time);   // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
+  // Every time less `by` (a clock rebase), the same operation as on the engine's copies.
+  void shift(double by) {
+    for (double& t : time_) t -= by;
+    rebuild();
+  }
   int top() const { return near_ == 0 ? first_never() : heap_[0].slot; }
   // With the heap empty every event is `never` (infinity).
   double top_time() const {
