@@ -135,7 +135,7 @@ TEST_CASE("engine predicts the same next collision as a brute-force oracle, one 
 
 TEST_CASE("engine predicts the same next collision as a brute-force oracle, rows following the density",
           "[engine][oracle]") {
-  {  // the default grid of this scene: full-width rows of unequal heights, rebuilt at every rebase
+  {  // the default grid of this scene: full-width rows of unequal heights, cut again every 4th rebase
     Engine e(small_piston_scene(0.9, 5), 0);
     e.advance_events(2000);
     REQUIRE(e.grid().shape().nx == 1);
