@@ -457,13 +457,14 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
   const GridShape& gs = grid_.shape();
-  if (gs.periodic_z && gs.nx > 1) {
+  if (gs.periodic_z) {
     // The bulk box: the crossings ahead in x and in z, chosen without branches (the directions
-    // are coin tosses: branches on them were mispredicted half the time). The same times and
-    // the same choice as the offers below (x first, z only if strictly earlier).
+    // are coin tosses: branches on them were mispredicted half the time); x first, z only if
+    // strictly earlier. One column would have no x-crossings.
     const double gap_x = select(k.vx > 0, grid_.x_hi(col) - k.x, k.x - grid_.x_lo(col));
     const double gap_z = select(k.vz > 0, grid_.z_hi(row) - k.z, k.z - grid_.z_lo(row));
-    const double tx = linear_time(gap_x, std::fabs(k.vx)), tz = linear_time(gap_z, std::fabs(k.vz));
+    const double tx = gs.nx > 1 ? linear_time(gap_x, std::fabs(k.vx)) : kNever;
+    const double tz = linear_time(gap_z, std::fabs(k.vz));
     const int side_x = k.vx > 0 ? side_right : side_left, side_z = k.vz > 0 ? side_up : side_down;
     const bool z_first = tz < tx;
     const double t = select(z_first, tz, tx);
@@ -474,15 +475,11 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
     }
     return best;
   }
-  // One column: no x-crossings at all; pairs are predicted through every periodic image.
+  // Under a piston. One column: no x-crossings at all; pairs are predicted through every
+  // periodic image.
   if (gs.nx > 1) {
     if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
     else if (k.vx < 0) offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
-  }
-  if (gs.periodic_z) {
-    if (k.vz > 0) offer(best, linear_time(grid_.z_hi(row) - k.z, k.vz), EventKind::cell_crossing, side_up, -1, 0);
-    else if (k.vz < 0) offer(best, linear_time(k.z - grid_.z_lo(row), -k.vz), EventKind::cell_crossing, side_down, -1, 0);
-    return best;
   }
   // A disk that reaches the row above does so before its apex, so before any fall: the fall
   // (a square root and a division) is needed only when it cannot rise out of the row.

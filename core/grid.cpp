@@ -11,12 +11,12 @@ void Grid::build(const GridShape& shape, int disks) {
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
   mirror_.assign(mirrored() ? cells() : 0, {});
-  first_.assign(static_cast<std::size_t>(cells()) * kFirstStride, 0);
+  first_.assign(mirrored() ? 0 : static_cast<std::size_t>(cells()) * kFirstStride, 0);
 }
 
 void Grid::reset_first() {
-  first_.assign(members_.size() * kFirstStride, 0);
-  for (std::size_t c = 0; c < members_.size(); ++c)
+  first_.assign(mirrored() ? 0 : members_.size() * kFirstStride, 0);
+  for (std::size_t c = 0; c < members_.size() && !mirrored(); ++c)
     for (std::size_t k = 0; k < members_[c].size() && k < static_cast<std::size_t>(kFirst); ++k)
       first_[c * kFirstStride + k] = members_[c][k];
 }

@@ -66,8 +66,9 @@ class Grid {
     const std::size_t s = m.stride;
     return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
   }
-  // The first kFirst members of a cell side by side (entries past its count are stale): a
-  // scan copies them as a block, without a loop over the cell's few members.
+  // The first kFirst members of a 2D cell side by side (entries past its count are stale): a
+  // scan copies them as a block, without a loop over the cell's few members. (Not kept for
+  // full-width rows, which are read from their mirrors.)
   static constexpr int kFirst = 4;
   const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
   int cell_of(int disk) const { return cell_of_[disk]; }
@@ -152,6 +153,7 @@ class Grid {
   static constexpr int kFirstStride = kFirst + 1;
   std::vector<int> first_;
   void set_first(int cell, int slot, int disk) {
+    if (mirrored()) return;  // rows are read from their mirrors instead
     first_[static_cast<std::size_t>(cell) * kFirstStride + static_cast<std::size_t>(std::min(slot, kFirst))] = disk;
   }
   std::vector<int> cell_of_;
