@@ -597,6 +597,32 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     }
     return;
   }
+  if (grid_.mirrored()) {
+    // 2D cells of many disks under a piston (wide columns): filter straight from each cell's
+    // mirrored states, in cell and member order as the gather below would. At N = 42000 the
+    // gather's reads of disks scattered through memory had made an event cost 2.5 times one
+    // at N = 4200.
+    for (int c = 0; c < cell_count; ++c) {
+      const CellRef& ref = cells[c];
+      const PartnerStates all = grid_.states(ref.cell);
+      const std::vector<int>& members = grid_.members(ref.cell);
+      for (int start = 0; start < all.count; start += kChunk) {
+        const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
+                                 std::min(kChunk, all.count - start)};
+        std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
+        if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
+        for (; survivors; survivors &= survivors - 1) {
+          const int j = members[start + __builtin_ctzll(survivors)];
+          if (j == i) continue;  // (filtered out anyway)
+          double xj, zj, vxj, vzj;
+          disk_at(j, now_, xj, zj, vxj, vzj);
+          offer(best, disk_disk_time(xj + ref.shift_x - k.x, zj + ref.shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
+                EventKind::disk_disk, 0, j, count_[j]);
+        }
+      }
+    }
+    return;
+  }
   // Small 2D cells (about one disk each): gather the whole neighbourhood into one batch. Each
   // cell's first members are copied as a block of Grid::kFirst and its count added: a loop
   // over a cell's 0, 1 or 2 members mispredicted its exit in most cells. The disk itself goes

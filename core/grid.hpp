@@ -29,9 +29,11 @@ struct GridShape {
 class Grid {
  public:
   void build(const GridShape& shape, int disks);
-  // Full-width rows (one column) keep their members' states as arrays too (see set_state):
-  // worth it for cells of many disks; small 2D cells are cheaper without.
-  bool mirrored() const { return shape_.nx == 1; }
+  // Cells under a piston (full-width rows, and 2D cells of many disks in wide columns) keep
+  // their members' states as arrays too (see set_state): the filters then read a cell's
+  // partners in sequence. The bulk box's small cells (about one disk each) are cheaper
+  // without: a scan gathers their members from the engine.
+  bool mirrored() const { return !shape_.periodic_z; }
   const GridShape& shape() const { return shape_; }
   int cells() const { return shape_.nx * shape_.nz; }
   int column_of(double x) const;
@@ -66,9 +68,9 @@ class Grid {
     const std::size_t s = m.stride;
     return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
   }
-  // The first kFirst members of a 2D cell side by side (entries past its count are stale): a
-  // scan copies them as a block, without a loop over the cell's few members. (Not kept for
-  // full-width rows, which are read from their mirrors.)
+  // The first kFirst members of a cell side by side (entries past its count are stale): a
+  // scan copies them as a block, without a loop over the cell's few members. (Kept only for
+  // the cells without mirrors.)
   static constexpr int kFirst = 4;
   const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
   int cell_of(int disk) const { return cell_of_[disk]; }

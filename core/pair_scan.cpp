@@ -31,8 +31,14 @@ constexpr const std::uint64_t* kBit = kBits.bit;
 
 // disk_disk_time's two rejections (receding: b >= 0; missing: disc <= 0 unless overlapped),
 // with its operations.
-[[gnu::always_inline]] inline std::uint64_t pair_body(const ScanOrigin& o, const PartnerStates& p,
-                                                      const double* shift_x, const double* shift_z) {
+// `Shift` is a pointer to per-partner shifts or a One (the same shift for all).
+struct One {
+  double value;
+  double operator[](int) const { return value; }
+};
+template <class Shift>
+[[gnu::always_inline]] inline std::uint64_t pair_body(const ScanOrigin& o, const PartnerStates& p, Shift shift_x,
+                                                      Shift shift_z) {
   // whole vectors: without that, small cells spend most of their time in the remainder loop
   const int n = PartnerStates::padded(p.count);
   std::uint64_t mask = 0;
@@ -86,6 +92,9 @@ constexpr const std::uint64_t* kBit = kBits.bit;
 std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const double* sx, const double* sz) {
   return pair_body(o, p, sx, sz);
 }
+std::uint64_t shifted_generic(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
+  return pair_body(o, p, One{sx}, One{sz});
+}
 std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, double sz) {
   return periodic_body(o, p, sz);
 }
@@ -100,6 +109,9 @@ enum class Isa { generic, avx2 };
 [[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
                                                  const double* sz) {
   return pair_body(o, p, sx, sz);
+}
+[[gnu::target("avx2")]] std::uint64_t shifted_avx2(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
+  return pair_body(o, p, One{sx}, One{sz});
 }
 [[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p, double sz) {
   return periodic_body(o, p, sz);
@@ -131,6 +143,15 @@ std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const
     case Isa::avx2: return pair_avx2(o, p, shift_x, shift_z);
 #endif
     default: return pair_generic(o, p, shift_x, shift_z);
+  }
+}
+
+std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& p, double shift_x, double shift_z) {
+  switch (isa()) {
+#if VP_HAVE_X86_BUILDS
+    case Isa::avx2: return shifted_avx2(o, p, shift_x, shift_z);
+#endif
+    default: return shifted_generic(o, p, shift_x, shift_z);
   }
 }
 

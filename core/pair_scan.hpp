@@ -42,6 +42,8 @@ struct ScanOrigin {
 // shift_z[k])) is certainly kNever (receding, or passing more than d away), set where the
 // scalar solver must decide. Bits past the count are garbage: mask them.
 std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x, const double* shift_z);
+// pair_candidates with one shift for every partner (the members of one cell).
+std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& p, double shift_x, double shift_z);
 // Bit k clear where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever
 // (nearly every partner: steep relative motion whose nearest image is missed or behind), set
 // where the scalar solver must decide; never clear for a partner the solver would hit.

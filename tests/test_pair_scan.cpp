@@ -93,6 +93,11 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
                                   : pair_candidates(o, states, shift_x.data(), shift_z.data());
         if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
         REQUIRE(masks[build] == masks[0]);  // every build agrees with the generic one
+        if (!periodic_x) {  // one shift for the whole cell: the same decisions as per-partner shifts
+          std::uint64_t shifted = pair_candidates_shifted(o, states, sx, sz);
+          if (states.count < 64) shifted &= (std::uint64_t{1} << states.count) - 1;
+          REQUIRE(shifted == masks[build]);
+        }
       }
       pair_scan_force_build(-1);
       for (int k = 0; k < states.count; ++k) {
