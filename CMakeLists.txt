@@ -14,8 +14,10 @@ option(VIBROPISTON_WITH_MPI "Build MPI sweeps (mpirun -np K vibropiston sweep ..
 option(VIBROPISTON_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz/run.sh)" OFF)
 
 # Bit-identical results across builds of the same compiler need fused multiply-add kept off:
-# contraction would change round-off depending on optimisation choices.
-add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
+# contraction would change round-off depending on optimisation choices. -fno-math-errno only
+# drops the errno check after each square root (the engine never reads errno): the same
+# results without a compare and a branch per root in the innermost loops.
+add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off -fno-math-errno)
 if(VIBROPISTON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
