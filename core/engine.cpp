@@ -518,18 +518,17 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   return true;
 }
 
-// Disk-disk candidates of disk i in the given cells of its neighbourhood. With three or more
-// columns a neighbour's image is the one in that cell (the cell's shift). With one column
-// there are no x-crossings and every image of the neighbour is considered at once
-// (disk_disk_time_periodic_x). With two columns both are scanned and each neighbour is tried
-// through the images dx - W, dx, dx + W: both disks stay in [0, W) until their next wrap, a
-// crossing that predicts again.
+// Disk-disk candidates of disk i in the given cells of its neighbourhood (two or more
+// columns; one column is scan_rows'). With three or more columns a neighbour's image is the
+// one in that cell (the cell's shift). With two columns both are scanned and each neighbour is
+// tried through the images dx - W, dx, dx + W: both disks stay in [0, W) until their next
+// wrap, a crossing that predicts again.
 //
-// All partners go through one batch: the vectorised filter (core/pair_scan.hpp) drops those
-// that certainly miss, the exact scalar solver decides the rest, offered in cell and member
-// order as a plain loop would (the earliest wins, ties to the first): the same trajectory.
+// The vectorised filter (core/pair_scan.hpp) drops the partners that certainly miss, the exact
+// scalar solver decides the rest, offered in cell and member order as a plain loop would (the
+// earliest wins, ties to the first): the same trajectory.
 //
-// Inlined into each caller: the loops' trip counts (3 rows in a prediction, 1 after a
+// Inlined into each caller: the loops' trip counts (9 cells in a prediction, 3 after a
 // crossing) are then predictable per call site, as one shared loop's were not.
 [[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k,
                                                       Event& best) const {
@@ -551,52 +550,6 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   }
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
   constexpr int kChunk = 64;  // lanes per filter call: the survivors fit one 64-bit mask
-  if (gs.nx == 1) {
-    // Full-width rows of many disks: filter straight from the rows' mirrored states.
-    auto try_partner = [&](int j, double shift_z) {
-      if (j == i) return;  // the disk itself (no relative motion: filtered out anyway)
-      double xj, zj, vxj, vzj;
-      disk_at(j, now_, xj, zj, vxj, vzj);
-      offer(best, disk_disk_time_periodic_x(xj - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d, w),
-            EventKind::disk_disk, 0, j, count_[j]);
-    };
-    int total = 0;
-    for (int c = 0; c < cell_count; ++c) total += static_cast<int>(grid_.members(cells[c].cell).size());
-    if (total <= kChunk && cell_count <= 3) {
-      // The usual case: the rows' survivors side by side in one mask, visited in one loop, in
-      // row and member order as below (a loop per row mispredicted its exit once per row).
-      std::uint64_t survivors = 0;
-      int first[4] = {kChunk, kChunk, kChunk, kChunk};  // bit of each row's first member
-      for (int c = 0, base = 0; c < cell_count; ++c) {
-        const PartnerStates part = grid_.states(cells[c].cell);
-        std::uint64_t mask = periodic_x_candidates(o, part, cells[c].shift_z);
-        if (part.count < kChunk) mask &= (std::uint64_t{1} << part.count) - 1;
-        first[c] = base;
-        if (base < kChunk) survivors |= mask << base;
-        base += part.count;
-      }
-      for (; survivors; survivors &= survivors - 1) {
-        const int bit = __builtin_ctzll(survivors);
-        const int c = (bit >= first[1]) + (bit >= first[2]);
-        try_partner(grid_.members(cells[c].cell)[bit - first[c]], cells[c].shift_z);
-      }
-      return;
-    }
-    for (int c = 0; c < cell_count; ++c) {
-      const CellRef& ref = cells[c];
-      const PartnerStates all = grid_.states(ref.cell);
-      const std::vector<int>& members = grid_.members(ref.cell);
-      for (int start = 0; start < all.count; start += kChunk) {
-        const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
-                                 std::min(kChunk, all.count - start)};
-        // The few survivors as bits, visited without a branch per partner.
-        std::uint64_t survivors = periodic_x_candidates(o, part, ref.shift_z);
-        if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
-        for (; survivors; survivors &= survivors - 1) try_partner(members[start + __builtin_ctzll(survivors)], ref.shift_z);
-      }
-    }
-    return;
-  }
   if (grid_.mirrored()) {
     // 2D cells of many disks under a piston (wide columns): filter straight from each cell's
     // mirrored states, in cell and member order as the gather below would. At N = 42000 the
@@ -678,6 +631,61 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   if (b.count) finish();
 }
 
+// Full-width rows lo..hi (one column under a piston: a cell is a row, and no shifts): every
+// partner through all its periodic images (disk_disk_time_periodic_x), filtered straight from
+// the rows' mirrored states. The usual case puts the rows' survivors side by side in one mask,
+// visited in row and member order (a loop per row mispredicted its exit once per row); rows
+// of more disks go in chunks of 64. Separate from scan_cells: the general neighbourhood's
+// bookkeeping (cell references, wraps, shifts) had cost ~5% of the default scene.
+[[gnu::always_inline]] inline void Engine::scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const {
+  const double d = scene_.diameter, w = scene_.width;
+  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
+  constexpr int kChunk = 64;  // lanes per filter call: the survivors fit one 64-bit mask
+  auto try_partner = [&](int j) {
+    if (j == i) return;  // the disk itself (no relative motion: filtered out anyway)
+    double xj, zj, vxj, vzj;
+    disk_at(j, now_, xj, zj, vxj, vzj);
+    offer(best, disk_disk_time_periodic_x(xj - k.x, zj - k.z, vxj - k.vx, vzj - k.vz, d, w), EventKind::disk_disk, 0,
+          j, count_[j]);
+  };
+  PartnerStates rows[3];
+  int total = 0;
+  for (int r = lo; r <= hi; ++r) {
+    rows[r - lo] = grid_.states(r);
+    total += rows[r - lo].count;
+  }
+  const int n = hi - lo + 1;
+  if (total <= kChunk) {
+    std::uint64_t survivors = 0;
+    int first[3] = {0, kChunk, kChunk};  // bit of each row's first member
+    for (int r = 0, base = 0; r < n; ++r) {
+      std::uint64_t mask = periodic_x_candidates(o, rows[r], 0.0);
+      if (rows[r].count < kChunk) mask &= (std::uint64_t{1} << rows[r].count) - 1;
+      first[r] = base;
+      if (base < kChunk) survivors |= mask << base;
+      base += rows[r].count;
+    }
+    for (; survivors; survivors &= survivors - 1) {
+      const int bit = __builtin_ctzll(survivors);
+      const int r = (bit >= first[1]) + (bit >= first[2]);
+      try_partner(grid_.members(lo + r)[bit - first[r]]);
+    }
+    return;
+  }
+  for (int r = 0; r < n; ++r) {
+    const PartnerStates& all = rows[r];
+    const std::vector<int>& members = grid_.members(lo + r);
+    for (int start = 0; start < all.count; start += kChunk) {
+      const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
+                               std::min(kChunk, all.count - start)};
+      // The few survivors as bits, visited without a branch per partner.
+      std::uint64_t survivors = periodic_x_candidates(o, part, 0.0);
+      if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
+      for (; survivors; survivors &= survivors - 1) try_partner(members[start + __builtin_ctzll(survivors)]);
+    }
+  }
+}
+
 Engine::Kinematics Engine::kinematics(int i) const {
   Kinematics k;
   disk_at(i, now_, k.x, k.z, k.vx, k.vz);
@@ -697,8 +705,16 @@ void Engine::schedule(int i, const Event& boundary) {
 void Engine::predict(int i) {
   const Kinematics k = kinematics(i);
   const int c = grid_.cell_of(i);
-  const int col = grid_.column(c), row = grid_.row(c);
   const GridShape& gs = grid_.shape();
+  if (gs.nx == 1) {  // full-width rows: a cell is a row
+    Event pair = no_event();
+    scan_rows(i, std::max(c - 1, 0), std::min(c + 1, gs.nz - 1), k, pair);
+    pair.time += now_;
+    best_pair_[i] = pair;
+    schedule(i, boundary_events(i, k));
+    return;
+  }
+  const int col = grid_.column(c), row = grid_.row(c);
   const int columns = gs.nx >= 3 ? 1 : 0;  // neighbour columns each side
   CellRef cells[9];
   int count = 0;
@@ -727,9 +743,17 @@ void Engine::predict_after_crossing(int i, int side) {
     predict(i);
     return;
   }
-  pair.time -= now_;  // scan_cells works in times from now
+  pair.time -= now_;  // the scans work in times from now
   const Kinematics k = kinematics(i);
   const int c = grid_.cell_of(i);
+  if (gs.nx == 1) {  // full-width rows (a cell is a row): only row crossings
+    const int new_row = c + (side == side_up ? 1 : -1);
+    if (new_row >= 0 && new_row < gs.nz) scan_rows(i, new_row, new_row, k, pair);
+    pair.time += now_;
+    best_pair_[i] = pair;
+    schedule(i, boundary_events(i, k));
+    return;
+  }
   const int col = grid_.column(c), row = grid_.row(c);
   CellRef cells[3];
   int count = 0;
