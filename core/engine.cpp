@@ -641,7 +641,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   const double d = scene_.diameter, w = scene_.width;
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
   constexpr int kChunk = 64;  // lanes per filter call: the survivors fit one 64-bit mask
-  auto try_partner = [&](int j) {
+  auto try_partner = [&](int j) __attribute__((always_inline)) {
     if (j == i) return;  // the disk itself (no relative motion: filtered out anyway)
     double xj, zj, vxj, vzj;
     disk_at(j, now_, xj, zj, vxj, vzj);
