@@ -656,14 +656,16 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   }
   const int n = hi - lo + 1;
   if (total <= kChunk) {
-    std::uint64_t survivors = 0;
+    // One filter call for a prediction's rows (each call costs ~40 instructions of its own);
+    // a crossing's single row goes straight to the one-row filter, so that the loop over
+    // rows inside keeps a predictable trip count.
     int first[3] = {0, kChunk, kChunk};  // bit of each row's first member
-    for (int r = 0, base = 0; r < n; ++r) {
-      std::uint64_t mask = periodic_x_candidates(o, rows[r], 0.0);
-      if (rows[r].count < kChunk) mask &= (std::uint64_t{1} << rows[r].count) - 1;
-      first[r] = base;
-      if (base < kChunk) survivors |= mask << base;
-      base += rows[r].count;
+    std::uint64_t survivors = 0;
+    if (n == 1) {
+      survivors = periodic_x_candidates(o, rows[0], 0.0);
+      if (rows[0].count < kChunk) survivors &= (std::uint64_t{1} << rows[0].count) - 1;
+    } else {
+      survivors = periodic_x_candidates_rows(o, rows, n, first);
     }
     for (; survivors; survivors &= survivors - 1) {
       const int bit = __builtin_ctzll(survivors);

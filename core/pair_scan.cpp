@@ -89,6 +89,20 @@ template <class Shift>
   return mask;
 }
 
+// periodic_body over up to three rows, their masks side by side.
+[[gnu::always_inline]] inline std::uint64_t rows_body(const ScanOrigin& o, const PartnerStates* rows, int row_count,
+                                                      int* first) {
+  std::uint64_t survivors = 0;
+  for (int r = 0, base = 0; r < row_count; ++r) {
+    std::uint64_t mask = periodic_body(o, rows[r], 0.0);
+    if (rows[r].count < 64) mask &= (std::uint64_t{1} << rows[r].count) - 1;
+    first[r] = base;
+    if (base < 64) survivors |= mask << base;
+    base += rows[r].count;
+  }
+  return survivors;
+}
+
 std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const double* sx, const double* sz) {
   return pair_body(o, p, sx, sz);
 }
@@ -97,6 +111,9 @@ std::uint64_t shifted_generic(const ScanOrigin& o, const PartnerStates& p, doubl
 }
 std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, double sz) {
   return periodic_body(o, p, sz);
+}
+std::uint64_t rows_generic(const ScanOrigin& o, const PartnerStates* rows, int n, int* first) {
+  return rows_body(o, rows, n, first);
 }
 
 // Builds of the same loops for wider vectors, chosen once by what the CPU has. (An AVX-512
@@ -115,6 +132,9 @@ enum class Isa { generic, avx2 };
 }
 [[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p, double sz) {
   return periodic_body(o, p, sz);
+}
+[[gnu::target("avx2")]] std::uint64_t rows_avx2(const ScanOrigin& o, const PartnerStates* rows, int n, int* first) {
+  return rows_body(o, rows, n, first);
 }
 Isa best_isa() {
   __builtin_cpu_init();
@@ -161,6 +181,15 @@ std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p,
     case Isa::avx2: return periodic_avx2(o, p, shift_z);
 #endif
     default: return periodic_generic(o, p, shift_z);
+  }
+}
+
+std::uint64_t periodic_x_candidates_rows(const ScanOrigin& o, const PartnerStates* rows, int row_count, int* first) {
+  switch (isa()) {
+#if VP_HAVE_X86_BUILDS
+    case Isa::avx2: return rows_avx2(o, rows, row_count, first);
+#endif
+    default: return rows_generic(o, rows, row_count, first);
   }
 }
 

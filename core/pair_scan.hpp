@@ -49,6 +49,11 @@ std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& 
 // where the scalar solver must decide; never clear for a partner the solver would hit.
 std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z);
 
+// periodic_x_candidates (no z shift) of up to three rows at once, their bits side by side:
+// row r's partner k at bit first[r] + k (first[0] = 0, the counts summing to at most 64; bits
+// past the last row's count are clear). One call instead of one per row.
+std::uint64_t periodic_x_candidates_rows(const ScanOrigin& o, const PartnerStates* rows, int row_count, int* first);
+
 // Which build runs ("avx2" or "generic"), for benchmarks and tests.
 const char* pair_scan_isa();
 // For tests: builds this CPU can run (0 generic, 1 avx2: 1 or 2 of them), and forcing one

@@ -117,3 +117,47 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
   CHECK(hits > 20000);      // the cases exercise real contacts
   CHECK(kept < total / 2);  // and the filters do drop most partners
 }
+
+TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by side", "[pair_scan]") {
+  Rng rng(23, 0);
+  long set_bits = 0;
+  for (int round = 0; round < 3000; ++round) {
+    const double width = 3 + 100 * rng.uniform();
+    const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
+                       10 * rng.uniform(), 1.0, 1.0, width};
+    const int rows_n = 1 + round % 3;
+    std::vector<Cell> cells;
+    std::vector<int> counts;
+    int total = 0;
+    for (int r = 0; r < rows_n; ++r) {
+      const int left = 64 - total - (rows_n - 1 - r);  // room for at least one partner in each later row
+      const int count = 1 + static_cast<int>(rng.uniform() * std::min(left, 30));
+      std::vector<Partner> ps(count);
+      for (auto& p : ps) p = random_partner(rng, o, width, 0, 0);
+      cells.emplace_back(ps);
+      counts.push_back(count);
+      total += count;
+    }
+    std::vector<PartnerStates> rows;
+    for (int r = 0; r < rows_n; ++r) rows.push_back(cells[r].states(counts[r]));
+    for (int build = 0; build < pair_scan_builds(); ++build) {
+      pair_scan_force_build(build);
+      std::uint64_t expected = 0;
+      for (int r = 0, base = 0; r < rows_n; ++r) {
+        std::uint64_t m = periodic_x_candidates(o, rows[r], 0.0);
+        if (counts[r] < 64) m &= (std::uint64_t{1} << counts[r]) - 1;
+        expected |= m << base;
+        base += counts[r];
+      }
+      int first[3] = {-1, -1, -1};
+      const std::uint64_t got = periodic_x_candidates_rows(o, rows.data(), rows_n, first);
+      INFO("round " << round << " build " << build);
+      REQUIRE(got == expected);
+      REQUIRE(first[0] == 0);
+      for (int r = 1; r < rows_n; ++r) REQUIRE(first[r] == first[r - 1] + counts[r - 1]);
+      set_bits += __builtin_popcountll(got);
+    }
+    pair_scan_force_build(-1);
+  }
+  CHECK(set_bits > 1000);  // not vacuous: survivors in the masks compared
+}
