@@ -1,6 +1,6 @@
 #include "render/shader.hpp"
 
-#include <regex>
+#include <cctype>
 #include <sstream>
 #include <vector>
 
@@ -10,14 +10,37 @@ namespace vp::render {
 
 namespace {
 
+// The digits at `pos` (advanced past them); empty if there are none.
+std::string digits(const std::string& s, std::size_t& pos) {
+  const std::size_t start = pos;
+  while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) ++pos;
+  return s.substr(start, pos - start);
+}
+
+// A line of Mesa's log, "  SOURCE:LINE(COLUMN): message", as "FILE:LINE:COLUMN: message"; false
+// if it has another form. (By hand: std::regex set off gcc 12's false uninitialised warnings
+// inside <regex> in the sanitizer build.)
+bool mesa_line(const std::string& line, const std::string& file_name, std::string& named) {
+  std::size_t pos = 0;
+  while (pos < line.size() && std::isspace(static_cast<unsigned char>(line[pos]))) ++pos;
+  if (digits(line, pos).empty() || pos >= line.size() || line[pos++] != ':') return false;
+  const std::string row = digits(line, pos);
+  if (row.empty() || pos >= line.size() || line[pos++] != '(') return false;
+  const std::string column = digits(line, pos);
+  if (column.empty() || line.compare(pos, 2, "):") != 0) return false;
+  pos += 2;
+  while (pos < line.size() && std::isspace(static_cast<unsigned char>(line[pos]))) ++pos;
+  named = file_name + ":" + row + ":" + column + ": " + line.substr(pos);
+  return true;
+}
+
 // Mesa's info log says "0:LINE(COL): error: ..."; rewrite each such line as "FILE:LINE:COL: ...".
 std::string name_lines(const std::string& log, const std::string& file_name) {
-  static const std::regex mesa(R"(^\s*\d+:(\d+)\((\d+)\):\s*(.*)$)");
   std::istringstream in(log);
   std::string line, out;
   while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, mesa)) line = file_name + ":" + m[1].str() + ":" + m[2].str() + ": " + m[3].str();
+    std::string named;
+    if (mesa_line(line, file_name, named)) line = named;
     else if (!line.empty()) line = file_name + ": " + line;
     if (!line.empty()) out += (out.empty() ? "" : "; ") + line;
   }

@@ -218,7 +218,8 @@ TEST_CASE("a shader compile error names the file and the line", "[render]") {
     compile_shader(GL_FRAGMENT_SHADER, "broken.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = oops; }\n");
     FAIL("compiled");
   } catch (const RenderError& e) {
-    CHECK_THAT(std::string(e.what()), Contains("shaders/broken.frag:3"));
+    CHECK_THAT(std::string(e.what()), Contains("shaders/broken.frag:3:"));  // FILE:LINE:COLUMN
+    CHECK_THAT(std::string(e.what()), Contains("oops"));                   // and Mesa's message
   }
 }
 
