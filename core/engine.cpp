@@ -610,18 +610,18 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   };
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
-    const std::vector<int>& members = grid_.members(ref.cell);
-    const int count = static_cast<int>(members.size());
+    const int* first = grid_.first_members(ref.cell);
+    const int count = first[Grid::kCountSlot];
     if (count <= Grid::kFirst) {
       if (b.count + Grid::kFirst > kChunk) finish();
-      std::memcpy(b.id + b.count, grid_.first_members(ref.cell), sizeof(int) * Grid::kFirst);
+      std::memcpy(b.id + b.count, first, sizeof(int) * Grid::kFirst);
       double* sx = b.sx + b.count;
       double* sz = b.sz + b.count;
       for (int q = 0; q < Grid::kFirst; ++q) sx[q] = ref.shift_x;
       for (int q = 0; q < Grid::kFirst; ++q) sz[q] = ref.shift_z;
       b.count += count;
     } else {
-      for (int j : members) {
+      for (int j : grid_.members(ref.cell)) {
         if (b.count == kChunk) finish();
         const int n = b.count++;
         b.id[n] = j, b.sx[n] = ref.shift_x, b.sz[n] = ref.shift_z;

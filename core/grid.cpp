@@ -16,9 +16,11 @@ void Grid::build(const GridShape& shape, int disks) {
 
 void Grid::reset_first() {
   first_.assign(mirrored() ? 0 : members_.size() * kFirstStride, 0);
-  for (std::size_t c = 0; c < members_.size() && !mirrored(); ++c)
+  for (std::size_t c = 0; c < members_.size() && !mirrored(); ++c) {
     for (std::size_t k = 0; k < members_[c].size() && k < static_cast<std::size_t>(kFirst); ++k)
       first_[c * kFirstStride + k] = members_[c][k];
+    first_[c * kFirstStride + kCountSlot] = static_cast<int>(members_[c].size());
+  }
 }
 
 void Grid::reset_mirror() {
@@ -77,7 +79,7 @@ void Grid::insert(int disk, int cell) {
   const int slot = static_cast<int>(members_[cell].size());
   slot_in_cell_[disk] = slot;
   members_[cell].push_back(disk);
-  set_first(cell, slot, disk);
+  set_first(cell, slot, disk, slot + 1);
 }
 
 void Grid::remove(int disk) {
@@ -87,7 +89,7 @@ void Grid::remove(int disk) {
   const int last = list.back();
   list[slot] = last;
   slot_in_cell_[last] = slot;
-  set_first(cell, slot, last);
+  set_first(cell, slot, last, static_cast<int>(list.size()) - 1);
   if (mirrored()) {
     Mirror& m = mirror_[cell];
     const std::size_t from = list.size() - 1;

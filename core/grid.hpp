@@ -68,10 +68,12 @@ class Grid {
     const std::size_t s = m.stride;
     return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
   }
-  // The first kFirst members of a cell side by side (entries past its count are stale): a
-  // scan copies them as a block, without a loop over the cell's few members. (Kept only for
-  // the cells without mirrors.)
+  // The first kFirst members of a cell side by side (entries past its count are stale), and
+  // at kCountSlot its member count: a scan copies the members as a block, without a loop over
+  // the cell's few members, and reads the count from the same cache line. (Kept only for the
+  // cells without mirrors.)
   static constexpr int kFirst = 4;
+  static constexpr int kCountSlot = kFirst + 1;
   const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
   int cell_of(int disk) const { return cell_of_[disk]; }
   int slot_of(int disk) const { return slot_in_cell_[disk]; }
@@ -150,13 +152,15 @@ class Grid {
   std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
   std::vector<std::vector<int>> members_;
   std::vector<Mirror> mirror_;
-  // kFirst per cell and one spare that takes the writes for later members, so that keeping
-  // first_ needs no branch on the slot (in full-width rows that was a coin toss).
-  static constexpr int kFirstStride = kFirst + 1;
+  // kFirst per cell, one spare that takes the writes for later members (so that keeping
+  // first_ needs no branch on the slot), and the count.
+  static constexpr int kFirstStride = kFirst + 2;
   std::vector<int> first_;
-  void set_first(int cell, int slot, int disk) {
-    if (mirrored()) return;  // rows are read from their mirrors instead
-    first_[static_cast<std::size_t>(cell) * kFirstStride + static_cast<std::size_t>(std::min(slot, kFirst))] = disk;
+  void set_first(int cell, int slot, int disk, int count) {
+    if (mirrored()) return;  // mirrored cells are read from their mirrors instead
+    int* block = first_.data() + static_cast<std::size_t>(cell) * kFirstStride;
+    block[std::min(slot, kFirst)] = disk;
+    block[kCountSlot] = count;
   }
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
