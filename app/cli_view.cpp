@@ -47,6 +47,15 @@ void add_view(CLI::App& app, ViewArgs& args) {
   view->add_flag("--validate", args.validate, "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
 }
 
+#ifndef VIBROPISTON_HAVE_VIEWER
+int do_view(const ViewArgs&) {
+  std::fprintf(stderr, "vibropiston: error: this build has no viewer (needs SDL2 and the renderer); use `vibropiston render` "
+                       "to make a movie\n");
+  return 2;
+}
+#else
+
+// (Only with the viewer: without it these would be unused.)
 namespace {
 
 const std::vector<std::string> kKeyNames = {"space", "s", "r", "n", "l", "v", "h", "p", "m", "plus", "minus", "q", "escape"};
@@ -79,14 +88,6 @@ std::vector<std::string> settable_keys() {
 }
 
 }  // namespace
-
-#ifndef VIBROPISTON_HAVE_VIEWER
-int do_view(const ViewArgs&) {
-  std::fprintf(stderr, "vibropiston: error: this build has no viewer (needs SDL2 and the renderer); use `vibropiston render` "
-                       "to make a movie\n");
-  return 2;
-}
-#else
 
 namespace {
 
