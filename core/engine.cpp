@@ -534,18 +534,19 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
                                                       Event& best) const {
   const GridShape& gs = grid_.shape();
   const double d = scene_.diameter, w = scene_.width;
+  // Partner j's image (shifted by shift_x, shift_z) through the exact solver.
+  auto try_partner = [&](int j, double shift_x, double shift_z) __attribute__((always_inline)) {
+    if (j == i) return;  // the disk itself (no relative motion: the filters drop it anyway)
+    double xj, zj, vxj, vzj;
+    disk_at(j, now_, xj, zj, vxj, vzj);
+    offer(best, disk_disk_time(xj + shift_x - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
+          EventKind::disk_disk, 0, j, count_[j]);
+  };
   if (gs.nx == 2) {
     for (int c = 0; c < cell_count; ++c)
       for (int cc = 0; cc < gs.nx; ++cc)
         for (int j : grid_.members(grid_.cell(cc, grid_.row(cells[c].cell))))
-          if (j != i)
-            for (int image = -1; image <= 1; ++image) {
-              double xj, zj, vxj, vzj;
-              disk_at(j, now_, xj, zj, vxj, vzj);
-              offer(best,
-                    disk_disk_time(xj + image * w - k.x, zj + cells[c].shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
-                    EventKind::disk_disk, 0, j, count_[j]);
-            }
+          for (int image = -1; image <= 1; ++image) try_partner(j, image * w, cells[c].shift_z);
     return;
   }
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, d, w};
@@ -564,14 +565,8 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
                                  std::min(kChunk, all.count - start)};
         std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
         if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
-        for (; survivors; survivors &= survivors - 1) {
-          const int j = members[start + __builtin_ctzll(survivors)];
-          if (j == i) continue;  // (filtered out anyway)
-          double xj, zj, vxj, vzj;
-          disk_at(j, now_, xj, zj, vxj, vzj);
-          offer(best, disk_disk_time(xj + ref.shift_x - k.x, zj + ref.shift_z - k.z, vxj - k.vx, vzj - k.vz, d),
-                EventKind::disk_disk, 0, j, count_[j]);
-        }
+        for (; survivors; survivors &= survivors - 1)
+          try_partner(members[start + __builtin_ctzll(survivors)], ref.shift_x, ref.shift_z);
       }
     }
     return;
@@ -598,6 +593,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
     if (b.count < kChunk) survivors &= (std::uint64_t{1} << b.count) - 1;
     for (; survivors; survivors &= survivors - 1) {
+      // (written out, not try_partner: through the lambda this hot loop measured 2% slower)
       const int n = __builtin_ctzll(survivors);
       const int j = b.id[n];
       if (j == i) continue;  // (filtered out anyway)
@@ -662,7 +658,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     int first[3] = {0, kChunk, kChunk};  // bit of each row's first member
     std::uint64_t survivors = 0;
     if (n == 1) {
-      survivors = periodic_x_candidates(o, rows[0], 0.0);
+      survivors = periodic_x_candidates(o, rows[0]);
       if (rows[0].count < kChunk) survivors &= (std::uint64_t{1} << rows[0].count) - 1;
     } else {
       survivors = periodic_x_candidates_rows(o, rows, n, first);
@@ -681,7 +677,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
       const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
                                std::min(kChunk, all.count - start)};
       // The few survivors as bits, visited without a branch per partner.
-      std::uint64_t survivors = periodic_x_candidates(o, part, 0.0);
+      std::uint64_t survivors = periodic_x_candidates(o, part);
       if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
       for (; survivors; survivors &= survivors - 1) try_partner(members[start + __builtin_ctzll(survivors)]);
     }
@@ -694,10 +690,12 @@ Engine::Kinematics Engine::kinematics(int i) const {
   return k;
 }
 
-// Puts the earlier of the disk's best pair event (absolute time) and its boundary event
-// (time from now) into its queue slot.
-void Engine::schedule(int i, const Event& boundary) {
-  Event e = boundary;
+// Keeps the disk's best pair event (`pair`, time from now) and puts the earlier of it and its
+// boundary event into its queue slot.
+void Engine::schedule(int i, Event pair, const Kinematics& k) {
+  pair.time += now_;
+  best_pair_[i] = pair;
+  Event e = boundary_events(i, k);
   e.time += now_;
   if (best_pair_[i].time < e.time) e = best_pair_[i];
   events_[i] = e;
@@ -711,9 +709,7 @@ void Engine::predict(int i) {
   if (gs.nx == 1) {  // full-width rows: a cell is a row
     Event pair = no_event();
     scan_rows(i, std::max(c - 1, 0), std::min(c + 1, gs.nz - 1), k, pair);
-    pair.time += now_;
-    best_pair_[i] = pair;
-    schedule(i, boundary_events(i, k));
+    schedule(i, pair, k);
     return;
   }
   const int col = grid_.column(c), row = grid_.row(c);
@@ -730,9 +726,7 @@ void Engine::predict(int i) {
   }
   Event pair = no_event();
   scan_cells(i, cells, count, k, pair);
-  pair.time += now_;
-  best_pair_[i] = pair;
-  schedule(i, boundary_events(i, k));
+  schedule(i, pair, k);
 }
 
 // After a crossing the disk keeps its best pair event found so far (if its partner has not
@@ -751,9 +745,7 @@ void Engine::predict_after_crossing(int i, int side) {
   if (gs.nx == 1) {  // full-width rows (a cell is a row): only row crossings
     const int new_row = c + (side == side_up ? 1 : -1);
     if (new_row >= 0 && new_row < gs.nz) scan_rows(i, new_row, new_row, k, pair);
-    pair.time += now_;
-    best_pair_[i] = pair;
-    schedule(i, boundary_events(i, k));
+    schedule(i, pair, k);
     return;
   }
   const int col = grid_.column(c), row = grid_.row(c);
@@ -768,9 +760,7 @@ void Engine::predict_after_crossing(int i, int side) {
     for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, new_row, cells[count]);
   }
   scan_cells(i, cells, count, k, pair);
-  pair.time += now_;
-  best_pair_[i] = pair;
-  schedule(i, boundary_events(i, k));
+  schedule(i, pair, k);
 }
 
 void Engine::predict_piston_row() {

@@ -150,7 +150,7 @@ class Engine {
   bool neighbour_cell(int col, int row, CellRef& ref) const;
   void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
   void scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const;
-  void schedule(int i, const Event& boundary);
+  void schedule(int i, Event pair, const Kinematics& k);
   void predict(int i);
   void predict_after_crossing(int i, int side);
   void predict_piston_row();

@@ -63,8 +63,7 @@ template <class Shift>
 // where it certainly returns kNever (no relative motion; or steep motion whose nearest image
 // line passes d or more away, or lies behind). The same operations as the solver, so the
 // filter never drops a contact the solver would find.
-[[gnu::always_inline]] inline std::uint64_t periodic_body(const ScanOrigin& o, const PartnerStates& p,
-                                                          double shift_z) {
+[[gnu::always_inline]] inline std::uint64_t periodic_body(const ScanOrigin& o, const PartnerStates& p) {
   // whole vectors: without that, small cells spend most of their time in the remainder loop
   const int n = PartnerStates::padded(p.count);
   std::uint64_t mask = 0;
@@ -72,7 +71,7 @@ template <class Shift>
   for (int k = 0; k < n; ++k) {
     double x, z, vx, vz;
     partner_now(o, p, k, x, z, vx, vz);
-    const double dx = x - o.x, dz = z + shift_z - o.z, ux = vx - o.vx, uz = vz - o.vz;
+    const double dx = x - o.x, dz = z - o.z, ux = vx - o.vx, uz = vz - o.vz;
     const double speed2 = ux * ux + uz * uz;
     const double cross0 = dx * uz - dz * ux;
     const double d2v2 = d * d * speed2;
@@ -94,7 +93,7 @@ template <class Shift>
                                                       int* first) {
   std::uint64_t survivors = 0;
   for (int r = 0, base = 0; r < row_count; ++r) {
-    std::uint64_t mask = periodic_body(o, rows[r], 0.0);
+    std::uint64_t mask = periodic_body(o, rows[r]);
     if (rows[r].count < 64) mask &= (std::uint64_t{1} << rows[r].count) - 1;
     first[r] = base;
     if (base < 64) survivors |= mask << base;
@@ -109,8 +108,8 @@ std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const do
 std::uint64_t shifted_generic(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
   return pair_body(o, p, One{sx}, One{sz});
 }
-std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p, double sz) {
-  return periodic_body(o, p, sz);
+std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p) {
+  return periodic_body(o, p);
 }
 std::uint64_t rows_generic(const ScanOrigin& o, const PartnerStates* rows, int n, int* first) {
   return rows_body(o, rows, n, first);
@@ -130,8 +129,8 @@ enum class Isa { generic, avx2 };
 [[gnu::target("avx2")]] std::uint64_t shifted_avx2(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
   return pair_body(o, p, One{sx}, One{sz});
 }
-[[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p, double sz) {
-  return periodic_body(o, p, sz);
+[[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p) {
+  return periodic_body(o, p);
 }
 [[gnu::target("avx2")]] std::uint64_t rows_avx2(const ScanOrigin& o, const PartnerStates* rows, int n, int* first) {
   return rows_body(o, rows, n, first);
@@ -175,12 +174,12 @@ std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& 
   }
 }
 
-std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z) {
+std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p) {
   switch (isa()) {
 #if VP_HAVE_X86_BUILDS
-    case Isa::avx2: return periodic_avx2(o, p, shift_z);
+    case Isa::avx2: return periodic_avx2(o, p);
 #endif
-    default: return periodic_generic(o, p, shift_z);
+    default: return periodic_generic(o, p);
   }
 }
 

@@ -47,9 +47,10 @@ std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& 
 // Bit k clear where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever
 // (nearly every partner: steep relative motion whose nearest image is missed or behind), set
 // where the scalar solver must decide; never clear for a partner the solver would hit.
-std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p, double shift_z);
+// (Full-width rows only: no z shift.)
+std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p);
 
-// periodic_x_candidates (no z shift) of up to three rows at once, their bits side by side:
+// periodic_x_candidates of up to three rows at once, their bits side by side:
 // row r's partner k at bit first[r] + k (first[0] = 0, the counts summing to at most 64; bits
 // past the last row's count are clear). One call instead of one per row.
 std::uint64_t periodic_x_candidates_rows(const ScanOrigin& o, const PartnerStates* rows, int row_count, int* first);

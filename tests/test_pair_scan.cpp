@@ -89,7 +89,7 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
       std::uint64_t masks[2];
       for (int build = 0; build < pair_scan_builds(); ++build) {
         pair_scan_force_build(build);
-        masks[build] = periodic_x ? periodic_x_candidates(o, states, sz)
+        masks[build] = periodic_x ? periodic_x_candidates(o, states)
                                   : pair_candidates(o, states, shift_x.data(), shift_z.data());
         if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
         REQUIRE(masks[build] == masks[0]);  // every build agrees with the generic one
@@ -103,7 +103,8 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
       for (int k = 0; k < states.count; ++k) {
         INFO("round " << round << " partner " << k << " periodic " << periodic_x);
         const bool kept_k = (masks[0] >> k) & 1;
-        const double t = scalar_time(o, ps[k], periodic_x ? 0 : sx, sz, periodic_x);
+        // (full-width rows have no shifts: the periodic filter and solver see the partner as it is)
+        const double t = periodic_x ? scalar_time(o, ps[k], 0, 0, true) : scalar_time(o, ps[k], sx, sz, false);
         ++total;
         if (t < kNever) {
           ++hits;
@@ -144,7 +145,7 @@ TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by 
       pair_scan_force_build(build);
       std::uint64_t expected = 0;
       for (int r = 0, base = 0; r < rows_n; ++r) {
-        std::uint64_t m = periodic_x_candidates(o, rows[r], 0.0);
+        std::uint64_t m = periodic_x_candidates(o, rows[r]);
         if (counts[r] < 64) m &= (std::uint64_t{1} << counts[r]) - 1;
         expected |= m << base;
         base += counts[r];
