@@ -19,14 +19,21 @@ struct BitTable {
 constexpr BitTable kBits;
 constexpr const std::uint64_t* kBit = kBits.bit;
 
-// Partner k moved to `now` (Engine::disk_at's arithmetic).
+// Partner k moved to `now` (Engine::disk_at's arithmetic). Without gravity (the bulk box)
+// the fall terms are zeros and are left out: the same values, a sixth fewer operations.
+template <bool kFall = true>
 [[gnu::always_inline]] inline void partner_now(const ScanOrigin& o, const PartnerStates& p, int k, double& x,
                                                double& z, double& vx, double& vz) {
   const double dt = o.now - p.t[k];
   x = p.x[k] + p.vx[k] * dt;
-  z = p.z[k] + p.vz[k] * dt - 0.5 * o.gravity * dt * dt;
   vx = p.vx[k];
-  vz = p.vz[k] - o.gravity * dt;
+  if constexpr (kFall) {
+    z = p.z[k] + p.vz[k] * dt - 0.5 * o.gravity * dt * dt;
+    vz = p.vz[k] - o.gravity * dt;
+  } else {
+    z = p.z[k] + p.vz[k] * dt;
+    vz = p.vz[k];
+  }
 }
 
 // disk_disk_time's two rejections (receding: b >= 0; missing: disc <= 0 unless overlapped),
@@ -36,7 +43,7 @@ struct One {
   double value;
   double operator[](int) const { return value; }
 };
-template <class Shift>
+template <bool kFall, class Shift>
 [[gnu::always_inline]] inline std::uint64_t pair_body(const ScanOrigin& o, const PartnerStates& p, Shift shift_x,
                                                       Shift shift_z) {
   // whole vectors: without that, small cells spend most of their time in the remainder loop
@@ -45,7 +52,7 @@ template <class Shift>
   const double d = o.diameter;
   for (int k = 0; k < n; ++k) {
     double x, z, vx, vz;
-    partner_now(o, p, k, x, z, vx, vz);
+    partner_now<kFall>(o, p, k, x, z, vx, vz);
     const double dx = x + shift_x[k] - o.x, dz = z + shift_z[k] - o.z, dvx = vx - o.vx, dvz = vz - o.vz;
     const double ahead = dx * dvx + dz * dvz;
     const double v2 = dvx * dvx + dvz * dvz;
@@ -102,11 +109,12 @@ template <class Shift>
   return survivors;
 }
 
+// (o.gravity is 0 exactly only where no gravity acts at all)
 std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const double* sx, const double* sz) {
-  return pair_body(o, p, sx, sz);
+  return o.gravity == 0 ? pair_body<false>(o, p, sx, sz) : pair_body<true>(o, p, sx, sz);
 }
 std::uint64_t shifted_generic(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
-  return pair_body(o, p, One{sx}, One{sz});
+  return o.gravity == 0 ? pair_body<false>(o, p, One{sx}, One{sz}) : pair_body<true>(o, p, One{sx}, One{sz});
 }
 std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p) {
   return periodic_body(o, p);
@@ -124,10 +132,10 @@ enum class Isa { generic, avx2 };
 #define VP_HAVE_X86_BUILDS 1
 [[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
                                                  const double* sz) {
-  return pair_body(o, p, sx, sz);
+  return o.gravity == 0 ? pair_body<false>(o, p, sx, sz) : pair_body<true>(o, p, sx, sz);
 }
 [[gnu::target("avx2")]] std::uint64_t shifted_avx2(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
-  return pair_body(o, p, One{sx}, One{sz});
+  return o.gravity == 0 ? pair_body<false>(o, p, One{sx}, One{sz}) : pair_body<true>(o, p, One{sx}, One{sz});
 }
 [[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p) {
   return periodic_body(o, p);

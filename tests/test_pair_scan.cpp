@@ -75,7 +75,7 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
   for (int round = 0; round < 20000; ++round) {
     const double width = 3 + 100 * rng.uniform();
     const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
-                       10 * rng.uniform(), round % 3 ? 1.0 : 0.0, 1.0, width};
+                       10 * rng.uniform(), round % 3 ? 1.0 : 0.0, 1.0, width};  // (gravity 0: the fall-free variants)
     // the cell's image shift (periodic wraps), as the engine passes it
     const double kind = rng.uniform();
     const double sx = kind < 0.3 ? (rng.uniform() < 0.5 ? -width : width) : 0;
