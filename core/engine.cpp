@@ -950,8 +950,14 @@ void Engine::do_pair(int i, int j) {
   DiskState& a = disk_[i];
   DiskState& b = disk_[j];
   double dx = a.x - b.x, dz = a.z - b.z;
-  dx -= scene_.width * std::round(dx / scene_.width);
-  if (grid_.shape().periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
+  // The nearest image; std::round (a libm call) only when it is not this one, the usual case
+  // (round of less than a half is a zero: the same values).
+  const double qx = dx / scene_.width;
+  if (std::fabs(qx) >= 0.5) dx -= scene_.width * std::round(qx);
+  if (grid_.shape().periodic_z) {
+    const double qz = dz / scene_.height;
+    if (std::fabs(qz) >= 0.5) dz -= scene_.height * std::round(qz);
+  }
   const double dist = std::sqrt(dx * dx + dz * dz);
   const double sx = dx / dist, sz = dz / dist;
   if (sx * (a.vx - b.vx) + sz * (a.vz - b.vz) < 0) {
