@@ -556,6 +556,10 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     // mirrored states, in cell and member order as the gather below would. At N = 42000 the
     // gather's reads of disks scattered through memory had made an event cost 2.5 times one
     // at N = 4200.
+    // The cells' states are asked for all at once first, so their cache misses overlap instead
+    // of stalling one filter call after another (at N = 42000 the first load of each call had
+    // taken 46% of the filter's time): 1.14x there (median of 9 alternating runs).
+    for (int c = 0; c < cell_count; ++c) grid_.prefetch_states(cells[c].cell);
     for (int c = 0; c < cell_count; ++c) {
       const CellRef& ref = cells[c];
       const PartnerStates all = grid_.states(ref.cell);

@@ -68,6 +68,17 @@ class Grid {
     const std::size_t s = m.stride;
     return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
   }
+  // Asks for a cell's mirrored states to be fetched into the cache ahead of a scan.
+  void prefetch_states(int cell) const {
+    const Mirror& m = mirror_[cell];
+    const double* d = m.data.data();
+    const std::size_t s = m.stride, n = members_[cell].size();
+    if (n == 0) return;
+    for (std::size_t a = 0; a < 5; ++a) {
+      for (std::size_t k = 0; k < n; k += 8) __builtin_prefetch(d + a * s + k);
+      __builtin_prefetch(d + a * s + n - 1);
+    }
+  }
   // The first kFirst members of a cell side by side (entries past its count are stale), and
   // at kCountSlot its member count: a scan copies the members as a block, without a loop over
   // the cell's few members, and reads the count from the same cache line. (Kept only for the
