@@ -1048,11 +1048,14 @@ void Engine::do_piston(int i) {
   sync(i);
   predict(i);
   predict_piston_row();
-  const GridShape& gs = grid_.shape();
-  for (int r = std::max(0, piston_reach_row()); r <= std::min(gs.nz - 1, piston_row_ + 1); ++r)
-    for (int cx = 0; cx < gs.nx; ++cx)
-      for (int k : grid_.members(grid_.cell(cx, r)))
-        if (k != i) refresh_piston_contact(k);
+  // The other disks' piston predictions are left as they are. A collision only ever pushes
+  // the piston up (the disk was approaching it, so the impulse on the piston is upward): from
+  // now on it is higher at every time than on the path those predictions assumed, so no disk
+  // can reach it earlier than predicted. A disk whose event is a contact with the piston pops
+  // it out of date (its piston count) and is predicted again then, like a disk whose partner
+  // has collided; every other disk's events come before its piston contact already. (Every
+  // disk of the rows in reach had been predicted again at each piston collision: at
+  // N = 42000, W = 7000 d, 500 disks, 5 per disk-disk collision.)
 }
 
 void Engine::do_crossing(int i, int side) {
