@@ -2,6 +2,7 @@
 // determinism.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -160,10 +161,22 @@ void validate_every_event(double alpha) {
     tuning.column_target = 3.4;  // large cells: most events are collisions
     tuning.row_target = 10;
     Engine e(s, 1, tuning);
+    long piston_events = 0;
     for (int k = 0; k < 1000000; ++k) {
       REQUIRE(e.step());
       e.validate();
+      // A disk meets the piston where it touches it: other disks' piston predictions are left
+      // out of date at a piston collision and must be caught as such when they pop, not
+      // carried out at a distance.
+      if (e.last_event().kind == EventKind::disk_piston) {
+        double x, z, vx, vz;
+        e.disk_at(e.last_event_body(), e.now(), x, z, vx, vz);
+        const double gap = e.piston_height_at(e.now()) - s.diameter / 2 - z;
+        REQUIRE(std::fabs(gap) < 1e-9 * std::max(1.0, z));
+        ++piston_events;
+      }
     }
+    CHECK(piston_events >= static_cast<long>(e.counters().piston));
     INFO("alpha " << alpha << " mass_ratio " << mass_ratio);
     CHECK(e.counters().pair > 2000);  // not vacuous: collisions of every kind happened
     CHECK(e.counters().piston > 20);
