@@ -789,8 +789,9 @@ void Engine::predict_piston_row() {
   queue_.update(scene_.n, e.time);
 }
 
-// The piston changed course: a disk that was waiting to hit it must be predicted again, and
-// any other near it may now hit it before its own next event.
+// A disk of a row that has just come within the piston's reach (its predictions did not look
+// for the piston): it may hit the piston before its own next event. One still holding a piston
+// contact from an earlier time in reach is predicted again.
 void Engine::refresh_piston_contact(int i) {
   if (events_[i].kind == EventKind::disk_piston) {
     predict(i);
