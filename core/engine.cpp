@@ -565,8 +565,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
       const PartnerStates all = grid_.states(ref.cell);
       const std::vector<int>& members = grid_.members(ref.cell);
       for (int start = 0; start < all.count; start += kChunk) {
-        const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
-                                 std::min(kChunk, all.count - start)};
+        const PartnerStates part = all.slice(start, std::min(kChunk, all.count - start));
         std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
         if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
         for (; survivors; survivors &= survivors - 1)
@@ -678,8 +677,7 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
     const PartnerStates& all = rows[r];
     const std::vector<int>& members = grid_.members(lo + r);
     for (int start = 0; start < all.count; start += kChunk) {
-      const PartnerStates part{all.x + start, all.z + start, all.vx + start, all.vz + start, all.t + start,
-                               std::min(kChunk, all.count - start)};
+      const PartnerStates part = all.slice(start, std::min(kChunk, all.count - start));
       // The few survivors as bits, visited without a branch per partner.
       std::uint64_t survivors = periodic_x_candidates(o, part);
       if (part.count < kChunk) survivors &= (std::uint64_t{1} << part.count) - 1;

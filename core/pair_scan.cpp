@@ -109,12 +109,19 @@ template <bool kFall, class Shift>
   return survivors;
 }
 
-// (o.gravity is 0 exactly only where no gravity acts at all)
+// pair_body with or without the fall terms (o.gravity is 0 exactly only where no gravity acts
+// at all); inlined into each build below.
+template <class Shift>
+[[gnu::always_inline]] inline std::uint64_t pair_any(const ScanOrigin& o, const PartnerStates& p, Shift shift_x,
+                                                     Shift shift_z) {
+  return o.gravity == 0 ? pair_body<false>(o, p, shift_x, shift_z) : pair_body<true>(o, p, shift_x, shift_z);
+}
+
 std::uint64_t pair_generic(const ScanOrigin& o, const PartnerStates& p, const double* sx, const double* sz) {
-  return o.gravity == 0 ? pair_body<false>(o, p, sx, sz) : pair_body<true>(o, p, sx, sz);
+  return pair_any(o, p, sx, sz);
 }
 std::uint64_t shifted_generic(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
-  return o.gravity == 0 ? pair_body<false>(o, p, One{sx}, One{sz}) : pair_body<true>(o, p, One{sx}, One{sz});
+  return pair_any(o, p, One{sx}, One{sz});
 }
 std::uint64_t periodic_generic(const ScanOrigin& o, const PartnerStates& p) {
   return periodic_body(o, p);
@@ -132,10 +139,10 @@ enum class Isa { generic, avx2 };
 #define VP_HAVE_X86_BUILDS 1
 [[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
                                                  const double* sz) {
-  return o.gravity == 0 ? pair_body<false>(o, p, sx, sz) : pair_body<true>(o, p, sx, sz);
+  return pair_any(o, p, sx, sz);
 }
 [[gnu::target("avx2")]] std::uint64_t shifted_avx2(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
-  return o.gravity == 0 ? pair_body<false>(o, p, One{sx}, One{sz}) : pair_body<true>(o, p, One{sx}, One{sz});
+  return pair_any(o, p, One{sx}, One{sz});
 }
 [[gnu::target("avx2")]] std::uint64_t periodic_avx2(const ScanOrigin& o, const PartnerStates& p) {
   return periodic_body(o, p);

@@ -27,6 +27,10 @@ struct PartnerStates {
   const double* vz;
   const double* t;
   int count;
+  // Partners start .. start + chunk - 1 (at most 64: one filter call).
+  PartnerStates slice(int start, int chunk) const {
+    return {x + start, z + start, vx + start, vz + start, t + start, chunk};
+  }
 };
 
 // The disk being predicted, at `now`.
