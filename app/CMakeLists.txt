@@ -1,6 +1,6 @@
 add_executable(vibropiston main.cpp failure.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
   viewer_script.cpp signals.cpp)
-target_link_libraries(vibropiston PRIVATE vibropiston_core CLI11::CLI11)
+target_link_libraries(vibropiston PRIVATE vibropiston_research CLI11::CLI11)
 if(VIBROPISTON_HAVE_RENDER)
   target_link_libraries(vibropiston PRIVATE vibropiston_render)
   target_compile_definitions(vibropiston PRIVATE VIBROPISTON_HAVE_RENDER=1)

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/scene.hpp"
+#include "core/engine/scene.hpp"
 
 namespace vp::cli {
 

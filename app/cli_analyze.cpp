@@ -6,9 +6,9 @@
 #include <unistd.h>
 
 #include "app/cli.hpp"
-#include "core/analysis.hpp"
-#include "core/atomic_file.hpp"
-#include "core/scene.hpp"
+#include "core/research/analysis.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/scene.hpp"
 
 namespace vp::cli {
 

@@ -6,9 +6,9 @@
 
 #include "app/cli.hpp"
 #include "app/failure.hpp"
-#include "core/atomic_file.hpp"
-#include "core/engine.hpp"
-#include "core/scene.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/engine.hpp"
+#include "core/engine/scene.hpp"
 
 #ifdef VIBROPISTON_HAVE_RENDER
 #include "render/movie.hpp"

@@ -10,11 +10,12 @@
 #include "app/cli.hpp"
 #include "app/failure.hpp"
 #include "app/signals.hpp"
-#include "core/atomic_file.hpp"
-#include "core/checkpoint.hpp"
-#include "core/engine.hpp"
-#include "core/run.hpp"
-#include "core/scene.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/measure/checkpoint.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/run.hpp"
+#include "core/engine/scene.hpp"
+#include "core/measure/scene_file.hpp"
 
 namespace vp::cli {
 

@@ -6,11 +6,11 @@
 #include "app/cli.hpp"
 #include "app/failure.hpp"
 #include "app/signals.hpp"
-#include "core/atomic_file.hpp"
-#include "core/engine.hpp"
-#include "core/plan.hpp"
-#include "core/run.hpp"
-#include "core/sweep.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/engine.hpp"
+#include "core/research/plan.hpp"
+#include "core/measure/run.hpp"
+#include "core/research/sweep.hpp"
 
 #ifdef VIBROPISTON_HAVE_MPI
 #include "app/sweep_mpi.hpp"

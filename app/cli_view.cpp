@@ -14,10 +14,10 @@
 #include "app/cli.hpp"
 #include "app/failure.hpp"
 #include "app/viewer_script.hpp"
-#include "core/atomic_file.hpp"
-#include "core/engine.hpp"
-#include "core/live.hpp"
-#include "core/scene.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/live.hpp"
+#include "core/engine/scene.hpp"
 
 #ifdef VIBROPISTON_HAVE_VIEWER
 #include <SDL.h>

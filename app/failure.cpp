@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "core/archive.hpp"
-#include "core/atomic_file.hpp"
-#include "core/engine.hpp"
-#include "core/scene.hpp"
+#include "core/engine/archive.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/engine.hpp"
+#include "core/engine/scene.hpp"
 #ifdef VIBROPISTON_HAVE_RENDER
 #include "render/gl.hpp"
 #endif

@@ -10,10 +10,10 @@
 
 #include <mpi.h>
 
-#include "core/atomic_file.hpp"
-#include "core/engine.hpp"
-#include "core/plan.hpp"
-#include "core/sweep.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/engine/engine.hpp"
+#include "core/research/plan.hpp"
+#include "core/research/sweep.hpp"
 
 namespace vp::cli {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/scene.hpp"
+#include "core/engine/scene.hpp"
 
 namespace vp::cli {
 

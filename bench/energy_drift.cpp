@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/engine.hpp"
+#include "core/engine/engine.hpp"
 
 using namespace vp;
 

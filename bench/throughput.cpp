@@ -19,14 +19,14 @@
 #include <thread>
 #include <vector>
 
-#include "core/engine.hpp"
-#include "core/run.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/run.hpp"
+#include "core/engine/constants.hpp"
 
 using namespace vp;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Sample {
   double collisions_per_second, events_per_second, bytes_per_disk;

@@ -46,5 +46,5 @@ add_library(vibropiston_render STATIC
 )
 target_include_directories(vibropiston_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibropiston_render
-  PUBLIC vibropiston_core PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::LIBPNG PkgConfig::FFMPEG)
+  PUBLIC vibropiston_measure PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::LIBPNG PkgConfig::FFMPEG)
 target_compile_definitions(vibropiston_render PUBLIC GL_GLEXT_PROTOTYPES=1)

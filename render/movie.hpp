@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/run.hpp"
-#include "core/scene.hpp"
+#include "core/measure/run.hpp"
+#include "core/engine/scene.hpp"
 #include "render/overlay.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/video_writer.hpp"

@@ -1,4 +1,5 @@
 #include "render/overlay.hpp"
+#include "core/engine/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace vp::render {
 
 namespace {
 
-constexpr float kPi = 3.14159265f;
 
 ImU32 colour_at(double t) {
   const auto& map = speed_colour_map();
@@ -121,7 +121,7 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   std::vector<ImVec2> curve;
   for (int k = 0; k <= 120; ++k) {
     const double ell = -s.hist_range + 2 * s.hist_range * k / 120.0;
-    curve.emplace_back(a.x + width * k / 120.0f, y_of(std::exp(-0.5 * ell * ell) / std::sqrt(2 * kPi)));
+    curve.emplace_back(a.x + width * k / 120.0f, y_of(std::exp(-0.5 * ell * ell) / std::sqrt(2 * static_cast<float>(kPi))));
   }
   dl->AddPolyline(curve.data(), static_cast<int>(curve.size()), IM_COL32(255, 200, 80, 255), 0, 1.5f);
   dl->AddText(ImVec2(a.x + 2, b.y - line), IM_COL32(200, 200, 200, 255), "-5");

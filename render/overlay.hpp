@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/frame.hpp"
+#include "core/measure/frame.hpp"
 #include "render/imgui_renderer.hpp"
 #include "render/scene_renderer.hpp"
 

@@ -8,7 +8,7 @@
 #include <png.h>
 #include <unistd.h>
 
-#include "core/atomic_file.hpp"
+#include "core/measure/atomic_file.hpp"
 
 namespace vp::render {
 

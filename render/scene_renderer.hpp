@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/frame.hpp"
+#include "core/measure/frame.hpp"
 #include "render/gl.hpp"
 #include "render/shader.hpp"
 

@@ -13,7 +13,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "core/atomic_file.hpp"
+#include "core/measure/atomic_file.hpp"
 
 namespace vp::render {
 

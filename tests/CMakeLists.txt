@@ -22,7 +22,7 @@ add_executable(vibropiston_tests
   test_checkpoint.cpp
   test_sweep.cpp
 )
-target_link_libraries(vibropiston_tests PRIVATE vibropiston_core Catch2::Catch2)
+target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)
   target_sources(vibropiston_tests PRIVATE test_render.cpp)
   target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
@@ -49,7 +49,7 @@ endif()
 
 # MPI sweeps (label mpi): run when the MPI build is on, reported as skipped otherwise.
 add_executable(vibropiston_sweep_compare mpi/sweep_compare.cpp)
-target_link_libraries(vibropiston_sweep_compare PRIVATE vibropiston_core)
+target_link_libraries(vibropiston_sweep_compare PRIVATE vibropiston_research)
 if(VIBROPISTON_WITH_MPI)
   add_test(NAME mpi_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_sweep_test.sh $<TARGET_FILE:vibropiston>
                                   $<TARGET_FILE:vibropiston_sweep_compare>)

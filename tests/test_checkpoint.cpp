@@ -7,8 +7,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "core/checkpoint.hpp"
-#include "core/run.hpp"
+#include "core/measure/checkpoint.hpp"
+#include "core/measure/run.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

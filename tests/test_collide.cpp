@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/collide.hpp"
-#include "core/rng.hpp"
+#include "core/engine/collide.hpp"
+#include "core/engine/rng.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinAbs;

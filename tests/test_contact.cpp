@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/contact.hpp"
-#include "core/rng.hpp"
+#include "core/engine/contact.hpp"
+#include "core/engine/rng.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinRel;

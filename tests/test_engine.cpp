@@ -6,7 +6,7 @@
 #include <cmath>
 #include <thread>
 
-#include "core/engine.hpp"
+#include "core/engine/engine.hpp"
 
 using namespace vp;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/engine.hpp"
-#include "core/run.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/run.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/event_queue.hpp"
-#include "core/rng.hpp"
+#include "core/engine/event_queue.hpp"
+#include "core/engine/rng.hpp"
 
 using namespace vp;
 

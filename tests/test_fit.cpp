@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/fit.hpp"
-#include "core/rng.hpp"
+#include "core/research/fit.hpp"
+#include "core/engine/rng.hpp"
 #include "exact.hpp"
 
 using namespace vp;

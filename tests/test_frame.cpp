@@ -5,9 +5,9 @@
 #include <cmath>
 #include <mutex>
 
-#include "core/engine.hpp"
-#include "core/frame.hpp"
-#include "core/run.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/frame.hpp"
+#include "core/measure/run.hpp"
 
 using namespace vp;
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/engine.hpp"
-#include "core/grid.hpp"
+#include "core/engine/engine.hpp"
+#include "core/engine/grid.hpp"
 
 using namespace vp;
 

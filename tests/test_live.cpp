@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/live.hpp"
+#include "core/measure/live.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/contact.hpp"
-#include "core/pair_scan.hpp"
-#include "core/rng.hpp"
+#include "core/engine/contact.hpp"
+#include "core/engine/pair_scan.hpp"
+#include "core/engine/rng.hpp"
 
 using namespace vp;
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/plan.hpp"
+#include "core/research/plan.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "core/atomic_file.hpp"
+#include "core/measure/atomic_file.hpp"
 #include "render/gl_context.hpp"
 #include "render/movie.hpp"
 #include "render/png_writer.hpp"

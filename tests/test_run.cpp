@@ -5,15 +5,15 @@
 
 #include <cmath>
 
-#include "core/engine.hpp"
-#include "core/run.hpp"
+#include "core/engine/engine.hpp"
+#include "core/measure/run.hpp"
 #include "exact.hpp"
+#include "core/engine/constants.hpp"
 
 using namespace vp;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Value {
   double value, error;

@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "core/scene.hpp"
+#include "core/engine/scene.hpp"
+#include "core/measure/scene_file.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

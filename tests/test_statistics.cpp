@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/rng.hpp"
-#include "core/statistics.hpp"
+#include "core/engine/rng.hpp"
+#include "core/measure/statistics.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinRel;

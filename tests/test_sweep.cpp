@@ -14,9 +14,9 @@
 #include <fstream>
 #include <thread>
 
-#include "core/analysis.hpp"
-#include "core/atomic_file.hpp"
-#include "core/sweep.hpp"
+#include "core/research/analysis.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/research/sweep.hpp"
 #include "process.hpp"
 
 using namespace vp;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/tally.hpp"
+#include "core/engine/tally.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinAbs;

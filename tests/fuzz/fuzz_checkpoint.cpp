@@ -11,8 +11,8 @@
 #include <iterator>
 #include <string>
 
-#include "core/checkpoint.hpp"
-#include "core/run.hpp"
+#include "core/measure/checkpoint.hpp"
+#include "core/measure/run.hpp"
 
 namespace {
 

@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/engine/scene.hpp"
+#include "core/measure/scene_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/analysis.hpp"
+#include "core/research/analysis.hpp"
 
 int main(int argc, char** argv) {
   try {

@@ -1,0 +1,287 @@
+// The event-driven engine: disks in free flight under gravity, periodic in x, a bottom wall,
+// a piston (or a bulk box periodic in z), advanced from event to event.
+//
+// Design: every body keeps a local clock (its state is exact at its own time t and is moved
+// on only when it takes part in an event), so an event costs O(neighbours) (the event
+// calendar is O(1) per update), never O(N). Each body holds one slot in the calendar
+// (core/event_queue.hpp): its earliest predicted event. A prediction involving a partner
+// records the partner's collision count; a popped event whose partner has collided since is
+// stale and the body is simply predicted again. The clock is rebased to zero periodically so
+// event times keep their digits in long runs.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/engine/archive.hpp"
+#include "core/engine/event.hpp"
+#include "core/engine/event_queue.hpp"
+#include "core/engine/grid.hpp"
+#include "core/engine/rng.hpp"
+#include "core/engine/scene.hpp"
+#include "core/engine/tally.hpp"
+
+namespace vp {
+
+// An invariant of the engine broke; the message names the bodies, the event and the time.
+struct EngineError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct DiskState {
+  double x, z;    // centre at local time t
+  double vx, vz;  // velocity at local time t
+  double t;       // local clock
+};
+
+struct PistonState {
+  double z;  // lower face height Z at local time t
+  double v;  // velocity V at local time t
+  double t;  // local clock
+};
+
+struct Counters {
+  std::uint64_t events = 0;      // valid events processed (collisions, crossings)
+  std::uint64_t pair = 0;        // disk-disk collisions
+  std::uint64_t wall = 0;        // disk-wall collisions
+  std::uint64_t piston = 0;      // disk-piston collisions
+  std::uint64_t tc_elastic = 0;  // disk-disk collisions the TC model made elastic
+  std::uint64_t crossings = 0;   // cell crossings (disks) and row crossings (piston)
+  std::uint64_t stale = 0;       // popped predictions found out of date
+  std::uint64_t rebases = 0;     // clock rebases
+};
+
+// Tuning that does not change the physics (only speed and round-off).
+struct EngineTuning {
+  double column_target = 0;  // wanted column width (0: automatic)
+  double row_target = 0;     // wanted row height (0: automatic)
+  std::uint64_t rebase_every = 0;  // valid events between clock rebases (0: automatic)
+  bool never_rebase = false;       // keep one clock for the whole run (for measuring what rebasing buys)
+};
+
+class Engine {
+ public:
+  // A random non-overlapping start with Maxwellian velocities, from (scene.seed, stream).
+  Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning = {});
+  // A given start (tests); disks must not overlap and must lie between wall and piston.
+  Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston,
+         std::uint64_t stream, EngineTuning tuning = {});
+
+  const SceneParams& scene() const { return scene_; }
+
+  // ---- stepping -------------------------------------------------------------------
+  bool step();  // one valid event; false if nothing can ever happen again
+  void advance_events(std::uint64_t count);
+  void advance_to(double time);  // every event with time <= `time`; does not move any body
+  void advance_collisions_per_particle(double tau);  // until 2 * pair / N >= tau
+  double now() const { return now_; }                // time of the last event, current epoch
+  // Time of the next event that really happens (out-of-date predictions are renewed first;
+  // no body moves). Any time from now() up to it may be read.
+  double next_event_time();
+  double tau() const { return 2.0 * static_cast<double>(counters_.pair) / scene_.n; }
+  const Counters& counters() const { return counters_; }
+  // The last valid event processed (kind, body, partner for disk_disk, time), for tests and tools.
+  const Event& last_event() const { return last_event_; }
+  int last_event_body() const { return last_event_body_; }
+
+  // ---- clock epochs -----------------------------------------------------------------
+  // Times are kept relative to the last rebase; absolute time = time_offset() + now().
+  std::uint64_t epoch() const { return counters_.rebases; }
+  double last_shift() const { return last_shift_; }
+  double time_offset() const { return time_offset_; }
+
+  // ---- pure reads (never change the trajectory) ---------------------------------------
+  int disks() const { return scene_.n; }
+  void disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const;
+  double piston_height_at(double time) const;
+  double piston_velocity_at(double time) const;
+  const DiskState& disk_state(int i) const { return disk_[i]; }
+  const PistonState& piston_state() const { return piston_; }
+  const Grid& grid() const { return grid_; }
+  int piston_row() const { return piston_row_; }
+  double total_energy() const;     // kinetic + potential of disks and piston, at now()
+  std::uint64_t state_hash() const;
+  std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
+
+  // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
+  // disks outside wall..piston, cell bookkeeping, queue order.
+  void validate() const;  // throws EngineError
+
+  // ---- checkpoints ------------------------------------------------------------------
+  // Every piece of mutable state, byte for byte: a restored engine continues bit-identically.
+  template <class Archive>
+  void serialize(Archive& a);
+  // An engine of `scene` with the state read from `a` (validated); throws CheckpointError.
+  template <class Archive>
+  static std::unique_ptr<Engine> restore(const SceneParams& scene, Archive& a);
+  void attach_dwell(DwellHistogram* dwell) { dwell_ = dwell; }
+
+  // ---- measurement ------------------------------------------------------------------
+  // While measuring, piston flights are integrated exactly into tally() (heights from z_ref)
+  // and, if given, into the dwell histogram of Z.
+  void start_measuring(double z_ref, DwellHistogram* dwell);
+  void stop_measuring();
+  void flush();  // integrate the piston's flight up to now()
+  Tally& tally() { return tally_; }
+
+  // Predicts every body again from now() (after a rebase; the hook for live parameter
+  // changes, which the viewer will need).
+  void reset_predictions();
+
+ private:
+  Engine(const SceneParams& scene, EngineTuning tuning, std::uint64_t stream);  // members only
+  void init_common();
+  void place_random(Rng& rng);
+  void build_grid();
+  std::vector<double> equal_count_rows(double per_row, double nominal) const;
+  struct Kinematics {
+    double x, z, vx, vz;  // at now()
+  };
+  Kinematics kinematics(int i) const;
+  Event boundary_events(int i, const Kinematics& k) const;
+  struct CellRef {
+    int cell;
+    double shift_x, shift_z;  // image shift of the cell's members (periodic wraps)
+  };
+  bool neighbour_cell(int col, int row, CellRef& ref) const;
+  void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
+  void scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const;
+  void schedule(int i, Event pair, const Kinematics& k);
+  void predict(int i);
+  void predict_after_crossing(int i, int side);
+  void predict_piston_row();
+  bool is_stale(int slot) const;
+  void settle();
+  void refresh_piston_contact(int i);
+  double piston_contact_time(int i) const;
+  void advance_disk(int i, double time);
+  void sync(int i);  // copy the disk's state to its cell's mirror (after every change)
+  void sync_all();
+  void advance_piston(double time);
+  void do_pair(int i, int j);
+  void do_wall(int i);
+  void do_piston(int i);
+  void do_crossing(int i, int side);
+  void do_piston_row(int side);
+  void rebase();
+  void set_rebase_horizon();
+  std::string describe(int i) const;
+
+  const SceneParams scene_;
+  const EngineTuning tuning_;
+  const double g_;         // gravity acting (0 in the periodic box)
+  const double radius_;    // d/2
+  const double piston_mass_;
+  Rng rng_;
+
+  std::vector<DiskState> disk_;
+  std::vector<std::uint64_t> count_;      // per-disk collision counts (staleness)
+  std::vector<double> last_collision_;    // per-disk time of last disk-disk collision (TC model)
+  std::vector<std::uint32_t> rapid_;      // per-disk run of collisions in quick succession (collapse watchdog)
+  std::uint64_t events_without_collision_ = 0;
+  double speed_scale_ = 1;                // rms speed of the start: floor of the collapse watchdog's speeds
+  std::uint64_t no_collision_limit_ = 0;
+  PistonState piston_{0, 0, 0};
+  std::uint64_t piston_count_ = 0;
+  int piston_row_ = 0;                    // row of Z - d/2
+  // Disks in this row or above may reach the piston before their next crossing (one row of
+  // slack against round-off at row boundaries); the one rule behind every piston prediction.
+  int piston_reach_row() const { return piston_row_ - 1; }
+
+  Grid grid_;
+  EventQueue queue_;
+  std::vector<Event> events_;             // slot per disk, slot N for the piston
+  std::vector<Event> best_pair_;          // per disk: earliest disk-disk candidate (absolute time)
+  double now_ = 0;
+  double time_offset_ = 0;
+  double last_shift_ = 0;
+  std::uint64_t rebase_every_ = 0;
+  double rebase_horizon_ = 0;             // rebase once now() passes this (clock digits)
+  std::uint64_t events_since_rebase_ = 0;
+  std::uint64_t events_at_same_time_ = 0;
+  double grid_built_z_ = 0;  // piston height the grid was sized for
+
+  Counters counters_;
+  Event last_event_;
+  int last_event_body_ = -1;
+  bool measuring_ = false;
+  double z_ref_ = 0;
+  double integrated_until_ = 0;
+  DwellHistogram* dwell_ = nullptr;
+  Tally tally_;
+};
+
+template <class Archive>
+void Engine::serialize(Archive& a) {
+  std::uint64_t rng[4];
+  if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
+  for (auto& w : rng) a.io(w);
+  if constexpr (Archive::reading) rng_.set_state(rng);
+  a.io(disk_);
+  a.io(count_);
+  a.io(last_collision_);
+  a.io(rapid_);
+  a.io(events_without_collision_);
+  a.io(speed_scale_);
+  a.io(no_collision_limit_);
+  a.io(piston_);
+  a.io(piston_count_);
+  a.io(piston_row_);
+  grid_.serialize(a);
+  queue_.serialize(a);
+  a.io(events_);
+  a.io(best_pair_);
+  a.io(now_);
+  a.io(time_offset_);
+  a.io(last_shift_);
+  a.io(rebase_every_);
+  a.io(rebase_horizon_);
+  a.io(events_since_rebase_);
+  a.io(events_at_same_time_);
+  a.io(grid_built_z_);
+  a.io(counters_);
+  a.io(last_event_);
+  a.io(last_event_body_);
+  a.io(measuring_);
+  a.io(z_ref_);
+  a.io(integrated_until_);
+  a.io(tally_);
+}
+
+template <class Archive>
+std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
+  std::unique_ptr<Engine> e(new Engine(scene, EngineTuning{}, 0));
+  e->serialize(a);
+  const auto n = static_cast<std::size_t>(scene.n);
+  if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
+      e->events_.size() != n + 1 || e->best_pair_.size() != n)
+    throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
+  if (!e->grid_.consistent(scene.n, scene.width)) throw CheckpointError("engine state: inconsistent cell grid");
+  if (!e->queue_.consistent(scene.n + 1)) throw CheckpointError("engine state: inconsistent event queue");
+  auto bad_event = [&](const Event& ev) {
+    return static_cast<int>(ev.kind) > static_cast<int>(EventKind::piston_row) || ev.partner < -1 ||
+           ev.partner >= scene.n || (ev.kind == EventKind::disk_disk && ev.partner < 0) || ev.side > 3;
+  };
+  for (const auto& ev : e->events_)
+    if (bad_event(ev)) throw CheckpointError("engine state: impossible predicted event");
+  for (const auto& ev : e->best_pair_)
+    if (bad_event(ev)) throw CheckpointError("engine state: impossible pair candidate");
+  if (e->grid_.min_row_height() < scene.diameter)
+    throw CheckpointError("engine state: a grid row thinner than a diameter");
+  if (e->piston_row_ < 0 || e->piston_row_ >= e->grid_.shape().nz || e->last_event_body_ < -1 ||
+      e->last_event_body_ > scene.n)
+    throw CheckpointError("engine state: index out of range");
+  e->sync_all();  // the cells' mirrors of the disk states are derived data
+  try {
+    e->validate();
+  } catch (const EngineError& err) {
+    throw CheckpointError(std::string("engine state is inconsistent: ") + err.what());
+  }
+  return e;
+}
+
+}  // namespace vp

@@ -1,0 +1,181 @@
+// The cell grid: nx periodic columns times nz rows, cells at least one diameter wide so a
+// disk can only touch disks of its own and the eight neighbouring cells. Under a piston the
+// rows are not periodic and the top row is open-ended (it reaches any height), so the grid
+// stays correct whatever the piston does; the engine rebuilds it when the piston's range
+// moves (see Engine::rebase). In the periodic bulk box the rows are periodic too.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/engine/pair_scan.hpp"
+
+namespace vp {
+
+struct GridShape {
+  int nx = 3;             // columns (1 or more; with fewer than 3, pairs are tried through 3 images)
+  int nz = 1;             // rows
+  double cell_width = 1;  // W / nx
+  double row_height = 1;  // height of every row but an open-ended top row (nominal if row_lo is given)
+  bool periodic_z = false;
+  double period_z = 0;    // periodic box height (periodic_z only)
+  // Rows of unequal heights (under a piston only): the lower edge of each row, row_lo[0] = 0,
+  // increasing by at least a diameter. Empty: rows of row_height.
+  std::vector<double> row_lo;
+};
+
+class Grid {
+ public:
+  void build(const GridShape& shape, int disks);
+  // Cells under a piston (full-width rows, and 2D cells of many disks in wide columns) keep
+  // their members' states as arrays too (see set_state): the filters then read a cell's
+  // partners in sequence. The bulk box's small cells (about one disk each) are cheaper
+  // without: a scan gathers their members from the engine.
+  bool mirrored() const { return !shape_.periodic_z; }
+  const GridShape& shape() const { return shape_; }
+  int cells() const { return shape_.nx * shape_.nz; }
+  int column_of(double x) const;
+  int row_of(double z) const;
+  int cell(int column, int row) const { return row * shape_.nx + column; }
+  int column(int cell) const { return cell % shape_.nx; }
+  int row(int cell) const { return cell / shape_.nx; }
+  double x_lo(int column) const { return column * shape_.cell_width; }
+  double x_hi(int column) const { return (column + 1) * shape_.cell_width; }
+  double z_lo(int row) const { return edge_[row]; }
+  double z_hi(int row) const { return edge_[row + 1]; }  // infinite for an open-ended top row
+  double min_row_height() const;
+  void insert(int disk, int cell);
+  void move(int disk, int cell);
+  // The mirror of a disk's state in its cell's arrays; the engine calls it whenever the state
+  // changes (the mirror is derived data: not serialized, rebuilt after a restore).
+  void set_state(int disk, double x, double z, double vx, double vz, double t) {
+    if (!mirrored()) return;
+    Mirror& m = mirror_[cell_of_[disk]];
+    const std::size_t k = static_cast<std::size_t>(slot_in_cell_[disk]), s = m.stride;
+    double* d = m.data.data();
+    d[k] = x;
+    d[s + k] = z;
+    d[2 * s + k] = vx;
+    d[3 * s + k] = vz;
+    d[4 * s + k] = t;
+  }
+  // The members' mirrored states: arrays of stride >= count rounded up to whole vectors.
+  PartnerStates states(int cell) const {
+    const Mirror& m = mirror_[cell];
+    const double* d = m.data.data();
+    const std::size_t s = m.stride;
+    return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
+  }
+  // Asks for a cell's mirrored states to be fetched into the cache ahead of a scan.
+  void prefetch_states(int cell) const {
+    const Mirror& m = mirror_[cell];
+    const double* d = m.data.data();
+    const std::size_t s = m.stride, n = members_[cell].size();
+    if (n == 0) return;
+    for (std::size_t a = 0; a < 5; ++a) {
+      for (std::size_t k = 0; k < n; k += 8) __builtin_prefetch(d + a * s + k);
+      __builtin_prefetch(d + a * s + n - 1);
+    }
+  }
+  // The first kFirst members of a cell side by side (entries past its count are stale), and
+  // at kCountSlot its member count: a scan copies the members as a block, without a loop over
+  // the cell's few members, and reads the count from the same cache line. (Kept only for the
+  // cells without mirrors.)
+  static constexpr int kFirst = 4;
+  static constexpr int kCountSlot = kFirst + 1;
+  const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
+  int cell_of(int disk) const { return cell_of_[disk]; }
+  int slot_of(int disk) const { return slot_in_cell_[disk]; }
+  const std::vector<int>& members(int cell) const { return members_[cell]; }
+  // Shape and membership consistent for `disks` disks in a box of width `width` (checks
+  // every index before using it: for state read from a file).
+  bool consistent(int disks, double width) const {
+    const GridShape& g = shape_;
+    if (g.nx < 1 || g.nz < 1 || static_cast<long long>(g.nx) * g.nz > 100000000LL) return false;
+    if (!(g.row_height > 0) || !(g.cell_width > 0) || std::abs(g.cell_width * g.nx - width) > 1e-9 * width) return false;
+    if (!g.row_lo.empty()) {
+      if (g.periodic_z || g.row_lo.size() != static_cast<std::size_t>(g.nz) || g.row_lo[0] != 0) return false;
+      for (std::size_t r = 1; r < g.row_lo.size(); ++r)
+        if (!(g.row_lo[r] > g.row_lo[r - 1]) || !std::isfinite(g.row_lo[r])) return false;
+    }
+    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz || edge_.size() != static_cast<std::size_t>(g.nz) + 1 ||
+        cell_of_.size() != static_cast<std::size_t>(disks) ||
+        slot_in_cell_.size() != static_cast<std::size_t>(disks))
+      return false;
+    std::size_t total = 0;
+    for (const auto& m : members_) {
+      total += m.size();
+      for (int j : m)
+        if (j < 0 || j >= disks) return false;
+    }
+    if (total != static_cast<std::size_t>(disks)) return false;
+    for (int i = 0; i < disks; ++i) {
+      const int c = cell_of_[i], k = slot_in_cell_[i];
+      if (c < 0 || c >= static_cast<int>(members_.size()) || k < 0 || k >= static_cast<int>(members_[c].size()) ||
+          members_[c][k] != i)
+        return false;
+    }
+    return true;
+  }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.io(shape_.nx);
+    a.io(shape_.nz);
+    a.io(shape_.cell_width);
+    a.io(shape_.row_height);
+    a.io(shape_.periodic_z);
+    a.io(shape_.period_z);
+    a.io(shape_.row_lo);
+    a.io(members_);
+    a.io(cell_of_);
+    a.io(slot_in_cell_);
+    if constexpr (Archive::reading) {
+      reset_mirror();
+      reset_first();
+      // (only for a shape that matches the members read: a corrupted nz must not size the edges)
+      if (shape_.nz > 0 && shape_.nx > 0 &&
+          members_.size() == static_cast<std::size_t>(shape_.nx) * static_cast<std::size_t>(shape_.nz) &&
+          (shape_.row_lo.empty() || shape_.row_lo.size() == static_cast<std::size_t>(shape_.nz)))
+        set_edges();
+    }
+  }
+  std::size_t memory_bytes() const {
+    std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
+    for (const auto& m : members_) b += m.capacity() * sizeof(int);
+    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double) +
+         first_.capacity() * sizeof(int);
+    for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double);
+    return b;
+  }
+
+ private:
+  struct Mirror {
+    std::vector<double> data;  // 5 arrays of `stride`
+    std::size_t stride = 0;
+  };
+  void reset_mirror();  // sized for the members; states to be set again by the engine
+  void set_edges();     // edge_ from the shape
+  void reset_first();   // first_ from the members
+  void grow_mirror(int cell);
+  GridShape shape_;
+  std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
+  std::vector<std::vector<int>> members_;
+  std::vector<Mirror> mirror_;
+  // kFirst per cell, one spare that takes the writes for later members (so that keeping
+  // first_ needs no branch on the slot), and the count.
+  static constexpr int kFirstStride = kFirst + 2;
+  std::vector<int> first_;
+  void set_first(int cell, int slot, int disk, int count) {
+    if (mirrored()) return;  // mirrored cells are read from their mirrors instead
+    int* block = first_.data() + static_cast<std::size_t>(cell) * kFirstStride;
+    block[std::min(slot, kFirst)] = disk;
+    block[kCountSlot] = count;
+  }
+  std::vector<int> cell_of_;
+  std::vector<int> slot_in_cell_;
+  void remove(int disk);
+};
+
+}  // namespace vp

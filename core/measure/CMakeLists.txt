@@ -1,0 +1,16 @@
+# Measurement: trajectories (transient, pilot, measurement), the estimators and their errors,
+# whole runs and their output files, checkpoints, snapshots for the renderer, the live
+# simulation of the viewer, scene files.
+add_library(vibropiston_measure STATIC
+  scene_file.cpp
+  statistics.cpp
+  trajectory.cpp
+  run.cpp
+  frame.cpp
+  live.cpp
+  checkpoint.cpp
+  atomic_file.cpp
+)
+target_link_libraries(vibropiston_measure
+  PUBLIC vibropiston_engine nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,47 @@
+// Checkpoints of a run: the full state of every trajectory (engine, random generator,
+// accumulators, results so far) with a format version, the scene it belongs to and a
+// checksum, written atomically (temporary file, fsync, rename).
+//
+// File layout: "VIBROCKP" | u32 version | u64 payload bytes | u64 FNV-1a of the payload | payload
+// payload: scene keys as text | u32 stage | measurement settings | u64 collisions done |
+//          f64 wall and CPU seconds so far | u32 trajectories | each trajectory's state
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/engine/archive.hpp"
+#include "core/engine/scene.hpp"
+#include "core/measure/trajectory.hpp"
+
+namespace vp {
+
+constexpr std::uint32_t kCheckpointVersion = 3;  // 2: balance-ratio sums in the tally; 3: event queue as times
+
+struct RunState {
+  SceneParams scene;
+  std::uint32_t stage = 0;  // 0: transients, 1: measurements
+  MeasureConfig config;     // valid in stage 1
+  std::uint64_t pairs_done = 0;
+  double wall_seconds = 0, cpu_seconds = 0;  // spent before this process (perf only)
+  std::vector<std::unique_ptr<Trajectory>> trajectories;
+};
+
+void write_checkpoint(const std::string& path, const RunState& state);
+
+// Reads and checks a checkpoint; throws CheckpointError naming the file and what is wrong.
+RunState read_checkpoint(const std::string& path);
+RunState parse_checkpoint(const std::string& bytes, const std::string& path);
+// The file with its size and checksum fields made to match its contents (fuzzing the state
+// behind the checksum).
+std::string checkpoint_checksum_fixed(std::string bytes);
+
+// The scene a checkpoint belongs to (reads and checks the whole file).
+SceneParams checkpoint_scene(const std::string& path);
+
+// Throws CheckpointError naming the first key where the two scenes differ.
+void require_same_scene(const SceneParams& checkpoint, const SceneParams& requested, const std::string& path);
+
+}  // namespace vp

@@ -1,0 +1,157 @@
+#include "core/measure/live.hpp"
+#include "core/engine/format.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vp {
+
+namespace {
+constexpr double kMinSegmentTau = 20;  // shorter segments are too noisy to keep
+}
+
+const std::vector<std::string>& LiveSimulation::slider_keys() {
+  static const std::vector<std::string> keys = {"alpha", "alpha_p", "mass_ratio", "v_wall", "gravity"};
+  return keys;
+}
+
+LiveSimulation::LiveSimulation(const SceneParams& scene) : scene_(scene) {
+  validate_scene(scene_);
+  if (!scene_.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
+  rebuild(scene_, false);
+}
+
+void LiveSimulation::rebuild(const SceneParams& scene, bool keep_state) {
+  validate_scene(scene);
+  if (keep_state && engine_) {
+    Engine& old = *engine_;
+    const double t = old.now();
+    std::vector<DiskState> disks(old.disks());
+    for (int i = 0; i < old.disks(); ++i) {
+      DiskState& d = disks[i];
+      old.disk_at(i, t, d.x, d.z, d.vx, d.vz);
+      d.t = 0;
+    }
+    PistonState p{old.piston_height_at(t), old.piston_velocity_at(t), 0};
+    tau_base_ += old.tau();
+    // a new stream for each rebuild: the thermal wall's draws stay independent
+    engine_ = std::make_unique<Engine>(scene, disks, p, 1000 + ++rebuilds_);
+  } else {
+    tau_base_ = 0;
+    engine_ = std::make_unique<Engine>(scene, 0);
+    ++rebuilds_;
+    engine_->advance_collisions_per_particle(2);  // a first time-per-collision estimate
+  }
+  scene_ = scene;
+  frame_abs_ = engine_->time_offset() + engine_->now();
+  if (!(time_per_tau_ > 0) || !keep_state) {
+    const double tau = engine_->tau();
+    time_per_tau_ = tau > 0 ? frame_abs_ / tau : 1.0;
+  }
+  restart_statistics();
+}
+
+void LiveSimulation::restart_statistics() {
+  engine_->stop_measuring();
+  engine_->tally() = Tally{};
+  z_ref_ = engine_->piston_height_at(engine_->now());
+  dwell_ = DwellHistogram{};
+  dwell_.width = std::max(engine_->scene().diameter, 1e-3 * z_ref_);
+  engine_->start_measuring(z_ref_, &dwell_);
+  restart_tau_ = tau();
+  measured_time_ = 0;
+}
+
+LiveSegment LiveSimulation::current() const {
+  LiveSegment s;
+  s.mass_ratio = scene_.mass_ratio;
+  s.tau = tau() - restart_tau_;
+  const Tally& t = const_cast<Engine&>(*engine_).tally();
+  if (t.time > 0) {
+    const double m1 = t.z1 / t.time;
+    s.L = z_ref_ + m1;
+    s.sigma = std::sqrt(std::max(0.0, t.z2 / t.time - m1 * m1));
+    s.T_P = scene_.piston_mass() * t.v2 / t.time;
+  }
+  s.T_L = t.layer_count > 0 ? 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count : std::nan("");
+  return s;
+}
+
+void LiveSimulation::advance(double tau) {
+  Engine& e = *engine_;
+  const double before_tau = e.tau(), before_abs = frame_abs_;
+  frame_abs_ += tau * time_per_tau_;
+  e.advance_to(frame_abs_ - e.time_offset());
+  e.flush();
+  // the layer's temperature, sampled at the frame time (uniform in time at a steady speed)
+  Tally& t = e.tally();
+  const double local = frame_abs_ - e.time_offset();
+  const double zp = e.piston_height_at(local);
+  for (int i = 0; i < e.disks(); ++i) {
+    double x, z, vx, vz;
+    e.disk_at(i, local, x, z, vx, vz);
+    if (zp - z <= scene_.layer) {
+      t.layer_count += 1;
+      t.layer_kx += scene_.mass * vx * vx;
+      t.layer_kz += scene_.mass * vz * vz;
+    }
+  }
+  t.samples += 1;
+  measured_time_ += frame_abs_ - before_abs;
+  ++frame_;
+  // keep the conversion honest as the gas heats or cools
+  const double dtau = e.tau() - before_tau;
+  if (dtau > 0) time_per_tau_ = 0.9 * time_per_tau_ + 0.1 * (frame_abs_ - before_abs) / dtau;
+}
+
+Snapshot LiveSimulation::snapshot() const {
+  Engine& e = const_cast<Engine&>(*engine_);
+  const double local = frame_abs_ - e.time_offset();
+  Snapshot snap = make_snapshot(FrameView{e, local, frame_, true, e.tally(), dwell_, z_ref_}, measured_time_);
+  snap.tau = tau();
+  return snap;
+}
+
+void LiveSimulation::set(const std::string& key, double value) {
+  const auto& keys = slider_keys();
+  if (std::find(keys.begin(), keys.end(), key) == keys.end())
+    throw InputError("'" + key + "' is not a live parameter (allowed: alpha, alpha_p, mass_ratio, v_wall, gravity)");
+  SceneParams s = scene_;
+  set_scene_key(s, key, format_number(value));
+  const LiveSegment seg = current();
+  if (seg.tau >= kMinSegmentTau) segments_.push_back(seg);
+  rebuild(s, true);
+}
+
+void LiveSimulation::apply(const SceneParams& scene) {
+  // a preset is a new scene: a fresh start, so it shows its own steady state at once
+  scene_ = scene;
+  segments_.clear();
+  rebuild(scene, false);
+}
+
+void LiveSimulation::reset() {
+  segments_.clear();
+  rebuild(scene_, false);
+}
+
+void LiveSimulation::reseed(std::uint64_t seed) {
+  SceneParams s = scene_;
+  s.seed = seed;
+  segments_.clear();
+  rebuild(s, false);
+}
+
+double LiveSimulation::effective_temperature() const {
+  const LiveSegment now = current();
+  if (now.tau < kMinSegmentTau) return std::nan("");
+  for (auto it = segments_.rbegin(); it != segments_.rend(); ++it) {
+    if (it->mass_ratio == now.mass_ratio) continue;
+    const double dL_dM = (now.L - it->L) / ((now.mass_ratio - it->mass_ratio) * scene_.mass);
+    if (!(dL_dM < 0)) return std::nan("");
+    return -scene_.gravity * now.sigma * now.sigma / dL_dM;
+  }
+  return std::nan("");
+}
+
+}  // namespace vp

@@ -1,0 +1,70 @@
+// An open-ended simulation for the interactive viewer: advanced frame by frame in simulated
+// time, with parameters (the sliders: alpha, alpha_p, mass_ratio, v_wall, gravity) changed
+// between events. A change rebuilds the engine from the bodies' current positions and
+// velocities, so every prediction is made afresh and validate() holds; the running statistics
+// restart, and the finished segment is kept (a change of M/m gives dL/dM, hence T_eff so far).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/engine/engine.hpp"
+#include "core/measure/frame.hpp"
+#include "core/engine/scene.hpp"
+
+namespace vp {
+
+// Statistics of one stretch of constant parameters.
+struct LiveSegment {
+  double mass_ratio = 0;
+  double tau = 0;  // collisions per particle measured
+  double L = 0, sigma = 0, T_P = 0, T_L = 0;
+};
+
+class LiveSimulation {
+ public:
+  explicit LiveSimulation(const SceneParams& scene);
+
+  const SceneParams& scene() const { return scene_; }
+  const Engine& engine() const { return *engine_; }
+
+  // Moves the frame time on by `tau` collisions per particle (converted with the measured
+  // time per collision per particle) and processes every event up to it.
+  void advance(double tau);
+  Snapshot snapshot() const;  // at the frame time, with the running statistics
+
+  // Slider keys: alpha, alpha_p, mass_ratio, v_wall, gravity (InputError on others or bad values).
+  static const std::vector<std::string>& slider_keys();
+  void set(const std::string& key, double value);
+  void apply(const SceneParams& scene);  // a preset: a fresh start of another scene
+  void reset();                           // a fresh random start, same parameters and seed
+  void reseed(std::uint64_t seed);        // a fresh random start with another seed
+
+  double tau() const { return tau_base_ + engine_->tau(); }  // over the whole session
+  double restart_tau() const { return restart_tau_; }  // tau when the statistics last restarted
+  const std::vector<LiveSegment>& segments() const { return segments_; }
+  LiveSegment current() const;
+  // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
+  // until there is one): the fluctuation-dissipation estimate so far.
+  double effective_temperature() const;
+  std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  void rebuild(const SceneParams& scene, bool keep_state);
+  void restart_statistics();
+  SceneParams scene_;
+  std::unique_ptr<Engine> engine_;
+  std::uint64_t rebuilds_ = 0;
+  double frame_abs_ = 0;       // frame time, absolute (epoch offset included)
+  double time_per_tau_ = 0;
+  double measured_time_ = 0;
+  double z_ref_ = 0;
+  DwellHistogram dwell_;
+  double restart_tau_ = 0;
+  double tau_base_ = 0;        // collisions per particle of the engines before this one
+  std::uint64_t frame_ = 0;
+  std::vector<LiveSegment> segments_;
+};
+
+}  // namespace vp

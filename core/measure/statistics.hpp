@@ -1,0 +1,35 @@
+// Error bars: integrated autocorrelation times of bin series, blocks sized from them, and
+// jackknife over blocks for every estimator (ratios of sums, moments), so nonlinear
+// estimators such as <ell^4> get errors from the same mechanism as L.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/engine/tally.hpp"
+
+namespace vp {
+
+struct Estimate {
+  double value = 0;
+  double error = 0;               // jackknife over blocks long against the correlation time
+  double error_trajectories = 0;  // spread of per-trajectory values / sqrt(n); 0 if n < 2
+};
+
+// Integrated autocorrelation time (in units of the series' spacing), tau = 1/2 + sum rho(k),
+// with Sokal's automatic window (the smallest M with M >= 6 tau(M)); pooled over series of
+// independent trajectories (each centred on its own mean). 0.5 means uncorrelated.
+double integrated_autocorrelation_time(const std::vector<std::vector<double>>& series);
+
+// Groups each trajectory's bins into blocks of `length` bins (the remainder joins the last
+// block) and pools the blocks of all trajectories.
+std::vector<Tally> make_blocks(const std::vector<std::vector<Tally>>& bins, int length);
+
+using Estimator = std::function<double(const Tally&)>;
+
+// Value from the sum of all blocks; error by delete-one jackknife over blocks; trajectory
+// spread from per-trajectory sums.
+Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory,
+                  const Estimator& f);
+
+}  // namespace vp

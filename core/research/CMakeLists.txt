@@ -1,0 +1,11 @@
+# Research: plans (grids of scenes), sweeps over them, fits, and the analysis that turns
+# finished sweeps into the research's figures and tables. The only layer that links Eigen.
+add_library(vibropiston_research STATIC
+  plan.cpp
+  sweep.cpp
+  fit.cpp
+  analysis.cpp
+)
+target_link_libraries(vibropiston_research
+  PUBLIC vibropiston_measure nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
