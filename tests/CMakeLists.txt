@@ -10,6 +10,7 @@ add_executable(vibropiston_tests
   test_grid.cpp
   test_engine_hard.cpp
   test_exact.cpp
+  test_golden.cpp
   test_run.cpp
   test_scene.cpp
   test_cli.cpp

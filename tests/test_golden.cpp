@@ -1,0 +1,84 @@
+// Golden trajectories: fixed scenes and seeds, a fixed number of events, and the state hash
+// the engine must reach, held as constants. Any change to the order or the round-off of the
+// engine's arithmetic changes a hash. A commit that changes one of these constants must say
+// why (a deliberate change of the trajectory, e.g. a new collision rule), never "to make the
+// test pass"; a refactoring or a speed-up keeps them all. The values hold for IEEE doubles
+// without fused multiply-add (-ffp-contract=off, as the build sets), at any optimisation
+// level and with either build of the pair filter (AVX2 or generic: the same operations).
+// Recorded at 8d8d61e (before issue 9's restructuring) and unchanged by it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "core/engine/constants.hpp"
+#include "core/engine/engine.hpp"
+
+using namespace vp;
+
+namespace {
+
+struct Golden {
+  const char* name;
+  SceneParams scene;
+  std::uint64_t events;
+  std::uint64_t hash;  // Engine::state_hash() after `events` events of stream 0
+};
+
+SceneParams default_scene() { return SceneParams{}; }  // assets/scenes/default.toml
+
+SceneParams bulk_box() {  // assets/scenes/bulk_phi0.1.toml
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 10000;
+  s.width = s.height = std::sqrt(s.n * kPi / 4 / 0.1);
+  return s;
+}
+
+SceneParams wide_column() {  // 20 default columns side by side: 2D cells under the piston
+  SceneParams s;
+  s.n = 20 * 420;
+  s.width = 20 * 70;
+  s.seed = 7;
+  return s;
+}
+
+SceneParams thermal_wall() {  // assets/scenes/equilibrium.toml
+  SceneParams s;
+  s.n = 100;
+  s.width = 50;
+  s.wall = WallKind::thermal;
+  s.wall_temperature = 100;
+  s.alpha = 1;
+  s.alpha_p = 1;
+  s.mass_ratio = 10;
+  s.seed = 3;
+  return s;
+}
+
+std::string hex(std::uint64_t h) {
+  char text[32];
+  std::snprintf(text, sizeof text, "0x%016llxULL", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("golden: each scene reaches its recorded state hash", "[golden]") {
+  const Golden cases[] = {
+      {"default", default_scene(), 300000, 0xb686b9d0611fcf73ULL},
+      {"bulk box", bulk_box(), 300000, 0xa3b907aed2d3d3c9ULL},
+      {"wide column", wide_column(), 300000, 0x78192d1df0cb5613ULL},
+      {"thermal wall", thermal_wall(), 300000, 0x6707e998dd197fdeULL},
+  };
+  for (const auto& golden : cases) {
+    Engine engine(golden.scene, 0);
+    engine.advance_events(golden.events);
+    engine.validate();
+    INFO(golden.name << ": state hash " << hex(engine.state_hash()) << " after " << golden.events << " events");
+    CHECK(engine.counters().events == golden.events);
+    CHECK(engine.state_hash() == golden.hash);
+  }
+}
