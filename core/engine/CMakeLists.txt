@@ -8,6 +8,8 @@ add_library(vibropiston_engine STATIC
   grid.cpp
   pair_scan.cpp
   engine.cpp
+  engine_layout.cpp
+  engine_predict.cpp
   tally.cpp
 )
 # The batch contact solvers vectorise only when sqrt need not set errno and selections may

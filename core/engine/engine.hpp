@@ -148,7 +148,13 @@ class Engine {
     double shift_x, shift_z;  // image shift of the cell's members (periodic wraps)
   };
   bool neighbour_cell(int col, int row, CellRef& ref) const;
+  // The pair scans (engine_predict.cpp says when each is used).
+  template <bool all_images_x>
+  void try_partner(int i, int j, double shift_x, double shift_z, const Kinematics& k, Event& best) const;
   void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
+  void scan_two_columns(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
+  void scan_mirrored_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
+  void scan_gathered_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
   void scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const;
   void schedule(int i, Event pair, const Kinematics& k);
   void predict(int i);
@@ -215,6 +221,23 @@ class Engine {
   Tally tally_;
 };
 
+// The reads are inline: the pair scans call them for every partner they try.
+inline void Engine::disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const {
+  const DiskState& s = disk_[i];
+  const double dt = time - s.t;
+  x = s.x + s.vx * dt;
+  z = s.z + s.vz * dt - 0.5 * g_ * dt * dt;
+  vx = s.vx;
+  vz = s.vz - g_ * dt;
+}
+
+inline double Engine::piston_height_at(double time) const {
+  const double dt = time - piston_.t;
+  return piston_.z + piston_.v * dt - 0.5 * g_ * dt * dt;
+}
+
+inline double Engine::piston_velocity_at(double time) const { return piston_.v - g_ * (time - piston_.t); }
+
 template <class Archive>
 void Engine::serialize(Archive& a) {
   std::uint64_t rng[4];
@@ -266,8 +289,13 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
     return static_cast<int>(ev.kind) > static_cast<int>(EventKind::piston_row) || ev.partner < -1 ||
            ev.partner >= scene.n || (ev.kind == EventKind::disk_disk && ev.partner < 0) || ev.side > 3;
   };
-  for (const auto& ev : e->events_)
-    if (bad_event(ev)) throw CheckpointError("engine state: impossible predicted event");
+  for (std::size_t slot = 0; slot <= n; ++slot) {
+    const Event& ev = e->events_[slot];
+    // the piston's slot (N) holds piston-row crossings, the disks' slots never do
+    const bool piston_slot = slot == n, piston_kind = ev.kind == EventKind::piston_row;
+    if (bad_event(ev) || (piston_kind != piston_slot && ev.kind != EventKind::none))
+      throw CheckpointError("engine state: impossible predicted event");
+  }
   for (const auto& ev : e->best_pair_)
     if (bad_event(ev)) throw CheckpointError("engine state: impossible pair candidate");
   if (e->grid_.min_row_height() < scene.diameter)
