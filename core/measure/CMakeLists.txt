@@ -5,7 +5,10 @@ add_library(vibropiston_measure STATIC
   scene_file.cpp
   statistics.cpp
   trajectory.cpp
+  parallel.cpp
   run.cpp
+  pooling.cpp
+  run_output.cpp
   frame.cpp
   live.cpp
   checkpoint.cpp

@@ -4,6 +4,7 @@
 
 #include "core/engine/engine.hpp"
 #include "core/engine/constants.hpp"
+#include "core/measure/observables.hpp"
 
 namespace vp {
 
@@ -25,8 +26,7 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
   snap.alpha = s.alpha;
   snap.alpha_p = s.alpha_p;
   snap.wall = wall_name(s.wall);
-  snap.unit_length = s.wall == WallKind::thermal ? s.wall_temperature / (s.mass * s.gravity)
-                                                 : s.v_wall * s.v_wall / s.gravity;
+  snap.unit_length = scaled_units(s).length;
   snap.frame = view.index;
   snap.time = measured_time;
   snap.tau = e.tau();
@@ -48,17 +48,16 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
 
   const Tally& t = view.statistics;
   if (t.time > 0) {
-    const double m1 = t.z1 / t.time, m2 = t.z2 / t.time, m3 = t.z3 / t.time, m4 = t.z4 / t.time;
-    const double var = std::max(0.0, m2 - m1 * m1);
-    snap.L = view.z_ref + m1;
-    snap.sigma = std::sqrt(var);
-    snap.ell3 = var > 0 ? (m3 - 3 * m1 * m2 + 2 * m1 * m1 * m1) / std::pow(var, 1.5) : 0;
-    snap.ell4 = var > 0 ? (m4 - 4 * m1 * m3 + 6 * m1 * m1 * m2 - 3 * m1 * m1 * m1 * m1) / (var * var) : 0;
-    snap.T_P = s.piston_mass() * t.v2 / t.time;
+    const bool spread = piston_height_variance(t) > 0;  // the moments of ell need a spread
+    snap.L = piston_mean_height(t, view.z_ref);
+    snap.sigma = piston_height_sigma(t);
+    snap.ell3 = spread ? ell_third_moment(t) : 0;
+    snap.ell4 = spread ? ell_fourth_moment(t) : 0;
+    snap.T_P = piston_temperature(t, s.piston_mass());
   } else {
     snap.L = snap.sigma = snap.ell3 = snap.ell4 = snap.T_P = std::nan("");
   }
-  snap.T_L = t.layer_count > 0 ? 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count : std::nan("");
+  snap.T_L = t.layer_count > 0 ? layer_temperature(t) : std::nan("");
 
   snap.hist_ell.assign(kHistBins, 0.0);
   const double total = view.dwell.total();

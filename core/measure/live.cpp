@@ -1,8 +1,10 @@
 #include "core/measure/live.hpp"
-#include "core/engine/format.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/engine/format.hpp"
+#include "core/measure/observables.hpp"
 
 namespace vp {
 
@@ -68,12 +70,11 @@ LiveSegment LiveSimulation::current() const {
   s.tau = tau() - restart_tau_;
   const Tally& t = const_cast<Engine&>(*engine_).tally();
   if (t.time > 0) {
-    const double m1 = t.z1 / t.time;
-    s.L = z_ref_ + m1;
-    s.sigma = std::sqrt(std::max(0.0, t.z2 / t.time - m1 * m1));
-    s.T_P = scene_.piston_mass() * t.v2 / t.time;
+    s.L = piston_mean_height(t, z_ref_);
+    s.sigma = piston_height_sigma(t);
+    s.T_P = piston_temperature(t, scene_.piston_mass());
   }
-  s.T_L = t.layer_count > 0 ? 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count : std::nan("");
+  s.T_L = t.layer_count > 0 ? layer_temperature(t) : std::nan("");
   return s;
 }
 
@@ -90,11 +91,7 @@ void LiveSimulation::advance(double tau) {
   for (int i = 0; i < e.disks(); ++i) {
     double x, z, vx, vz;
     e.disk_at(i, local, x, z, vx, vz);
-    if (zp - z <= scene_.layer) {
-      t.layer_count += 1;
-      t.layer_kx += scene_.mass * vx * vx;
-      t.layer_kz += scene_.mass * vz * vz;
-    }
+    add_layer_sample(t, zp, z, scene_.mass * vx * vx, scene_.mass * vz * vz, scene_.layer);
   }
   t.samples += 1;
   measured_time_ += frame_abs_ - before_abs;

@@ -1,5 +1,5 @@
 // A full statistics run of one scene: independent trajectories in parallel, pooled into
-// estimates with honest errors, and the output files' contents.
+// estimates with honest errors, and the output files' contents (formats in docs/OUTPUT.md).
 #pragma once
 
 #include <atomic>
@@ -9,8 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/measure/frame.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/frame.hpp"
+#include "core/measure/parallel.hpp"
+#include "core/measure/run_output.hpp"
 
 namespace vp {
 
@@ -57,16 +59,8 @@ struct RunOutput {
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
 
-// Every scene key with its value, as summary.json's "params".
-nlohmann::json params_json(const SceneParams& scene);
-
 // Writes summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv into dir
 // (each atomically, summary.json last).
 void write_run_output(const RunOutput& output, const std::string& dir);
-
-// Runs fn(k) for k in [0, count) on `threads` threads (0: all cores); results must not
-// depend on which thread runs which k.
-void parallel_for(int count, int threads, const std::function<void(int)>& fn,
-                  const std::function<void()>& poll = {});
 
 }  // namespace vp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/measure/observables.hpp"
+
 namespace vp {
 
 namespace {
@@ -116,11 +118,7 @@ void Trajectory::sample(double t) {
     kinetic += 0.5 * (kx + kz);
     momentum += s.mass * vz;
     potential += s.mass * z;
-    if (s.has_piston() && zp - z <= s.layer) {
-      tally.layer_count += 1;
-      tally.layer_kx += kx;
-      tally.layer_kz += kz;
-    }
+    if (s.has_piston()) add_layer_sample(tally, zp, z, kx, kz, s.layer);
     if (!s.has_piston()) z -= s.height * std::floor(z / s.height);
     const auto bin = static_cast<std::size_t>(std::max(0.0, std::floor(z / cfg_.profile_bin)));
     if (bin >= out_.profiles.count.size()) {

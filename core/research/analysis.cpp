@@ -14,6 +14,7 @@
 #include "core/engine/scene.hpp"
 #include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
+#include "core/measure/observables.hpp"
 
 namespace vp {
 
@@ -40,20 +41,11 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   return rows;
 }
 
-// Units of the scaled quantities: sawtooth lengths in v_W^2/g0 and temperatures in m v_W^2;
-// thermal wall lengths in T_w/(m g0) and temperatures in T_w.
-struct Units {
-  double length, temperature;
-};
-
-Units units_of(const PointData& p) {
-  const double m = p.param("mass"), g = p.param("gravity");
-  if (p.param_text("wall") == "thermal") {
-    const double T = p.param("wall_temperature");
-    return {T / (m * g), T};
-  }
-  const double v = p.param("v_wall");
-  return {v * v / g, m * v * v};
+ScaledUnits units_of(const PointData& p) {
+  const WallKind wall = p.param_text("wall") == "thermal" ? WallKind::thermal : WallKind::sawtooth;
+  const bool thermal = wall == WallKind::thermal;
+  return scaled_units(wall, p.param("mass"), p.param("gravity"), thermal ? 0.0 : p.param("v_wall"),
+                      thermal ? p.param("wall_temperature") : 0.0);
 }
 
 struct Value {
@@ -197,7 +189,7 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
   tg.alpha_p = g.front()->param("alpha_p");
   std::vector<double> mu, y, e;
   for (const auto* p : g) {
-    const Units u = units_of(*p);
+    const ScaledUnits u = units_of(*p);
     TeffPoint t{p, p->param("mass_ratio"), {}, {}, {}, {}, {}, {}, {}};
     t.L_star = {p->value("piston", "L") / u.length, p->error("piston", "L") / u.length};
     t.sigma_star = {p->value("piston", "sigma") / u.length, p->error("piston", "sigma") / u.length};
@@ -285,7 +277,7 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv;
   csv << "mass_ratio,tau,Z_star\n";
   for (const auto& p : d.points) {
-    const Units u = units_of(p);
+    const ScaledUnits u = units_of(p);
     Plot::Series s{"M/m = " + p.param_text("mass_ratio"), {}};
     const auto rows = read_csv(p.dir + "/timeseries.csv");
     double tau0 = -1;
@@ -365,7 +357,7 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
   std::sort(sorted.begin(), sorted.end(), [](auto a, auto b) { return a->param("v_wall") < b->param("v_wall"); });
   const double limit = d.plan.value("max_packing_fraction", 1.0);
   for (const auto* p : sorted) {
-    const Units u = units_of(*p);
+    const ScaledUnits u = units_of(*p);
     const Value L{p->value("piston", "L") / u.length, p->error("piston", "L") / u.length};
     const Value s{p->value("piston", "sigma") / u.length, p->error("piston", "sigma") / u.length};
     csv << csv_line({p->param("v_wall"), L.v, L.e, s.v, s.e, p->value("gas", "max_packing_fraction")});

@@ -1,0 +1,76 @@
+// The observables of MODEL.md (docs/MODEL.md section 2) as functions of a tally: the one place
+// each formula is written. The run's estimators, the renderer's snapshots and the viewer's
+// live readouts all call these, so a number means the same thing wherever it is shown.
+//
+// Heights in a Tally are integrated from a reference z_ref (shifted moments: no cancellation);
+// the moments of ell = (Z - L)/sigma_Z follow from the shifted central moments.
+#pragma once
+
+#include <cmath>
+
+#include "core/engine/scene.hpp"
+#include "core/engine/tally.hpp"
+
+namespace vp {
+
+// Time average of an integral over the tally's duration.
+inline double time_mean(double integral, const Tally& t) { return integral / t.time; }
+
+// L = <Z>.
+inline double piston_mean_height(const Tally& t, double z_ref) { return z_ref + time_mean(t.z1, t); }
+
+// Var Z = <Z^2> - <Z>^2 (from the shifted moments; may round below zero when Z barely moves).
+inline double piston_height_variance(const Tally& t) {
+  const double m1 = time_mean(t.z1, t);
+  return time_mean(t.z2, t) - m1 * m1;
+}
+
+// sigma_Z = sqrt(Var Z), zero where the variance rounds below zero.
+inline double piston_height_sigma(const Tally& t) { return std::sqrt(std::max(0.0, piston_height_variance(t))); }
+
+// <ell^3> = <(Z - L)^3> / sigma_Z^3.
+inline double ell_third_moment(const Tally& t) {
+  const double m1 = time_mean(t.z1, t), m2 = time_mean(t.z2, t), m3 = time_mean(t.z3, t);
+  const double var = piston_height_variance(t);
+  return (m3 - 3 * m1 * m2 + 2 * m1 * m1 * m1) / std::pow(var, 1.5);
+}
+
+// <ell^4> = <(Z - L)^4> / sigma_Z^4.
+inline double ell_fourth_moment(const Tally& t) {
+  const double m1 = time_mean(t.z1, t), m2 = time_mean(t.z2, t), m3 = time_mean(t.z3, t), m4 = time_mean(t.z4, t);
+  const double var = piston_height_variance(t);
+  return (m4 - 4 * m1 * m3 + 6 * m1 * m1 * m2 - 3 * m1 * m1 * m1 * m1) / (var * var);
+}
+
+// T_P = M <V^2>.
+inline double piston_temperature(const Tally& t, double piston_mass) { return piston_mass * time_mean(t.v2, t); }
+
+// T_L = <m (vx^2 + vz^2) / 2> over the disks of the layer below the piston, per sample.
+inline double layer_temperature(const Tally& t) { return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count; }
+
+// One disk of a uniform-in-time sample: counted into the T_L layer if its centre lies within
+// `layer` below the piston face. kx, kz are m vx^2 and m vz^2.
+inline void add_layer_sample(Tally& t, double piston_z, double z, double kx, double kz, double layer) {
+  if (piston_z - z <= layer) {
+    t.layer_count += 1;
+    t.layer_kx += kx;
+    t.layer_kz += kz;
+  }
+}
+
+// Units of the scaled quantities (L*, sigma*_Z, T/T_unit): under the sawtooth wall lengths in
+// v_W^2/g0 and temperatures in m v_W^2; under the thermal wall T_w/(m g0) and T_w.
+struct ScaledUnits {
+  double length, temperature;
+};
+
+inline ScaledUnits scaled_units(WallKind wall, double mass, double gravity, double v_wall, double wall_temperature) {
+  if (wall == WallKind::thermal) return {wall_temperature / (mass * gravity), wall_temperature};
+  return {v_wall * v_wall / gravity, mass * v_wall * v_wall};
+}
+
+inline ScaledUnits scaled_units(const SceneParams& s) {
+  return scaled_units(s.wall, s.mass, s.gravity, s.v_wall, s.wall_temperature);
+}
+
+}  // namespace vp

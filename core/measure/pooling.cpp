@@ -1,0 +1,288 @@
+#include "core/measure/pooling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/engine/constants.hpp"
+#include "core/measure/observables.hpp"
+
+namespace vp {
+
+namespace {
+
+// Blocks span this many integrated correlation times: the blocking estimate of a variance is
+// biased low by about tau_int / block length, so 10 keeps it within ~10%.
+constexpr double kBlockOverTau = 10.0;
+constexpr int kZvBins = 24;         // bins of ell and of u per axis of the joint histogram
+constexpr double kZvRange = 4.0;    // the joint histogram covers [-4, 4] in ell and in u
+
+// The bins, blocked: blocks sized from the slowest of the measured correlation times (piston
+// height and V^2, wall momentum, the layer's population and energy; the virial in the bulk).
+struct Blocked {
+  std::vector<Tally> blocks;
+  std::vector<Tally> per_trajectory;
+  Blocking blocking;
+};
+
+Blocked block_bins(const SceneParams& scene, const std::vector<TrajectoryResult>& results, const MeasureConfig& cfg) {
+  const int n_traj = static_cast<int>(results.size());
+  std::vector<std::vector<Tally>> bins(n_traj);
+  Blocked out;
+  out.per_trajectory.resize(n_traj);
+  std::vector<std::vector<double>> height(n_traj), v2(n_traj), wall(n_traj), virial(n_traj), layer_count(n_traj),
+      layer_energy(n_traj);
+  for (int k = 0; k < n_traj; ++k) {
+    bins[k] = results[k].bins;
+    for (const auto& b : bins[k]) {
+      out.per_trajectory[k] += b;
+      if (b.time > 0) {
+        height[k].push_back(b.z1 / b.time);
+        v2[k].push_back(b.v2 / b.time);
+        wall[k].push_back(b.wall_momentum / b.time);
+        virial[k].push_back(b.virial / b.time);
+      }
+      if (b.samples > 0) {
+        layer_count[k].push_back(b.layer_count / b.samples);
+        layer_energy[k].push_back((b.layer_kx + b.layer_kz) / b.samples);
+      }
+    }
+  }
+  double tau_bins = 0.5;
+  if (scene.has_piston()) {
+    tau_bins = std::max({integrated_autocorrelation_time(height), integrated_autocorrelation_time(v2),
+                         integrated_autocorrelation_time(wall), integrated_autocorrelation_time(layer_count),
+                         integrated_autocorrelation_time(layer_energy)});
+  } else {
+    tau_bins = integrated_autocorrelation_time(virial);
+  }
+  Blocking& b = out.blocking;
+  b.block_length = std::max(1, static_cast<int>(std::ceil(kBlockOverTau * tau_bins)));
+  out.blocks = make_blocks(bins, b.block_length);
+  b.bins = static_cast<std::uint64_t>(bins.empty() ? 0 : bins[0].size()) * n_traj;
+  b.blocks = out.blocks.size();
+  b.correlation_time_bins = tau_bins;
+  b.bin_collisions_per_particle = 2.0 * static_cast<double>(cfg.bin_pairs) / scene.n;
+  return out;
+}
+
+// The piston's observables, the layer's temperature, the balances and the scaled quantities.
+void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z_ref, RunEstimates& out) {
+  auto est = [&](const Estimator& f) { return estimate(blocked.blocks, blocked.per_trajectory, f); };
+  const double M = scene.piston_mass();
+  auto L = [=](const Tally& t) { return piston_mean_height(t, z_ref); };
+  auto sigma = [](const Tally& t) { return piston_height_sigma(t); };
+  auto T_P = [=](const Tally& t) { return piston_temperature(t, M); };
+  PistonEstimates& p = out.piston;
+  p.L = est(L);
+  p.sigma = est(sigma);
+  p.ell3 = est(ell_third_moment);
+  p.ell4 = est(ell_fourth_moment);
+  p.T_P = est(T_P);
+  p.sigma_over_L = est([=](const Tally& t) { return sigma(t) / L(t); });
+  // Z and V: <Z V> = <d(Z^2/2)/dt> vanishes in a steady state, so corr(Z, V) is a check;
+  // corr(Z, V^2) says whether the piston is hotter high or low.
+  auto var_v = [](const Tally& t) { return time_mean(t.v2, t) - time_mean(t.v1, t) * time_mean(t.v1, t); };
+  p.corr_z_v = est([=](const Tally& t) {
+    return (time_mean(t.zv, t) - time_mean(t.z1, t) * time_mean(t.v1, t)) /
+           std::sqrt(piston_height_variance(t) * var_v(t));
+  });
+  p.corr_z_v2 = est([](const Tally& t) {
+    const double var_v2 = time_mean(t.v4, t) - time_mean(t.v2, t) * time_mean(t.v2, t);
+    return (time_mean(t.zv2, t) - time_mean(t.z1, t) * time_mean(t.v2, t)) /
+           std::sqrt(piston_height_variance(t) * var_v2);
+  });
+
+  Tally all;
+  for (const auto& b : blocked.blocks) all += b;
+  LayerEstimates& layer = out.layer;
+  layer.sampled = all.layer_count > 0;
+  if (layer.sampled) {
+    layer.T_L = est(layer_temperature);
+    layer.T_L_x = est([](const Tally& t) { return t.layer_kx / t.layer_count; });
+    layer.T_L_z = est([](const Tally& t) { return t.layer_kz / t.layer_count; });
+    layer.T_P_over_T_L = est([=](const Tally& t) { return T_P(t) / layer_temperature(t); });
+  }
+  layer.mean_count = all.samples > 0 ? all.layer_count / all.samples : 0.0;
+
+  // Balance ratios: over a trajectory the wall's momentum minus weight x time is exactly the
+  // change of the total vertical momentum P (energy: input minus dissipation = change of E),
+  // so each ratio's deviation from 1 is a boundary term sum_k (X_end - X_start) / total, with
+  // variance 2 Var(X) per trajectory (ends far apart in time). Blocks would treat the
+  // telescoping pieces as independent and overstate the error about 5-fold.
+  const int n_traj = static_cast<int>(blocked.per_trajectory.size());
+  auto boundary_error = [&](double sum, double sum2, double total) {
+    if (!(all.samples > 0) || total == 0) return 0.0;
+    const double mean_x = sum / all.samples, var_x = std::max(0.0, sum2 / all.samples - mean_x * mean_x);
+    return std::sqrt(2.0 * n_traj * var_x) / std::fabs(total);
+  };
+  const double weight = (scene.n * scene.mass + M) * scene.gravity;
+  BalanceEstimates& balance = out.balance;
+  balance.wall_force_over_weight = est([=](const Tally& t) { return time_mean(t.wall_momentum, t) / weight; });
+  balance.wall_force_over_weight.error =
+      boundary_error(all.momentum_samples, all.momentum2_samples, weight * all.time);
+  if (scene.wall != WallKind::sawtooth) return;
+
+  ScaledEstimates& scaled = out.scaled;
+  const double unit = scaled_units(scene).length;
+  scaled.present = true;
+  scaled.unit_length = unit;
+  scaled.L_star = est([=](const Tally& t) { return L(t) / unit; });
+  scaled.sigma_star = est([=](const Tally& t) { return sigma(t) / unit; });
+  scaled.sigma_over_L = est([=](const Tally& t) { return sigma(t) / L(t); });
+  const double dissipated = all.loss_pair + all.loss_piston;
+  balance.has_power = dissipated > 0;
+  if (balance.has_power) {
+    balance.power_in_over_dissipated =
+        est([](const Tally& t) { return t.wall_energy / (t.loss_pair + t.loss_piston); });
+    balance.power_in_over_dissipated.error = boundary_error(all.energy_samples, all.energy2_samples, dissipated);
+  }
+}
+
+// The periodic box's compressibility factor. P A = K + (1/2t) sum d |delta p| (2D virial, K
+// the kinetic energy), and with the total momentum fixed at zero the kinetic temperature has
+// 2(N - 1) degrees of freedom: T = K / (N - 1), so Z = P A / (N T) = (N - 1)/N (1 + sum d|dp| / (2 t K)).
+void bulk_estimates(const SceneParams& scene, const Blocked& blocked, RunEstimates& out) {
+  const double dof_factor = scene.n > 1 ? (scene.n - 1.0) / scene.n : 1.0;
+  out.bulk.compressibility_factor = estimate(blocked.blocks, blocked.per_trajectory, [dof_factor](const Tally& t) {
+    const double kinetic = t.kinetic_samples / t.samples;
+    return dof_factor * (1 + t.virial / (2 * t.time * kinetic));
+  });
+  const double phi = scene.n * kPi * scene.diameter * scene.diameter / 4 / (scene.width * scene.height);
+  out.bulk.packing_fraction = phi;
+  out.bulk.henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
+}
+
+// Number density, packing fraction and temperatures in bins of height, pooled.
+ProfileTable pooled_profiles(const SceneParams& scene, const std::vector<TrajectoryResult>& results,
+                             const MeasureConfig& cfg) {
+  Profiles prof;
+  for (const auto& r : results) prof.add(r.profiles);
+  ProfileTable table;
+  table.bin = cfg.profile_bin;
+  const double bin_area = scene.width * cfg.profile_bin;
+  for (std::size_t k = 0; k < prof.count.size(); ++k) {
+    const double zc = (k + 0.5) * cfg.profile_bin;
+    const double density = prof.samples > 0 ? prof.count[k] / prof.samples / bin_area : 0;
+    const double phi = density * kPi * scene.diameter * scene.diameter / 4;
+    const double tx = prof.count[k] > 0 ? prof.kx[k] / prof.count[k] : 0;
+    const double tz = prof.count[k] > 0 ? prof.kz[k] / prof.count[k] : 0;
+    table.rows.push_back({zc, density, phi, 0.5 * (tx + tz), tx, tz});
+    if (phi > table.max_packing_fraction) {
+      table.max_packing_fraction = phi;
+      table.max_packing_height = zc;
+    }
+  }
+  return table;
+}
+
+// P(ell) from the pooled dwell times of Z, in ell = (Z - L)/sigma; the error of each bin from
+// the spread of the trajectories' own histograms.
+std::vector<EllBin> ell_histogram(const std::vector<TrajectoryResult>& results, const MeasureConfig& cfg, double L,
+                                  double sigma) {
+  const int n_traj = static_cast<int>(results.size());
+  DwellHistogram pooled;
+  pooled.width = cfg.dwell_width;
+  for (const auto& r : results) pooled += r.dwell;
+  const double total = pooled.total();
+  std::vector<double> traj_total(n_traj);
+  for (int k = 0; k < n_traj; ++k) traj_total[k] = results[k].dwell.total();
+  std::vector<EllBin> out;
+  for (std::size_t b = 0; b < pooled.time.size(); ++b) {
+    const long long bin = pooled.first + static_cast<long long>(b);
+    const double lo = (bin * cfg.dwell_width - L) / sigma, hi = ((bin + 1) * cfg.dwell_width - L) / sigma;
+    const double width = hi - lo;
+    const double p = pooled.time[b] / total / width;
+    double perr = 0;
+    if (n_traj >= 2) {
+      double s = 0, s2 = 0;
+      for (int k = 0; k < n_traj; ++k) {
+        const auto& h = results[k].dwell;
+        const long long idx = bin - h.first;
+        const double t = (idx >= 0 && idx < static_cast<long long>(h.time.size())) ? h.time[idx] : 0;
+        const double pk = traj_total[k] > 0 ? t / traj_total[k] / width : 0;
+        s += pk;
+        s2 += pk * pk;
+      }
+      const double mk = s / n_traj;
+      perr = std::sqrt(std::max(0.0, (s2 / n_traj - mk * mk) * n_traj / (n_traj - 1)) / n_traj);
+    }
+    const double c = 0.5 * (lo + hi);
+    out.push_back({lo, hi, c, p, perr, std::exp(-0.5 * c * c) / std::sqrt(2 * kPi)});
+  }
+  return out;
+}
+
+// Joint distribution of (ell, u = V/sigma_V) from the uniform-in-time samples, against the
+// product of its marginals.
+JointZV joint_height_velocity(const std::vector<TrajectoryResult>& results, double L, double sigma) {
+  JointZV out;
+  double v_mean = 0, v_sq = 0, count = 0;
+  for (const auto& r : results)
+    for (const auto& zv : r.zv_samples) {
+      v_mean += zv[1];
+      v_sq += zv[1] * zv[1];
+      count += 1;
+    }
+  if (!(count > 0 && sigma > 0)) return out;
+  std::vector<double> joint(kZvBins * kZvBins, 0.0), marg_ell(kZvBins, 0.0), marg_u(kZvBins, 0.0);
+  v_mean /= count;
+  const double sv = std::sqrt(std::max(0.0, v_sq / count - v_mean * v_mean));
+  const double bw = 2 * kZvRange / kZvBins;
+  auto bin_of = [&](double x) {
+    const double b = std::floor((x + kZvRange) / bw);
+    return b >= 0 && b < kZvBins ? static_cast<int>(b) : -1;
+  };
+  for (const auto& r : results)
+    for (const auto& zv : r.zv_samples) {
+      const int a = bin_of((zv[0] - L) / sigma), b = sv > 0 ? bin_of((zv[1] - v_mean) / sv) : -1;
+      if (a >= 0) marg_ell[a] += 1;
+      if (b >= 0) marg_u[b] += 1;
+      if (a >= 0 && b >= 0) joint[a * kZvBins + b] += 1;
+    }
+  double distance = 0;
+  for (int a = 0; a < kZvBins; ++a)
+    for (int b = 0; b < kZvBins; ++b) {
+      const double pj = joint[a * kZvBins + b] / count / (bw * bw);
+      const double pp = marg_ell[a] / count * marg_u[b] / count / (bw * bw);
+      distance += 0.5 * std::abs(pj - pp) * bw * bw;
+      out.bins.push_back({-kZvRange + a * bw, -kZvRange + (a + 1) * bw, -kZvRange + b * bw, -kZvRange + (b + 1) * bw,
+                          pj, pp});
+    }
+  out.present = true;
+  out.samples = count;
+  out.joint_product_distance = distance;
+  return out;
+}
+
+Counters total_counts(const std::vector<TrajectoryResult>& results) {
+  Counters c;
+  for (const auto& r : results) {
+    c.events += r.counters.events;
+    c.pair += r.counters.pair;
+    c.wall += r.counters.wall;
+    c.piston += r.counters.piston;
+    c.tc_elastic += r.counters.tc_elastic;
+    c.crossings += r.counters.crossings;
+  }
+  return c;
+}
+
+}  // namespace
+
+RunEstimates pool_estimates(const SceneParams& scene, const std::vector<TrajectoryResult>& results,
+                            const MeasureConfig& config) {
+  RunEstimates out;
+  const Blocked blocked = block_bins(scene, results, config);
+  out.blocking = blocked.blocking;
+  if (scene.has_piston()) piston_estimates(scene, blocked, config.z_ref, out);
+  else bulk_estimates(scene, blocked, out);
+  out.profiles = pooled_profiles(scene, results, config);
+  if (scene.has_piston()) {
+    out.hist_ell = ell_histogram(results, config, out.piston.L.value, out.piston.sigma.value);
+    out.joint_zv = joint_height_velocity(results, out.piston.L.value, out.piston.sigma.value);
+  }
+  out.counts = total_counts(results);
+  return out;
+}
+
+}  // namespace vp

@@ -1,0 +1,180 @@
+#include "core/measure/run_output.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "core/engine/format.hpp"
+
+namespace vp {
+
+namespace {
+
+nlohmann::json value_error(const Estimate& e) {
+  nlohmann::json j = {{"value", e.value}, {"error", e.error}};
+  j["error_trajectories"] = e.error_trajectories;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json params_json(const SceneParams& scene) {
+  nlohmann::json p;
+  for (const auto& [key, text] : scene_as_text(scene)) {
+    if (key == "wall") p[key] = text;
+    else if (key == "n" || key == "trajectories") p[key] = std::stoll(text);
+    else if (key == "seed") p[key] = scene.seed;
+    else p[key] = std::stod(text);
+  }
+  return p;
+}
+
+nlohmann::json summary_json(const SceneParams& scene, const RunEstimates& est, const RunTiming& timing) {
+  nlohmann::json j;
+  j["params"] = params_json(scene);
+  if (scene.has_piston()) {
+    const PistonEstimates& p = est.piston;
+    j["piston"]["L"] = value_error(p.L);
+    j["piston"]["sigma"] = value_error(p.sigma);
+    j["piston"]["ell3"] = value_error(p.ell3);
+    j["piston"]["ell4"] = value_error(p.ell4);
+    j["piston"]["T_P"] = value_error(p.T_P);
+    j["piston"]["sigma_over_L"] = value_error(p.sigma_over_L);
+    j["zv"]["corr_z_v"] = value_error(p.corr_z_v);
+    j["zv"]["corr_z_v2"] = value_error(p.corr_z_v2);
+    if (est.layer.sampled) {
+      j["gas"]["T_L"] = value_error(est.layer.T_L);
+      j["gas"]["T_L_x"] = value_error(est.layer.T_L_x);
+      j["gas"]["T_L_z"] = value_error(est.layer.T_L_z);
+      j["gas"]["T_P_over_T_L"] = value_error(est.layer.T_P_over_T_L);
+    }
+    j["gas"]["layer"] = scene.layer;
+    j["gas"]["layer_mean_count"] = est.layer.mean_count;
+    j["balance"]["wall_force_over_weight"] = value_error(est.balance.wall_force_over_weight);
+    if (est.scaled.present) {
+      j["scaled"]["L_star"] = value_error(est.scaled.L_star);
+      j["scaled"]["sigma_star"] = value_error(est.scaled.sigma_star);
+      j["scaled"]["sigma_over_L"] = value_error(est.scaled.sigma_over_L);
+      j["scaled"]["unit_length"] = est.scaled.unit_length;
+    }
+    if (est.balance.has_power)
+      j["balance"]["power_in_over_dissipated"] = value_error(est.balance.power_in_over_dissipated);
+  } else {
+    j["bulk"]["compressibility_factor"] = value_error(est.bulk.compressibility_factor);
+    j["bulk"]["packing_fraction"] = est.bulk.packing_fraction;
+    j["bulk"]["henderson"] = est.bulk.henderson;
+  }
+  j["gas"]["max_packing_fraction"] = est.profiles.max_packing_fraction;
+  j["gas"]["max_packing_height"] = est.profiles.max_packing_height;
+  j["gas"]["profile_bin"] = est.profiles.bin;
+  if (est.joint_zv.present) {
+    j["zv"]["samples"] = est.joint_zv.samples;
+    j["zv"]["joint_product_distance"] = est.joint_zv.joint_product_distance;
+  }
+  const Counters& c = est.counts;
+  j["counts"]["pair_collisions"] = c.pair;
+  j["counts"]["wall_collisions"] = c.wall;
+  j["counts"]["piston_collisions"] = c.piston;
+  j["counts"]["tc_elastic"] = c.tc_elastic;
+  j["counts"]["cell_crossings"] = c.crossings;
+  j["counts"]["events"] = c.events;
+  j["counts"]["collisions_per_particle"] = 2.0 * static_cast<double>(c.pair) / (scene.n * scene.trajectories);
+  const Blocking& b = est.blocking;
+  j["errors"]["method"] = "jackknife over blocks of all trajectories";
+  j["errors"]["bins"] = b.bins;
+  j["errors"]["block_length_bins"] = b.block_length;
+  j["errors"]["blocks"] = b.blocks;
+  j["errors"]["correlation_time_bins"] = b.correlation_time_bins;
+  j["errors"]["bin_collisions_per_particle"] = b.bin_collisions_per_particle;
+  j["complete"] = true;
+  j["perf"]["wall_seconds"] = timing.wall_seconds;
+  j["perf"]["cpu_seconds"] = timing.cpu_seconds;
+  j["perf"]["resumed"] = timing.resumed;
+  j["perf"]["collisions_per_second"] = static_cast<double>(c.pair) / timing.wall_seconds;
+  j["perf"]["events_per_second"] = static_cast<double>(c.events) / timing.wall_seconds;
+  return j;
+}
+
+std::string results_table(const SceneParams& scene, const RunEstimates& est, const RunTiming& timing) {
+  std::ostringstream table;
+  table << "vibropiston run: " << wall_name(scene.wall) << " wall, N = " << scene.n << ", W = " << scene.width
+        << ", " << scene.trajectories << " trajectories x " << scene.duration << " collisions per particle\n";
+  auto row = [&table](const std::string& name, const Estimate& e) {
+    table << "  " << std::left << std::setw(28) << name << std::right << std::setw(14) << format_number(e.value, 7)
+          << " +- " << std::left << std::setw(11) << format_number(e.error, 2) << "\n";
+  };
+  if (scene.has_piston()) {
+    const PistonEstimates& p = est.piston;
+    row("piston L", p.L);
+    row("piston sigma_Z", p.sigma);
+    row("piston <ell^3>", p.ell3);
+    row("piston <ell^4>", p.ell4);
+    row("piston T_P = M<V^2>", p.T_P);
+    row("corr(Z, V)", p.corr_z_v);
+    row("corr(Z, V^2)", p.corr_z_v2);
+    if (est.layer.sampled) {
+      row("gas T_L (layer " + format_number(scene.layer, 3) + ")", est.layer.T_L);
+      row("gas T_L_x", est.layer.T_L_x);
+      row("gas T_L_z", est.layer.T_L_z);
+      row("T_P / T_L", est.layer.T_P_over_T_L);
+    } else {
+      table << "  gas T_L: no disk was ever within the layer of " << scene.layer << " below the piston\n";
+    }
+    row("wall force / weight", est.balance.wall_force_over_weight);
+    if (est.scaled.present) {
+      row("L* = L g0/v_W^2", est.scaled.L_star);
+      row("sigma*_Z", est.scaled.sigma_star);
+      row("sigma_Z / L", est.scaled.sigma_over_L);
+    }
+    if (est.balance.has_power) row("power in / dissipated", est.balance.power_in_over_dissipated);
+  } else {
+    row("compressibility factor PA/NT", est.bulk.compressibility_factor);
+    table << "  (Henderson EOS at packing fraction " << format_number(est.bulk.packing_fraction, 4) << ": "
+          << format_number(est.bulk.henderson, 6) << ")\n";
+  }
+  table << "  max packing fraction " << format_number(est.profiles.max_packing_fraction, 4) << " at z = "
+        << format_number(est.profiles.max_packing_height, 5) << "\n";
+  if (est.blocking.blocks < 20)
+    table << "  warning: only " << est.blocking.blocks
+          << " blocks long against the correlation time: error bars are rough; run longer\n";
+  const Counters& c = est.counts;
+  table << "  " << c.pair << " collisions, " << c.events << " events in " << format_number(timing.wall_seconds, 3)
+        << " s (" << format_number(c.pair / timing.wall_seconds / 1e6, 3) << " M collisions/s)\n";
+  return table.str();
+}
+
+std::string timeseries_csv(const std::vector<TrajectoryResult>& results) {
+  std::ostringstream csv;
+  csv << "trajectory,tau,t,Z,V\n" << std::setprecision(12);
+  for (std::size_t k = 0; k < results.size(); ++k)
+    for (const auto& s : results[k].series) csv << k << ',' << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << '\n';
+  return csv.str();
+}
+
+std::string hist_ell_csv(const std::vector<EllBin>& bins) {
+  std::ostringstream csv;
+  csv << "ell_lo,ell_hi,ell,p,p_error,gaussian\n" << std::setprecision(10);
+  for (const auto& b : bins)
+    csv << b.lo << ',' << b.hi << ',' << b.centre << ',' << b.p << ',' << b.p_error << ',' << b.gaussian << '\n';
+  return csv.str();
+}
+
+std::string hist_zv_csv(const JointZV& joint) {
+  std::ostringstream csv;
+  csv << "ell_lo,ell_hi,u_lo,u_hi,p_joint,p_product\n" << std::setprecision(10);
+  for (const auto& b : joint.bins)
+    csv << b.ell_lo << ',' << b.ell_hi << ',' << b.u_lo << ',' << b.u_hi << ',' << b.p_joint << ',' << b.p_product
+        << '\n';
+  return csv.str();
+}
+
+std::string profiles_csv(const ProfileTable& profiles) {
+  std::ostringstream csv;
+  csv << "z,number_density,packing_fraction,temperature,temperature_x,temperature_z\n";
+  csv << std::setprecision(10);
+  for (const auto& r : profiles.rows)
+    csv << r.z << ',' << r.number_density << ',' << r.packing_fraction << ',' << r.temperature << ','
+        << r.temperature_x << ',' << r.temperature_z << '\n';
+  return csv.str();
+}
+
+}  // namespace vp

@@ -1,0 +1,31 @@
+// The writers of a run's outputs, one per file (formats in docs/OUTPUT.md): summary.json, the
+// table printed to stdout, timeseries.csv, hist_ell.csv, hist_zv.csv and profiles.csv, each
+// from the pooled estimates alone.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/engine/scene.hpp"
+#include "core/measure/pooling.hpp"
+
+namespace vp {
+
+struct RunTiming {
+  double wall_seconds = 0, cpu_seconds = 0;  // including the time before a checkpoint resumed
+  bool resumed = false;
+};
+
+nlohmann::json summary_json(const SceneParams& scene, const RunEstimates& estimates, const RunTiming& timing);
+std::string results_table(const SceneParams& scene, const RunEstimates& estimates, const RunTiming& timing);
+std::string timeseries_csv(const std::vector<TrajectoryResult>& results);
+std::string hist_ell_csv(const std::vector<EllBin>& bins);
+std::string hist_zv_csv(const JointZV& joint);
+std::string profiles_csv(const ProfileTable& profiles);
+
+// Every scene key with its value, as summary.json's "params".
+nlohmann::json params_json(const SceneParams& scene);
+
+}  // namespace vp
