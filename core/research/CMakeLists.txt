@@ -4,6 +4,9 @@ add_library(vibropiston_research STATIC
   plan.cpp
   sweep.cpp
   fit.cpp
+  sweep_data.cpp
+  gnuplot.cpp
+  derived.cpp
   analysis.cpp
 )
 target_link_libraries(vibropiston_research

@@ -10,118 +10,17 @@
 #include <set>
 #include <sstream>
 
-#include "core/research/fit.hpp"
-#include "core/engine/scene.hpp"
 #include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
-#include "core/measure/observables.hpp"
+#include "core/engine/scene.hpp"
+#include "core/research/derived.hpp"
+#include "core/research/fit.hpp"
+#include "core/research/gnuplot.hpp"
+#include "core/research/sweep_data.hpp"
 
 namespace vp {
 
-namespace fs = std::filesystem;
-
 namespace {
-
-
-
-std::string pm(double v, double e) { return format_number(v, 6) + " ± " + format_number(e, 2); }
-
-std::vector<std::vector<std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read '" + path + "'");
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-ScaledUnits units_of(const PointData& p) {
-  const WallKind wall = p.param_text("wall") == "thermal" ? WallKind::thermal : WallKind::sawtooth;
-  const bool thermal = wall == WallKind::thermal;
-  return scaled_units(wall, p.param("mass"), p.param("gravity"), thermal ? 0.0 : p.param("v_wall"),
-                      thermal ? p.param("wall_temperature") : 0.0);
-}
-
-struct Value {
-  double v = 0, e = 0;
-};
-
-Value ratio(Value a, Value b) {
-  const double r = a.v / b.v;
-  return {r, std::abs(r) * std::hypot(a.e / a.v, b.e / b.v)};
-}
-
-// One figure's gnuplot script: data blocks inline, so the script alone redraws the PNG.
-struct Plot {
-  std::string png, title, xlabel, ylabel;
-  bool logx = false, logy = false;
-  std::string extra;  // additional gnuplot lines (functions, ranges)
-  struct Series {
-    std::string label;
-    std::vector<std::array<double, 3>> points;  // x, y, y error (error < 0: a line without bars)
-  };
-  std::vector<Series> series;
-  std::vector<std::string> functions;  // "expr title 'label'"
-};
-
-std::string gp_quote(std::string s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return "\"" + out + "\"";
-}
-
-std::string gnuplot(std::vector<Plot> plots) {
-  for (auto& p : plots)
-    p.series.erase(std::remove_if(p.series.begin(), p.series.end(), [](const Plot::Series& s) { return s.points.empty(); }),
-                   p.series.end());
-  std::ostringstream gp;
-  gp << "# gnuplot script written by vibropiston analyze; run it in this directory\n";
-  gp << "set terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
-  int block = 0;
-  for (const auto& p : plots) {
-    std::vector<int> ids;
-    for (const auto& s : p.series) {
-      gp << "$d" << block << " << EOD\n";
-      for (const auto& pt : s.points) gp << std::setprecision(12) << pt[0] << ' ' << pt[1] << ' ' << pt[2] << '\n';
-      gp << "EOD\n";
-      ids.push_back(block++);
-    }
-    gp << "reset\nset terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
-    gp << "set output " << gp_quote(p.png) << "\nset title " << gp_quote(p.title) << "\nset xlabel "
-       << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n";
-    if (p.logx) gp << "set logscale x\n";
-    if (p.logy) gp << "set logscale y\n";
-    gp << "set autoscale xfix\n" << p.extra;
-    if (p.series.empty() && p.functions.empty()) {
-      gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset output\n";
-      continue;
-    }
-    gp << "plot ";
-    bool first = true;
-    for (std::size_t k = 0; k < p.series.size(); ++k) {
-      const bool bars = !p.series[k].points.empty() && p.series[k].points[0][2] >= 0;
-      gp << (first ? "" : ", \\\n     ") << "$d" << ids[k]
-         << (bars ? " using 1:2:3 with yerrorlines" : " using 1:2 with lines") << " lw 1.5 title "
-         << gp_quote(p.series[k].label);
-      first = false;
-    }
-    for (const auto& f : p.functions) {
-      gp << (first ? "" : ", \\\n     ") << f;
-      first = false;
-    }
-    gp << "\nunset output\n";
-  }
-  return gp.str();
-}
 
 // A figure's files: its CSV and the gnuplot script drawing `plots`, named after the figure,
 // and the PNGs that script writes.
@@ -138,113 +37,6 @@ std::string csv_line(const std::vector<double>& v) {
   for (std::size_t k = 0; k < v.size(); ++k) os << (k ? "," : "") << v[k];
   return os.str() + "\n";
 }
-
-std::string series_label(const PointData& p, const std::vector<std::string>& keys) {
-  std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + (k == "alpha_p" ? std::string("α_P") : k == "alpha" ? std::string("α") : k) + " = " + p.param_text(k);
-  return s;
-}
-
-// Points grouped by the values of `keys` (in the plan's order of first appearance).
-std::vector<std::vector<const PointData*>> group_by(const SweepData& d, const std::vector<std::string>& keys) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<const PointData*>> groups;
-  for (const auto& p : d.points) {
-    std::string key;
-    for (const auto& k : keys) key += p.param_text(k) + "|";
-    if (!groups.count(key)) order.push_back(key);
-    groups[key].push_back(&p);
-  }
-  std::vector<std::vector<const PointData*>> out;
-  for (const auto& k : order) {
-    auto g = groups[k];
-    std::stable_sort(g.begin(), g.end(),
-                     [](const PointData* a, const PointData* b) { return a->param("mass_ratio") < b->param("mass_ratio"); });
-    out.push_back(g);
-  }
-  return out;
-}
-
-// Effective temperature and compressibility of one (alpha, alpha_P) group: the fit
-// L* = A ln(1 + B m/M) and, at each point, T_eff/T_unit = sigma*^2 / (-dL*/dmu) and
-// kappa = -(1/L*) dL*/dmu, with errors from sigma* and from the fit's covariance.
-struct TeffPoint {
-  const PointData* p;
-  double mu;
-  Value L_star, sigma_star, slope, teff, kappa, TP, TL;  // temperatures in the point's unit
-};
-
-struct TeffGroup {
-  std::string label;
-  double alpha = 0, alpha_p = 0;
-  FitResult fit;
-  bool ok = false;
-  std::vector<TeffPoint> points;
-};
-
-TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& label) {
-  TeffGroup tg;
-  tg.label = label;
-  tg.alpha = g.front()->param("alpha");
-  tg.alpha_p = g.front()->param("alpha_p");
-  std::vector<double> mu, y, e;
-  for (const auto* p : g) {
-    const ScaledUnits u = units_of(*p);
-    TeffPoint t{p, p->param("mass_ratio"), {}, {}, {}, {}, {}, {}, {}};
-    t.L_star = {p->value("piston", "L") / u.length, p->error("piston", "L") / u.length};
-    t.sigma_star = {p->value("piston", "sigma") / u.length, p->error("piston", "sigma") / u.length};
-    t.TP = {p->value("piston", "T_P") / u.temperature, p->error("piston", "T_P") / u.temperature};
-    if (p->has("gas", "T_L")) t.TL = {p->value("gas", "T_L") / u.temperature, p->error("gas", "T_L") / u.temperature};
-    mu.push_back(t.mu);
-    y.push_back(t.L_star.v);
-    e.push_back(std::max(t.L_star.e, 1e-12 * t.L_star.v));
-    tg.points.push_back(t);
-  }
-  if (mu.size() < 3) return tg;
-  tg.fit = fit_log_law(mu, y, e);
-  tg.ok = tg.fit.converged;
-  // A reduced chi-square above 1 says the law does not fit within the errors: the slope's
-  // error is scaled by sqrt(chi2/dof) (the PDG convention) rather than trusted as is.
-  const double scale = tg.fit.dof > 0 ? std::sqrt(std::max(1.0, tg.fit.reduced_chi2())) : 1.0;
-  for (auto& t : tg.points) {
-    auto s = log_law_slope(tg.fit, t.mu);
-    s[1] *= scale;
-    t.slope = {s[0], s[1]};
-    const double s2 = t.sigma_star.v * t.sigma_star.v;
-    t.teff.v = s2 / -s[0];
-    t.teff.e = std::abs(t.teff.v) * std::hypot(2 * t.sigma_star.e / t.sigma_star.v, s[1] / s[0]);
-    t.kappa.v = -s[0] / t.L_star.v;
-    t.kappa.e = std::abs(t.kappa.v) * std::hypot(s[1] / s[0], t.L_star.e / t.L_star.v);
-  }
-  return tg;
-}
-
-std::string fit_text(const TeffGroup& g) {
-  if (!g.ok) return "fit of L* = A ln(1 + B m/M) failed or has fewer than 3 masses";
-  const auto& f = g.fit;
-  const double corr = f.covariance[0][1] / (f.error(0) * f.error(1));
-  return "L* = A ln(1 + B m/M): A = " + pm(f.params[0], f.error(0)) + ", B = " + pm(f.params[1], f.error(1)) +
-         ", corr(A, B) = " + format_number(corr, 3) + ", chi2/dof = " + format_number(f.chi2, 4) + "/" + std::to_string(f.dof) +
-         " = " + format_number(f.reduced_chi2(), 3);
-}
-
-nlohmann::json fit_json(const TeffGroup& g) {
-  nlohmann::json j;
-  j["alpha"] = g.alpha;
-  j["alpha_p"] = g.alpha_p;
-  j["converged"] = g.ok;
-  if (g.ok) {
-    j["A"] = {{"value", g.fit.params[0]}, {"error", g.fit.error(0)}};
-    j["B"] = {{"value", g.fit.params[1]}, {"error", g.fit.error(1)}};
-    j["covariance"] = g.fit.covariance;
-    j["chi2"] = g.fit.chi2;
-    j["dof"] = g.fit.dof;
-    j["reduced_chi2"] = g.fit.reduced_chi2();
-  }
-  return j;
-}
-
-nlohmann::json ve(Value v) { return {{"value", v.v}, {"error", v.e}}; }
 
 // A plot of one summary scalar against M/m, one series per group.
 void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std::string>& keys,
@@ -412,22 +204,6 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
     pTP.series.push_back(stp);
   }
   add_plot_files(out, csv.str(), {pL, pTL, pTP});
-}
-
-// The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: weighted mean, its error
-// inflated by sqrt(chi2/dof) when the points scatter more than their errors.
-Value plateau(const TeffGroup& tg, double from_mass_ratio) {
-  std::vector<double> y, e;
-  for (const auto& t : tg.points)
-    if (t.mu >= from_mass_ratio) {
-      const Value r = ratio(t.teff, t.TP);
-      y.push_back(r.v);
-      e.push_back(r.e);
-    }
-  if (y.empty()) return {std::nan(""), std::nan("")};
-  const auto m = weighted_mean(y, e);
-  const double scale = y.size() > 1 ? std::max(1.0, std::sqrt(m[2] / (y.size() - 1))) : 1.0;
-  return {m[0], m[1] * scale};
 }
 
 double analysis_option(const SweepData& d, const std::string& key, double fallback) {
@@ -603,96 +379,42 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
   add_plot_files(out, csv.str(), {p});
 }
 
+void figure_sigma_over_L(const SweepData& d, FigureOutput& out) {
+  scalar_vs_mass(d, out, {"alpha"}, "piston", "sigma_over_L", "σ_Z/L", true, out.id + "_sigma_over_L.png", out.title);
+}
+
+void figure_sigma_over_L_alpha_p(const SweepData& d, FigureOutput& out) {
+  scalar_vs_mass(d, out, {"alpha", "alpha_p"}, "piston", "sigma_over_L", "σ_Z/L", true,
+                 out.id + "_sigma_over_L.png", out.title);
+}
+
+void figure_TP_over_TL(const SweepData& d, FigureOutput& out) {
+  scalar_vs_mass(d, out, {"alpha", "alpha_p"}, "gas", "T_P_over_T_L", "T_P/T_L", true, "fig7_TP_over_TL.png",
+                 out.title);
+}
+
+// The table of figures: a plan's "figure" field names the function that draws it.
+struct FigureEntry {
+  const char* figure;
+  void (*draw)(const SweepData&, FigureOutput&);
+};
+
+constexpr FigureEntry kFigures[] = {
+    {"1", figure_traces},
+    {"2", figure_pdf},
+    {"3", table_moments},
+    {"4", figure_vwall},
+    {"5", figure_sigma_over_L},
+    {"6", figure_sigma_over_L_alpha_p},
+    {"7", figure_TP_over_TL},
+    {"8", figure_teff},
+    {"9", figure_plateau},
+    {"10", figure_kappa},
+    {"11", figure_joint},
+    {"fdt", figure_fdt},
+};
+
 }  // namespace
-
-double PointData::param(const std::string& key) const {
-  const auto& v = summary.at("params").at(key);
-  return v.is_number() ? v.get<double>() : std::nan("");
-}
-
-std::string PointData::param_text(const std::string& key) const {
-  const auto& v = summary.at("params").at(key);
-  if (v.is_string()) return v.get<std::string>();
-  return format_number(v.get<double>(), 10);
-}
-
-bool PointData::has(const std::string& group, const std::string& key) const {
-  return summary.contains(group) && summary[group].contains(key);
-}
-
-double PointData::value(const std::string& group, const std::string& key) const {
-  if (!has(group, key)) throw InputError("'" + dir + "/summary.json' has no field " + group + "." + key);
-  const auto& v = summary[group][key];
-  return v.is_object() ? v.at("value").get<double>() : v.get<double>();
-}
-
-double PointData::error(const std::string& group, const std::string& key) const {
-  if (!has(group, key)) throw InputError("'" + dir + "/summary.json' has no field " + group + "." + key);
-  return summary[group][key].at("error").get<double>();
-}
-
-nlohmann::json without_perf(nlohmann::json summary) {
-  summary.erase("perf");  // timing, and whether the run was resumed from a checkpoint
-  return summary;
-}
-
-std::vector<SweepData> load_sweeps(const std::vector<std::string>& dirs) {
-  std::vector<SweepData> sweeps;
-  for (const auto& dir : dirs) {
-    const fs::path plan_path = fs::path(dir) / "plan.json";
-    std::ifstream in(plan_path);
-    if (!in) throw InputError("'" + dir + "' is not a sweep directory (no plan.json)");
-    nlohmann::json plan;
-    try {
-      in >> plan;
-    } catch (const nlohmann::json::exception&) {
-      throw InputError("'" + plan_path.string() + "' is not valid JSON");
-    }
-    SweepData* target = nullptr;
-    for (auto& s : sweeps)
-      if (s.plan.value("plan", "") == plan.value("plan", "") && s.plan.value("profile", "") == plan.value("profile", "")) {
-        if (s.plan["points"] != plan["points"])
-          throw InputError("'" + dir + "' holds plan '" + plan.value("plan", "") + "' with other points than '" +
-                           s.dirs.front() + "': cannot merge");
-        target = &s;
-      }
-    if (!target) {
-      sweeps.push_back(SweepData{plan, {}, {}, {}});
-      target = &sweeps.back();
-    }
-    target->dirs.push_back(dir);
-  }
-  for (auto& s : sweeps) {
-    for (const auto& pj : s.plan.at("points")) {
-      const std::string name = pj.at("name").get<std::string>();
-      const PointData* found = nullptr;
-      PointData point;
-      for (const auto& dir : s.dirs) {
-        const fs::path summary = fs::path(dir) / "points" / name / "summary.json";
-        std::ifstream in(summary);
-        if (!in) continue;
-        nlohmann::json j;
-        try {
-          in >> j;
-        } catch (const nlohmann::json::exception&) {
-          throw InputError("'" + summary.string() + "' is not valid JSON");
-        }
-        if (!j.value("complete", true)) continue;  // interrupted: not a result
-        if (found) {
-          if (without_perf(j) != without_perf(point.summary))
-            throw InputError("point " + name + " differs between '" + point.dir + "' and '" +
-                             summary.parent_path().string() + "'");
-          continue;
-        }
-        point = PointData{name, summary.parent_path().string(), j};
-        found = &point;
-      }
-      if (found) s.points.push_back(point);
-      else s.missing.push_back(name);
-    }
-  }
-  return sweeps;
-}
 
 FigureOutput analyze_sweep(const SweepData& d) {
   FigureOutput out;
@@ -711,21 +433,10 @@ FigureOutput analyze_sweep(const SweepData& d) {
     out.warnings.push_back(out.id + ": no finished points");
     return out;
   }
-  if (fig == "1") figure_traces(d, out);
-  else if (fig == "2") figure_pdf(d, out);
-  else if (fig == "3") table_moments(d, out);
-  else if (fig == "4") figure_vwall(d, out);
-  else if (fig == "5" || fig == "6")
-    scalar_vs_mass(d, out, fig == "5" ? std::vector<std::string>{"alpha"} : std::vector<std::string>{"alpha", "alpha_p"},
-                   "piston", "sigma_over_L", "σ_Z/L", true, out.id + "_sigma_over_L.png", out.title);
-  else if (fig == "7")
-    scalar_vs_mass(d, out, {"alpha", "alpha_p"}, "gas", "T_P_over_T_L", "T_P/T_L", true, "fig7_TP_over_TL.png", out.title);
-  else if (fig == "8") figure_teff(d, out);
-  else if (fig == "9") figure_plateau(d, out);
-  else if (fig == "10") figure_kappa(d, out);
-  else if (fig == "11") figure_joint(d, out);
-  else if (fig == "fdt") figure_fdt(d, out);
-  else throw InputError("plan.json: unknown figure '" + fig + "'");
+  const auto entry = std::find_if(std::begin(kFigures), std::end(kFigures),
+                                  [&](const FigureEntry& f) { return fig == f.figure; });
+  if (entry == std::end(kFigures)) throw InputError("plan.json: unknown figure '" + fig + "'");
+  entry->draw(d, out);
   return out;
 }
 

@@ -10,29 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/research/sweep_data.hpp"
+
 namespace vp {
-
-struct PointData {
-  std::string name;
-  std::string dir;
-  nlohmann::json summary;
-  double param(const std::string& key) const;
-  std::string param_text(const std::string& key) const;
-  bool has(const std::string& group, const std::string& key) const;
-  double value(const std::string& group, const std::string& key) const;
-  double error(const std::string& group, const std::string& key) const;
-};
-
-struct SweepData {
-  nlohmann::json plan;              // plan.json
-  std::vector<std::string> dirs;    // the sweep directories merged
-  std::vector<PointData> points;    // finished points, in the plan's order
-  std::vector<std::string> missing; // points of the plan with no finished result
-};
-
-// Groups the directories by plan and profile and merges each group's points; a point found
-// in two directories must have the same summary (perf fields aside). Throws InputError.
-std::vector<SweepData> load_sweeps(const std::vector<std::string>& dirs);
 
 struct FigureOutput {
   std::string id;     // file stem: "fig5", "table3", "fdt"
@@ -46,8 +26,5 @@ struct FigureOutput {
 };
 
 FigureOutput analyze_sweep(const SweepData& data);
-
-// Summaries compared with the perf fields (timing) removed.
-nlohmann::json without_perf(nlohmann::json summary);
 
 }  // namespace vp

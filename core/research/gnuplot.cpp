@@ -1,0 +1,62 @@
+#include "core/research/gnuplot.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace vp {
+
+std::string gp_quote(std::string s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return "\"" + out + "\"";
+}
+
+std::string gnuplot(std::vector<Plot> plots) {
+  for (auto& p : plots)
+    p.series.erase(std::remove_if(p.series.begin(), p.series.end(), [](const Plot::Series& s) { return s.points.empty(); }),
+                   p.series.end());
+  std::ostringstream gp;
+  gp << "# gnuplot script written by vibropiston analyze; run it in this directory\n";
+  gp << "set terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
+  int block = 0;
+  for (const auto& p : plots) {
+    std::vector<int> ids;
+    for (const auto& s : p.series) {
+      gp << "$d" << block << " << EOD\n";
+      for (const auto& pt : s.points) gp << std::setprecision(12) << pt[0] << ' ' << pt[1] << ' ' << pt[2] << '\n';
+      gp << "EOD\n";
+      ids.push_back(block++);
+    }
+    gp << "reset\nset terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
+    gp << "set output " << gp_quote(p.png) << "\nset title " << gp_quote(p.title) << "\nset xlabel "
+       << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n";
+    if (p.logx) gp << "set logscale x\n";
+    if (p.logy) gp << "set logscale y\n";
+    gp << "set autoscale xfix\n" << p.extra;
+    if (p.series.empty() && p.functions.empty()) {
+      gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset output\n";
+      continue;
+    }
+    gp << "plot ";
+    bool first = true;
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+      const bool bars = !p.series[k].points.empty() && p.series[k].points[0][2] >= 0;
+      gp << (first ? "" : ", \\\n     ") << "$d" << ids[k]
+         << (bars ? " using 1:2:3 with yerrorlines" : " using 1:2 with lines") << " lw 1.5 title "
+         << gp_quote(p.series[k].label);
+      first = false;
+    }
+    for (const auto& f : p.functions) {
+      gp << (first ? "" : ", \\\n     ") << f;
+      first = false;
+    }
+    gp << "\nunset output\n";
+  }
+  return gp.str();
+}
+
+}  // namespace vp

@@ -1,0 +1,31 @@
+// Figures as gnuplot scripts: each script holds its data blocks inline, so the script alone
+// redraws its PNG (`gnuplot fig5.gp` in the report's directory).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace vp {
+
+// One figure's gnuplot script: data blocks inline, so the script alone redraws the PNG.
+struct Plot {
+  std::string png, title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::string extra;  // additional gnuplot lines (functions, ranges)
+  struct Series {
+    std::string label;
+    std::vector<std::array<double, 3>> points;  // x, y, y error (error < 0: a line without bars)
+  };
+  std::vector<Series> series;
+  std::vector<std::string> functions;  // "expr title 'label'"
+};
+
+// A string quoted for gnuplot ("...", with \ and " escaped).
+std::string gp_quote(std::string s);
+
+// One script drawing every plot into its own PNG (series without points are left out; a plot
+// with nothing to draw says so on the image).
+std::string gnuplot(std::vector<Plot> plots);
+
+}  // namespace vp
