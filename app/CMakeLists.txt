@@ -1,4 +1,4 @@
-add_executable(vibropiston main.cpp failure.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
+add_executable(vibropiston main.cpp failure.cpp cli_args.cpp viewer_actions.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
   viewer_script.cpp signals.cpp)
 target_link_libraries(vibropiston PRIVATE vibropiston_research CLI11::CLI11)
 if(VIBROPISTON_HAVE_RENDER)
@@ -9,6 +9,7 @@ if(VIBROPISTON_HAVE_RENDER)
   pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
   if(SDL2_FOUND)
     target_link_libraries(vibropiston PRIVATE PkgConfig::SDL2)
+    target_sources(vibropiston PRIVATE viewer.cpp)
     target_compile_definitions(vibropiston PRIVATE VIBROPISTON_HAVE_VIEWER=1)
     set(VIBROPISTON_HAVE_VIEWER ON PARENT_SCOPE)
   else()

@@ -14,6 +14,13 @@ namespace vp::cli {
 // throws InputError naming the key.
 SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams base);
 
+struct FrameSize {
+  int width = 0, height = 0;
+};
+
+// --size WxH, each side from `smallest` up to `largest` pixels; throws InputError.
+FrameSize parse_size(const std::string& text, const FrameSize& smallest, int largest);
+
 struct RunArgs {
   std::string scene_file;
   std::vector<std::string> sets;

@@ -55,21 +55,11 @@ int do_render(const RenderArgs&) {
 
 namespace {
 
-void parse_size(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("x");
-    std::size_t used = 0;
-    w = std::stoi(text.substr(0, x), &used);
-    if (used != x) throw std::invalid_argument("w");
-    const std::string rest = text.substr(x + 1);
-    h = std::stoi(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument("h");
-  } catch (const std::exception&) {
-    throw InputError("--size '" + text + "': expected WxH, e.g. 1280x720");
-  }
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw InputError("--size '" + text + "': width and height must be in [16, 8192]");
+// Frame sizes for the H.264 encoder, which needs even sides (YUV 4:2:0).
+void parse_video_size(const std::string& text, int& w, int& h) {
+  const FrameSize size = parse_size(text, {16, 16}, 8192);
+  w = size.width;
+  h = size.height;
   if (w % 2 || h % 2) throw InputError("--size '" + text + "': width and height must be even (H.264 and YUV 4:2:0)");
 }
 
@@ -82,7 +72,7 @@ int do_render(const RenderArgs& args) {
   try {
     if (args.frames_dir.empty() && args.video_path.empty())
       throw InputError("render needs --frames DIR or --video FILE.mp4");
-    parse_size(args.size, o.width, o.height);
+    parse_video_size(args.size, o.width, o.height);
     o.fps = args.fps;
     o.seconds = args.seconds;
     o.tau_per_second = args.tau_per_second;

@@ -15,7 +15,6 @@
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
 #include "core/engine/scene.hpp"
-#include "core/measure/scene_file.hpp"
 
 namespace vp::cli {
 
@@ -34,17 +33,6 @@ void add_run(CLI::App& app, RunArgs& args) {
   run->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints (with --out)")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
-}
-
-SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
-  if (!scene_file.empty()) load_scene_file(scene, scene_file);
-  for (const auto& kv : sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
-    set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  validate_scene(scene);
-  return scene;
 }
 
 namespace {

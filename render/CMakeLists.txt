@@ -43,6 +43,7 @@ add_library(vibropiston_render STATIC
   png_writer.cpp
   video_writer.cpp
   movie.cpp
+  panel_layout.cpp
 )
 target_include_directories(vibropiston_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibropiston_render

@@ -8,11 +8,14 @@
 
 #include "render/bounded_queue.hpp"
 #include "render/gl_context.hpp"
+#include "render/panel_layout.hpp"
 #include "render/png_writer.hpp"
 
 namespace vp::render {
 
 namespace {
+
+constexpr int kMinInfoWidth = 220;  // pixels: the readouts stay legible in narrow panels
 
 struct PanelRun {
   SceneParams scene;
@@ -118,13 +121,12 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
                                 ? std::max(s.L + 6 * s.sigma, 1.05 * s.piston_z)
                                 : 1.25 * s.piston_z;
         p.column_top = std::max(p.column_top, want);
-        const int x0 = o.width * k / n_panels, x1 = o.width * (k + 1) / n_panels;
-        const int info_w = std::min(std::max(220, (x1 - x0) * 2 / 5), (x1 - x0) / 2);
-        const PixelRect view{x0, 0, x1 - x0 - info_w, o.height};
+        const PanelLayout panel =
+            panel_layout(o.width * k / n_panels, o.width * (k + 1) / n_panels, o.height, kMinInfoWidth, 0);
         PanelOverlay po;
         po.snapshot = &s;
-        po.layout = scene_renderer.draw(s, view, o.view, p.column_top, o.width, o.height);
-        po.info = {x1 - info_w, 4, info_w - 4, o.height - 8};
+        po.layout = scene_renderer.draw(s, panel.view, o.view, p.column_top, o.width, o.height);
+        po.info = panel.info;
         po.history = &p.history;
         po.collisions_per_second = o.tau_per_second * s.n / 2;
         po.rate_label = "collisions/s of movie";

@@ -12,6 +12,34 @@ namespace {
 constexpr double kMinSegmentTau = 20;  // shorter segments are too noisy to keep
 }
 
+const std::vector<std::string>& live_preset_names() {
+  static const std::vector<std::string> names = {"default", "light", "heavy", "dense", "equilibrium"};
+  return names;
+}
+
+SceneParams live_preset(const std::string& name, const SceneParams& base) {
+  const auto& names = live_preset_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw InputError("preset '" + name + "' is not one of default, light, heavy, dense, equilibrium");
+  SceneParams s = base;
+  const SceneParams d;
+  s.alpha = d.alpha;
+  s.alpha_p = d.alpha_p;
+  s.mass_ratio = d.mass_ratio;
+  s.wall = d.wall;
+  s.v_wall = d.v_wall;
+  s.gravity = d.gravity;
+  if (name == "light") s.mass_ratio = 30;  // the research's first figure: M/m 30, 75, 150
+  else if (name == "heavy") s.mass_ratio = 150;
+  else if (name == "dense") s.v_wall = 4;  // reads well at full view
+  else if (name == "equilibrium") {        // thermal wall, elastic: equipartition restored
+    s.wall = WallKind::thermal;
+    s.wall_temperature = 30;
+    s.alpha = s.alpha_p = 1;
+  }
+  return s;
+}
+
 const std::vector<std::string>& LiveSimulation::slider_keys() {
   static const std::vector<std::string> keys = {"alpha", "alpha_p", "mass_ratio", "v_wall", "gravity"};
   return keys;

@@ -22,6 +22,12 @@ struct LiveSegment {
   double L = 0, sigma = 0, T_P = 0, T_L = 0;
 };
 
+// Demo presets, shared by every front end: the preset's parameters on top of `base` (its
+// size, seed and run lengths are kept). Names: default, light (M/m 30), heavy (M/m 150),
+// dense (v_W 4), equilibrium (thermal wall, elastic). InputError on another name.
+const std::vector<std::string>& live_preset_names();
+SceneParams live_preset(const std::string& name, const SceneParams& base);
+
 class LiveSimulation {
  public:
   explicit LiveSimulation(const SceneParams& scene);

@@ -1,0 +1,41 @@
+// Arguments the subcommands share: the scene from a file and --set, and a frame size.
+#include <string>
+
+#include "app/cli.hpp"
+#include "core/measure/scene_file.hpp"
+
+namespace vp::cli {
+
+SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
+  if (!scene_file.empty()) load_scene_file(scene, scene_file);
+  for (const auto& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
+    set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  validate_scene(scene);
+  return scene;
+}
+
+FrameSize parse_size(const std::string& text, const FrameSize& smallest, int largest) {
+  FrameSize size;
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("x");
+    std::size_t used = 0;
+    size.width = std::stoi(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("w");
+    const std::string rest = text.substr(x + 1);
+    size.height = std::stoi(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("h");
+  } catch (const std::exception&) {
+    throw InputError("--size '" + text + "': expected WxH, e.g. 1280x720");
+  }
+  if (size.width < smallest.width || size.height < smallest.height || size.width > largest || size.height > largest)
+    throw InputError("--size '" + text + "': width in [" + std::to_string(smallest.width) + ", " +
+                     std::to_string(largest) + "], height in [" + std::to_string(smallest.height) + ", " +
+                     std::to_string(largest) + "]");
+  return size;
+}
+
+}  // namespace vp::cli
