@@ -1,10 +1,9 @@
 // Subcommands of the vibropiston program.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/engine/scene.hpp"
 

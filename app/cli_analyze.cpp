@@ -1,14 +1,14 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "app/cli.hpp"
-#include "core/research/analysis.hpp"
-#include "core/measure/atomic_file.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/atomic_file.hpp"
+#include "core/research/analysis.hpp"
 
 namespace vp::cli {
 
@@ -37,7 +37,8 @@ bool run_gnuplot(const std::string& dir, const std::string& script, std::string&
 }  // namespace
 
 void add_analyze(CLI::App& app, AnalyzeArgs& args) {
-  auto* analyze = app.add_subcommand("analyze", "Merge sweep directories (shards too) into figures, CSVs and report.md");
+  auto* analyze =
+      app.add_subcommand("analyze", "Merge sweep directories (shards too) into figures, CSVs and report.md");
   analyze->add_option("dirs", args.dirs, "Sweep directories")->required();
   analyze->add_option("--out", args.out_dir, "Where figures and report.md go (default: the first directory)");
   analyze->add_flag("--no-plots", args.no_plots, "Write the CSVs and gnuplot scripts but do not run gnuplot");

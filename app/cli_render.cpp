@@ -6,9 +6,9 @@
 
 #include "app/cli.hpp"
 #include "app/failure.hpp"
-#include "core/measure/atomic_file.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/atomic_file.hpp"
 
 #ifdef VIBROPISTON_HAVE_RENDER
 #include "render/movie.hpp"
@@ -28,27 +28,34 @@ void add_render(CLI::App& app, RenderArgs& args) {
   video->excludes(frames);
   render->add_option("--size", args.size, "Frame size WxH")->capture_default_str();
   render->add_option("--fps", args.fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
-  render->add_option("--duration", args.seconds, "Movie length in seconds")->check(CLI::Range(0.0, 36000.0))
+  render->add_option("--duration", args.seconds, "Movie length in seconds")
+      ->check(CLI::Range(0.0, 36000.0))
       ->capture_default_str();
-  render->add_option("--tau-per-second", args.tau_per_second,
-                     "Collisions per particle of simulated time per movie second")
-      ->check(CLI::Range(1e-6, 1e9))->capture_default_str();
+  render
+      ->add_option("--tau-per-second", args.tau_per_second,
+                   "Collisions per particle of simulated time per movie second")
+      ->check(CLI::Range(1e-6, 1e9))
+      ->capture_default_str();
   render->add_option("--panels", args.panels, "Scenes side by side: KEY=V1,V2,... (e.g. mass_ratio=30,75,150)");
   render->add_option("--view", args.view, "column, closeup or both")->capture_default_str();
   render->add_option("--zoom", args.zoom, "Close-up zoom (1: the column's full width)")
-      ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
   render->add_flag("--log-histogram", args.log_histogram, "Histogram of ell on a log scale (down to 1e-4)");
   render->add_option("--out", args.out_dir, "Also write the run's statistics files here (per panel: DIR/KEY=V)");
   render->add_option("--threads", args.threads, "Threads per panel for its trajectories (default: all cores)")
       ->check(CLI::Range(0, 4096));
-  render->add_option("--crf", args.crf, "H.264 quality, lower is better")->check(CLI::Range(0, 51))->capture_default_str();
+  render->add_option("--crf", args.crf, "H.264 quality, lower is better")
+      ->check(CLI::Range(0, 51))
+      ->capture_default_str();
   render->add_flag("--quiet", args.quiet, "No progress bar on stderr");
 }
 
 #ifndef VIBROPISTON_HAVE_RENDER
 int do_render(const RenderArgs&) {
-  std::fprintf(stderr, "vibropiston: error: this build has no renderer (install libosmesa6-dev libimgui-dev "
-                       "libpng-dev libavcodec-dev libavformat-dev libswscale-dev and rebuild)\n");
+  std::fprintf(stderr,
+               "vibropiston: error: this build has no renderer (install libosmesa6-dev libimgui-dev "
+               "libpng-dev libavcodec-dev libavformat-dev libswscale-dev and rebuild)\n");
   return 2;
 }
 #else
@@ -80,10 +87,14 @@ int do_render(const RenderArgs& args) {
     o.video.crf = args.crf;
     o.overlay.log_histogram = args.log_histogram;
     o.view.closeup_zoom = args.zoom;
-    if (args.view == "column") o.view.mode = render::ViewMode::column;
-    else if (args.view == "closeup") o.view.mode = render::ViewMode::closeup;
-    else if (args.view == "both") o.view.mode = render::ViewMode::both;
-    else throw InputError("--view '" + args.view + "': allowed column, closeup, both");
+    if (args.view == "column")
+      o.view.mode = render::ViewMode::column;
+    else if (args.view == "closeup")
+      o.view.mode = render::ViewMode::closeup;
+    else if (args.view == "both")
+      o.view.mode = render::ViewMode::both;
+    else
+      throw InputError("--view '" + args.view + "': allowed column, closeup, both");
     if (render::movie_frames(o) == 0) throw InputError("--duration: the movie must have at least one frame");
     // A movie's defaults: one trajectory, measured for as long as the movie shows (a scene
     // file or --set may say otherwise; `run` with the same resolved keys gives the same statistics).
@@ -91,13 +102,15 @@ int do_render(const RenderArgs& args) {
     base.trajectories = 1;
     base.duration = std::max(1.0, args.seconds * args.tau_per_second);
     base = resolve_scene(args.scene_file, args.sets, base);
-    if (!base.has_piston()) throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
+    if (!base.has_piston())
+      throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
     if (args.panels.empty()) {
       scenes.push_back(base);
       panel_names.push_back("");
     } else {
       const auto eq = args.panels.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--panels '" + args.panels + "': expected KEY=V1,V2,...");
+      if (eq == std::string::npos || eq == 0)
+        throw InputError("--panels '" + args.panels + "': expected KEY=V1,V2,...");
       const std::string key = args.panels.substr(0, eq);
       const auto& keys = scene_keys();
       if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -124,7 +137,8 @@ int do_render(const RenderArgs& args) {
       o.png_threads = 2;  // compression overlaps drawing
     } else {
       const fs::path parent = fs::absolute(args.video_path).parent_path();
-      if (!fs::is_directory(parent)) throw OutputError("--video '" + args.video_path + "': no directory " + parent.string());
+      if (!fs::is_directory(parent))
+        throw OutputError("--video '" + args.video_path + "': no directory " + parent.string());
       check_output_dir(parent.string());
       o.video_path = args.video_path;
     }

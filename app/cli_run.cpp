@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -5,16 +7,14 @@
 #include <fstream>
 #include <iostream>
 
-#include <unistd.h>
-
 #include "app/cli.hpp"
 #include "app/failure.hpp"
 #include "app/signals.hpp"
+#include "core/engine/engine.hpp"
+#include "core/engine/scene.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/checkpoint.hpp"
-#include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
-#include "core/engine/scene.hpp"
 
 namespace vp::cli {
 
@@ -62,12 +62,12 @@ int do_run(const RunArgs& args) {
         throw InputError("--resume DIR continues in DIR: drop --out or give the same directory");
       out_dir = args.resume_dir;
       checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
-      if (complete_summary(out_dir))
-        throw InputError("--resume '" + out_dir + "': the run there is already complete");
+      if (complete_summary(out_dir)) throw InputError("--resume '" + out_dir + "': the run there is already complete");
       if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
       const SceneParams saved = checkpoint_scene(checkpoint);
       // --scene/--set may restate the scene; they must agree with the checkpoint
-      scene = args.scene_file.empty() && args.sets.empty() ? saved : resolve_scene(args.scene_file, args.sets, SceneParams{});
+      scene = args.scene_file.empty() && args.sets.empty() ? saved
+                                                           : resolve_scene(args.scene_file, args.sets, SceneParams{});
       require_same_scene(saved, scene, checkpoint);
     } else {
       scene = resolve_scene(args.scene_file, args.sets, SceneParams{});
@@ -137,8 +137,10 @@ int do_run(const RunArgs& args) {
         write_file_atomic(out_dir + "/summary.json", j.dump(2) + "\n");
       } catch (const OutputError&) {
       }
-      std::fprintf(stderr, "%svibropiston: interrupted by %s at %.1f%%: checkpoint in %s; continue with: vibropiston run --resume %s\n",
-                   nl, name, 100 * e.fraction, out_dir.c_str(), out_dir.c_str());
+      std::fprintf(
+          stderr,
+          "%svibropiston: interrupted by %s at %.1f%%: checkpoint in %s; continue with: vibropiston run --resume %s\n",
+          nl, name, 100 * e.fraction, out_dir.c_str(), out_dir.c_str());
     }
     return 128 + e.signal;
   } catch (...) {

@@ -6,10 +6,10 @@
 #include "app/cli.hpp"
 #include "app/failure.hpp"
 #include "app/signals.hpp"
-#include "core/measure/atomic_file.hpp"
 #include "core/engine/engine.hpp"
-#include "core/research/plan.hpp"
+#include "core/measure/atomic_file.hpp"
 #include "core/measure/run.hpp"
+#include "core/research/plan.hpp"
 #include "core/research/sweep.hpp"
 
 #ifdef VIBROPISTON_HAVE_MPI
@@ -26,9 +26,12 @@ constexpr double kCollisionsPerCpuSecond = 5e5;
 
 std::string duration_text(double seconds) {
   char buf[64];
-  if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-  else if (seconds < 5400) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  if (seconds < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 5400)
+    std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
   return buf;
 }
 
@@ -116,8 +119,10 @@ int do_sweep(const SweepArgs& args) {
   try {
     r = run_sweep(plan, options);
   } catch (const Interrupted& e) {
-    std::fprintf(stderr, "\nvibropiston: interrupted by %s: the point in flight checkpointed; rerun the same command to "
-                         "continue\n", e.signal == SIGTERM ? "SIGTERM" : "SIGINT");
+    std::fprintf(stderr,
+                 "\nvibropiston: interrupted by %s: the point in flight checkpointed; rerun the same command to "
+                 "continue\n",
+                 e.signal == SIGTERM ? "SIGTERM" : "SIGINT");
     return 128 + e.signal;
   } catch (...) {
     return report_failure(true);

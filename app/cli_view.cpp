@@ -17,7 +17,8 @@
 namespace vp::cli {
 
 void add_view(CLI::App& app, ViewArgs& args) {
-  auto* view = app.add_subcommand("view", "Interactive viewer: live controls over a running simulation (needs a display)");
+  auto* view =
+      app.add_subcommand("view", "Interactive viewer: live controls over a running simulation (needs a display)");
   view->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
   view->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
   view->add_option("--size", args.size, "Window size WxH")->capture_default_str();
@@ -25,15 +26,18 @@ void add_view(CLI::App& app, ViewArgs& args) {
   view->add_option("--exit-after-frames", args.exit_after_frames, "Quit after this many frames (0: never)")
       ->check(CLI::Range(0ull, 1000000000ull));
   view->add_option("--tau-per-second", args.tau_per_second, "Simulation speed: collisions per particle per second")
-      ->check(CLI::Range(1e-3, 1e6))->capture_default_str();
+      ->check(CLI::Range(1e-3, 1e6))
+      ->capture_default_str();
   view->add_option("--layout-file", args.layout_file, "Write the controls' screen rectangles here as JSON (tests)");
-  view->add_flag("--validate", args.validate, "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
+  view->add_flag("--validate", args.validate,
+                 "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
 }
 
 #ifndef VIBROPISTON_HAVE_VIEWER
 int do_view(const ViewArgs&) {
-  std::fprintf(stderr, "vibropiston: error: this build has no viewer (needs SDL2 and the renderer); use `vibropiston render` "
-                       "to make a movie\n");
+  std::fprintf(stderr,
+               "vibropiston: error: this build has no viewer (needs SDL2 and the renderer); use `vibropiston render` "
+               "to make a movie\n");
   return 2;
 }
 #else
@@ -61,12 +65,14 @@ int do_view(const ViewArgs& args) {
   const char* x11 = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!x11 || !*x11) && (!wayland || !*wayland)) {
-    std::fprintf(stderr, "vibropiston: error: no display for the viewer (DISPLAY is not set); use `vibropiston render` "
-                         "to make a movie\n");
+    std::fprintf(stderr,
+                 "vibropiston: error: no display for the viewer (DISPLAY is not set); use `vibropiston render` "
+                 "to make a movie\n");
     return 2;
   }
   if (SDL_Init(SDL_INIT_VIDEO) != 0) {
-    std::fprintf(stderr, "vibropiston: error: no display for the viewer (%s); use `vibropiston render` to make a movie\n",
+    std::fprintf(stderr,
+                 "vibropiston: error: no display for the viewer (%s); use `vibropiston render` to make a movie\n",
                  SDL_GetError());
     return 2;
   }

@@ -4,9 +4,9 @@
 #include <exception>
 
 #include "core/engine/archive.hpp"
-#include "core/measure/atomic_file.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/atomic_file.hpp"
 #ifdef VIBROPISTON_HAVE_RENDER
 #include "render/gl.hpp"
 #endif

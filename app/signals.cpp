@@ -1,8 +1,8 @@
 #include "app/signals.hpp"
 
-#include <csignal>
-
 #include <unistd.h>
+
+#include <csignal>
 
 namespace vp::cli {
 
@@ -18,6 +18,8 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_signal);
 }
 
-const std::atomic<int>* stop_flag() { return &g_stop; }
+const std::atomic<int>* stop_flag() {
+  return &g_stop;
+}
 
 }  // namespace vp::cli

@@ -1,5 +1,7 @@
 #include "app/sweep_mpi.hpp"
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,10 +10,8 @@
 #include <numeric>
 #include <thread>
 
-#include <mpi.h>
-
-#include "core/measure/atomic_file.hpp"
 #include "core/engine/engine.hpp"
+#include "core/measure/atomic_file.hpp"
 #include "core/research/plan.hpp"
 #include "core/research/sweep.hpp"
 
@@ -125,9 +125,9 @@ int do_sweep_mpi(const SweepArgs& args) {
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (code == 0)
-      std::cout << "sweep " << plan.name << " (" << args.profile << ", MPI, " << size - 1 << " workers): "
-                << state.points.size() << " points, " << done << " run, " << skipped << " already done, in " << secs
-                << " s; results in " << options.out_dir << "\n";
+      std::cout << "sweep " << plan.name << " (" << args.profile << ", MPI, " << size - 1
+                << " workers): " << state.points.size() << " points, " << done << " run, " << skipped
+                << " already done, in " << secs << " s; results in " << options.out_dir << "\n";
     (void)failed;
     return finish(code);
   }

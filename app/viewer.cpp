@@ -1,12 +1,12 @@
 #include "app/viewer.hpp"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <thread>
-
-#include <imgui.h>
 
 #include "core/measure/atomic_file.hpp"
 
@@ -92,7 +92,9 @@ void Viewer::poll_input() {
   SDL_Event ev;
   while (SDL_PollEvent(&ev)) {
     switch (ev.type) {
-      case SDL_QUIT: quit_ = true; break;
+      case SDL_QUIT:
+        quit_ = true;
+        break;
       case SDL_WINDOWEVENT:
         if (ev.window.event == SDL_WINDOWEVENT_SIZE_CHANGED && ev.window.data1 >= 64 && ev.window.data2 >= 64)
           make_graphics(ev.window.data1, ev.window.data2);
@@ -110,14 +112,19 @@ void Viewer::poll_input() {
         if (ev.button.button == SDL_BUTTON_RIGHT) m.release_right = true;
         m.dragging = false;
         break;
-      case SDL_MOUSEMOTION: on_mouse_motion(ev.motion); break;
+      case SDL_MOUSEMOTION:
+        on_mouse_motion(ev.motion);
+        break;
       case SDL_MOUSEWHEEL:
         m.wheel += static_cast<float>(ev.wheel.y);
         if (!g_.overlay->wants_mouse())
           view_.closeup_zoom = std::clamp(view_.closeup_zoom * std::pow(1.25, ev.wheel.y), 1.0, 100.0);
         break;
-      case SDL_KEYDOWN: on_key(ev.key.keysym.sym); break;
-      default: break;
+      case SDL_KEYDOWN:
+        on_key(ev.key.keysym.sym);
+        break;
+      default:
+        break;
     }
   }
   int mx = 0, my = 0;
@@ -142,7 +149,9 @@ void Viewer::on_key(SDL_Keycode key) {
 
 void Viewer::perform(ViewerCommand command) {
   switch (command) {
-    case ViewerCommand::toggle_pause: paused_ = !paused_; break;
+    case ViewerCommand::toggle_pause:
+      paused_ = !paused_;
+      break;
     case ViewerCommand::step:
       paused_ = true;
       step_once_ = true;
@@ -160,18 +169,30 @@ void Viewer::perform(ViewerCommand command) {
                    : view_.mode == render::ViewMode::column ? render::ViewMode::closeup
                                                             : render::ViewMode::both;
       break;
-    case ViewerCommand::toggle_log_histogram: log_histogram_ = !log_histogram_; break;
-    case ViewerCommand::toggle_help: help_ = !help_; break;
+    case ViewerCommand::toggle_log_histogram:
+      log_histogram_ = !log_histogram_;
+      break;
+    case ViewerCommand::toggle_help:
+      help_ = !help_;
+      break;
     case ViewerCommand::screenshot: {
       char name[64];
       std::snprintf(name, sizeof name, "vibropiston_%03d.png", ++screenshots_);
       save_screenshot(name);
       break;
     }
-    case ViewerCommand::toggle_recording: toggle_recording(); break;
-    case ViewerCommand::faster: tau_per_second_ *= 1.5; break;
-    case ViewerCommand::slower: tau_per_second_ /= 1.5; break;
-    case ViewerCommand::quit: quit_ = true; break;
+    case ViewerCommand::toggle_recording:
+      toggle_recording();
+      break;
+    case ViewerCommand::faster:
+      tau_per_second_ *= 1.5;
+      break;
+    case ViewerCommand::slower:
+      tau_per_second_ /= 1.5;
+      break;
+    case ViewerCommand::quit:
+      quit_ = true;
+      break;
   }
 }
 
@@ -179,14 +200,22 @@ void Viewer::perform(ViewerCommand command) {
 void Viewer::run_script() {
   for (; next_action_ < script_.size() && script_[next_action_].frame <= frame_; ++next_action_) {
     const ScriptAction& a = script_[next_action_];
-    if (a.action == "key") perform(viewer_action(a.args[0])->command);
-    else if (a.action == "set") set_value(a.args[0], std::stod(a.args[1]));
-    else if (a.action == "preset") apply_preset(a.args[0]);
-    else if (a.action == "pause") paused_ = true;
-    else if (a.action == "resume") paused_ = false;
-    else if (a.action == "step") perform(ViewerCommand::step);
-    else if (a.action == "screenshot") save_screenshot(a.args[0]);
-    else if (a.action == "quit") quit_ = true;
+    if (a.action == "key")
+      perform(viewer_action(a.args[0])->command);
+    else if (a.action == "set")
+      set_value(a.args[0], std::stod(a.args[1]));
+    else if (a.action == "preset")
+      apply_preset(a.args[0]);
+    else if (a.action == "pause")
+      paused_ = true;
+    else if (a.action == "resume")
+      paused_ = false;
+    else if (a.action == "step")
+      perform(ViewerCommand::step);
+    else if (a.action == "screenshot")
+      save_screenshot(a.args[0]);
+    else if (a.action == "quit")
+      quit_ = true;
   }
 }
 
@@ -226,8 +255,7 @@ void Viewer::advance_simulation() {
 void Viewer::draw_frame(const Snapshot& snap) {
   const render::PanelLayout panel =
       render::panel_layout(0, g_.width, g_.height, kMinInfoWidth, std::min(g_.height / 2, kMaxControlsHeight));
-  const double column_top =
-      std::max(1.25 * snap.piston_z, std::isfinite(snap.L) ? snap.L + 6 * snap.sigma : 0.0);
+  const double column_top = std::max(1.25 * snap.piston_z, std::isfinite(snap.L) ? snap.L + 6 * snap.sigma : 0.0);
   render::PanelOverlay po;
   po.snapshot = &snap;
   po.layout = g_.scene->draw(snap, panel.view, view_, column_top, g_.width, g_.height);
@@ -258,8 +286,9 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
   const render::PixelRect& c = panel.controls;
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(c.w), static_cast<float>(c.h)));
-  ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Begin("Controls", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
   // the run's buttons in a row, as the table has them
   bool first = true;
   for (const char* key : {"space", "s", "r", "n"}) {
@@ -380,7 +409,8 @@ void Viewer::write_layout() {
 void Viewer::pace() {
   const auto now = std::chrono::steady_clock::now();
   const double dt = std::chrono::duration<double>(now - last_frame_).count();
-  if (dt < 1.0 / kFramesPerSecond) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kFramesPerSecond - dt));
+  if (dt < 1.0 / kFramesPerSecond)
+    std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kFramesPerSecond - dt));
   const auto after = std::chrono::steady_clock::now();
   const double frame_dt = std::chrono::duration<double>(after - last_frame_).count();
   fps_shown_ = fps_shown_ > 0 ? 0.95 * fps_shown_ + 0.05 / frame_dt : 1 / frame_dt;

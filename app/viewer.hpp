@@ -4,14 +4,14 @@
 // comes from the action table of app/viewer_actions.hpp.
 #pragma once
 
+#include <SDL.h>
+
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <SDL.h>
-#include <nlohmann/json.hpp>
 
 #include "app/cli.hpp"
 #include "app/viewer_actions.hpp"
@@ -83,11 +83,11 @@ class Viewer {
   render::PanelHistory history_;
   render::ViewOptions view_;
   render::Image image_;
-  nlohmann::json layout_;           // the controls' rectangles (--layout-file)
+  nlohmann::json layout_;  // the controls' rectangles (--layout-file)
   std::uint64_t frame_ = 0;
   bool paused_ = false, step_once_ = false, quit_ = false, help_ = true, log_histogram_ = false;
-  double tau_per_second_ = 50;      // simulation speed
-  std::string message_;             // shown in the controls (errors, saved files)
+  double tau_per_second_ = 50;  // simulation speed
+  std::string message_;         // shown in the controls (errors, saved files)
   std::unique_ptr<render::VideoWriter> recording_;
   std::string recording_path_;
   int screenshots_ = 0;

@@ -23,12 +23,12 @@ enum class ViewerCommand {
 };
 
 struct ViewerAction {
-  const char* key;           // its key's name: a letter, "space", "plus", "minus" or "escape"
+  const char* key;  // its key's name: a letter, "space", "plus", "minus" or "escape"
   ViewerCommand command;
-  const char* help;          // what it does, for the help panel
-  const char* button;        // its button's label in the controls ("" if it has none)
-  const char* button_on;     // the label while the toggle is on (pause: "Resume"), or ""
-  const char* layout_name;   // the button's name in --layout-file ("" if it has none)
+  const char* help;         // what it does, for the help panel
+  const char* button;       // its button's label in the controls ("" if it has none)
+  const char* button_on;    // the label while the toggle is on (pause: "Resume"), or ""
+  const char* layout_name;  // the button's name in --layout-file ("" if it has none)
 };
 
 const std::vector<ViewerAction>& viewer_actions();

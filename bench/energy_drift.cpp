@@ -58,9 +58,12 @@ int main(int argc, char** argv) {
   int n = 420;
   std::string out = "bench/results/energy_drift.csv";
   for (int k = 1; k < argc; ++k) {
-    if (!std::strcmp(argv[k], "--collisions") && k + 1 < argc) collisions = std::atof(argv[++k]);
-    else if (!std::strcmp(argv[k], "--n") && k + 1 < argc) n = std::atoi(argv[++k]);
-    else if (!std::strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
+    if (!std::strcmp(argv[k], "--collisions") && k + 1 < argc)
+      collisions = std::atof(argv[++k]);
+    else if (!std::strcmp(argv[k], "--n") && k + 1 < argc)
+      n = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--out") && k + 1 < argc)
+      out = argv[++k];
     else {
       std::fprintf(stderr, "usage: %s [--collisions C] [--n N] [--out FILE.csv]\n", argv[0]);
       return 2;
@@ -85,9 +88,10 @@ int main(int argc, char** argv) {
   std::printf("%12s %16s %16s %12s %12s\n", "collisions", "drift rebased", "drift one clock", "max t rebased",
               "max t one");
   for (std::size_t k = 0; k < std::min(with.size(), without.size()); ++k)
-    std::printf("%12.3g %16.3e %16.3e %12.4g %12.4g%s\n", with[k].collisions, with[k].drift, without[k].drift,
-                with[k].max_local_time, without[k].max_local_time,
-                (with[k].valid && without[k].valid) ? "" : (with[k].valid ? "  (one clock: INVALID)" : "  (rebased: INVALID)"));
+    std::printf(
+        "%12.3g %16.3e %16.3e %12.4g %12.4g%s\n", with[k].collisions, with[k].drift, without[k].drift,
+        with[k].max_local_time, without[k].max_local_time,
+        (with[k].valid && without[k].valid) ? "" : (with[k].valid ? "  (one clock: INVALID)" : "  (rebased: INVALID)"));
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }

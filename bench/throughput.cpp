@@ -19,14 +19,13 @@
 #include <thread>
 #include <vector>
 
+#include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
-#include "core/engine/constants.hpp"
 
 using namespace vp;
 
 namespace {
-
 
 struct Sample {
   double collisions_per_second, events_per_second, bytes_per_disk;
@@ -71,10 +70,14 @@ int main(int argc, char** argv) {
   std::string out = "bench/results/throughput.csv";
   std::string only;
   for (int k = 1; k < argc; ++k) {
-    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
-    else if (!std::strcmp(argv[k], "--quick")) quick = true;
-    else if (!std::strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
-    else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
+    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++k]));
+    else if (!std::strcmp(argv[k], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[k], "--out") && k + 1 < argc)
+      out = argv[++k];
+    else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
+      only = argv[++k];
     else {
       std::fprintf(stderr, "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads] [--out FILE.csv]\n",
                    argv[0]);
@@ -142,8 +145,8 @@ int main(int argc, char** argv) {
       c.push_back(res.summary["perf"]["collisions_per_second"].get<double>());
     }
     rows.push_back({"default run, 2 trajectories", piston.n, threads, median(c), 0, 0});
-    std::printf("%-28s N=%-6d %d thread%s: %6.3f M collisions/s (whole run)\n", "default run, 2 trajectories",
-                piston.n, threads, threads > 1 ? "s" : " ", median(c) / 1e6);
+    std::printf("%-28s N=%-6d %d thread%s: %6.3f M collisions/s (whole run)\n", "default run, 2 trajectories", piston.n,
+                threads, threads > 1 ? "s" : " ", median(c) / 1e6);
     std::fflush(stdout);
   }
   if (wanted("threads")) {

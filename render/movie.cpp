@@ -36,8 +36,9 @@ std::uint64_t movie_frames(const MovieOptions& o) {
 MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t frames = movie_frames(o);
-  if (frames == 0) throw InputError("--duration " + std::to_string(o.seconds) + " s at --fps " + std::to_string(o.fps) +
-                                    " makes no frame");
+  if (frames == 0)
+    throw InputError("--duration " + std::to_string(o.seconds) + " s at --fps " + std::to_string(o.fps) +
+                     " makes no frame");
   const double frame_tau = o.tau_per_second / o.fps;
   const double frame_seconds = 1.0 / o.fps;
 
@@ -136,15 +137,19 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
       image.width = o.width;
       image.height = o.height;
       context.read_rgb(image.rgb);
-      if (video) video->push(image);
-      else png->push(image);
+      if (video)
+        video->push(image);
+      else
+        png->push(image);
       if (o.progress) {
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         o.progress(static_cast<double>(frame + 1) / frames, secs > 0 ? (frame + 1) / secs : 0);
       }
     }
-    if (video) video->finish();
-    else png->finish();
+    if (video)
+      video->finish();
+    else
+      png->finish();
   } catch (...) {
     join_all();
     throw;

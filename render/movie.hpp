@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/measure/run.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/run.hpp"
 #include "render/overlay.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/video_writer.hpp"
@@ -26,7 +26,7 @@ struct MovieOptions {
   VideoOptions video;
   ViewOptions view;
   OverlayOptions overlay;
-  int threads = 0;              // per panel, for its trajectories (0: all cores)
+  int threads = 0;  // per panel, for its trajectories (0: all cores)
   std::function<void(double fraction, double frames_per_second)> progress;
 };
 

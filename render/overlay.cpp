@@ -1,16 +1,16 @@
 #include "render/overlay.hpp"
-#include "core/engine/constants.hpp"
+
+#include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include <imgui.h>
+#include "core/engine/constants.hpp"
 
 namespace vp::render {
 
 namespace {
-
 
 ImU32 colour_at(double t) {
   const auto& map = speed_colour_map();
@@ -85,8 +85,10 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   std::snprintf(name, sizeof name, "##panel%d", index);
   ImGui::Begin(name, nullptr, flags);
   ImGui::Text("alpha %.4g  alpha_P %.4g  M/m %.4g", s.alpha, s.alpha_p, s.mass_ratio);
-  if (s.wall == "thermal") ImGui::Text("N %d  W %.4g d  thermal wall", s.n, s.width);
-  else ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
+  if (s.wall == "thermal")
+    ImGui::Text("N %d  W %.4g d  thermal wall", s.n, s.width);
+  else
+    ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
   ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
   ImGui::Separator();
   ImGui::Text("tau %s   Z* %s", number(s.tau, "%.1f").c_str(), number(s.piston_z / s.unit_length, "%.4f").c_str());
@@ -121,7 +123,8 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   std::vector<ImVec2> curve;
   for (int k = 0; k <= 120; ++k) {
     const double ell = -s.hist_range + 2 * s.hist_range * k / 120.0;
-    curve.emplace_back(a.x + width * k / 120.0f, y_of(std::exp(-0.5 * ell * ell) / std::sqrt(2 * static_cast<float>(kPi))));
+    curve.emplace_back(a.x + width * k / 120.0f,
+                       y_of(std::exp(-0.5 * ell * ell) / std::sqrt(2 * static_cast<float>(kPi))));
   }
   dl->AddPolyline(curve.data(), static_cast<int>(curve.size()), IM_COL32(255, 200, 80, 255), 0, 1.5f);
   dl->AddText(ImVec2(a.x + 2, b.y - line), IM_COL32(200, 200, 200, 255), "-5");
@@ -142,7 +145,8 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     std::vector<ImVec2> pts;
     const std::size_t step = std::max<std::size_t>(1, h.tau.size() / static_cast<std::size_t>(width * 2));
     for (std::size_t k = 0; k < h.tau.size(); k += step)
-      pts.emplace_back(a.x + (h.tau[k] - t0) / (t1 - t0) * width, b.y - 2 - (h.z_star[k] - *zmin) / span * (chart_h - 4));
+      pts.emplace_back(a.x + (h.tau[k] - t0) / (t1 - t0) * width,
+                       b.y - 2 - (h.z_star[k] - *zmin) / span * (chart_h - 4));
     dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(230, 230, 230, 255), 0, 1.2f);
     if (h.restart_tau >= t0) {
       const float x = a.x + static_cast<float>((h.restart_tau - t0) / (t1 - t0)) * width;

@@ -26,7 +26,7 @@ struct PanelHistory {
 struct PanelOverlay {
   const Snapshot* snapshot = nullptr;
   SceneLayout layout;
-  PixelRect info;          // where the text, histogram and strip chart go
+  PixelRect info;  // where the text, histogram and strip chart go
   const PanelHistory* history = nullptr;
   double collisions_per_second = 0;  // shown as is (a rate of simulated collisions per movie second)
   std::string rate_label = "collisions/s of movie";
@@ -44,8 +44,7 @@ class Overlay {
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
   // `controls`, if given, adds interactive windows between ImGui's NewFrame and Render.
-  void draw(const std::vector<PanelOverlay>& panels, double frame_seconds,
-            const std::function<void()>& controls = {});
+  void draw(const std::vector<PanelOverlay>& panels, double frame_seconds, const std::function<void()>& controls = {});
   // Input for the interactive viewer (the offscreen movie has none).
   void mouse(float x, float y, bool left, bool right, float wheel);
   bool wants_mouse() const;  // the pointer is over an ImGui window

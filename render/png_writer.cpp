@@ -1,12 +1,12 @@
 #include "render/png_writer.hpp"
 
+#include <png.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-
-#include <png.h>
-#include <unistd.h>
 
 #include "core/measure/atomic_file.hpp"
 
@@ -46,7 +46,8 @@ bool encode_png(FILE* f, const Image& image, int compression_level) {
 void write_png(const std::string& path, const Image& image, int compression_level) {
   const fs::path final_path(path);
   const std::string tmp = (final_path.parent_path() / ("." + final_path.filename().string() + ".tmp" +
-                                                       std::to_string(static_cast<long>(::getpid())))).string();
+                                                       std::to_string(static_cast<long>(::getpid()))))
+                              .string();
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
   const bool ok = encode_png(f, image, compression_level);

@@ -30,7 +30,9 @@ void world_transform(const ViewPlacement& v, int fw, int fh, float scale[2], flo
   offset[1] = static_cast<float>(1 - 2 * (v.rect.y + v.rect.h + v.z0 * sz) / fh);
 }
 
-void scissor(const PixelRect& r, int fh) { glScissor(r.x, fh - r.y - r.h, r.w, r.h); }
+void scissor(const PixelRect& r, int fh) {
+  glScissor(r.x, fh - r.y - r.h, r.w, r.h);
+}
 
 }  // namespace
 

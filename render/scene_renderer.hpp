@@ -21,9 +21,9 @@ enum class ViewMode { column, closeup, both };
 
 struct ViewOptions {
   ViewMode mode = ViewMode::both;
-  double closeup_zoom = 1;  // 1: the close-up is the column's width wide; 2: half of it
+  double closeup_zoom = 1;      // 1: the close-up is the column's width wide; 2: half of it
   double pan_x = 0, pan_z = 0;  // the close-up's window moved off its default, world units
-  double speed_top = 0;     // speed at the top of the colour map (0: 2.5 v_W, or from the gas)
+  double speed_top = 0;         // speed at the top of the colour map (0: 2.5 v_W, or from the gas)
 };
 
 // Where a view put the system: world window and pixel rectangle.

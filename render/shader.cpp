@@ -40,8 +40,10 @@ std::string name_lines(const std::string& log, const std::string& file_name) {
   std::string line, out;
   while (std::getline(in, line)) {
     std::string named;
-    if (mesa_line(line, file_name, named)) line = named;
-    else if (!line.empty()) line = file_name + ": " + line;
+    if (mesa_line(line, file_name, named))
+      line = named;
+    else if (!line.empty())
+      line = file_name + ": " + line;
     if (!line.empty()) out += (out.empty() ? "" : "; ") + line;
   }
   return out.empty() ? file_name + ": failed without a log" : out;

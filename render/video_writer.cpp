@@ -1,9 +1,9 @@
 #include "render/video_writer.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
-
-#include <unistd.h>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -143,8 +143,9 @@ VideoWriter::VideoWriter(const std::string& path, const VideoOptions& options)
     throw OutputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                       ": H.264 needs even sizes of at least 16");
   const fs::path p(path);
-  tmp_ = (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())) +
-                             ".mp4")).string();
+  tmp_ = (p.parent_path() /
+          ("." + p.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())) + ".mp4"))
+             .string();
   encoder_->path = path;
   try {
     encoder_->open(tmp_, options);

@@ -18,14 +18,14 @@ namespace vp::render {
 struct VideoOptions {
   int width = 1280, height = 720;  // even
   int fps = 30;
-  int crf = 23;                    // x264 quality (lower: better, larger)
+  int crf = 23;  // x264 quality (lower: better, larger)
   std::string preset = "veryfast";
 };
 
 class VideoWriter {
  public:
   VideoWriter(const std::string& path, const VideoOptions& options);  // throws OutputError
-  ~VideoWriter();  // without finish(): abandons the file
+  ~VideoWriter();                                                     // without finish(): abandons the file
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
   void push(Image image);  // rethrows the encoder's error

@@ -2,7 +2,6 @@
 // same results, bit for bit, as an uninterrupted one; damaged, foreign or other-version
 // checkpoints are refused with a message naming the file and the fault.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>

@@ -1,23 +1,21 @@
 // The vibropiston program from the outside: exit codes, one-line errors, no half-written output.
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <chrono>
-#include <iterator>
-#include <random>
-#include <thread>
-#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "process.hpp"
 
@@ -26,8 +24,6 @@ using namespace vp::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-
 
 const char* kFast = "--quiet --set n=20 --set width=10 --set transient=5 --set duration=20 --set trajectories=2";
 
@@ -116,7 +112,8 @@ TEST_CASE("unwritable output directory: exit 2 before running", "[cli]") {
 }
 
 TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") {
-  const fs::path a = fs::temp_directory_path() / "vibropiston_cli_a", b = fs::temp_directory_path() / "vibropiston_cli_b";
+  const fs::path a = fs::temp_directory_path() / "vibropiston_cli_a",
+                 b = fs::temp_directory_path() / "vibropiston_cli_b";
   fs::remove_all(a);
   fs::remove_all(b);
   REQUIRE(vibropiston(std::string("run ") + kFast + " --threads 1 --out " + a.string()).code == 0);
@@ -124,7 +121,8 @@ TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") 
   for (const char* f : {"summary.json", "timeseries.csv", "hist_ell.csv", "profiles.csv"}) {
     CHECK(fs::exists(a / f));
   }
-  for (const auto& entry : fs::directory_iterator(a)) CHECK(entry.path().filename().string()[0] != '.');  // no temp files
+  for (const auto& entry : fs::directory_iterator(a))
+    CHECK(entry.path().filename().string()[0] != '.');  // no temp files
   auto load = [](const fs::path& p) {
     std::ifstream in(p / "summary.json");
     auto j = nlohmann::json::parse(in);
@@ -134,11 +132,12 @@ TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") 
   const auto ja = load(a), jb = load(b);
   CHECK(ja == jb);
   for (const char* key : {"L", "sigma", "ell3", "ell4", "T_P"}) CHECK(ja["piston"][key].contains("error"));
-  for (const char* key : {"T_L", "T_L_x", "T_L_z", "max_packing_fraction", "max_packing_height"}) CHECK(ja["gas"].contains(key));
+  for (const char* key : {"T_L", "T_L_x", "T_L_z", "max_packing_fraction", "max_packing_height"})
+    CHECK(ja["gas"].contains(key));
   for (const char* key : {"L_star", "sigma_star", "sigma_over_L"}) CHECK(ja["scaled"].contains(key));
   for (const char* key : {"wall_force_over_weight", "power_in_over_dissipated"}) CHECK(ja["balance"].contains(key));
-  for (const char* key : {"pair_collisions", "wall_collisions", "piston_collisions", "tc_elastic", "events",
-                          "collisions_per_particle"})
+  for (const char* key :
+       {"pair_collisions", "wall_collisions", "piston_collisions", "tc_elastic", "events", "collisions_per_particle"})
     CHECK(ja["counts"].contains(key));
   CHECK(ja["params"]["n"] == 20);
   CHECK(ja["params"]["wall"] == "sawtooth");
@@ -148,8 +147,6 @@ TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") 
 
 namespace {
 
-
-
 nlohmann::json summary_without_perf(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   nlohmann::json j;
@@ -158,9 +155,23 @@ nlohmann::json summary_without_perf(const fs::path& dir) {
   return j;
 }
 
-const std::vector<std::string> kLongRun = {"--quiet", "--set", "n=60", "--set", "width=20", "--set", "v_wall=10",
-                                           "--set", "transient=300", "--set", "duration=40000", "--set",
-                                           "trajectories=2", "--threads", "2", "--checkpoint-every", "0.05"};
+const std::vector<std::string> kLongRun = {"--quiet",
+                                           "--set",
+                                           "n=60",
+                                           "--set",
+                                           "width=20",
+                                           "--set",
+                                           "v_wall=10",
+                                           "--set",
+                                           "transient=300",
+                                           "--set",
+                                           "duration=40000",
+                                           "--set",
+                                           "trajectories=2",
+                                           "--threads",
+                                           "2",
+                                           "--checkpoint-every",
+                                           "0.05"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& more) {
   a.insert(a.end(), more.begin(), more.end());
@@ -285,8 +296,8 @@ TEST_CASE("hostile inputs: huge numbers, overflowing counts, damaged checkpoints
   }
   std::string flipped = bytes;
   flipped[flipped.size() / 3] ^= 0x01;
-  for (const auto& [contents, named] : {std::pair<std::string, std::string>{flipped, "checksum"},
-                                        {bytes.substr(0, bytes.size() / 2), "truncated"}}) {
+  for (const auto& [contents, named] :
+       {std::pair<std::string, std::string>{flipped, "checksum"}, {bytes.substr(0, bytes.size() / 2), "truncated"}}) {
     std::ofstream(run / "checkpoint.bin", std::ios::binary) << contents;
     const Result r = vibropiston("run --quiet --resume " + run.string());
     INFO(r.err);

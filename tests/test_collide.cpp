@@ -1,6 +1,5 @@
 // Collision rules: conservation laws and the energy losses of MODEL.md section 1.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/engine/collide.hpp"
@@ -18,7 +17,10 @@ TEST_CASE("disk-disk: momentum conserved, energy lost as (1-alpha^2)(m/4)(s.v)^2
     double vxi = rng.normal(), vzi = rng.normal(), vxj = rng.normal(), vzj = rng.normal();
     const double angle = 6.283185307179586 * rng.uniform();
     double sx = std::cos(angle), sz = std::sin(angle);
-    if (sx * (vxi - vxj) + sz * (vzi - vzj) > 0) { sx = -sx; sz = -sz; }  // approaching
+    if (sx * (vxi - vxj) + sz * (vzi - vzj) > 0) {
+      sx = -sx;
+      sz = -sz;
+    }  // approaching
     const double sv = sx * (vxi - vxj) + sz * (vzi - vzj);
     const double px = vxi + vxj, pz = vzi + vzj;
     const double e0 = 0.5 * m * (vxi * vxi + vzi * vzi + vxj * vxj + vzj * vzj);
@@ -44,7 +46,8 @@ TEST_CASE("disk-piston: momentum conserved, loss (mu/2)(1-alpha_P^2)(v-V)^2", "[
     const PistonCollision c = collide_piston(vz, V, m, M, alpha_p);
     CHECK_THAT(m * vz + M * V, WithinAbs(p0, 1e-12));
     const double mu = m * M / (m + M);
-    CHECK_THAT(e0 - (0.5 * m * vz * vz + 0.5 * M * V * V), WithinAbs(0.5 * mu * (1 - alpha_p * alpha_p) * rel * rel, 1e-11));
+    CHECK_THAT(e0 - (0.5 * m * vz * vz + 0.5 * M * V * V),
+               WithinAbs(0.5 * mu * (1 - alpha_p * alpha_p) * rel * rel, 1e-11));
     CHECK_THAT(c.energy_loss, WithinAbs(0.5 * mu * (1 - alpha_p * alpha_p) * rel * rel, 1e-12));
     CHECK_THAT(vz - V, WithinAbs(-alpha_p * rel, 1e-12));
   }

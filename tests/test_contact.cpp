@@ -1,6 +1,5 @@
 // Contact-time solvers against analytic roots, on easy and hard inputs.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/engine/contact.hpp"
@@ -25,12 +24,12 @@ TEST_CASE("disk-disk: head-on and oblique approaches match the analytic root", "
 }
 
 TEST_CASE("disk-disk: touching, overlapped by round-off, receding, grazing", "[contact]") {
-  CHECK(disk_disk_time(1, 0, -1, 0, 1) == 0.0);              // touching and approaching: now
-  CHECK(disk_disk_time(1 - 1e-12, 0, -1, 0, 1) == 0.0);      // overlapped by 1e-12, approaching: now
-  CHECK(disk_disk_time(1 - 1e-12, 0, 1, 0, 1) == kNever);    // overlapped but receding: never
-  CHECK(disk_disk_time(1, 0, 1, 0, 1) == kNever);            // touching, receding
-  CHECK(disk_disk_time(3, 0, 0, 1, 1) == kNever);            // moving sideways far away
-  CHECK(disk_disk_time(5, 1, -1, 0, 1) == kNever);           // impact parameter exactly d: grazing miss
+  CHECK(disk_disk_time(1, 0, -1, 0, 1) == 0.0);            // touching and approaching: now
+  CHECK(disk_disk_time(1 - 1e-12, 0, -1, 0, 1) == 0.0);    // overlapped by 1e-12, approaching: now
+  CHECK(disk_disk_time(1 - 1e-12, 0, 1, 0, 1) == kNever);  // overlapped but receding: never
+  CHECK(disk_disk_time(1, 0, 1, 0, 1) == kNever);          // touching, receding
+  CHECK(disk_disk_time(3, 0, 0, 1, 1) == kNever);          // moving sideways far away
+  CHECK(disk_disk_time(5, 1, -1, 0, 1) == kNever);         // impact parameter exactly d: grazing miss
   // Nearly grazing hit: impact parameter d (1 - 1e-6); the root has large cancellation in the
   // textbook form, none in ours.
   const double b = 1 - 1e-6;
@@ -86,9 +85,14 @@ TEST_CASE("disk-disk through periodic images: same as trying every image", "[con
     // mostly ordinary velocities, some nearly horizontal or vertical, some tiny
     double ux = rng.normal() * 10, uz = rng.normal() * 10;
     const double kind = rng.uniform();
-    if (kind < 0.1) uz *= 1e-9;
-    else if (kind < 0.2) ux *= 1e-9;
-    else if (kind < 0.25) { ux *= 1e-12; uz *= 1e-12; }
+    if (kind < 0.1)
+      uz *= 1e-9;
+    else if (kind < 0.2)
+      ux *= 1e-9;
+    else if (kind < 0.25) {
+      ux *= 1e-12;
+      uz *= 1e-12;
+    }
     if (dx * dx + dz * dz < 1.0) continue;  // start apart
     double brute = kNever;
     const double reach = std::fabs(ux) * 1e3 / W + 3;  // images the line can reach in t = 1e3

@@ -1,8 +1,7 @@
 // The engine against an independent brute-force oracle, its invariants over long runs, and
 // determinism.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <thread>
 
@@ -60,7 +59,7 @@ Prediction oracle(const Engine& e) {
         const double dx0 = x[j] - x[i], dz = z[j] - z[i];
         const double ux = vx[j] - vx[i], uz = vz[j] - vz[i];
         int lo = -1, hi = 1;
-        if (all_reachable && std::isfinite(horizon)) {  // (the wall's event always is, under gravity)
+        if (all_reachable && std::isfinite(horizon)) {       // (the wall's event always is, under gravity)
           const double reach = std::fabs(ux) * horizon + d;  // |x travel| before the horizon, and a diameter
           lo = static_cast<int>(std::floor((-dx0 - reach) / s.width)) - 1;
           hi = static_cast<int>(std::ceil((-dx0 + reach) / s.width)) + 1;
@@ -127,7 +126,8 @@ TEST_CASE("engine predicts the same next collision as a brute-force oracle, smal
   compare_with_oracle(tuning);
 }
 
-TEST_CASE("engine predicts the same next collision as a brute-force oracle, one full-width column", "[engine][oracle]") {
+TEST_CASE("engine predicts the same next collision as a brute-force oracle, one full-width column",
+          "[engine][oracle]") {
   EngineTuning tuning;
   tuning.column_target = 1e9;  // nx = 1: neighbours through periodic images
   tuning.row_target = 3.0;
@@ -185,9 +185,15 @@ void validate_every_event(double alpha) {
 }
 }  // namespace
 
-TEST_CASE("validate() holds after every event, alpha 0.85", "[engine][validate]") { validate_every_event(0.85); }
-TEST_CASE("validate() holds after every event, alpha 0.95", "[engine][validate]") { validate_every_event(0.95); }
-TEST_CASE("validate() holds after every event, alpha 1", "[engine][validate]") { validate_every_event(1.0); }
+TEST_CASE("validate() holds after every event, alpha 0.85", "[engine][validate]") {
+  validate_every_event(0.85);
+}
+TEST_CASE("validate() holds after every event, alpha 0.95", "[engine][validate]") {
+  validate_every_event(0.95);
+}
+TEST_CASE("validate() holds after every event, alpha 1", "[engine][validate]") {
+  validate_every_event(1.0);
+}
 
 TEST_CASE("validate() catches an overlap and a disk above the piston", "[engine][validate]") {
   SceneParams s = small_piston_scene(1, 10);

@@ -1,7 +1,6 @@
 // Hard cases for the engine: each ends cleanly, with a result or a clear error, never a hang
 // or an overlap.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/engine/engine.hpp"

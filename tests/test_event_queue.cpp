@@ -2,7 +2,6 @@
 // tails, times before the current front), top() is the least (time, slot) and the
 // bookkeeping holds.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -56,12 +55,24 @@ TEST_CASE("event queue: random updates of every kind", "[queue]") {
     const int slot = static_cast<int>(rng.next() % slots);
     double t;
     switch (rng.next() % 8) {
-      case 0: t = kInf; break;
-      case 1: t = front; break;                                  // a tie with the front
-      case 2: t = front + 1e9 * rng.uniform(); break;            // far beyond the ring
-      case 3: t = times[least(times)]; break;                    // a tie with the top
-      case 4: t = front - rng.uniform(); break;                  // before the current bucket
-      default: t = front + -std::log(rng.uniform_open0()); break;  // the usual horizon
+      case 0:
+        t = kInf;
+        break;
+      case 1:
+        t = front;
+        break;  // a tie with the front
+      case 2:
+        t = front + 1e9 * rng.uniform();
+        break;  // far beyond the ring
+      case 3:
+        t = times[least(times)];
+        break;  // a tie with the top
+      case 4:
+        t = front - rng.uniform();
+        break;  // before the current bucket
+      default:
+        t = front + -std::log(rng.uniform_open0());
+        break;  // the usual horizon
     }
     if (t == kInf && k % 3) t = front + 1;
     q.update(slot, t);

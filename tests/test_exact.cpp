@@ -11,7 +11,7 @@ TEST_CASE("polygamma matches tabulated values", "[exact]") {
   CHECK_THAT(exact::polygamma(1, 1), WithinRel(1.6449340668482264, 1e-13));   // pi^2/6
   CHECK_THAT(exact::polygamma(2, 1), WithinRel(-2.4041138063191885, 1e-13));  // -2 zeta(3)
   CHECK_THAT(exact::polygamma(3, 1), WithinRel(6.4939394022668291, 1e-13));   // pi^4/15
-  CHECK_THAT(exact::polygamma(0, 60)  /* H_59 - gamma */, WithinRel(4.0859880813835383, 1e-13));
+  CHECK_THAT(exact::polygamma(0, 60) /* H_59 - gamma */, WithinRel(4.0859880813835383, 1e-13));
 }
 
 TEST_CASE("equilibrium piston moments: large M/m limits of MODEL.md", "[exact]") {

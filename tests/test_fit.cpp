@@ -1,11 +1,10 @@
 // Fits: recovery of known parameters, covariance against its definition, and the bias of
 // the effective temperature the log-law fit gives on exact equilibrium data.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
-#include "core/research/fit.hpp"
 #include "core/engine/rng.hpp"
+#include "core/research/fit.hpp"
 #include "exact.hpp"
 
 using namespace vp;

@@ -1,7 +1,6 @@
 // Frames for the renderer: read-only views at uniform simulated times that leave every
 // statistic bit-identical, and snapshots that hold each body exactly at the frame time.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <mutex>
 

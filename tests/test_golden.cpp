@@ -7,7 +7,6 @@
 // level and with either build of the pair filter (AVX2 or generic: the same operations).
 // Recorded at 8d8d61e (before issue 9's restructuring) and unchanged by it.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,7 +25,9 @@ struct Golden {
   std::uint64_t hash;  // Engine::state_hash() after `events` events of stream 0
 };
 
-SceneParams default_scene() { return SceneParams{}; }  // assets/scenes/default.toml
+SceneParams default_scene() {
+  return SceneParams{};
+}  // assets/scenes/default.toml
 
 SceneParams bulk_box() {  // assets/scenes/bulk_phi0.1.toml
   SceneParams s;

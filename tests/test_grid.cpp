@@ -1,7 +1,6 @@
 // The cell grid: rows of one height and rows of unequal heights agree on which row holds a
 // height, their edges, and what a consistent shape is.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <vector>

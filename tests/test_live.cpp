@@ -1,7 +1,6 @@
 // The viewer's live simulation: every slider moved through its range keeps the engine valid,
 // statistics restart at each change, and T_eff so far comes from two masses.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/measure/live.hpp"
@@ -16,11 +15,8 @@ TEST_CASE("moving every slider through its range keeps validate() true", "[live]
   s.v_wall = 10;
   LiveSimulation live(s);
   const std::vector<std::pair<std::string, std::vector<double>>> sweeps = {
-      {"alpha", {0.5, 0.7, 0.9, 0.99, 1.0}},
-      {"alpha_p", {0.5, 0.8, 1.0}},
-      {"mass_ratio", {1, 10, 100, 1000, 60}},
-      {"v_wall", {1, 5, 40, 200, 10}},
-      {"gravity", {0.1, 1, 5, 1}},
+      {"alpha", {0.5, 0.7, 0.9, 0.99, 1.0}}, {"alpha_p", {0.5, 0.8, 1.0}}, {"mass_ratio", {1, 10, 100, 1000, 60}},
+      {"v_wall", {1, 5, 40, 200, 10}},       {"gravity", {0.1, 1, 5, 1}},
   };
   double last_tau = live.tau();
   int changes = 0;

@@ -3,7 +3,6 @@
 // (ctest -j, a second build's tests) never share or clobber each other's files.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>

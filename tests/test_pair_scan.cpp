@@ -3,7 +3,6 @@
 // never drop one the scalar solver would hit. Every build the CPU can run (generic, AVX2) must
 // agree lane for lane.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -40,9 +39,14 @@ Partner random_partner(Rng& rng, const ScanOrigin& o, double width, double sx, d
   p.t = o.now - 3 * rng.uniform();
   p.vx = rng.normal() * 5;
   p.vz = rng.normal() * 5;
-  if (kind < 0.1) p.vz = o.vz + 1e-9 * rng.normal() + o.gravity * (o.now - p.t);  // relative uz ~ 0
-  else if (kind < 0.2) p.vx = o.vx + 1e-9 * rng.normal();                          // relative ux ~ 0
-  else if (kind < 0.25) { p.vx = o.vx; p.vz = o.vz + o.gravity * (o.now - p.t); }  // no relative motion
+  if (kind < 0.1)
+    p.vz = o.vz + 1e-9 * rng.normal() + o.gravity * (o.now - p.t);  // relative uz ~ 0
+  else if (kind < 0.2)
+    p.vx = o.vx + 1e-9 * rng.normal();  // relative ux ~ 0
+  else if (kind < 0.25) {
+    p.vx = o.vx;
+    p.vz = o.vz + o.gravity * (o.now - p.t);
+  }  // no relative motion
   // Place it so that at `now` it sits at a chosen offset from the origin disk.
   double ox = (rng.uniform() - 0.5) * width, oz = (rng.uniform() - 0.5) * 8;
   if (kind > 0.9) {  // touching or slightly overlapped (round-off), any direction
@@ -74,8 +78,14 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
   long kept = 0, hits = 0, total = 0;
   for (int round = 0; round < 20000; ++round) {
     const double width = 3 + 100 * rng.uniform();
-    const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
-                       10 * rng.uniform(), round % 3 ? 1.0 : 0.0, 1.0, width};  // (gravity 0: the fall-free variants)
+    const ScanOrigin o{width * rng.uniform(),
+                       50 * rng.uniform(),
+                       rng.normal() * 5,
+                       rng.normal() * 5,
+                       10 * rng.uniform(),
+                       round % 3 ? 1.0 : 0.0,
+                       1.0,
+                       width};  // (gravity 0: the fall-free variants)
     // the cell's image shift (periodic wraps), as the engine passes it
     const double kind = rng.uniform();
     const double sx = kind < 0.3 ? (rng.uniform() < 0.5 ? -width : width) : 0;
@@ -89,11 +99,11 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
       std::uint64_t masks[2];
       for (int build = 0; build < pair_scan_builds(); ++build) {
         pair_scan_force_build(build);
-        masks[build] = periodic_x ? periodic_x_candidates(o, states)
-                                  : pair_candidates(o, states, shift_x.data(), shift_z.data());
+        masks[build] =
+            periodic_x ? periodic_x_candidates(o, states) : pair_candidates(o, states, shift_x.data(), shift_z.data());
         if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
         REQUIRE(masks[build] == masks[0]);  // every build agrees with the generic one
-        if (!periodic_x) {  // one shift for the whole cell: the same decisions as per-partner shifts
+        if (!periodic_x) {                  // one shift for the whole cell: the same decisions as per-partner shifts
           std::uint64_t shifted = pair_candidates_shifted(o, states, sx, sz);
           if (states.count < 64) shifted &= (std::uint64_t{1} << states.count) - 1;
           REQUIRE(shifted == masks[build]);
@@ -124,8 +134,14 @@ TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by 
   long set_bits = 0;
   for (int round = 0; round < 3000; ++round) {
     const double width = 3 + 100 * rng.uniform();
-    const ScanOrigin o{width * rng.uniform(), 50 * rng.uniform(), rng.normal() * 5, rng.normal() * 5,
-                       10 * rng.uniform(), 1.0, 1.0, width};
+    const ScanOrigin o{width * rng.uniform(),
+                       50 * rng.uniform(),
+                       rng.normal() * 5,
+                       rng.normal() * 5,
+                       10 * rng.uniform(),
+                       1.0,
+                       1.0,
+                       width};
     const int rows_n = 1 + round % 3;
     std::vector<Cell> cells;
     std::vector<int> counts;

@@ -1,6 +1,5 @@
 // Plans: grid expansion, the dilution rule, per-point seeds, and one-line errors on bad plans.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +69,7 @@ mass_ratio_exponent = 0.5
                             std::sqrt(p.scene.mass_ratio / 60);
     CHECK(p.scene.v_wall == Approx(expected).epsilon(1e-10));
   }
-  CHECK(seeds.size() == points.size());  // independent points
+  CHECK(seeds.size() == points.size());         // independent points
   CHECK(points[3].scene.v_wall == Approx(40));  // the reference point itself
   // a point's seed depends on its name only, not on the rest of the grid
   const std::string smaller = write_plan("grid2", std::string(R"(

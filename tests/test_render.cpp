@@ -1,11 +1,10 @@
 // The offscreen renderer, without any display: pixels at known places, a golden image, PNG
 // files, a video's frame count and duration read back, statistics equal to `run`'s, frames
 // byte-identical on rerun, shader errors that name the file and line, and bad input.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,13 +13,13 @@
 #include <iterator>
 
 #include "core/measure/atomic_file.hpp"
+#include "process.hpp"
 #include "render/gl_context.hpp"
 #include "render/movie.hpp"
 #include "render/png_writer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
 #include "render/video_writer.hpp"
-#include "process.hpp"
 
 using namespace vp;
 using namespace vp::render;
@@ -76,7 +75,6 @@ Image draw_known(int w, int h, SceneLayout* layout = nullptr) {
   ctx.read_rgb(img.rgb);
   return img;
 }
-
 
 SceneParams small_scene() {
   SceneParams s;
@@ -219,7 +217,7 @@ TEST_CASE("a shader compile error names the file and the line", "[render]") {
     FAIL("compiled");
   } catch (const RenderError& e) {
     CHECK_THAT(std::string(e.what()), Contains("shaders/broken.frag:3:"));  // FILE:LINE:COLUMN
-    CHECK_THAT(std::string(e.what()), Contains("oops"));                   // and Mesa's message
+    CHECK_THAT(std::string(e.what()), Contains("oops"));                    // and Mesa's message
   }
 }
 

@@ -2,18 +2,16 @@
 // errors (3 SE) from the run's own error bars, with fixed seeds; the allowances for finite
 // disk size are stated where they apply.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
+#include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
 #include "exact.hpp"
-#include "core/engine/constants.hpp"
 
 using namespace vp;
 
 namespace {
-
 
 struct Value {
   double value, error;

@@ -1,6 +1,5 @@
 // Scene keys: parsing, ranges, and one-line errors naming the key.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <fstream>
 
@@ -95,5 +94,6 @@ TEST_CASE("scene files: flat keys, errors with file and line", "[scene]") {
   CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("unknown", "n = 3\nfoo = 2\n")); }), Contains("'foo'"));
   CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("table", "[scene]\nn = 3\n")); }), Contains("flat"));
   CHECK_THAT(error_of([&] { load_scene_file(s, "does/not/exist.toml"); }), Contains("does/not/exist.toml"));
-  for (const char* name : {"good", "bad", "unknown", "table"}) std::remove(("scene_test_" + std::string(name) + ".toml").c_str());
+  for (const char* name : {"good", "bad", "unknown", "table"})
+    std::remove(("scene_test_" + std::string(name) + ".toml").c_str());
 }

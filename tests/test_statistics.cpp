@@ -1,6 +1,5 @@
 // Error bars: correlation times of known processes and the coverage of the jackknife.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/engine/rng.hpp"

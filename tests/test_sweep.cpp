@@ -1,21 +1,20 @@
 // Sweeps: shards run as separate processes merge into the unsharded result; a sweep killed
 // mid-way and rerun ends identical to an uninterrupted one; the equilibrium plan passes the
 // fluctuation-dissipation check.
-#include <catch2/catch.hpp>
-
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
-#include <random>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <thread>
 
-#include "core/research/analysis.hpp"
 #include "core/measure/atomic_file.hpp"
+#include "core/research/analysis.hpp"
 #include "core/research/sweep.hpp"
 #include "process.hpp"
 
@@ -57,8 +56,6 @@ duration = 100000
   return p.string();
 }
 
-
-
 int finished_points(const fs::path& dir) {
   int n = 0;
   std::error_code ec;
@@ -93,7 +90,8 @@ TEST_CASE("three shards in separate processes merge into the unsharded sweep", "
   for (int i = 1; i <= 3; ++i) {
     const fs::path d = fresh_dir("shard" + std::to_string(i));
     shard_dirs.push_back(d.string());
-    pids.push_back(spawn({"sweep", plan_file, "--out", d.string(), "--shard", std::to_string(i) + "/3", "--threads", "1"}));
+    pids.push_back(
+        spawn({"sweep", plan_file, "--out", d.string(), "--shard", std::to_string(i) + "/3", "--threads", "1"}));
   }
   for (pid_t p : pids) CHECK(wait_exit(p) == 0);
   for (const auto& d : shard_dirs) CHECK(finished_points(d) == 2);
@@ -155,8 +153,8 @@ duration = 100000
   o.out_dir = ref.string();
   o.threads = 2;
   run_sweep(load_plan(p.string()), o);
-  const std::vector<std::string> args = {"sweep", p.string(), "--out", dir.string(), "--threads", "2",
-                                         "--checkpoint-every", "0.05", "--quiet"};
+  const std::vector<std::string> args = {"sweep", p.string(),           "--out", dir.string(), "--threads",
+                                         "2",     "--checkpoint-every", "0.05",  "--quiet"};
   std::mt19937 random(1212);
   std::uniform_int_distribution<int> moment_ms(400, 1500);
   int resumed_from_checkpoint = 0;

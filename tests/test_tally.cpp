@@ -1,6 +1,5 @@
 // Exact time integrals of piston flights and the dwell histogram.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/engine/tally.hpp"

@@ -2,8 +2,8 @@
 
 namespace vp {
 
-PairCollision collide_disks(double& vxi, double& vzi, double& vxj, double& vzj, double sx, double sz,
-                            double alpha, double mass) {
+PairCollision collide_disks(double& vxi, double& vzi, double& vxj, double& vzj, double sx, double sz, double alpha,
+                            double mass) {
   const double sv = sx * (vxi - vxj) + sz * (vzi - vzj);  // s . v_ij, < 0 when approaching
   const double k = 0.5 * (1 + alpha) * sv;
   vxi -= k * sx;

@@ -9,8 +9,8 @@ struct PairCollision {
 };
 
 // Disks i, j of equal mass m, unit contact normal s = (r_i - r_j)/d. Updates velocities.
-PairCollision collide_disks(double& vxi, double& vzi, double& vxj, double& vzj, double sx, double sz,
-                            double alpha, double mass);
+PairCollision collide_disks(double& vxi, double& vzi, double& vxj, double& vzj, double sx, double sz, double alpha,
+                            double mass);
 
 struct PistonCollision {
   double energy_loss;  // (mu/2)(1 - alpha_P^2)(v_iz - V)^2, mu = m M / (m + M)

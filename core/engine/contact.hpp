@@ -37,8 +37,7 @@ inline double disk_disk_time(double dx, double dz, double dvx, double dvz, doubl
 // (|cross_k| < d |u|) and it lies ahead (b_k < 0). Because W >= 3d, two such images are more
 // than d apart along the line, so the one nearest ahead is hit first; its neighbours are
 // tried too, to absorb round-off at the ends of the range.
-inline double disk_disk_time_periodic_x(double dx, double dz, double ux, double uz, double diameter,
-                                        double period) {
+inline double disk_disk_time_periodic_x(double dx, double dz, double ux, double uz, double diameter, double period) {
   const double speed2 = ux * ux + uz * uz;
   if (speed2 == 0) return kNever;
   const double b0 = dx * ux + dz * uz;
@@ -55,7 +54,7 @@ inline double disk_disk_time_periodic_x(double dx, double dz, double ux, double 
     return disk_disk_time(dx + image * period, dz, ux, uz, diameter);
   }
   const double speed = std::sqrt(speed2);
-  constexpr double kMaxImage = 1e9;  // far beyond any flight between two events
+  constexpr double kMaxImage = 1e9;        // far beyond any flight between two events
   double lo = -kMaxImage, hi = kMaxImage;  // candidate images k in [lo, hi]
   if (uz != 0) {
     // |cross0 + k W uz| < d |u|

@@ -32,18 +32,17 @@ constexpr std::uint64_t kMaxEventsWithoutCollision = 20000000;
 
 }  // namespace
 
-Engine::Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning)
-    : Engine(scene, tuning, stream) {
+Engine::Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning) : Engine(scene, tuning, stream) {
   place_random(rng_);
   init_common();
 }
 
-Engine::Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston,
-               std::uint64_t stream, EngineTuning tuning)
+Engine::Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston, std::uint64_t stream,
+               EngineTuning tuning)
     : Engine(scene, tuning, stream) {
   if (static_cast<int>(disks.size()) != scene_.n)
-    throw EngineError("given start has " + std::to_string(disks.size()) + " disks, scene says n = " +
-                      std::to_string(scene_.n));
+    throw EngineError("given start has " + std::to_string(disks.size()) +
+                      " disks, scene says n = " + std::to_string(scene_.n));
   disk_ = disks;
   for (auto& d : disk_) d.t = 0;
   piston_ = piston;
@@ -76,7 +75,6 @@ void Engine::init_common() {
   set_rebase_horizon();
   validate();
 }
-
 
 // ---------------------------------------------------------------------------------------
 // Reads
@@ -123,8 +121,8 @@ std::size_t Engine::memory_bytes() const {
 std::string Engine::describe(int i) const {
   double x, z, vx, vz;
   disk_at(i, now_, x, z, vx, vz);
-  return "disk " + std::to_string(i) + " at (" + format_number(x) + ", " + format_number(z) + ") v (" + format_number(vx) + ", " + format_number(vz) +
-         ") cell " + std::to_string(grid_.cell_of(i));
+  return "disk " + std::to_string(i) + " at (" + format_number(x) + ", " + format_number(z) + ") v (" +
+         format_number(vx) + ", " + format_number(vz) + ") cell " + std::to_string(grid_.cell_of(i));
 }
 
 void Engine::validate() const {
@@ -169,8 +167,10 @@ void Engine::validate() const {
     const int col = grid_.column(c), row = grid_.row(c);
     for (int oz = -1; oz <= 1; ++oz) {
       int r = row + oz;
-      if (gs.periodic_z) r = (r + gs.nz) % gs.nz;
-      else if (r < 0 || r >= gs.nz) continue;
+      if (gs.periodic_z)
+        r = (r + gs.nz) % gs.nz;
+      else if (r < 0 || r >= gs.nz)
+        continue;
       for (int ox = -1; ox <= 1; ++ox) {
         const int cc = (col + ox + gs.nx) % gs.nx;
         for (int j : grid_.members(grid_.cell(cc, r))) {
@@ -285,23 +285,34 @@ bool Engine::step() {
   const double t = queue_.top_time();
   if (!(t < kNever)) return false;
   if (t < now_)
-    throw EngineError("event of body " + std::to_string(slot) + " at t = " + format_number(t) + " before now = " + format_number(now_));
+    throw EngineError("event of body " + std::to_string(slot) + " at t = " + format_number(t) +
+                      " before now = " + format_number(now_));
   if (t == now_) {
     if (++events_at_same_time_ > kMaxEventsAtOneTime)
-      throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) + " events at t = " + format_number(now_) +
-                        ", last at " + describe(std::min(slot, scene_.n - 1)) +
-                        " (inelastic collapse? try the TC model, key tc)");
+      throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) +
+                        " events at t = " + format_number(now_) + ", last at " +
+                        describe(std::min(slot, scene_.n - 1)) + " (inelastic collapse? try the TC model, key tc)");
   } else {
     events_at_same_time_ = 0;
   }
   now_ = t;
   const Event e = events_[slot];
   switch (e.kind) {
-    case EventKind::disk_disk: do_pair(slot, e.partner); break;
-    case EventKind::disk_wall: do_wall(slot); break;
-    case EventKind::disk_piston: do_piston(slot); break;
-    case EventKind::cell_crossing: do_crossing(slot, e.side); break;
-    case EventKind::piston_row: do_piston_row(e.side); break;  // the piston's slot, N
+    case EventKind::disk_disk:
+      do_pair(slot, e.partner);
+      break;
+    case EventKind::disk_wall:
+      do_wall(slot);
+      break;
+    case EventKind::disk_piston:
+      do_piston(slot);
+      break;
+    case EventKind::cell_crossing:
+      do_crossing(slot, e.side);
+      break;
+    case EventKind::piston_row:
+      do_piston_row(e.side);
+      break;  // the piston's slot, N
     case EventKind::none:
       throw EngineError("a slot without an event popped at a finite time, body " + std::to_string(slot) +
                         " at t = " + format_number(t));
@@ -340,7 +351,8 @@ void Engine::do_pair(int i, int j) {
   const double sx = dx / dist, sz = dz / dist;
   if (sx * (a.vx - b.vx) + sz * (a.vz - b.vz) < 0) {
     double alpha = scene_.alpha;
-    if (scene_.tc > 0 && alpha < 1 && (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
+    if (scene_.tc > 0 && alpha < 1 &&
+        (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
       alpha = 1;
       ++counters_.tc_elastic;
       if (measuring_) ++tally_.tc_elastic;
@@ -440,18 +452,31 @@ void Engine::do_crossing(int i, int side) {
   int col = grid_.column(c), row = grid_.row(c);
   switch (side) {
     case side_right:
-      if (++col == gs.nx) { col = 0; s.x -= scene_.width; }
+      if (++col == gs.nx) {
+        col = 0;
+        s.x -= scene_.width;
+      }
       break;
     case side_left:
-      if (--col < 0) { col = gs.nx - 1; s.x += scene_.width; }
+      if (--col < 0) {
+        col = gs.nx - 1;
+        s.x += scene_.width;
+      }
       break;
     case side_up:
-      if (++row == gs.nz) { row = 0; s.z -= gs.period_z; }
+      if (++row == gs.nz) {
+        row = 0;
+        s.z -= gs.period_z;
+      }
       break;
     case side_down:
-      if (--row < 0) { row = gs.nz - 1; s.z += gs.period_z; }
+      if (--row < 0) {
+        row = gs.nz - 1;
+        s.z += gs.period_z;
+      }
       break;
-    default: throw EngineError("crossing with bad side for " + describe(i));
+    default:
+      throw EngineError("crossing with bad side for " + describe(i));
   }
   grid_.move(i, grid_.cell(col, row));
   sync(i);

@@ -57,8 +57,8 @@ struct Counters {
 
 // Tuning that does not change the physics (only speed and round-off).
 struct EngineTuning {
-  double column_target = 0;  // wanted column width (0: automatic)
-  double row_target = 0;     // wanted row height (0: automatic)
+  double column_target = 0;        // wanted column width (0: automatic)
+  double row_target = 0;           // wanted row height (0: automatic)
   std::uint64_t rebase_every = 0;  // valid events between clock rebases (0: automatic)
   bool never_rebase = false;       // keep one clock for the whole run (for measuring what rebasing buys)
 };
@@ -68,15 +68,15 @@ class Engine {
   // A random non-overlapping start with Maxwellian velocities, from (scene.seed, stream).
   Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning = {});
   // A given start (tests); disks must not overlap and must lie between wall and piston.
-  Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston,
-         std::uint64_t stream, EngineTuning tuning = {});
+  Engine(const SceneParams& scene, const std::vector<DiskState>& disks, PistonState piston, std::uint64_t stream,
+         EngineTuning tuning = {});
 
   const SceneParams& scene() const { return scene_; }
 
   // ---- stepping -------------------------------------------------------------------
   bool step();  // one valid event; false if nothing can ever happen again
   void advance_events(std::uint64_t count);
-  void advance_to(double time);  // every event with time <= `time`; does not move any body
+  void advance_to(double time);                      // every event with time <= `time`; does not move any body
   void advance_collisions_per_particle(double tau);  // until 2 * pair / N >= tau
   double now() const { return now_; }                // time of the last event, current epoch
   // Time of the next event that really happens (out-of-date predictions are renewed first;
@@ -103,7 +103,7 @@ class Engine {
   const PistonState& piston_state() const { return piston_; }
   const Grid& grid() const { return grid_; }
   int piston_row() const { return piston_row_; }
-  double total_energy() const;     // kinetic + potential of disks and piston, at now()
+  double total_energy() const;  // kinetic + potential of disks and piston, at now()
   std::uint64_t state_hash() const;
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
 
@@ -179,34 +179,34 @@ class Engine {
 
   const SceneParams scene_;
   const EngineTuning tuning_;
-  const double g_;         // gravity acting (0 in the periodic box)
-  const double radius_;    // d/2
+  const double g_;       // gravity acting (0 in the periodic box)
+  const double radius_;  // d/2
   const double piston_mass_;
   Rng rng_;
 
   std::vector<DiskState> disk_;
-  std::vector<std::uint64_t> count_;      // per-disk collision counts (staleness)
-  std::vector<double> last_collision_;    // per-disk time of last disk-disk collision (TC model)
-  std::vector<std::uint32_t> rapid_;      // per-disk run of collisions in quick succession (collapse watchdog)
+  std::vector<std::uint64_t> count_;    // per-disk collision counts (staleness)
+  std::vector<double> last_collision_;  // per-disk time of last disk-disk collision (TC model)
+  std::vector<std::uint32_t> rapid_;    // per-disk run of collisions in quick succession (collapse watchdog)
   std::uint64_t events_without_collision_ = 0;
-  double speed_scale_ = 1;                // rms speed of the start: floor of the collapse watchdog's speeds
+  double speed_scale_ = 1;  // rms speed of the start: floor of the collapse watchdog's speeds
   std::uint64_t no_collision_limit_ = 0;
   PistonState piston_{0, 0, 0};
   std::uint64_t piston_count_ = 0;
-  int piston_row_ = 0;                    // row of Z - d/2
+  int piston_row_ = 0;  // row of Z - d/2
   // Disks in this row or above may reach the piston before their next crossing (one row of
   // slack against round-off at row boundaries); the one rule behind every piston prediction.
   int piston_reach_row() const { return piston_row_ - 1; }
 
   Grid grid_;
   EventQueue queue_;
-  std::vector<Event> events_;             // slot per disk, slot N for the piston
-  std::vector<Event> best_pair_;          // per disk: earliest disk-disk candidate (absolute time)
+  std::vector<Event> events_;     // slot per disk, slot N for the piston
+  std::vector<Event> best_pair_;  // per disk: earliest disk-disk candidate (absolute time)
   double now_ = 0;
   double time_offset_ = 0;
   double last_shift_ = 0;
   std::uint64_t rebase_every_ = 0;
-  double rebase_horizon_ = 0;             // rebase once now() passes this (clock digits)
+  double rebase_horizon_ = 0;  // rebase once now() passes this (clock digits)
   std::uint64_t events_since_rebase_ = 0;
   std::uint64_t events_at_same_time_ = 0;
   double grid_built_z_ = 0;  // piston height the grid was sized for
@@ -236,7 +236,9 @@ inline double Engine::piston_height_at(double time) const {
   return piston_.z + piston_.v * dt - 0.5 * g_ * dt * dt;
 }
 
-inline double Engine::piston_velocity_at(double time) const { return piston_.v - g_ * (time - piston_.t); }
+inline double Engine::piston_velocity_at(double time) const {
+  return piston_.v - g_ * (time - piston_.t);
+}
 
 template <class Archive>
 void Engine::serialize(Archive& a) {

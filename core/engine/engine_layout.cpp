@@ -55,8 +55,10 @@ void Engine::place_random(Rng& rng) {
       for (int oz = -1; oz <= 1 && free; ++oz) {
         int ix = (cx + ox + gx) % gx;
         int iz = cz + oz;
-        if (periodic_z) iz = (iz + gz) % gz;
-        else if (iz < 0 || iz >= gz) continue;
+        if (periodic_z)
+          iz = (iz + gz) % gz;
+        else if (iz < 0 || iz >= gz)
+          continue;
         for (int j : cells[static_cast<std::size_t>(iz) * gx + ix]) {
           double dx = disk_[j].x - x, dz = disk_[j].z - z;
           dx -= w * std::round(dx / w);
@@ -103,8 +105,7 @@ void Engine::build_grid() {
     // N/(W Z): under a light lid most of the column is nearly empty.
     constexpr int kBins = 64;
     std::vector<double> counts(kBins, 0.0);
-    for (const auto& disk : disk_)
-      counts[std::clamp(static_cast<int>(disk.z / piston_.z * kBins), 0, kBins - 1)] += 1;
+    for (const auto& disk : disk_) counts[std::clamp(static_cast<int>(disk.z / piston_.z * kBins), 0, kBins - 1)] += 1;
     double seen = 0;  // sum over disks of the number density in their bin
     for (double c : counts) seen += c * c / (w * piston_.z / kBins);
     const double per_disk = scene_.n / std::max(seen, 1e-300);  // area per disk, as seen by the disks

@@ -80,13 +80,16 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   // Under a piston. One column: no x-crossings at all; pairs are predicted through every
   // periodic image.
   if (gs.nx > 1) {
-    if (k.vx > 0) offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
-    else if (k.vx < 0) offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
+    if (k.vx > 0)
+      offer(best, linear_time(grid_.x_hi(col) - k.x, k.vx), EventKind::cell_crossing, side_right, -1, 0);
+    else if (k.vx < 0)
+      offer(best, linear_time(k.x - grid_.x_lo(col), -k.vx), EventKind::cell_crossing, side_left, -1, 0);
   }
   // A disk that reaches the row above does so before its apex, so before any fall: the fall
   // (a square root and a division) is needed only when it cannot rise out of the row.
   const double up = row < gs.nz - 1 ? rise_to_level_time(grid_.z_hi(row) - k.z, k.vz, g_) : kNever;
-  if (up < kNever) offer(best, up, EventKind::cell_crossing, side_up, -1, 0);
+  if (up < kNever)
+    offer(best, up, EventKind::cell_crossing, side_up, -1, 0);
   else if (row > 0)
     offer(best, fall_to_level_time(k.z - grid_.z_lo(row), k.vz, g_), EventKind::cell_crossing, side_down, -1, 0);
   else
@@ -105,14 +108,24 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
   const GridShape& gs = grid_.shape();
   ref.shift_x = ref.shift_z = 0;
   if (gs.periodic_z) {
-    if (row < 0) { row += gs.nz; ref.shift_z = -gs.period_z; }
-    else if (row >= gs.nz) { row -= gs.nz; ref.shift_z = gs.period_z; }
+    if (row < 0) {
+      row += gs.nz;
+      ref.shift_z = -gs.period_z;
+    } else if (row >= gs.nz) {
+      row -= gs.nz;
+      ref.shift_z = gs.period_z;
+    }
   } else if (row < 0 || row >= gs.nz) {
     return false;
   }
   if (gs.nx >= 3) {
-    if (col < 0) { col += gs.nx; ref.shift_x = -scene_.width; }
-    else if (col >= gs.nx) { col -= gs.nx; ref.shift_x = scene_.width; }
+    if (col < 0) {
+      col += gs.nx;
+      ref.shift_x = -scene_.width;
+    } else if (col >= gs.nx) {
+      col -= gs.nx;
+      ref.shift_x = scene_.width;
+    }
   } else {
     col = 0;
   }
@@ -238,9 +251,12 @@ template <bool all_images_x>
 // 2D cells of a neighbourhood (two or more columns), by the grid's layout.
 [[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k,
                                                       Event& best) const {
-  if (grid_.shape().nx == 2) scan_two_columns(i, cells, cell_count, k, best);
-  else if (grid_.mirrored()) scan_mirrored_cells(i, cells, cell_count, k, best);
-  else scan_gathered_cells(i, cells, cell_count, k, best);
+  if (grid_.shape().nx == 2)
+    scan_two_columns(i, cells, cell_count, k, best);
+  else if (grid_.mirrored())
+    scan_mirrored_cells(i, cells, cell_count, k, best);
+  else
+    scan_gathered_cells(i, cells, cell_count, k, best);
 }
 
 // Used for full-width rows lo..hi (one column under a piston, the research's 70-d column: a
@@ -380,11 +396,19 @@ void Engine::predict_piston_row() {
     const GridShape& gs = grid_.shape();
     if (piston_row_ < gs.nz - 1) {
       const double t = rise_to_level_time(grid_.z_hi(piston_row_) - reach, v, g_);
-      if (t < e.time) { e.time = t; e.kind = EventKind::piston_row; e.side = side_up; }
+      if (t < e.time) {
+        e.time = t;
+        e.kind = EventKind::piston_row;
+        e.side = side_up;
+      }
     }
     if (piston_row_ > 0) {
       const double t = fall_to_level_time(reach - grid_.z_lo(piston_row_), v, g_);
-      if (t < e.time) { e.time = t; e.kind = EventKind::piston_row; e.side = side_down; }
+      if (t < e.time) {
+        e.time = t;
+        e.kind = EventKind::piston_row;
+        e.side = side_down;
+      }
     }
     e.time += now_;
   }

@@ -18,11 +18,11 @@ enum class EventKind : std::uint8_t {
 enum Side : std::uint8_t { side_right = 0, side_left = 1, side_up = 2, side_down = 3 };
 
 struct Event {
-  double time = 0;                   // absolute time in the current clock epoch
+  double time = 0;  // absolute time in the current clock epoch
   EventKind kind = EventKind::none;
-  std::uint8_t side = 0;             // for crossings
-  std::int32_t partner = -1;         // disk index for disk_disk
-  std::uint64_t partner_count = 0;   // partner's (or the piston's) collision count at prediction
+  std::uint8_t side = 0;            // for crossings
+  std::int32_t partner = -1;        // disk index for disk_disk
+  std::uint64_t partner_count = 0;  // partner's (or the piston's) collision count at prediction
 };
 
 }  // namespace vp

@@ -85,8 +85,10 @@ void EventQueue::update(int slot, double time) {
   if (loc >= 0) {
     if (k <= current_ && time != kInf) {  // stays in the near heap: restore its order
       const Entry e{key_from_time(time), slot};
-      if (less(e, heap_[loc])) sift_up(loc, e);
-      else sift_down(loc, e);
+      if (less(e, heap_[loc]))
+        sift_up(loc, e);
+      else
+        sift_down(loc, e);
       return;
     }
     heap_remove(loc);
@@ -191,8 +193,10 @@ void EventQueue::heap_remove(int pos) {
   const Entry last = heap_[--near_];
   heap_[near_] = kSentinel;
   if (pos == near_) return;
-  if (pos > 0 && less(last, heap_[(pos - 1) / kArity])) sift_up(pos, last);
-  else sift_down(pos, last);
+  if (pos > 0 && less(last, heap_[(pos - 1) / kArity]))
+    sift_up(pos, last);
+  else
+    sift_down(pos, last);
 }
 
 void EventQueue::sift_up(int pos, Entry e) {

@@ -23,8 +23,8 @@ namespace vp {
 
 class EventQueue {
  public:
-  void reset(int slots);                // every slot at `never` (infinite time)
-  void update(int slot, double time);   // set the slot's time
+  void reset(int slots);               // every slot at `never` (infinite time)
+  void update(int slot, double time);  // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
   // Every time less `by` (a clock rebase), the same operation as on the engine's copies.
@@ -34,9 +34,7 @@ class EventQueue {
   }
   int top() const { return near_ == 0 ? first_never() : heap_[0].slot; }
   // With the heap empty every event is `never` (infinity).
-  double top_time() const {
-    return near_ == 0 ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key);
-  }
+  double top_time() const { return near_ == 0 ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key); }
   double time_of(int slot) const { return time_[slot]; }
   int size() const { return static_cast<int>(time_.size()); }
   bool check() const;  // order and bookkeeping, for tests and validate()
@@ -70,9 +68,7 @@ class EventQueue {
     std::int32_t slot;
   };
   // Earlier time first, ties to the lower slot; evaluated without branches (see sift_down).
-  static bool less(const Entry& a, const Entry& b) {
-    return (a.key < b.key) | ((a.key == b.key) & (a.slot < b.slot));
-  }
+  static bool less(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.slot < b.slot)); }
   static constexpr int kArity = 4;
   static int least_of_four(const Entry* h, int first);
   void sift_up(int pos, Entry e);
@@ -88,9 +84,9 @@ class EventQueue {
   void link(int slot, int list);
   void unlink(int slot);
   void place(int slot, std::int64_t k);  // into the heap or the list its time (of bucket k) belongs to
-  void advance();           // while the heap is empty and finite events exist: pour the next bucket
-  void redistribute();      // overflow events now within the ring's span move in
-  void retune_if_needed();  // the width measured poor since the last rebuild: rebuild
+  void advance();                        // while the heap is empty and finite events exist: pour the next bucket
+  void redistribute();                   // overflow events now within the ring's span move in
+  void retune_if_needed();               // the width measured poor since the last rebuild: rebuild
 
   std::vector<double> time_;       // per slot
   std::vector<std::int32_t> loc_;  // per slot: heap position (>= 0) or -1 - list
@@ -104,7 +100,7 @@ class EventQueue {
   std::vector<Entry> heap_;
   int near_ = 0;
   static constexpr Entry kSentinel{~std::uint64_t{0}, 0x7fffffff};
-  std::uint64_t mask_ = 0;         // buckets - 1 (a power of two)
+  std::uint64_t mask_ = 0;  // buckets - 1 (a power of two)
   double origin_ = 0, inv_width_ = 1;
   std::int64_t current_ = 0;       // the near heap holds every event of bucket <= current_
   std::int64_t overflow_min_ = 0;  // least bucket in the overflow list (if any)

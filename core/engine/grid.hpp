@@ -20,7 +20,7 @@ struct GridShape {
   double cell_width = 1;  // W / nx
   double row_height = 1;  // height of every row but an open-ended top row (nominal if row_lo is given)
   bool periodic_z = false;
-  double period_z = 0;    // periodic box height (periodic_z only)
+  double period_z = 0;  // periodic box height (periodic_z only)
   // Rows of unequal heights (under a piston only): the lower edge of each row, row_lo[0] = 0,
   // increasing by at least a diameter. Empty: rows of row_height.
   std::vector<double> row_lo;
@@ -94,14 +94,15 @@ class Grid {
   bool consistent(int disks, double width) const {
     const GridShape& g = shape_;
     if (g.nx < 1 || g.nz < 1 || static_cast<long long>(g.nx) * g.nz > 100000000LL) return false;
-    if (!(g.row_height > 0) || !(g.cell_width > 0) || std::abs(g.cell_width * g.nx - width) > 1e-9 * width) return false;
+    if (!(g.row_height > 0) || !(g.cell_width > 0) || std::abs(g.cell_width * g.nx - width) > 1e-9 * width)
+      return false;
     if (!g.row_lo.empty()) {
       if (g.periodic_z || g.row_lo.size() != static_cast<std::size_t>(g.nz) || g.row_lo[0] != 0) return false;
       for (std::size_t r = 1; r < g.row_lo.size(); ++r)
         if (!(g.row_lo[r] > g.row_lo[r - 1]) || !std::isfinite(g.row_lo[r])) return false;
     }
-    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz || edge_.size() != static_cast<std::size_t>(g.nz) + 1 ||
-        cell_of_.size() != static_cast<std::size_t>(disks) ||
+    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz ||
+        edge_.size() != static_cast<std::size_t>(g.nz) + 1 || cell_of_.size() != static_cast<std::size_t>(disks) ||
         slot_in_cell_.size() != static_cast<std::size_t>(disks))
       return false;
     std::size_t total = 0;

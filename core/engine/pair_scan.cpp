@@ -22,8 +22,8 @@ constexpr const std::uint64_t* kBit = kBits.bit;
 // Partner k moved to `now` (Engine::disk_at's arithmetic). Without gravity (the bulk box)
 // the fall terms are zeros and are left out: the same values, a sixth fewer operations.
 template <bool kFall = true>
-[[gnu::always_inline]] inline void partner_now(const ScanOrigin& o, const PartnerStates& p, int k, double& x,
-                                               double& z, double& vx, double& vz) {
+[[gnu::always_inline]] inline void partner_now(const ScanOrigin& o, const PartnerStates& p, int k, double& x, double& z,
+                                               double& vx, double& vz) {
   const double dt = o.now - p.t[k];
   x = p.x[k] + p.vx[k] * dt;
   vx = p.vx[k];
@@ -138,7 +138,7 @@ enum class Isa { generic, avx2 };
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define VP_HAVE_X86_BUILDS 1
 [[gnu::target("avx2")]] std::uint64_t pair_avx2(const ScanOrigin& o, const PartnerStates& p, const double* sx,
-                                                 const double* sz) {
+                                                const double* sz) {
   return pair_any(o, p, sx, sz);
 }
 [[gnu::target("avx2")]] std::uint64_t shifted_avx2(const ScanOrigin& o, const PartnerStates& p, double sx, double sz) {
@@ -157,7 +157,9 @@ Isa best_isa() {
 }
 #else
 #define VP_HAVE_X86_BUILDS 0
-Isa best_isa() { return Isa::generic; }
+Isa best_isa() {
+  return Isa::generic;
+}
 #endif
 
 const Isa available = best_isa();
@@ -174,47 +176,61 @@ std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const
                               const double* shift_z) {
   switch (isa()) {
 #if VP_HAVE_X86_BUILDS
-    case Isa::avx2: return pair_avx2(o, p, shift_x, shift_z);
+    case Isa::avx2:
+      return pair_avx2(o, p, shift_x, shift_z);
 #endif
-    default: return pair_generic(o, p, shift_x, shift_z);
+    default:
+      return pair_generic(o, p, shift_x, shift_z);
   }
 }
 
 std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& p, double shift_x, double shift_z) {
   switch (isa()) {
 #if VP_HAVE_X86_BUILDS
-    case Isa::avx2: return shifted_avx2(o, p, shift_x, shift_z);
+    case Isa::avx2:
+      return shifted_avx2(o, p, shift_x, shift_z);
 #endif
-    default: return shifted_generic(o, p, shift_x, shift_z);
+    default:
+      return shifted_generic(o, p, shift_x, shift_z);
   }
 }
 
 std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p) {
   switch (isa()) {
 #if VP_HAVE_X86_BUILDS
-    case Isa::avx2: return periodic_avx2(o, p);
+    case Isa::avx2:
+      return periodic_avx2(o, p);
 #endif
-    default: return periodic_generic(o, p);
+    default:
+      return periodic_generic(o, p);
   }
 }
 
 std::uint64_t periodic_x_candidates_rows(const ScanOrigin& o, const PartnerStates* rows, int row_count, int* first) {
   switch (isa()) {
 #if VP_HAVE_X86_BUILDS
-    case Isa::avx2: return rows_avx2(o, rows, row_count, first);
+    case Isa::avx2:
+      return rows_avx2(o, rows, row_count, first);
 #endif
-    default: return rows_generic(o, rows, row_count, first);
+    default:
+      return rows_generic(o, rows, row_count, first);
   }
 }
 
 const char* pair_scan_isa() {
   switch (isa()) {
-    case Isa::avx2: return "avx2";
-    default: return "generic";
+    case Isa::avx2:
+      return "avx2";
+    default:
+      return "generic";
   }
 }
 
-int pair_scan_builds() { return static_cast<int>(available) + 1; }
-void pair_scan_force_build(int build) { forced = build < 0 || build > static_cast<int>(available) ? -1 : build; }
+int pair_scan_builds() {
+  return static_cast<int>(available) + 1;
+}
+void pair_scan_force_build(int build) {
+  forced = build < 0 || build > static_cast<int>(available) ? -1 : build;
+}
 
 }  // namespace vp

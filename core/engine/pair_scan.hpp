@@ -39,13 +39,14 @@ struct ScanOrigin {
   double now;
   double gravity;
   double diameter;
-  double period;            // x period for the periodic-image solver
+  double period;  // x period for the periodic-image solver
 };
 
 // Bit k (count <= 64) clear where disk_disk_time(partner k at `now`, shifted by (shift_x[k],
 // shift_z[k])) is certainly kNever (receding, or passing more than d away), set where the
 // scalar solver must decide. Bits past the count are garbage: mask them.
-std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x, const double* shift_z);
+std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x,
+                              const double* shift_z);
 // pair_candidates with one shift for every partner (the members of one cell).
 std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& p, double shift_x, double shift_z);
 // Bit k clear where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever

@@ -30,8 +30,8 @@ long long parse_integer(const std::string& key, const std::string& text, long lo
   errno = 0;
   long long v = std::strtoll(begin, &end, 10);
   if (end == begin || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-    throw InputError("key '" + key + "': '" + text + "' is not an integer in [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "]");
+    throw InputError("key '" + key + "': '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
   return v;
 }
 
@@ -43,43 +43,68 @@ void require(bool ok, const std::string& key, const std::string& range, double v
 
 const char* wall_name(WallKind w) {
   switch (w) {
-    case WallKind::sawtooth: return "sawtooth";
-    case WallKind::thermal: return "thermal";
-    case WallKind::periodic: return "periodic";
+    case WallKind::sawtooth:
+      return "sawtooth";
+    case WallKind::thermal:
+      return "thermal";
+    case WallKind::periodic:
+      return "periodic";
   }
   return "?";
 }
 
 const std::vector<std::string>& scene_keys() {
   static const std::vector<std::string> keys = {
-      "n", "width", "diameter", "mass", "gravity", "alpha", "alpha_p", "mass_ratio", "wall", "v_wall",
-      "wall_temperature", "height", "tc", "seed", "transient", "duration", "trajectories", "layer"};
+      "n",       "width",      "diameter",  "mass",     "gravity",          "alpha",
+      "alpha_p", "mass_ratio", "wall",      "v_wall",   "wall_temperature", "height",
+      "tc",      "seed",       "transient", "duration", "trajectories",     "layer"};
   return keys;
 }
 
 void set_scene_key(SceneParams& s, const std::string& key, const std::string& value) {
-  if (key == "n") s.n = static_cast<int>(parse_integer(key, value, 2, 10000000));
-  else if (key == "width") s.width = parse_double(key, value);
-  else if (key == "diameter") s.diameter = parse_double(key, value);
-  else if (key == "mass") s.mass = parse_double(key, value);
-  else if (key == "gravity") s.gravity = parse_double(key, value);
-  else if (key == "alpha") s.alpha = parse_double(key, value);
-  else if (key == "alpha_p") s.alpha_p = parse_double(key, value);
-  else if (key == "mass_ratio") s.mass_ratio = parse_double(key, value);
+  if (key == "n")
+    s.n = static_cast<int>(parse_integer(key, value, 2, 10000000));
+  else if (key == "width")
+    s.width = parse_double(key, value);
+  else if (key == "diameter")
+    s.diameter = parse_double(key, value);
+  else if (key == "mass")
+    s.mass = parse_double(key, value);
+  else if (key == "gravity")
+    s.gravity = parse_double(key, value);
+  else if (key == "alpha")
+    s.alpha = parse_double(key, value);
+  else if (key == "alpha_p")
+    s.alpha_p = parse_double(key, value);
+  else if (key == "mass_ratio")
+    s.mass_ratio = parse_double(key, value);
   else if (key == "wall") {
-    if (value == "sawtooth") s.wall = WallKind::sawtooth;
-    else if (value == "thermal") s.wall = WallKind::thermal;
-    else if (value == "periodic") s.wall = WallKind::periodic;
-    else throw InputError("key 'wall': '" + value + "' is not one of sawtooth, thermal, periodic");
-  } else if (key == "v_wall") s.v_wall = parse_double(key, value);
-  else if (key == "wall_temperature") s.wall_temperature = parse_double(key, value);
-  else if (key == "height") s.height = parse_double(key, value);
-  else if (key == "tc") s.tc = parse_double(key, value);
-  else if (key == "seed") s.seed = static_cast<std::uint64_t>(parse_integer(key, value, 0, 9007199254740992LL));
-  else if (key == "transient") s.transient = parse_double(key, value);
-  else if (key == "duration") s.duration = parse_double(key, value);
-  else if (key == "trajectories") s.trajectories = static_cast<int>(parse_integer(key, value, 1, 100000));
-  else if (key == "layer") s.layer = parse_double(key, value);
+    if (value == "sawtooth")
+      s.wall = WallKind::sawtooth;
+    else if (value == "thermal")
+      s.wall = WallKind::thermal;
+    else if (value == "periodic")
+      s.wall = WallKind::periodic;
+    else
+      throw InputError("key 'wall': '" + value + "' is not one of sawtooth, thermal, periodic");
+  } else if (key == "v_wall")
+    s.v_wall = parse_double(key, value);
+  else if (key == "wall_temperature")
+    s.wall_temperature = parse_double(key, value);
+  else if (key == "height")
+    s.height = parse_double(key, value);
+  else if (key == "tc")
+    s.tc = parse_double(key, value);
+  else if (key == "seed")
+    s.seed = static_cast<std::uint64_t>(parse_integer(key, value, 0, 9007199254740992LL));
+  else if (key == "transient")
+    s.transient = parse_double(key, value);
+  else if (key == "duration")
+    s.duration = parse_double(key, value);
+  else if (key == "trajectories")
+    s.trajectories = static_cast<int>(parse_integer(key, value, 1, 100000));
+  else if (key == "layer")
+    s.layer = parse_double(key, value);
   else {
     std::string known;
     for (const auto& k : scene_keys()) known += (known.empty() ? "" : ", ") + k;
@@ -110,8 +135,7 @@ void validate_scene(const SceneParams& s) {
                        " is above the allowed " + format_number(kMaxInitialPacking));
   } else {
     require(s.gravity > 0, "gravity", "> 0 (the piston needs gravity)", s.gravity);
-    if (s.wall == WallKind::sawtooth)
-      require(s.v_wall >= 0 && s.v_wall <= 1e9, "v_wall", "[0, 1e9]", s.v_wall);
+    if (s.wall == WallKind::sawtooth) require(s.v_wall >= 0 && s.v_wall <= 1e9, "v_wall", "[0, 1e9]", s.v_wall);
     if (s.wall == WallKind::thermal)
       require(s.wall_temperature > 0 && s.wall_temperature <= 1e18, "wall_temperature", "(0, 1e18]",
               s.wall_temperature);

@@ -14,14 +14,14 @@ namespace vp {
 enum class WallKind { sawtooth, thermal, periodic };
 
 struct SceneParams {
-  int n = 420;                    // number of disks N
-  double width = 70.0;            // W, period in x, in the scene's length unit
-  double diameter = 1.0;          // d
-  double mass = 1.0;              // m, disk mass
-  double gravity = 1.0;           // g0 (ignored, taken as 0, for the periodic box)
-  double alpha = 0.95;            // disk-disk restitution, in (0, 1]
-  double alpha_p = 0.99;          // disk-piston restitution, in (0, 1]
-  double mass_ratio = 60.0;       // M/m
+  int n = 420;               // number of disks N
+  double width = 70.0;       // W, period in x, in the scene's length unit
+  double diameter = 1.0;     // d
+  double mass = 1.0;         // m, disk mass
+  double gravity = 1.0;      // g0 (ignored, taken as 0, for the periodic box)
+  double alpha = 0.95;       // disk-disk restitution, in (0, 1]
+  double alpha_p = 0.99;     // disk-piston restitution, in (0, 1]
+  double mass_ratio = 60.0;  // M/m
   WallKind wall = WallKind::sawtooth;
   double v_wall = 40.0;           // v_W, sawtooth wall velocity (default: dilute, see README)
   double wall_temperature = 1.0;  // T_w, thermal wall temperature (energy units)

@@ -101,10 +101,9 @@ namespace {
 
 // Five-point Gauss-Legendre: exact for polynomials up to degree 9, and (Z - z_ref)^4 on a
 // parabola is degree 8, so these time integrals are exact up to round-off.
-constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                              0.9061798459386640};
-constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                                0.4786286704993665, 0.2369268850561891};
+constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                0.2369268850561891};
 
 // Time at which a monotone piece of the flight, starting at height z0 with velocity v0
 // (same sign through the piece), reaches height target: root of z0 + v0 s - g s^2/2 = target
@@ -141,8 +140,7 @@ void dwell_monotone(DwellHistogram& h, double z0, double v0, double g, double du
 
 }  // namespace
 
-void add_piston_flight(Tally& t, DwellHistogram* dwell, double z0, double v0, double g, double duration,
-                       double z_ref) {
+void add_piston_flight(Tally& t, DwellHistogram* dwell, double z0, double v0, double g, double duration, double z_ref) {
   if (duration <= 0) return;
   const double half = 0.5 * duration;
   double a1 = 0, a2 = 0, a3 = 0, a4 = 0, av1 = 0, av2 = 0, azv = 0, azv2 = 0, av4 = 0;

@@ -1,12 +1,12 @@
 #include "core/measure/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace vp {
 
@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
   const fs::path final_path(path);
-  const fs::path tmp = final_path.parent_path() / ("." + final_path.filename().string() + ".tmp" +
-                                                   std::to_string(static_cast<long>(::getpid())));
+  const fs::path tmp = final_path.parent_path() /
+                       ("." + final_path.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
   const char* p = contents.data();

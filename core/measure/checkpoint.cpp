@@ -103,8 +103,8 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
     throw CheckpointError(where + "format version " + std::to_string(version) + ", this program reads version " +
                           std::to_string(kCheckpointVersion));
   if (size != file.size() - header)
-    throw CheckpointError(where + "truncated or padded: header says " + std::to_string(size) + " bytes of state, file has " +
-                          std::to_string(file.size() - header));
+    throw CheckpointError(where + "truncated or padded: header says " + std::to_string(size) +
+                          " bytes of state, file has " + std::to_string(file.size() - header));
   if (fnv1a(file.data() + header, size) != checksum) throw CheckpointError(where + "checksum mismatch (corrupted)");
   RunState st;
   try {
@@ -133,7 +133,9 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
   return st;
 }
 
-SceneParams checkpoint_scene(const std::string& path) { return read_checkpoint(path).scene; }
+SceneParams checkpoint_scene(const std::string& path) {
+  return read_checkpoint(path).scene;
+}
 
 void require_same_scene(const SceneParams& checkpoint, const SceneParams& requested, const std::string& path) {
   const auto a = scene_as_text(checkpoint), b = scene_as_text(requested);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/engine/engine.hpp"
 #include "core/engine/constants.hpp"
+#include "core/engine/engine.hpp"
 #include "core/measure/observables.hpp"
 
 namespace vp {
@@ -43,8 +43,7 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
     snap.z[i] = static_cast<float>(z);
     snap.speed[i] = static_cast<float>(std::sqrt(vx * vx + vz * vz));
   }
-  snap.packing_fraction =
-      snap.piston_z > 0 ? s.n * kPi * s.diameter * s.diameter / 4 / (s.width * snap.piston_z) : 0;
+  snap.packing_fraction = snap.piston_z > 0 ? s.n * kPi * s.diameter * s.diameter / 4 / (s.width * snap.piston_z) : 0;
 
   const Tally& t = view.statistics;
   if (t.time > 0) {

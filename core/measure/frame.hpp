@@ -16,12 +16,12 @@ class Engine;
 
 struct FrameView {
   const Engine& engine;
-  double time;                   // frame time, in the engine's current epoch
-  std::uint64_t index;           // frame number
-  bool measuring;                // false once the measurement is over (frames past its end)
-  const Tally& statistics;       // running sums of the measurement so far
-  const DwellHistogram& dwell;   // time the piston spent at each height so far
-  double z_ref;                  // heights in `statistics` are measured from z_ref
+  double time;                  // frame time, in the engine's current epoch
+  std::uint64_t index;          // frame number
+  bool measuring;               // false once the measurement is over (frames past its end)
+  const Tally& statistics;      // running sums of the measurement so far
+  const DwellHistogram& dwell;  // time the piston spent at each height so far
+  double z_ref;                 // heights in `statistics` are measured from z_ref
 };
 
 using FrameHook = std::function<void(const FrameView&)>;
@@ -32,14 +32,14 @@ struct Snapshot {
   double width = 1, diameter = 1, mass = 1, mass_ratio = 1, gravity = 1, v_wall = 0;
   double alpha = 1, alpha_p = 1;
   std::string wall;
-  double unit_length = 1;       // v_W^2/g0 (sawtooth) or T_w/(m g0) (thermal)
+  double unit_length = 1;  // v_W^2/g0 (sawtooth) or T_w/(m g0) (thermal)
   // the state at the frame time
   std::uint64_t frame = 0;
-  double time = 0;              // simulated time since the measurement began
-  double tau = 0;               // collisions per particle so far
+  double time = 0;  // simulated time since the measurement began
+  double tau = 0;   // collisions per particle so far
   double piston_z = 0, piston_v = 0;
   std::vector<float> x, z, speed;  // disk centres and speeds
-  double packing_fraction = 0;  // N pi d^2/4 over the area W Z under the piston
+  double packing_fraction = 0;     // N pi d^2/4 over the area W Z under the piston
   // running statistics of the measurement (NaN until there is any)
   double L = 0, sigma = 0, ell3 = 0, ell4 = 0, T_P = 0, T_L = 0;
   // time-weighted histogram of ell over [-hist_range, hist_range], with the running L, sigma

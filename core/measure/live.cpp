@@ -29,10 +29,13 @@ SceneParams live_preset(const std::string& name, const SceneParams& base) {
   s.wall = d.wall;
   s.v_wall = d.v_wall;
   s.gravity = d.gravity;
-  if (name == "light") s.mass_ratio = 30;  // the research's first figure: M/m 30, 75, 150
-  else if (name == "heavy") s.mass_ratio = 150;
-  else if (name == "dense") s.v_wall = 4;  // reads well at full view
-  else if (name == "equilibrium") {        // thermal wall, elastic: equipartition restored
+  if (name == "light")
+    s.mass_ratio = 30;  // the research's first figure: M/m 30, 75, 150
+  else if (name == "heavy")
+    s.mass_ratio = 150;
+  else if (name == "dense")
+    s.v_wall = 4;                    // reads well at full view
+  else if (name == "equilibrium") {  // thermal wall, elastic: equipartition restored
     s.wall = WallKind::thermal;
     s.wall_temperature = 30;
     s.alpha = s.alpha_p = 1;

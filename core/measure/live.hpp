@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/engine/engine.hpp"
-#include "core/measure/frame.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/frame.hpp"
 
 namespace vp {
 
@@ -44,11 +44,11 @@ class LiveSimulation {
   static const std::vector<std::string>& slider_keys();
   void set(const std::string& key, double value);
   void apply(const SceneParams& scene);  // a preset: a fresh start of another scene
-  void reset();                           // a fresh random start, same parameters and seed
-  void reseed(std::uint64_t seed);        // a fresh random start with another seed
+  void reset();                          // a fresh random start, same parameters and seed
+  void reseed(std::uint64_t seed);       // a fresh random start with another seed
 
   double tau() const { return tau_base_ + engine_->tau(); }  // over the whole session
-  double restart_tau() const { return restart_tau_; }  // tau when the statistics last restarted
+  double restart_tau() const { return restart_tau_; }        // tau when the statistics last restarted
   const std::vector<LiveSegment>& segments() const { return segments_; }
   LiveSegment current() const;
   // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
@@ -62,13 +62,13 @@ class LiveSimulation {
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
   std::uint64_t rebuilds_ = 0;
-  double frame_abs_ = 0;       // frame time, absolute (epoch offset included)
+  double frame_abs_ = 0;  // frame time, absolute (epoch offset included)
   double time_per_tau_ = 0;
   double measured_time_ = 0;
   double z_ref_ = 0;
   DwellHistogram dwell_;
   double restart_tau_ = 0;
-  double tau_base_ = 0;        // collisions per particle of the engines before this one
+  double tau_base_ = 0;  // collisions per particle of the engines before this one
   std::uint64_t frame_ = 0;
   std::vector<LiveSegment> segments_;
 };

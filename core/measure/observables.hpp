@@ -14,10 +14,14 @@
 namespace vp {
 
 // Time average of an integral over the tally's duration.
-inline double time_mean(double integral, const Tally& t) { return integral / t.time; }
+inline double time_mean(double integral, const Tally& t) {
+  return integral / t.time;
+}
 
 // L = <Z>.
-inline double piston_mean_height(const Tally& t, double z_ref) { return z_ref + time_mean(t.z1, t); }
+inline double piston_mean_height(const Tally& t, double z_ref) {
+  return z_ref + time_mean(t.z1, t);
+}
 
 // Var Z = <Z^2> - <Z>^2 (from the shifted moments; may round below zero when Z barely moves).
 inline double piston_height_variance(const Tally& t) {
@@ -26,7 +30,9 @@ inline double piston_height_variance(const Tally& t) {
 }
 
 // sigma_Z = sqrt(Var Z), zero where the variance rounds below zero.
-inline double piston_height_sigma(const Tally& t) { return std::sqrt(std::max(0.0, piston_height_variance(t))); }
+inline double piston_height_sigma(const Tally& t) {
+  return std::sqrt(std::max(0.0, piston_height_variance(t)));
+}
 
 // <ell^3> = <(Z - L)^3> / sigma_Z^3.
 inline double ell_third_moment(const Tally& t) {
@@ -43,10 +49,14 @@ inline double ell_fourth_moment(const Tally& t) {
 }
 
 // T_P = M <V^2>.
-inline double piston_temperature(const Tally& t, double piston_mass) { return piston_mass * time_mean(t.v2, t); }
+inline double piston_temperature(const Tally& t, double piston_mass) {
+  return piston_mass * time_mean(t.v2, t);
+}
 
 // T_L = <m (vx^2 + vz^2) / 2> over the disks of the layer below the piston, per sample.
-inline double layer_temperature(const Tally& t) { return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count; }
+inline double layer_temperature(const Tally& t) {
+  return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count;
+}
 
 // One disk of a uniform-in-time sample: counted into the T_L layer if its centre lies within
 // `layer` below the piston face. kx, kz are m vx^2 and m vz^2.

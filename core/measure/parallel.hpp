@@ -9,7 +9,6 @@ namespace vp {
 // depend on which thread runs which k. `poll`, if given, is called about ten times a second
 // from the calling thread while the work runs. The first exception thrown by fn stops the
 // handing out of work and is rethrown here.
-void parallel_for(int count, int threads, const std::function<void(int)>& fn,
-                  const std::function<void()>& poll = {});
+void parallel_for(int count, int threads, const std::function<void(int)>& fn, const std::function<void()>& poll = {});
 
 }  // namespace vp

@@ -13,8 +13,8 @@ namespace {
 // Blocks span this many integrated correlation times: the blocking estimate of a variance is
 // biased low by about tau_int / block length, so 10 keeps it within ~10%.
 constexpr double kBlockOverTau = 10.0;
-constexpr int kZvBins = 24;         // bins of ell and of u per axis of the joint histogram
-constexpr double kZvRange = 4.0;    // the joint histogram covers [-4, 4] in ell and in u
+constexpr int kZvBins = 24;       // bins of ell and of u per axis of the joint histogram
+constexpr double kZvRange = 4.0;  // the joint histogram covers [-4, 4] in ell and in u
 
 // The bins, blocked: blocks sized from the slowest of the measured correlation times (piston
 // height and V^2, wall momentum, the layer's population and energy; the virial in the bulk).
@@ -118,8 +118,7 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   const double weight = (scene.n * scene.mass + M) * scene.gravity;
   BalanceEstimates& balance = out.balance;
   balance.wall_force_over_weight = est([=](const Tally& t) { return time_mean(t.wall_momentum, t) / weight; });
-  balance.wall_force_over_weight.error =
-      boundary_error(all.momentum_samples, all.momentum2_samples, weight * all.time);
+  balance.wall_force_over_weight.error = boundary_error(all.momentum_samples, all.momentum2_samples, weight * all.time);
   if (scene.wall != WallKind::sawtooth) return;
 
   ScaledEstimates& scaled = out.scaled;
@@ -245,8 +244,8 @@ JointZV joint_height_velocity(const std::vector<TrajectoryResult>& results, doub
       const double pj = joint[a * kZvBins + b] / count / (bw * bw);
       const double pp = marg_ell[a] / count * marg_u[b] / count / (bw * bw);
       distance += 0.5 * std::abs(pj - pp) * bw * bw;
-      out.bins.push_back({-kZvRange + a * bw, -kZvRange + (a + 1) * bw, -kZvRange + b * bw, -kZvRange + (b + 1) * bw,
-                          pj, pp});
+      out.bins.push_back(
+          {-kZvRange + a * bw, -kZvRange + (a + 1) * bw, -kZvRange + b * bw, -kZvRange + (b + 1) * bw, pj, pp});
     }
   out.present = true;
   out.samples = count;
@@ -274,8 +273,10 @@ RunEstimates pool_estimates(const SceneParams& scene, const std::vector<Trajecto
   RunEstimates out;
   const Blocked blocked = block_bins(scene, results, config);
   out.blocking = blocked.blocking;
-  if (scene.has_piston()) piston_estimates(scene, blocked, config.z_ref, out);
-  else bulk_estimates(scene, blocked, out);
+  if (scene.has_piston())
+    piston_estimates(scene, blocked, config.z_ref, out);
+  else
+    bulk_estimates(scene, blocked, out);
   out.profiles = pooled_profiles(scene, results, config);
   if (scene.has_piston()) {
     out.hist_ell = ell_histogram(results, config, out.piston.L.value, out.piston.sigma.value);

@@ -24,7 +24,9 @@ namespace {
 constexpr int kBinsPerTrajectory = 2000;
 constexpr int kSeriesPerTrajectory = 2000;
 
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_seconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 // Wall and CPU time of the run, counting what a resumed run had spent before its checkpoint.
 struct RunClock {
@@ -132,8 +134,8 @@ class TrajectoryRunner {
     auto& trajectories = state_.trajectories;
     for (;;) {
       between_slices();
-      const bool all = std::all_of(trajectories.begin(), trajectories.end(),
-                                   [until](const auto& t) { return t->phase() == until; });
+      const bool all =
+          std::all_of(trajectories.begin(), trajectories.end(), [until](const auto& t) { return t->phase() == until; });
       if (all) return;
       parallel_for(
           static_cast<int>(trajectories.size()), options_.threads,
@@ -174,8 +176,8 @@ class TrajectoryRunner {
   const SceneParams& scene_;
   const RunOptions& options_;
   RunClock& clock_;
-  const double total_pairs_;           // disk-disk collisions of the whole run, for progress
-  const std::uint64_t slice_events_;   // events per trajectory between two looks at the flags
+  const double total_pairs_;          // disk-disk collisions of the whole run, for progress
+  const std::uint64_t slice_events_;  // events per trajectory between two looks at the flags
   RunState state_;
   std::atomic<std::uint64_t> pairs_done_{0};
   std::uint64_t slice_ = 0;

@@ -4,10 +4,9 @@
 
 #include <atomic>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/engine/scene.hpp"
 #include "core/measure/frame.hpp"
@@ -49,12 +48,12 @@ struct Interrupted : std::runtime_error {
 };
 
 struct RunOutput {
-  nlohmann::json summary;     // summary.json
-  std::string table;          // readable table for stdout
+  nlohmann::json summary;  // summary.json
+  std::string table;       // readable table for stdout
   std::string timeseries_csv;
   std::string hist_ell_csv;
   std::string profiles_csv;
-  std::string hist_zv_csv;    // joint distribution of (ell, V/sigma_V) and the product of its marginals
+  std::string hist_zv_csv;  // joint distribution of (ell, V/sigma_V) and the product of its marginals
 };
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);

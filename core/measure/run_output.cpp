@@ -20,10 +20,14 @@ nlohmann::json value_error(const Estimate& e) {
 nlohmann::json params_json(const SceneParams& scene) {
   nlohmann::json p;
   for (const auto& [key, text] : scene_as_text(scene)) {
-    if (key == "wall") p[key] = text;
-    else if (key == "n" || key == "trajectories") p[key] = std::stoll(text);
-    else if (key == "seed") p[key] = scene.seed;
-    else p[key] = std::stod(text);
+    if (key == "wall")
+      p[key] = text;
+    else if (key == "n" || key == "trajectories")
+      p[key] = std::stoll(text);
+    else if (key == "seed")
+      p[key] = scene.seed;
+    else
+      p[key] = std::stod(text);
   }
   return p;
 }
@@ -96,8 +100,8 @@ nlohmann::json summary_json(const SceneParams& scene, const RunEstimates& est, c
 
 std::string results_table(const SceneParams& scene, const RunEstimates& est, const RunTiming& timing) {
   std::ostringstream table;
-  table << "vibropiston run: " << wall_name(scene.wall) << " wall, N = " << scene.n << ", W = " << scene.width
-        << ", " << scene.trajectories << " trajectories x " << scene.duration << " collisions per particle\n";
+  table << "vibropiston run: " << wall_name(scene.wall) << " wall, N = " << scene.n << ", W = " << scene.width << ", "
+        << scene.trajectories << " trajectories x " << scene.duration << " collisions per particle\n";
   auto row = [&table](const std::string& name, const Estimate& e) {
     table << "  " << std::left << std::setw(28) << name << std::right << std::setw(14) << format_number(e.value, 7)
           << " +- " << std::left << std::setw(11) << format_number(e.error, 2) << "\n";
@@ -131,8 +135,8 @@ std::string results_table(const SceneParams& scene, const RunEstimates& est, con
     table << "  (Henderson EOS at packing fraction " << format_number(est.bulk.packing_fraction, 4) << ": "
           << format_number(est.bulk.henderson, 6) << ")\n";
   }
-  table << "  max packing fraction " << format_number(est.profiles.max_packing_fraction, 4) << " at z = "
-        << format_number(est.profiles.max_packing_height, 5) << "\n";
+  table << "  max packing fraction " << format_number(est.profiles.max_packing_fraction, 4)
+        << " at z = " << format_number(est.profiles.max_packing_height, 5) << "\n";
   if (est.blocking.blocks < 20)
     table << "  warning: only " << est.blocking.blocks
           << " blocks long against the correlation time: error bars are rough; run longer\n";
@@ -146,7 +150,8 @@ std::string timeseries_csv(const std::vector<TrajectoryResult>& results) {
   std::ostringstream csv;
   csv << "trajectory,tau,t,Z,V\n" << std::setprecision(12);
   for (std::size_t k = 0; k < results.size(); ++k)
-    for (const auto& s : results[k].series) csv << k << ',' << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << '\n';
+    for (const auto& s : results[k].series)
+      csv << k << ',' << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << '\n';
   return csv.str();
 }
 
@@ -172,8 +177,8 @@ std::string profiles_csv(const ProfileTable& profiles) {
   csv << "z,number_density,packing_fraction,temperature,temperature_x,temperature_z\n";
   csv << std::setprecision(10);
   for (const auto& r : profiles.rows)
-    csv << r.z << ',' << r.number_density << ',' << r.packing_fraction << ',' << r.temperature << ','
-        << r.temperature_x << ',' << r.temperature_z << '\n';
+    csv << r.z << ',' << r.number_density << ',' << r.packing_fraction << ',' << r.temperature << ',' << r.temperature_x
+        << ',' << r.temperature_z << '\n';
   return csv.str();
 }
 

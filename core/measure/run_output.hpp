@@ -3,10 +3,9 @@
 // from the pooled estimates alone.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/engine/scene.hpp"
 #include "core/measure/pooling.hpp"

@@ -1,9 +1,9 @@
 #include "core/measure/scene_file.hpp"
 
+#include <toml++/toml.h>
+
 #include <fstream>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "core/engine/format.hpp"
 
@@ -31,10 +31,14 @@ void load_scene_text(SceneParams& s, const std::string& text, const std::string&
   for (const auto& [name, node] : table) {
     std::string key(name.str());
     std::string text;
-    if (auto v = node.as_integer()) text = std::to_string(v->get());
-    else if (auto f = node.as_floating_point()) text = format_number(f->get());
-    else if (auto str = node.as_string()) text = str->get();
-    else if (auto b = node.as_boolean()) text = b->get() ? "true" : "false";
+    if (auto v = node.as_integer())
+      text = std::to_string(v->get());
+    else if (auto f = node.as_floating_point())
+      text = format_number(f->get());
+    else if (auto str = node.as_string())
+      text = str->get();
+    else if (auto b = node.as_boolean())
+      text = b->get() ? "true" : "false";
     else
       throw InputError("scene file '" + path + "' key '" + key +
                        "': expected a number or a string (scene files are flat: no tables or arrays)");

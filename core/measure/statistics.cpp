@@ -59,8 +59,7 @@ std::vector<Tally> make_blocks(const std::vector<std::vector<Tally>>& bins, int 
   return blocks;
 }
 
-Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory,
-                  const Estimator& f) {
+Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory, const Estimator& f) {
   Estimate e;
   Tally total;
   for (const auto& b : blocks) total += b;

@@ -29,7 +29,6 @@ using Estimator = std::function<double(const Tally&)>;
 
 // Value from the sum of all blocks; error by delete-one jackknife over blocks; trajectory
 // spread from per-trajectory sums.
-Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory,
-                  const Estimator& f);
+Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory, const Estimator& f);
 
 }  // namespace vp

@@ -264,8 +264,10 @@ std::unique_ptr<Trajectory> Trajectory::read(const SceneParams& scene, ArchiveRe
   if (static_cast<std::int32_t>(t->phase_) < 0 || t->phase_ > Phase::done)
     throw CheckpointError("unknown trajectory phase");
   t->engine_ = Engine::restore(scene, a);
-  if (t->phase_ == Phase::measuring && scene.has_piston()) t->engine_->attach_dwell(&t->out_.dwell);
-  else t->engine_->attach_dwell(nullptr);
+  if (t->phase_ == Phase::measuring && scene.has_piston())
+    t->engine_->attach_dwell(&t->out_.dwell);
+  else
+    t->engine_->attach_dwell(nullptr);
   return t;
 }
 

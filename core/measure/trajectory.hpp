@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/engine/engine.hpp"
-#include "core/measure/frame.hpp"
 #include "core/engine/tally.hpp"
+#include "core/measure/frame.hpp"
 
 namespace vp {
 
@@ -24,11 +24,11 @@ struct Pilot {
 };
 
 struct MeasureConfig {
-  double z_ref = 0;          // heights are integrated as Z - z_ref (no cancellation in moments)
-  double dwell_width = 1;    // bin width of the dwell histogram of Z
-  double sample_dt = 1;      // interval of uniform-in-time samples (layer, profiles, kinetic energy)
-  double series_dt = 1;      // interval of the time series
-  double profile_bin = 1;    // bin width of the z profiles
+  double z_ref = 0;                // heights are integrated as Z - z_ref (no cancellation in moments)
+  double dwell_width = 1;          // bin width of the dwell histogram of Z
+  double sample_dt = 1;            // interval of uniform-in-time samples (layer, profiles, kinetic energy)
+  double series_dt = 1;            // interval of the time series
+  double profile_bin = 1;          // bin width of the z profiles
   std::uint64_t bin_pairs = 1000;  // disk-disk collisions per measurement bin
   // Frames for a renderer: on_frame at t_begin + k frame_dt for k < frames, read-only. If the
   // measurement ends first, the engine runs on (unmeasured) until the last frame.

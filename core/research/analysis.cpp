@@ -64,8 +64,15 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
 }
 
 void figure_traces(const SweepData& d, FigureOutput& out) {
-  Plot plot{"fig1_traces.png", "Z*(τ) of the piston", "τ (collisions per particle)", "Z* = Z g_0/v_W^2",
-            false, false, "", {}, {}};
+  Plot plot{"fig1_traces.png",
+            "Z*(τ) of the piston",
+            "τ (collisions per particle)",
+            "Z* = Z g_0/v_W^2",
+            false,
+            false,
+            "",
+            {},
+            {}};
   std::ostringstream csv;
   csv << "mass_ratio,tau,Z_star\n";
   for (const auto& p : d.points) {
@@ -81,8 +88,9 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
       csv << csv_line({p.param("mass_ratio"), tau - tau0, z});
     }
     plot.series.push_back(s);
-    out.markdown += "- " + p.name + ": L* = " + pm(p.value("piston", "L") / u.length, p.error("piston", "L") / u.length) +
-                    ", σ*_Z = " + pm(p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length) + "\n";
+    out.markdown +=
+        "- " + p.name + ": L* = " + pm(p.value("piston", "L") / u.length, p.error("piston", "L") / u.length) +
+        ", σ*_Z = " + pm(p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length) + "\n";
   }
   add_plot_files(out, csv.str(), {plot});
 }
@@ -116,8 +124,24 @@ void table_moments(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv, md;
   csv << "alpha,alpha_p,mass_ratio,ell3,ell3_error,ell4,ell4_error\n";
   md << "| α | α_P | M/m | <ℓ³> | <ℓ⁴> |\n|---|---|---|---|---|\n";
-  Plot p3{"table3_ell3.png", "<ℓ^3> against M/m", "M/m", "<ℓ^3>", true, false, "", {}, {"0 with lines dt 2 lc rgb 'black' title 'Gaussian'"}};
-  Plot p4{"table3_ell4.png", "<ℓ^4> against M/m", "M/m", "<ℓ^4>", true, false, "", {}, {"3 with lines dt 2 lc rgb 'black' title 'Gaussian'"}};
+  Plot p3{"table3_ell3.png",
+          "<ℓ^3> against M/m",
+          "M/m",
+          "<ℓ^3>",
+          true,
+          false,
+          "",
+          {},
+          {"0 with lines dt 2 lc rgb 'black' title 'Gaussian'"}};
+  Plot p4{"table3_ell4.png",
+          "<ℓ^4> against M/m",
+          "M/m",
+          "<ℓ^4>",
+          true,
+          false,
+          "",
+          {},
+          {"3 with lines dt 2 lc rgb 'black' title 'Gaussian'"}};
   for (const auto& g : group_by(d, {"alpha", "alpha_p"})) {
     Plot::Series s3{series_label(*g.front(), {"alpha", "alpha_p"}), {}}, s4 = s3;
     for (const auto* p : g) {
@@ -140,8 +164,17 @@ void table_moments(const SweepData& d, FigureOutput& out) {
 void figure_vwall(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv;
   csv << "v_wall,L_star,L_star_error,sigma_star,sigma_star_error,max_packing_fraction\n";
-  Plot ps{"fig4_sigma_star.png", "σ*_Z against v_W (dilute limit: constant)", "v_W", "σ*_Z = σ_Z g_0/v_W^2", true, false, "", {}, {}};
-  Plot pl{"fig4_L_star.png", "L* against v_W (dilute limit: constant)", "v_W", "L* = L g_0/v_W^2", true, false, "", {}, {}};
+  Plot ps{"fig4_sigma_star.png",
+          "σ*_Z against v_W (dilute limit: constant)",
+          "v_W",
+          "σ*_Z = σ_Z g_0/v_W^2",
+          true,
+          false,
+          "",
+          {},
+          {}};
+  Plot pl{
+      "fig4_L_star.png", "L* against v_W (dilute limit: constant)", "v_W", "L* = L g_0/v_W^2", true, false, "", {}, {}};
   Plot::Series ss{"σ*_Z", {}}, sl{"L*", {}};
   std::vector<double> ys, es, yl, el;
   std::vector<const PointData*> sorted;
@@ -165,9 +198,10 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
   if (ys.size() >= 2) {
     const auto ms = weighted_mean(ys, es), ml = weighted_mean(yl, el);
     const int dof = static_cast<int>(ys.size()) - 1;
-    out.markdown += "v_W independence over the " + std::to_string(ys.size()) + " dilute points: σ*_Z = " +
-                    pm(ms[0], ms[1]) + " (chi2/dof about the mean " + format_number(ms[2], 3) + "/" + std::to_string(dof) +
-                    "), L* = " + pm(ml[0], ml[1]) + " (chi2/dof " + format_number(ml[2], 3) + "/" + std::to_string(dof) + ")\n";
+    out.markdown += "v_W independence over the " + std::to_string(ys.size()) +
+                    " dilute points: σ*_Z = " + pm(ms[0], ms[1]) + " (chi2/dof about the mean " +
+                    format_number(ms[2], 3) + "/" + std::to_string(dof) + "), L* = " + pm(ml[0], ml[1]) +
+                    " (chi2/dof " + format_number(ml[2], 3) + "/" + std::to_string(dof) + ")\n";
     out.numbers["sigma_star_mean"] = {{"value", ms[0]}, {"error", ms[1]}, {"chi2", ms[2]}, {"dof", dof}};
     out.numbers["L_star_mean"] = {{"value", ml[0]}, {"error", ml[1]}, {"chi2", ml[2]}, {"dof", dof}};
   }
@@ -198,7 +232,8 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
       csv << csv_line({tg.alpha, tg.alpha_p, t.mu, t.L_star.v, t.L_star.e, t.slope.v, t.slope.e, t.teff.v, t.teff.e,
                        rl.v, rl.e, rp.v, rp.e});
       out.numbers[t.p->name] = {{"Teff_over_TL", ve(rl)}, {"Teff_over_TP", ve(rp)}, {"Teff_star", ve(t.teff)}};
-      out.markdown += "  - M/m = " + format_number(t.mu, 6) + ": T_eff/T_L = " + pm(rl.v, rl.e) + ", T_eff/T_P = " + pm(rp.v, rp.e) + "\n";
+      out.markdown += "  - M/m = " + format_number(t.mu, 6) + ": T_eff/T_L = " + pm(rl.v, rl.e) +
+                      ", T_eff/T_P = " + pm(rp.v, rp.e) + "\n";
     }
     pTL.series.push_back(stl);
     pTP.series.push_back(stp);
@@ -228,7 +263,8 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     const double x = 1 - tg.alpha * tg.alpha;
     csv << csv_line({tg.alpha, tg.alpha_p, x, b.v, b.e});
     by_alpha_p[tg.alpha_p].push_back({x, b.v, b.e});
-    out.markdown += "- " + tg.label + ": b = " + pm(b.v, b.e) + " (M/m >= " + format_number(from, 6) + "); " + fit_text(tg) + "\n";
+    out.markdown +=
+        "- " + tg.label + ": b = " + pm(b.v, b.e) + " (M/m >= " + format_number(from, 6) + "); " + fit_text(tg) + "\n";
   }
   Plot p{"fig9_plateau.png", "plateau b of T_{eff}/T_P against 1 - α^2", "1 - α^2", "b", false, false, "", {}, {}};
   int c = 0;
@@ -241,9 +277,11 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     std::vector<double> x, y, e;
     for (const auto& q : pts) x.push_back(q[0]), y.push_back(q[1]), e.push_back(q[2]);
     const FitResult f = fit_line(x, y, e);
-    p.functions.push_back(format_number(f.params[0], 10) + "+" + format_number(f.params[1], 10) + "*x with lines dt 2 lc " +
-                          std::to_string(c) + " title 'line fit, α_P = " + format_number(ap, 6) + "'");
-    out.markdown += "- straight line, α_P = " + format_number(ap, 6) + ": b = c0 + c1 (1 - α²) with c0 = " + pm(f.params[0], f.error(0)) +
+    p.functions.push_back(format_number(f.params[0], 10) + "+" + format_number(f.params[1], 10) +
+                          "*x with lines dt 2 lc " + std::to_string(c) +
+                          " title 'line fit, α_P = " + format_number(ap, 6) + "'");
+    out.markdown += "- straight line, α_P = " + format_number(ap, 6) +
+                    ": b = c0 + c1 (1 - α²) with c0 = " + pm(f.params[0], f.error(0)) +
                     ", c1 = " + pm(f.params[1], f.error(1)) + ", chi2/dof = " + format_number(f.chi2, 4) + "/" +
                     std::to_string(f.dof) + "\n";
     out.numbers["line_fits"].push_back({{"alpha_p", ap},
@@ -259,7 +297,8 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
 void figure_kappa(const SweepData& d, FigureOutput& out) {
   const double from = analysis_option(d, "plateau_mass_ratio", 60);
   Plot pk{"fig10_kappa.png", "κ = -(m/L) dL/dM against M/m", "M/m", "κ", true, true, "", {}, {}};
-  Plot pr{"fig10_ratio.png", "σ_Z^2 m g_0/(L b T_P) against M/m", "M/m", "σ_Z^2 m g_0 / (L b T_P)", true, true, "", {}, {}};
+  Plot pr{
+      "fig10_ratio.png", "σ_Z^2 m g_0/(L b T_P) against M/m", "M/m", "σ_Z^2 m g_0 / (L b T_P)", true, true, "", {}, {}};
   std::ostringstream csv;
   csv << "alpha,alpha_p,mass_ratio,kappa,kappa_error,scaled_variance,scaled_variance_error,b\n";
   int c = 0;
@@ -274,9 +313,9 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
     for (const auto& t : tg.points) {
       // sigma^2 m g0/(L b T_P) = sigma*^2 / (L* b T_P*) in scaled units
       const double v = t.sigma_star.v * t.sigma_star.v / (t.L_star.v * b.v * t.TP.v);
-      const double ve_ = v * std::sqrt(std::pow(2 * t.sigma_star.e / t.sigma_star.v, 2) +
-                                       std::pow(t.L_star.e / t.L_star.v, 2) + std::pow(t.TP.e / t.TP.v, 2) +
-                                       std::pow(b.e / b.v, 2));
+      const double ve_ =
+          v * std::sqrt(std::pow(2 * t.sigma_star.e / t.sigma_star.v, 2) + std::pow(t.L_star.e / t.L_star.v, 2) +
+                        std::pow(t.TP.e / t.TP.v, 2) + std::pow(b.e / b.v, 2));
       sk.points.push_back({t.mu, t.kappa.v, t.kappa.e});
       sr.points.push_back({t.mu, v, ve_});
       csv << csv_line({tg.alpha, tg.alpha_p, t.mu, t.kappa.v, t.kappa.e, v, ve_, b.v});
@@ -289,9 +328,11 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
     if (lx.size() >= 2) {
       const FitResult f = fit_line(lx, ly, le);
       out.markdown += "  - log-log slope of κ against M/m: " + pm(f.params[1], f.error(1)) + " (power law: -0.75)\n";
-      out.numbers["kappa_slopes"].push_back({{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p},
+      out.numbers["kappa_slopes"].push_back({{"alpha", tg.alpha},
+                                             {"alpha_p", tg.alpha_p},
                                              {"slope", {{"value", f.params[1]}, {"error", f.error(1)}}},
-                                             {"chi2", f.chi2}, {"dof", f.dof}});
+                                             {"chi2", f.chi2},
+                                             {"dof", f.dof}});
       pk.functions.push_back(format_number(std::exp(f.params[0]), 10) + "*x**(" + format_number(f.params[1], 10) +
                              ") with lines dt 3 lc " + std::to_string(++c) + " title 'fit'");
     }
@@ -333,8 +374,9 @@ void figure_joint(const SweepData& d, FigureOutput& out) {
     const Value cv{p.value("zv", "corr_z_v"), p.error("zv", "corr_z_v")};
     const Value cv2{p.value("zv", "corr_z_v2"), p.error("zv", "corr_z_v2")};
     const double dist = p.summary["zv"].value("joint_product_distance", std::nan(""));
-    out.markdown += "- " + p.name + ": corr(Z, V) = " + pm(cv.v, cv.e) + " (zero in any steady state), corr(Z, V²) = " +
-                    pm(cv2.v, cv2.e) + ", total-variation distance joint vs product = " + format_number(dist, 3) + "\n";
+    out.markdown += "- " + p.name + ": corr(Z, V) = " + pm(cv.v, cv.e) +
+                    " (zero in any steady state), corr(Z, V²) = " + pm(cv2.v, cv2.e) +
+                    ", total-variation distance joint vs product = " + format_number(dist, 3) + "\n";
     out.numbers[p.name] = {{"corr_z_v", ve(cv)}, {"corr_z_v2", ve(cv2)}, {"joint_product_distance", dist}};
   }
   out.files.push_back({"fig11.csv", csv.str()});
@@ -343,8 +385,15 @@ void figure_joint(const SweepData& d, FigureOutput& out) {
 }
 
 void figure_fdt(const SweepData& d, FigureOutput& out) {
-  Plot p{"fdt_Teff.png", "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1)", "M/m", "temperature / T_w", true, false,
-         "", {}, {"1 with lines dt 2 lc rgb 'black' title 'T_w'"}};
+  Plot p{"fdt_Teff.png",
+         "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1)",
+         "M/m",
+         "temperature / T_w",
+         true,
+         false,
+         "",
+         {},
+         {"1 with lines dt 2 lc rgb 'black' title 'T_w'"}};
   std::ostringstream csv;
   csv << "alpha,alpha_p,mass_ratio,Teff_over_Tw,Teff_error,TP_over_Tw,TP_error,TL_over_Tw,TL_error,deviation_se\n";
   bool all_ok = true;
@@ -357,7 +406,8 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
       continue;
     }
     Plot::Series se{"T_{eff}/T_w", {}}, sp{"T_P/T_w", {}}, sl{"T_L/T_w", {}};
-    out.markdown += "\n| M/m | T_eff/T_w | (T_eff/T_w - 1)/SE | relative error | T_P/T_w | T_L/T_w |\n|---|---|---|---|---|---|\n";
+    out.markdown +=
+        "\n| M/m | T_eff/T_w | (T_eff/T_w - 1)/SE | relative error | T_P/T_w | T_L/T_w |\n|---|---|---|---|---|---|\n";
     for (const auto& t : tg.points) {
       const double dev = (t.teff.v - 1) / t.teff.e;
       const bool ok = std::abs(dev) < 3 && t.teff.e < 0.05;
@@ -366,16 +416,21 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
       sp.points.push_back({t.mu, t.TP.v, t.TP.e});
       sl.points.push_back({t.mu, t.TL.v, t.TL.e});
       csv << csv_line({tg.alpha, tg.alpha_p, t.mu, t.teff.v, t.teff.e, t.TP.v, t.TP.e, t.TL.v, t.TL.e, dev});
-      out.markdown += "| " + format_number(t.mu, 6) + " | " + pm(t.teff.v, t.teff.e) + " | " + format_number(dev, 2) + " | " +
-                      format_number(100 * t.teff.e, 2) + "% | " + pm(t.TP.v, t.TP.e) + " | " + pm(t.TL.v, t.TL.e) + " |\n";
-      out.numbers[t.p->name] = {{"Teff_over_Tw", ve(t.teff)}, {"deviation_se", dev}, {"TP_over_Tw", ve(t.TP)},
-                                {"TL_over_Tw", ve(t.TL)}, {"pass", ok}};
+      out.markdown += "| " + format_number(t.mu, 6) + " | " + pm(t.teff.v, t.teff.e) + " | " + format_number(dev, 2) +
+                      " | " + format_number(100 * t.teff.e, 2) + "% | " + pm(t.TP.v, t.TP.e) + " | " +
+                      pm(t.TL.v, t.TL.e) + " |\n";
+      out.numbers[t.p->name] = {{"Teff_over_Tw", ve(t.teff)},
+                                {"deviation_se", dev},
+                                {"TP_over_Tw", ve(t.TP)},
+                                {"TL_over_Tw", ve(t.TL)},
+                                {"pass", ok}};
     }
     p.series = {se, sp, sl};
   }
   out.numbers["pass"] = all_ok;
-  out.markdown += std::string("\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 SE and error < 5% at every M/m): ") +
-                  (all_ok ? "**pass**" : "**FAIL**") + "\n";
+  out.markdown +=
+      std::string("\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 SE and error < 5% at every M/m): ") +
+      (all_ok ? "**pass**" : "**FAIL**") + "\n";
   add_plot_files(out, csv.str(), {p});
 }
 
@@ -384,8 +439,8 @@ void figure_sigma_over_L(const SweepData& d, FigureOutput& out) {
 }
 
 void figure_sigma_over_L_alpha_p(const SweepData& d, FigureOutput& out) {
-  scalar_vs_mass(d, out, {"alpha", "alpha_p"}, "piston", "sigma_over_L", "σ_Z/L", true,
-                 out.id + "_sigma_over_L.png", out.title);
+  scalar_vs_mass(d, out, {"alpha", "alpha_p"}, "piston", "sigma_over_L", "σ_Z/L", true, out.id + "_sigma_over_L.png",
+                 out.title);
 }
 
 void figure_TP_over_TL(const SweepData& d, FigureOutput& out) {
@@ -400,18 +455,10 @@ struct FigureEntry {
 };
 
 constexpr FigureEntry kFigures[] = {
-    {"1", figure_traces},
-    {"2", figure_pdf},
-    {"3", table_moments},
-    {"4", figure_vwall},
-    {"5", figure_sigma_over_L},
-    {"6", figure_sigma_over_L_alpha_p},
-    {"7", figure_TP_over_TL},
-    {"8", figure_teff},
-    {"9", figure_plateau},
-    {"10", figure_kappa},
-    {"11", figure_joint},
-    {"fdt", figure_fdt},
+    {"1", figure_traces},     {"2", figure_pdf},          {"3", table_moments},
+    {"4", figure_vwall},      {"5", figure_sigma_over_L}, {"6", figure_sigma_over_L_alpha_p},
+    {"7", figure_TP_over_TL}, {"8", figure_teff},         {"9", figure_plateau},
+    {"10", figure_kappa},     {"11", figure_joint},       {"fdt", figure_fdt},
 };
 
 }  // namespace
@@ -426,15 +473,15 @@ FigureOutput analyze_sweep(const SweepData& d) {
   for (const auto& p : d.points) {
     const double phi = p.value("gas", "max_packing_fraction");
     if (phi > limit)
-      out.warnings.push_back(out.id + ": point " + p.name + " is not dilute: max packing fraction " + format_number(phi, 3) +
-                             " > " + format_number(limit, 3) + " (the plan's threshold)");
+      out.warnings.push_back(out.id + ": point " + p.name + " is not dilute: max packing fraction " +
+                             format_number(phi, 3) + " > " + format_number(limit, 3) + " (the plan's threshold)");
   }
   if (d.points.empty()) {
     out.warnings.push_back(out.id + ": no finished points");
     return out;
   }
-  const auto entry = std::find_if(std::begin(kFigures), std::end(kFigures),
-                                  [&](const FigureEntry& f) { return fig == f.figure; });
+  const auto entry =
+      std::find_if(std::begin(kFigures), std::end(kFigures), [&](const FigureEntry& f) { return fig == f.figure; });
   if (entry == std::end(kFigures)) throw InputError("plan.json: unknown figure '" + fig + "'");
   entry->draw(d, out);
   return out;

@@ -4,23 +4,22 @@
 // effective temperatures with errors from the data and the fit).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/research/sweep_data.hpp"
 
 namespace vp {
 
 struct FigureOutput {
-  std::string id;     // file stem: "fig5", "table3", "fdt"
+  std::string id;  // file stem: "fig5", "table3", "fdt"
   std::string title;
   std::vector<std::pair<std::string, std::string>> files;  // name, contents (CSV, gnuplot script)
-  std::string gnuplot_script;                               // name of the script among files
-  std::vector<std::string> pngs;                            // what the script draws
-  std::string markdown;                                     // report section: numbers, tables
+  std::string gnuplot_script;                              // name of the script among files
+  std::vector<std::string> pngs;                           // what the script draws
+  std::string markdown;                                    // report section: numbers, tables
   nlohmann::json numbers;
   std::vector<std::string> warnings;
 };

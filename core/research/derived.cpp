@@ -7,7 +7,9 @@
 
 namespace vp {
 
-std::string pm(double v, double e) { return format_number(v, 6) + " ± " + format_number(e, 2); }
+std::string pm(double v, double e) {
+  return format_number(v, 6) + " ± " + format_number(e, 2);
+}
 
 Value ratio(Value a, Value b) {
   const double r = a.v / b.v;
@@ -56,8 +58,8 @@ std::string fit_text(const TeffGroup& g) {
   const auto& f = g.fit;
   const double corr = f.covariance[0][1] / (f.error(0) * f.error(1));
   return "L* = A ln(1 + B m/M): A = " + pm(f.params[0], f.error(0)) + ", B = " + pm(f.params[1], f.error(1)) +
-         ", corr(A, B) = " + format_number(corr, 3) + ", chi2/dof = " + format_number(f.chi2, 4) + "/" + std::to_string(f.dof) +
-         " = " + format_number(f.reduced_chi2(), 3);
+         ", corr(A, B) = " + format_number(corr, 3) + ", chi2/dof = " + format_number(f.chi2, 4) + "/" +
+         std::to_string(f.dof) + " = " + format_number(f.reduced_chi2(), 3);
 }
 
 nlohmann::json fit_json(const TeffGroup& g) {
@@ -76,7 +78,9 @@ nlohmann::json fit_json(const TeffGroup& g) {
   return j;
 }
 
-nlohmann::json ve(Value v) { return {{"value", v.v}, {"error", v.e}}; }
+nlohmann::json ve(Value v) {
+  return {{"value", v.v}, {"error", v.e}};
+}
 
 // The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: weighted mean, its error
 // inflated by sqrt(chi2/dof) when the points scatter more than their errors.

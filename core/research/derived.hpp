@@ -3,10 +3,9 @@
 // L* = A ln(1 + B m/M), and the plateau of T_eff/T_P.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/research/fit.hpp"
 #include "core/research/sweep_data.hpp"

@@ -1,14 +1,15 @@
 #include "core/research/fit.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/Dense>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
 namespace vp {
 
-double FitResult::error(int k) const { return std::sqrt(std::max(0.0, covariance[k][k])); }
+double FitResult::error(int k) const {
+  return std::sqrt(std::max(0.0, covariance[k][k]));
+}
 
 namespace {
 
@@ -107,7 +108,9 @@ FitResult fit_log_law(const std::vector<double>& mu, const std::vector<double>& 
   return f;
 }
 
-double log_law(const FitResult& fit, double mu) { return fit.params[0] * std::log1p(fit.params[1] / mu); }
+double log_law(const FitResult& fit, double mu) {
+  return fit.params[0] * std::log1p(fit.params[1] / mu);
+}
 
 std::array<double, 2> log_law_slope(const FitResult& fit, double mu) {
   const double A = fit.params[0], B = fit.params[1];

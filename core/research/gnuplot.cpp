@@ -17,8 +17,9 @@ std::string gp_quote(std::string s) {
 
 std::string gnuplot(std::vector<Plot> plots) {
   for (auto& p : plots)
-    p.series.erase(std::remove_if(p.series.begin(), p.series.end(), [](const Plot::Series& s) { return s.points.empty(); }),
-                   p.series.end());
+    p.series.erase(
+        std::remove_if(p.series.begin(), p.series.end(), [](const Plot::Series& s) { return s.points.empty(); }),
+        p.series.end());
   std::ostringstream gp;
   gp << "# gnuplot script written by vibropiston analyze; run it in this directory\n";
   gp << "set terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
@@ -38,7 +39,8 @@ std::string gnuplot(std::vector<Plot> plots) {
     if (p.logy) gp << "set logscale y\n";
     gp << "set autoscale xfix\n" << p.extra;
     if (p.series.empty() && p.functions.empty()) {
-      gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset output\n";
+      gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset "
+            "output\n";
       continue;
     }
     gp << "plot ";

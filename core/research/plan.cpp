@@ -1,13 +1,13 @@
 #include "core/research/plan.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "core/engine/format.hpp"
 
@@ -31,7 +31,7 @@ std::string scalar_text(const toml::node& node) {
 }
 
 std::vector<std::pair<std::string, std::string>> scene_table(const std::string& path, const toml::node* node,
-                                                            const std::string& table_name) {
+                                                             const std::string& table_name) {
   std::vector<std::pair<std::string, std::string>> out;
   if (!node) return out;
   const auto* table = node->as_table();
@@ -56,12 +56,16 @@ double number_of(const std::string& path, const toml::table& t, const std::strin
   const toml::node* n = t.get(key);
   if (!n) return fallback;
   double v;
-  if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-  else if (auto f = n->as_floating_point()) v = f->get();
-  else fail(path, n, "'" + table_name + "." + key + "' must be a number");
+  if (auto i = n->as_integer())
+    v = static_cast<double>(i->get());
+  else if (auto f = n->as_floating_point())
+    v = f->get();
+  else
+    fail(path, n, "'" + table_name + "." + key + "' must be a number");
   if (!(v >= lo && v <= hi))
-    fail(path, n, "'" + table_name + "." + key + "' = " + format_number(v, 12) + " is out of range: allowed [" +
-                      format_number(lo, 12) + ", " + format_number(hi, 12) + "]");
+    fail(path, n,
+         "'" + table_name + "." + key + "' = " + format_number(v, 12) + " is out of range: allowed [" +
+             format_number(lo, 12) + ", " + format_number(hi, 12) + "]");
   return v;
 }
 
@@ -103,14 +107,14 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   static const std::set<std::string> known = {"figure", "title", "base", "grid", "dilute", "analysis", "profiles"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
-      fail(path, &v, "unknown key '" + std::string(k.str()) +
-                         "' (allowed: figure, title, base, grid, dilute, analysis, profiles)");
+      fail(path, &v,
+           "unknown key '" + std::string(k.str()) +
+               "' (allowed: figure, title, base, grid, dilute, analysis, profiles)");
   const toml::node* figure = root.get("figure");
   if (!figure || scalar_text(*figure).empty()) fail(path, figure, "'figure' (\"1\" ... \"11\" or \"fdt\") is required");
   plan.figure = scalar_text(*figure);
   static const std::set<std::string> figures = {"1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "fdt"};
-  if (!figures.count(plan.figure))
-    fail(path, figure, "'figure' = '" + plan.figure + "' is not one of 1 ... 11, fdt");
+  if (!figures.count(plan.figure)) fail(path, figure, "'figure' = '" + plan.figure + "' is not one of 1 ... 11, fdt");
   if (const toml::node* t = root.get("title")) plan.title = scalar_text(*t);
   plan.base = scene_table(path, root.get("base"), "base");
 
@@ -150,13 +154,14 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   if (const toml::node* d = root.get("dilute")) {
     const auto* t = d->as_table();
     if (!t) fail(path, d, "'dilute' must be a table");
-    static const std::set<std::string> dk = {"max_packing_fraction", "v_wall", "alpha", "mass_ratio",
-                                             "alpha_exponent", "mass_ratio_exponent"};
+    static const std::set<std::string> dk = {"max_packing_fraction", "v_wall",         "alpha",
+                                             "mass_ratio",           "alpha_exponent", "mass_ratio_exponent"};
     for (const auto& [k, v] : *t)
       if (!dk.count(std::string(k.str())))
-        fail(path, &v, "unknown key 'dilute." + std::string(k.str()) +
-                           "' (allowed: max_packing_fraction, v_wall, alpha, mass_ratio, alpha_exponent, "
-                           "mass_ratio_exponent)");
+        fail(path, &v,
+             "unknown key 'dilute." + std::string(k.str()) +
+                 "' (allowed: max_packing_fraction, v_wall, alpha, mass_ratio, alpha_exponent, "
+                 "mass_ratio_exponent)");
     DiluteRule& r = plan.dilute;
     r.max_packing_fraction = number_of(path, *t, "dilute", "max_packing_fraction", r.max_packing_fraction, 0, 0.9);
     r.scale_v_wall = t->get("v_wall") != nullptr;
@@ -171,7 +176,8 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   if (const toml::node* a = root.get("analysis")) {
     const auto* t = a->as_table();
     if (!t) fail(path, a, "'analysis' must be a table of numbers");
-    for (const auto& [k, v] : *t) plan.analysis[std::string(k.str())] = number_of(path, *t, "analysis", std::string(k.str()), 0, -1e300, 1e300);
+    for (const auto& [k, v] : *t)
+      plan.analysis[std::string(k.str())] = number_of(path, *t, "analysis", std::string(k.str()), 0, -1e300, 1e300);
   }
   const toml::node* p = root.get("profiles");
   if (!p || !p->as_table()) fail(path, p, "'profiles' (tables smoke, quick, paper) is required");

@@ -40,8 +40,8 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
     if (!j["params"].contains(key))
       throw OutputError("'" + summary.string() + "' has no parameter '" + key + "': not a result of this version");
     const auto& v = j["params"][key];
-    const bool same = v.is_string() ? v.get<std::string>() == text
-                      : key == "seed" ? std::to_string(v.get<std::uint64_t>()) == text
+    const bool same = v.is_string()                         ? v.get<std::string>() == text
+                      : key == "seed"                       ? std::to_string(v.get<std::uint64_t>()) == text
                       : key == "n" || key == "trajectories" ? std::to_string(v.get<long long>()) == text
                                                             : v.get<double>() == std::stod(text);
     if (!same)

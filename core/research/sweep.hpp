@@ -19,7 +19,7 @@ struct SweepOptions {
   // (fraction of this shard's work done, disk-disk collisions per second, seconds left,
   //  current point's name, points done, points in this shard)
   std::function<void(double, double, double, const std::string&, int, int)> progress;
-  double checkpoint_every = 300;      // a point in flight checkpoints into its directory
+  double checkpoint_every = 300;           // a point in flight checkpoints into its directory
   const std::atomic<int>* stop = nullptr;  // see RunOptions::stop
 };
 

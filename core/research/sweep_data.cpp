@@ -38,7 +38,12 @@ ScaledUnits units_of(const PointData& p) {
 
 std::string series_label(const PointData& p, const std::vector<std::string>& keys) {
   std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + (k == "alpha_p" ? std::string("α_P") : k == "alpha" ? std::string("α") : k) + " = " + p.param_text(k);
+  for (const auto& k : keys)
+    s += (s.empty() ? "" : ", ") +
+         (k == "alpha_p" ? std::string("α_P")
+          : k == "alpha" ? std::string("α")
+                         : k) +
+         " = " + p.param_text(k);
   return s;
 }
 
@@ -55,8 +60,9 @@ std::vector<std::vector<const PointData*>> group_by(const SweepData& d, const st
   std::vector<std::vector<const PointData*>> out;
   for (const auto& k : order) {
     auto g = groups[k];
-    std::stable_sort(g.begin(), g.end(),
-                     [](const PointData* a, const PointData* b) { return a->param("mass_ratio") < b->param("mass_ratio"); });
+    std::stable_sort(g.begin(), g.end(), [](const PointData* a, const PointData* b) {
+      return a->param("mass_ratio") < b->param("mass_ratio");
+    });
     out.push_back(g);
   }
   return out;
@@ -107,7 +113,8 @@ std::vector<SweepData> load_sweeps(const std::vector<std::string>& dirs) {
     }
     SweepData* target = nullptr;
     for (auto& s : sweeps)
-      if (s.plan.value("plan", "") == plan.value("plan", "") && s.plan.value("profile", "") == plan.value("profile", "")) {
+      if (s.plan.value("plan", "") == plan.value("plan", "") &&
+          s.plan.value("profile", "") == plan.value("profile", "")) {
         if (s.plan["points"] != plan["points"])
           throw InputError("'" + dir + "' holds plan '" + plan.value("plan", "") + "' with other points than '" +
                            s.dirs.front() + "': cannot merge");
@@ -144,8 +151,10 @@ std::vector<SweepData> load_sweeps(const std::vector<std::string>& dirs) {
         point = PointData{name, summary.parent_path().string(), j};
         found = &point;
       }
-      if (found) s.points.push_back(point);
-      else s.missing.push_back(name);
+      if (found)
+        s.points.push_back(point);
+      else
+        s.missing.push_back(name);
     }
   }
   return sweeps;

@@ -3,10 +3,9 @@
 // and read their CSV files.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/measure/observables.hpp"
 
@@ -24,10 +23,10 @@ struct PointData {
 };
 
 struct SweepData {
-  nlohmann::json plan;              // plan.json
-  std::vector<std::string> dirs;    // the sweep directories merged
-  std::vector<PointData> points;    // finished points, in the plan's order
-  std::vector<std::string> missing; // points of the plan with no finished result
+  nlohmann::json plan;               // plan.json
+  std::vector<std::string> dirs;     // the sweep directories merged
+  std::vector<PointData> points;     // finished points, in the plan's order
+  std::vector<std::string> missing;  // points of the plan with no finished result
 };
 
 // Groups the directories by plan and profile and merges each group's points; a point found

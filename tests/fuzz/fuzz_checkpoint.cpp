@@ -54,9 +54,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 0 && (data[0] & 1)) {
     file = base;
     for (std::size_t k = 1; k + 4 < size; k += 5) {
-      const std::uint32_t offset =
-          (std::uint32_t(data[k]) | std::uint32_t(data[k + 1]) << 8 | std::uint32_t(data[k + 2]) << 16 |
-           std::uint32_t(data[k + 3]) << 24) % static_cast<std::uint32_t>(file.size());
+      const std::uint32_t offset = (std::uint32_t(data[k]) | std::uint32_t(data[k + 1]) << 8 |
+                                    std::uint32_t(data[k + 2]) << 16 | std::uint32_t(data[k + 3]) << 24) %
+                                   static_cast<std::uint32_t>(file.size());
       file[offset] = static_cast<char>(data[k + 4]);
     }
     file = vp::checkpoint_checksum_fixed(file);
