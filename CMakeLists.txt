@@ -12,12 +12,16 @@ option(VIBROPISTON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(VIBROPISTON_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(VIBROPISTON_WITH_MPI "Build MPI sweeps (mpirun -np K vibropiston sweep ...)" OFF)
 option(VIBROPISTON_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz/run.sh)" OFF)
+option(VIBROPISTON_WERROR "Treat warnings as errors (CI builds with it)" OFF)
 
 # Bit-identical results across builds of the same compiler need fused multiply-add kept off:
 # contraction would change round-off depending on optimisation choices. -fno-math-errno only
 # drops the errno check after each square root (the engine never reads errno): the same
 # results without a compare and a branch per root in the innermost loops.
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off -fno-math-errno)
+if(VIBROPISTON_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(VIBROPISTON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

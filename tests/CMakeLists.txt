@@ -10,6 +10,11 @@ add_executable(vibropiston_tests
   test_grid.cpp
   test_engine_hard.cpp
   test_exact.cpp
+  test_rng.cpp
+  test_atomic_file.cpp
+  test_scene_file.cpp
+  test_trajectory.cpp
+  test_observables.cpp
   test_golden.cpp
   test_run.cpp
   test_scene.cpp
@@ -58,3 +63,9 @@ else()
   add_test(NAME mpi_sweep COMMAND sh -c "echo 'SKIP: MPI build is off (configure with -DVIBROPISTON_WITH_MPI=ON)'; exit 77")
 endif()
 set_tests_properties(mpi_sweep PROPERTIES LABELS mpi SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The layer check refuses an engine file that includes a higher layer (the real tree passes
+# it at every build: core/CMakeLists.txt).
+add_test(NAME layer_check_refuses_upward_include
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers/bad_engine -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layer_check_refuses_upward_include PROPERTIES WILL_FAIL TRUE)

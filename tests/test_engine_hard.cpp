@@ -10,6 +10,23 @@ using namespace vp;
 using Catch::Matchers::Contains;
 
 namespace {
+double value(const RunOutput& out, const char* group, const char* key) {
+  return out.summary[group][key]["value"].get<double>();
+}
+double error(const RunOutput& out, const char* group, const char* key) {
+  return out.summary[group][key]["error"].get<double>();
+}
+
+// The wall's mean force equals the weight of disks and piston (momentum balance, exact in a
+// steady state): within 3 of its standard errors.
+void check_momentum_balance(const RunOutput& out) {
+  const double ratio = value(out, "balance", "wall_force_over_weight");
+  const double se = error(out, "balance", "wall_force_over_weight");
+  INFO("wall force / weight " << ratio << " +- " << se);
+  CHECK(se > 0);
+  CHECK(std::fabs(ratio - 1) < 3 * se);
+}
+
 RunOutput quick_run(SceneParams s) {
   s.transient = 100;
   s.duration = 500;
@@ -63,20 +80,38 @@ TEST_CASE("a light piston (M/m = 1): large excursions, always valid", "[engine][
   }
   CHECK(e.counters().piston > 50);  // not vacuous: the light piston flies high and is hit rarely
   const RunOutput out = quick_run(s);
-  CHECK(std::isfinite(out.summary["piston"]["L"]["value"].get<double>()));
+  CHECK(value(out, "piston", "L") > 0);
+  check_momentum_balance(out);
 }
 
-TEST_CASE("extreme wall speeds: v_wall = 1e4 and 1e-3 give results", "[engine][hard]") {
-  for (double v : {1e4, 1e-3}) {
-    SceneParams s;
-    s.v_wall = v;
-    INFO("v_wall = " << v);
-    const RunOutput out = quick_run(s);
-    const double L = out.summary["piston"]["L"]["value"].get<double>();
-    CHECK(std::isfinite(L));
-    CHECK(L > 0);
-    CHECK(out.summary["counts"]["pair_collisions"].get<double>() >= 2 * 600 * s.n / 2);
-  }
+TEST_CASE("a fast wall (v_wall = 1e4): the column 5e8 d tall scales like the default one", "[engine][hard]") {
+  // In the dilute limit every length scales with v_W^2/g0: L* = L g0/v_W^2 at v_W = 1e4 (a
+  // column 250^2 times taller, positions of ~1e9 d: the clock's and the heights' digits are
+  // stretched) equals L* at the default v_W = 40 with the same run lengths, within 3 combined
+  // standard errors. (Both runs see the same transient bias: 100 collisions per particle.)
+  SceneParams fast;
+  fast.v_wall = 1e4;
+  const RunOutput f = quick_run(fast), d = quick_run(SceneParams{});
+  CHECK(f.summary["counts"]["pair_collisions"].get<double>() >= 2 * 600 * fast.n / 2);
+  const double diff = value(f, "scaled", "L_star") - value(d, "scaled", "L_star");
+  const double se = std::hypot(error(f, "scaled", "L_star"), error(d, "scaled", "L_star"));
+  INFO("L* at v_W = 1e4 minus L* at 40: " << diff << " +- " << se);
+  CHECK(se > 0);
+  CHECK(std::fabs(diff) < 3 * se);
+}
+
+TEST_CASE("a nearly still wall (v_wall = 1e-3): the gas settles into a bed, never denser than hexagonal",
+          "[engine][hard]") {
+  SceneParams s;
+  s.v_wall = 1e-3;
+  const RunOutput out = quick_run(s);
+  const double phi = out.summary["gas"]["max_packing_fraction"].get<double>();
+  const double L = value(out, "piston", "L");
+  // a dense bed forms (the default gas is at phi ~ 0.001), below close packing (pi / (2 sqrt 3))
+  CHECK(phi > 0.3);
+  CHECK(phi < 0.9069);
+  // the piston rests above the disks packed as densely as possible: N (pi d^2 / 4) / (0.9069 W)
+  CHECK(L > s.n * 0.7853981633974483 / (0.9069 * s.width));
 }
 
 TEST_CASE("two disks under a piston", "[engine][hard]") {
@@ -91,7 +126,8 @@ TEST_CASE("two disks under a piston", "[engine][hard]") {
   }
   CHECK(e.counters().pair > 100);
   const RunOutput out = quick_run(s);
-  CHECK(std::isfinite(out.summary["piston"]["sigma"]["value"].get<double>()));
+  CHECK(value(out, "piston", "sigma") > 0);
+  check_momentum_balance(out);
 }
 
 TEST_CASE("a gas that never collides stops with a clear error", "[engine][hard]") {

@@ -1,10 +1,9 @@
 // Scene keys: parsing, ranges, and one-line errors naming the key.
 #include <catch2/catch.hpp>
 #include <cstdio>
-#include <fstream>
+#include <functional>
 
 #include "core/engine/scene.hpp"
-#include "core/measure/scene_file.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
@@ -17,11 +16,6 @@ std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "";
-}
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = "scene_test_" + name + ".toml";
-  std::ofstream(path) << text;
-  return path;
 }
 }  // namespace
 
@@ -84,16 +78,3 @@ TEST_CASE("bad values name the key and the allowed range", "[scene]") {
   CHECK_THAT(error_of([&] { validate_scene(box); }), Contains("cannot fit"));
 }
 
-TEST_CASE("scene files: flat keys, errors with file and line", "[scene]") {
-  SceneParams s;
-  load_scene_file(s, write_temp("good", "alpha = 0.9\nn = 50\nwall = \"thermal\"\nwall_temperature = 2\n"));
-  CHECK(s.alpha == 0.9);
-  CHECK(s.n == 50);
-  CHECK(s.wall == WallKind::thermal);
-  CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("bad", "alpha = = 3\n")); }), Contains("line 1"));
-  CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("unknown", "n = 3\nfoo = 2\n")); }), Contains("'foo'"));
-  CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("table", "[scene]\nn = 3\n")); }), Contains("flat"));
-  CHECK_THAT(error_of([&] { load_scene_file(s, "does/not/exist.toml"); }), Contains("does/not/exist.toml"));
-  for (const char* name : {"good", "bad", "unknown", "table"})
-    std::remove(("scene_test_" + std::string(name) + ".toml").c_str());
-}

@@ -6,7 +6,6 @@
 #include "core/measure/statistics.hpp"
 
 using namespace vp;
-using Catch::Matchers::WithinRel;
 
 namespace {
 std::vector<double> ar1(Rng& rng, double phi, int n) {
@@ -19,13 +18,18 @@ std::vector<double> ar1(Rng& rng, double phi, int n) {
 
 TEST_CASE("integrated autocorrelation time of AR(1) series", "[statistics]") {
   Rng rng(1, 0);
-  // tau_int = (1 + phi) / (2 (1 - phi)) in units of the spacing
+  // tau_int = (1 + phi) / (2 (1 - phi)) in units of the spacing. The estimate with a window of
+  // M lags has a variance of 2 (2M + 1) / N tau^2 (Madras and Sokal 1988), here with M about
+  // 6 tau (Sokal's window) and N = 2e5 points: within 3 of those standard errors.
   for (double phi : {0.0, 0.5, 0.9}) {
     std::vector<std::vector<double>> series;
     for (int k = 0; k < 4; ++k) series.push_back(ar1(rng, phi, 50000));
     const double expected = (1 + phi) / (2 * (1 - phi));
-    INFO("phi " << phi);
-    CHECK_THAT(integrated_autocorrelation_time(series), WithinRel(expected, 0.1));
+    const double window = std::ceil(6 * expected), points = 4 * 50000;
+    const double se = expected * std::sqrt(2 * (2 * window + 1) / points);
+    const double tau = integrated_autocorrelation_time(series);
+    INFO("phi " << phi << ": tau_int " << tau << ", expected " << expected << " +- " << se);
+    CHECK(std::fabs(tau - expected) < 3 * se);
   }
 }
 

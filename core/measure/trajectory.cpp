@@ -78,9 +78,8 @@ void Trajectory::run_transient(std::uint64_t max_events, std::atomic<std::uint64
     e.stop_measuring();
     const Tally t = e.tally();
     e.tally() = Tally{};
-    const double m1 = t.time > 0 ? t.z1 / t.time : 0;
-    pilot_.L = pilot_z0_ + m1;
-    pilot_.sigma = t.time > 0 ? std::sqrt(std::max(0.0, t.z2 / t.time - m1 * m1)) : 0;
+    pilot_.L = t.time > 0 ? piston_mean_height(t, pilot_z0_) : pilot_z0_;
+    pilot_.sigma = t.time > 0 ? piston_height_sigma(t) : 0;
     const double dtau = e.tau() - pilot_tau0_;
     pilot_.time_per_tau = dtau > 0 ? (e.time_offset() + e.now() - pilot_t0_) / dtau : 1.0;
     phase_ = Phase::pilot_done;
