@@ -77,4 +77,3 @@ TEST_CASE("bad values name the key and the allowed range", "[scene]") {
   box.n = 1000;  // packing fraction 7.9: cannot fit
   CHECK_THAT(error_of([&] { validate_scene(box); }), Contains("cannot fit"));
 }
-
