@@ -1,6 +1,5 @@
 // Output files written whole or not at all.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,7 +70,7 @@ TEST_CASE("atomic file: an unwritable place throws, names the path, and leaves t
 TEST_CASE("check_output_dir: a file in the way is an error, a missing directory is not created", "[atomic_file]") {
   const fs::path dir = fresh_dir("atomic_file_check");
   check_output_dir((dir / "later").string());  // may be created later: fine
-  CHECK_FALSE(fs::exists(dir / "later"));     // and nothing was created
+  CHECK_FALSE(fs::exists(dir / "later"));      // and nothing was created
   fs::create_directories(dir);
   write_file_atomic((dir / "plain").string(), "a file");
   CHECK_THROWS_AS(check_output_dir((dir / "plain").string()), OutputError);

@@ -1,6 +1,5 @@
 // The observables' formulas against values worked out by hand from a tally.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/measure/observables.hpp"

@@ -1,7 +1,6 @@
 // The seeded generator: its stream is fixed by this code (a seed means the same run on every
 // build), streams of one seed are independent, and the distributions have their moments.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <set>

@@ -1,6 +1,5 @@
 // Scene files: flat TOML tables of the scene keys, with errors naming the file and the line.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <functional>

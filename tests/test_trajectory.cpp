@@ -1,7 +1,6 @@
 // One trajectory: slicing changes nothing, the measurement's bins tile it exactly, and the
 // samples, series and pilot keep their stated spacing.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/measure/trajectory.hpp"
