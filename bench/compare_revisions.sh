@@ -29,10 +29,16 @@ trap 'git worktree remove --force "$tmp/base" >/dev/null 2>&1 || true;
       [ -n "$new" ] && git worktree remove --force "$tmp/new" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
 
 build() {  # build DIR: the throughput benchmark of the tree in DIR, with this checkout's bench source
+  # (or, where this checkout's source does not build against an older tree's headers, e.g. one
+  # from before core/ had its layers, that tree's own: the same benchmarks, other includes)
   cp bench/throughput.cpp "$1/bench/throughput.cpp"
   cmake -S "$1" -B "$1/build" -DCMAKE_BUILD_TYPE=Release -DVIBROPISTON_BUILD_RENDER=OFF > "$tmp/cmake.log" 2>&1
-  cmake --build "$1/build" -j2 --target vibropiston_bench_throughput > "$tmp/build.log" 2>&1 ||
-    { cat "$tmp/build.log" >&2; exit 1; }
+  if ! cmake --build "$1/build" -j2 --target vibropiston_bench_throughput > "$tmp/build.log" 2>&1; then
+    git -C "$1" checkout -- bench/throughput.cpp
+    echo "compare_revisions.sh: $(basename "$1") uses its own bench/throughput.cpp (this checkout's does not build there)" >&2
+    cmake --build "$1/build" -j2 --target vibropiston_bench_throughput > "$tmp/build.log" 2>&1 ||
+      { cat "$tmp/build.log" >&2; exit 1; }
+  fi
 }
 git worktree add --detach "$tmp/base" "$base" > /dev/null 2>&1 || { echo "compare_revisions.sh: unknown revision '$base'" >&2; exit 2; }
 build "$tmp/base"
