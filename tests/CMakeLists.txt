@@ -15,6 +15,8 @@ add_executable(vibropiston_tests
   test_scene_file.cpp
   test_trajectory.cpp
   test_observables.cpp
+  test_parallel.cpp
+  test_derived.cpp
   test_golden.cpp
   test_run.cpp
   test_scene.cpp
@@ -30,7 +32,7 @@ add_executable(vibropiston_tests
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)
-  target_sources(vibropiston_tests PRIVATE test_render.cpp)
+  target_sources(vibropiston_tests PRIVATE test_render.cpp test_panel_layout.cpp)
   target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
 endif()
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"

@@ -1,4 +1,4 @@
-// Exact results of MODEL.md section 4 for the tests: polygamma functions and the moments of
+// Exact results of docs/MODEL.md section 5 for the tests: polygamma functions and the moments of
 // the piston height of point particles in equilibrium under a piston.
 #pragma once
 

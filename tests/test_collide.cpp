@@ -1,4 +1,4 @@
-// Collision rules: conservation laws and the energy losses of MODEL.md section 1.
+// Collision rules: conservation laws and the energy losses of docs/MODEL.md section 1.
 #include <catch2/catch.hpp>
 #include <cmath>
 

@@ -14,7 +14,7 @@ TEST_CASE("polygamma matches tabulated values", "[exact]") {
   CHECK_THAT(exact::polygamma(0, 60) /* H_59 - gamma */, WithinRel(4.0859880813835383, 1e-13));
 }
 
-TEST_CASE("equilibrium piston moments: large M/m limits of MODEL.md", "[exact]") {
+TEST_CASE("equilibrium piston moments: large M/m limits of docs/MODEL.md", "[exact]") {
   // For m << M << N m: L ~ (T/(m g)) ln(1 + N m/M), skewness ~ (m/M)^(1/2), <ell^4> - 3 ~ 2 m/M
   const auto p = exact::equilibrium_points(100000, 100, 1, 1, 1);
   CHECK_THAT(p.L, WithinRel(std::log(1 + 100000.0 / 100), 2e-3));

@@ -1,4 +1,4 @@
-// Whole runs against the exact results of MODEL.md section 4. Tolerances are in standard
+// Whole runs against the exact results of docs/MODEL.md section 5. Tolerances are in standard
 // errors (3 SE) from the run's own error bars, with fixed seeds; the allowances for finite
 // disk size are stated where they apply.
 #include <catch2/catch.hpp>
@@ -81,7 +81,7 @@ TEST_CASE("equilibrium: thermal wall, elastic, dilute: T_P = T_L = T_w and the e
   check_within("T_L_x", get(j, "gas", "T_L_x"), s.wall_temperature, 0, 0.02);
   check_within("T_L_z", get(j, "gas", "T_L_z"), s.wall_temperature, 0, 0.02);
   const auto points = exact::equilibrium_points(s.n, s.mass_ratio, s.wall_temperature, s.mass, s.gravity);
-  // Finite d, first order in density (MODEL.md s4): L = L_ideal + d + N B2 / W, B2 = pi d^2/2;
+  // Finite d, first order in density (docs/MODEL.md section 5): L = L_ideal + d + N B2 / W, B2 = pi d^2/2;
   // the moments about L do not change at this order (the shift does not depend on M).
   // Allowance for higher orders: 0.2% of L (packing fraction at the floor is 0.016).
   const double L_first = points.L + s.diameter + s.n * kPi * s.diameter * s.diameter / 2 / s.width;

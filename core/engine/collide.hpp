@@ -1,4 +1,4 @@
-// Collision rules of MODEL.md section 1. Each returns what the observables need.
+// Collision rules of docs/MODEL.md section 1. Each returns what the observables need.
 #pragma once
 
 namespace vp {

@@ -1,4 +1,4 @@
-// The observables of MODEL.md (docs/MODEL.md section 2) as functions of a tally: the one place
+// The observables of MODEL.md (MODEL.md section 2) as functions of a tally: the one place
 // each formula is written. The run's estimators, the renderer's snapshots and the viewer's
 // live readouts all call these, so a number means the same thing wherever it is shown.
 //
