@@ -37,8 +37,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Warm up for `transient` collisions per particle, then time `measure` collisions per particle.
-Sample measure_engine(const SceneParams& s, double transient, double measure, std::uint64_t stream) {
+Sample measure_engine(const SceneParams& s, double transient, double measure, std::uint64_t stream,
+                      double* start_seconds = nullptr) {
+  const auto t_start = std::chrono::steady_clock::now();
   Engine e(s, stream);
+  if (start_seconds) *start_seconds = seconds_since(t_start);
   e.advance_collisions_per_particle(transient);
   const Counters c0 = e.counters();
   const auto t0 = std::chrono::steady_clock::now();
@@ -79,16 +82,18 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
       only = argv[++k];
     else {
-      std::fprintf(stderr, "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads] [--out FILE.csv]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads|large] [--out FILE.csv]\n",
                    argv[0]);
       return 2;
     }
   }
-  if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads") {
-    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads\n", only.c_str());
+  if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads" && only != "large") {
+    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads, large\n", only.c_str());
     return 2;
   }
-  auto wanted = [&](const char* group) { return only.empty() || only == group; };
+  // The large systems run only when asked for (a minute or more each at 10^6 disks).
+  auto wanted = [&](const char* group) { return only.empty() ? std::strcmp(group, "large") != 0 : only == group; };
   const double scale = quick ? 0.2 : 1.0;
   std::vector<Row> rows;
   auto run = [&](const std::string& name, const SceneParams& s, double transient, double measure) {
@@ -152,6 +157,40 @@ int main(int argc, char** argv) {
   if (wanted("threads")) {
     const double speedup = rows[rows.size() - 1].collisions_per_second / rows[rows.size() - 2].collisions_per_second;
     std::printf("2 threads / 1 thread: %.2f\n", speedup);
+  }
+
+  // Large bulk boxes (issue 10): the cost per collision against N = 10^4, and the start-up of
+  // the random placement. The same number of collisions is timed at every size (after a
+  // transient of a few collisions per particle that forgets the placement), so the larger
+  // boxes are timed over fewer collisions per particle.
+  for (double phi : wanted("large") ? std::vector<double>{0.1, 0.3} : std::vector<double>{}) {
+    double base_rate = 0;
+    for (int n : {10000, 100000, 1000000}) {
+      SceneParams s;
+      s.wall = WallKind::periodic;
+      s.alpha = 1;
+      s.n = n;
+      s.width = s.height = std::sqrt(n * kPi / 4 / phi);
+      const double collisions = 4e6 * scale;
+      std::vector<double> c, ev, b, start;
+      for (int r = 0; r < repeat; ++r) {
+        double start_seconds = 0;
+        const Sample x =
+            measure_engine(s, quick ? 1.0 : 3.0, 2 * collisions / n, static_cast<std::uint64_t>(r), &start_seconds);
+        c.push_back(x.collisions_per_second);
+        ev.push_back(x.events_per_second);
+        b.push_back(x.bytes_per_disk);
+        start.push_back(start_seconds);
+      }
+      char name[64];
+      std::snprintf(name, sizeof name, "large bulk phi=%.1f", phi);
+      rows.push_back({name, n, 1, median(c), median(ev), median(b)});
+      if (n == 10000) base_rate = median(c);
+      std::printf(
+          "%-28s N=%-7d 1 thread : %6.3f M collisions/s  cost %.2fx of N=1e4  %5.0f bytes/disk  start-up %.2f s\n",
+          name, n, median(c) / 1e6, base_rate / median(c), median(b), median(start));
+      std::fflush(stdout);
+    }
   }
 
   std::ofstream csv(out);

@@ -30,6 +30,12 @@ constexpr std::uint32_t kMaxRapidCollisions = 20000;
 // gas too dilute to ever reach a duration counted in collisions per particle.
 constexpr std::uint64_t kMaxEventsWithoutCollision = 20000000;
 
+// Beyond 1e-9 d, validate() allows the coordinates' own round-off: a position of size z holds
+// only ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8 d).
+double position_roundoff(double size) {
+  return 8 * std::numeric_limits<double>::epsilon() * size;
+}
+
 }  // namespace
 
 Engine::Engine(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning) : Engine(scene, tuning, stream) {
@@ -128,9 +134,6 @@ std::string Engine::describe(int i) const {
 void Engine::validate() const {
   const double d = scene_.diameter;
   const double tol = 1e-9 * d;
-  // Beyond tol, a check allows the coordinates' own round-off: a position of size z holds only
-  // ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8 d).
-  auto roundoff = [](double size) { return 8 * std::numeric_limits<double>::epsilon() * size; };
   const GridShape& gs = grid_.shape();
   const double zp = scene_.has_piston() ? piston_height_at(now_) : 0;
   const std::string when = " at t = " + format_number(now_) + " after " + std::to_string(counters_.events) + " events";
@@ -142,7 +145,7 @@ void Engine::validate() const {
       throw EngineError("validate: non-finite state of " + describe(i) + when);
     if (scene_.has_piston()) {
       if (zs[i] < radius_ - tol) throw EngineError("validate: " + describe(i) + " is below the wall" + when);
-      if (zs[i] > zp - radius_ + tol + roundoff(std::max(std::fabs(zs[i]), std::fabs(zp))))
+      if (zs[i] > zp - radius_ + tol + position_roundoff(std::max(std::fabs(zs[i]), std::fabs(zp))))
         throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + format_number(zp) + when);
     }
     // The disk must be in (or on the boundary of) the cell it is registered in, and its cell's
@@ -162,32 +165,42 @@ void Engine::validate() const {
         (std::isfinite(grid_.z_hi(row)) && zs[i] > grid_.z_hi(row) + slack))
       throw EngineError("validate: " + describe(i) + " is outside its cell" + when);
   }
-  for (int i = 0; i < scene_.n; ++i) {
-    const int c = grid_.cell_of(i);
-    const int col = grid_.column(c), row = grid_.row(c);
-    for (int oz = -1; oz <= 1; ++oz) {
-      int r = row + oz;
-      if (gs.periodic_z)
-        r = (r + gs.nz) % gs.nz;
-      else if (r < 0 || r >= gs.nz)
-        continue;
-      for (int ox = -1; ox <= 1; ++ox) {
-        const int cc = (col + ox + gs.nx) % gs.nx;
-        for (int j : grid_.members(grid_.cell(cc, r))) {
-          if (j <= i) continue;
-          double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
-          dx -= scene_.width * std::round(dx / scene_.width);
-          if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
-          const double limit =
-              std::max(0.0, d - tol - roundoff(std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width})));
-          if (dx * dx + dz * dz < limit * limit)
-            throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
-                              format_number(std::sqrt(dx * dx + dz * dz)) + when);
-        }
+  // Overlaps, in cell order: consecutive disks look at the same neighbouring cells.
+  for (int c = 0; c < grid_.cells(); ++c)
+    for (int i : grid_.members(c)) check_overlaps(i, xs, zs, when);
+  if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
+}
+
+// Overlaps of disk i with the disks of higher index in its cell's neighbourhood (positions at
+// now(): xs, zs), beyond 1e-9 d and the coordinates' own round-off.
+void Engine::check_overlaps(int i, const std::vector<double>& xs, const std::vector<double>& zs,
+                            const std::string& when) const {
+  const double d = scene_.diameter;
+  const double tol = 1e-9 * d;
+  const GridShape& gs = grid_.shape();
+  const int c = grid_.cell_of(i);
+  const int col = grid_.column(c), row = grid_.row(c);
+  for (int oz = -1; oz <= 1; ++oz) {
+    int r = row + oz;
+    if (gs.periodic_z)
+      r = (r + gs.nz) % gs.nz;
+    else if (r < 0 || r >= gs.nz)
+      continue;
+    for (int ox = -1; ox <= 1; ++ox) {
+      const int cc = (col + ox + gs.nx) % gs.nx;
+      for (int j : grid_.members(grid_.cell(cc, r))) {
+        if (j <= i) continue;
+        double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
+        dx -= scene_.width * std::round(dx / scene_.width);
+        if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
+        const double limit =
+            std::max(0.0, d - tol - position_roundoff(std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width})));
+        if (dx * dx + dz * dz < limit * limit)
+          throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
+                            format_number(std::sqrt(dx * dx + dz * dz)) + when);
       }
     }
   }
-  if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -176,6 +176,8 @@ class Engine {
   void rebase();
   void set_rebase_horizon();
   std::string describe(int i) const;
+  void check_overlaps(int i, const std::vector<double>& xs, const std::vector<double>& zs,
+                      const std::string& when) const;
 
   const SceneParams scene_;
   const EngineTuning tuning_;

@@ -30,18 +30,45 @@ void Engine::place_random(Rng& rng) {
     zmin = 0;
     zmax = scene_.height;
   }
-  // Random sequential addition with a scratch grid of cells >= d for the overlap test.
-  const int gx = std::max(1, static_cast<int>(w / d));
-  const double gw = w / gx;
+  // Random sequential addition. The overlap test looks up a scratch grid of cells no wider
+  // than d/sqrt(2): two centres in one cell would be closer than d, so a cell holds at most one
+  // disk and is a single int, and the cells within `reach` of a candidate's hold every disk
+  // that could overlap it. (Cells of side d with a list each made a start of 10^6 disks spend
+  // seconds on allocations and scattered reads.) The candidates and the test are as they
+  // were: the same disks are placed.
+  const double side = d / std::sqrt(2.0);
   const double zspan = zmax - zmin;
-  const int gz = std::max(1, static_cast<int>(zspan / d));
-  const double gh = zspan / gz;
-  std::vector<std::vector<int>> cells(static_cast<std::size_t>(gx) * gz);
+  const int gx = std::max(1, static_cast<int>(std::ceil(w / side)));
+  const int gz = std::max(1, static_cast<int>(std::ceil(zspan / side)));
+  const double gw = w / gx, gh = zspan / gz;
+  const double contact2 = d * d * (1 + 1e-9);  // squared distance below which disks overlap
+  const int reach_x = static_cast<int>(std::sqrt(contact2) / gw) + 1;
+  const int reach_z = static_cast<int>(std::sqrt(contact2) / gh) + 1;
+  std::vector<int> occupant(static_cast<std::size_t>(gx) * gz, -1);
   disk_.clear();
   disk_.reserve(n);
   const bool periodic_z = !scene_.has_piston();
   const std::uint64_t max_attempts = 1000ull * n + 100000;
   std::uint64_t attempts = 0;
+  auto overlaps_any = [&](double x, double z, int cx, int cz) {
+    for (int oz = -reach_z; oz <= reach_z; ++oz) {
+      int iz = cz + oz;
+      if (periodic_z)
+        iz = ((iz % gz) + gz) % gz;
+      else if (iz < 0 || iz >= gz)
+        continue;
+      for (int ox = -reach_x; ox <= reach_x; ++ox) {
+        const int ix = (((cx + ox) % gx) + gx) % gx;
+        const int j = occupant[static_cast<std::size_t>(iz) * gx + ix];
+        if (j < 0) continue;
+        double dx = disk_[j].x - x, dz = disk_[j].z - z;
+        dx -= w * std::round(dx / w);
+        if (periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
+        if (dx * dx + dz * dz < contact2) return true;
+      }
+    }
+    return false;
+  };
   while (static_cast<int>(disk_.size()) < n) {
     if (++attempts > max_attempts)
       throw InputError("keys 'n', 'width', 'height': could not place " + std::to_string(n) +
@@ -50,27 +77,10 @@ void Engine::place_random(Rng& rng) {
     const double z = zmin + rng.uniform() * zspan;
     const int cx = std::min(gx - 1, static_cast<int>(x / gw));
     const int cz = std::min(gz - 1, static_cast<int>((z - zmin) / gh));
-    bool free = true;
-    for (int ox = -1; ox <= 1 && free; ++ox)
-      for (int oz = -1; oz <= 1 && free; ++oz) {
-        int ix = (cx + ox + gx) % gx;
-        int iz = cz + oz;
-        if (periodic_z)
-          iz = (iz + gz) % gz;
-        else if (iz < 0 || iz >= gz)
-          continue;
-        for (int j : cells[static_cast<std::size_t>(iz) * gx + ix]) {
-          double dx = disk_[j].x - x, dz = disk_[j].z - z;
-          dx -= w * std::round(dx / w);
-          if (periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
-          if (dx * dx + dz * dz < d * d * (1 + 1e-9)) {
-            free = false;
-            break;
-          }
-        }
-      }
-    if (!free) continue;
-    cells[static_cast<std::size_t>(cz) * gx + cx].push_back(static_cast<int>(disk_.size()));
+    if (overlaps_any(x, z, cx, cz)) continue;
+    int& cell = occupant[static_cast<std::size_t>(cz) * gx + cx];
+    if (cell >= 0) throw EngineError("place_random: two disks in one scratch cell (cells too wide)");
+    cell = static_cast<int>(disk_.size());
     disk_.push_back({x, z, 0, 0, 0});
   }
   // Maxwellian velocities at a temperature of the scene's own scale.
@@ -170,7 +180,11 @@ void Engine::build_grid() {
   }
   piston_row_ = scene_.has_piston() ? grid_.row_of(piston_.z - radius_) : 0;
   queue_.reset(scene_.n + 1);
-  for (int i = 0; i < scene_.n; ++i) predict(i);
+  // In cell order: neighbouring predictions read the same cells, which stay in cache (in index
+  // order a large box reads its disks' neighbourhoods from all over memory). The calendar's
+  // order is (time, slot) whatever the order of updates, so the trajectory is the same.
+  for (int c = 0; c < grid_.cells(); ++c)
+    for (int i : grid_.members(c)) predict(i);
   predict_piston_row();
   queue_.rebuild();  // bucket width for the events now at hand
 }
