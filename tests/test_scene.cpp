@@ -4,20 +4,11 @@
 #include <functional>
 
 #include "core/engine/scene.hpp"
+#include "errors.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
-
-namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using vp::test::error_of;
 
 TEST_CASE("defaults are the research's default scene and valid", "[scene]") {
   SceneParams s;

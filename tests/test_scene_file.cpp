@@ -5,19 +5,13 @@
 #include <functional>
 
 #include "core/measure/scene_file.hpp"
+#include "errors.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
+using vp::test::error_of;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = "scene_test_" + name + ".toml";
   std::ofstream(path) << text;
