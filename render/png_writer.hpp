@@ -15,7 +15,7 @@
 
 namespace vp::render {
 
-// Writes an RGB PNG; throws vp::OutputError (core/atomic_file.hpp) naming the file.
+// Writes an RGB PNG; throws vp::OutputError (core/measure/atomic_file.hpp) naming the file.
 void write_png(const std::string& path, const Image& image, int compression_level = 3);
 
 // Reads an 8-bit RGB or RGBA PNG (tests, golden images); throws OutputError.

@@ -1,4 +1,4 @@
-// The batch filters of core/pair_scan.hpp against the scalar solvers they stand in front of:
+// The batch filters of core/engine/pair_scan.hpp against the scalar solvers they stand in front of:
 // a filter may keep a partner that misses (the scalar solver then says kNever), but it must
 // never drop one the scalar solver would hit. Every build the CPU can run (generic, AVX2) must
 // agree lane for lane.

@@ -4,7 +4,7 @@
 // Design: every body keeps a local clock (its state is exact at its own time t and is moved
 // on only when it takes part in an event), so an event costs O(neighbours) (the event
 // calendar is O(1) per update), never O(N). Each body holds one slot in the calendar
-// (core/event_queue.hpp): its earliest predicted event. A prediction involving a partner
+// (core/engine/event_queue.hpp): its earliest predicted event. A prediction involving a partner
 // records the partner's collision count; a popped event whose partner has collided since is
 // stale and the body is simply predicted again. The clock is rebased to zero periodically so
 // event times keep their digits in long runs.
