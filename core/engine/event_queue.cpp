@@ -21,6 +21,14 @@ constexpr std::int64_t kFarBucket = std::int64_t{1} << 62;
 constexpr std::size_t kDeepHeap = 64;
 constexpr std::uint64_t kStepsPerUpdate = 16;
 
+// The overflow index's order: a min-heap by bucket (std::push_heap makes max-heaps).
+struct LaterBucket {
+  template <class E>
+  bool operator()(const E& a, const E& b) const {
+    return a.bucket > b.bucket;
+  }
+} later_bucket;
+
 }  // namespace
 
 void EventQueue::reset(int slots) {
@@ -51,6 +59,7 @@ void EventQueue::rebuild() {
   near_ = 0;
   ring_count_ = overflow_count_ = 0;
   overflow_min_ = kFarBucket;
+  overflow_index_.clear();
   updates_ = steps_ = 0;
   // The width: the events at the front arrive at about (count / mean horizon) per unit time,
   // and the mean horizon of exponentially spread times is median / ln 2 (the median, unlike
@@ -118,6 +127,8 @@ void EventQueue::place(int slot, std::int64_t k) {
     link(slot, overflow_list());
     ++overflow_count_;
     overflow_min_ = std::min(overflow_min_, k);
+    overflow_index_.push_back({k, slot});
+    std::push_heap(overflow_index_.begin(), overflow_index_.end(), later_bucket);
   }
 }
 
@@ -142,21 +153,25 @@ void EventQueue::advance() {
 }
 
 void EventQueue::redistribute() {
-  std::int64_t least = kFarBucket;
-  const int end = sentinel(overflow_list());
-  for (int s = next_[end]; s != end;) {
-    const int following = next_[s];
-    const std::int64_t k = bucket(time_[s]);
+  while (!overflow_index_.empty() && overflow_index_.front().bucket - current_ <= static_cast<std::int64_t>(mask_)) {
+    const OverflowEntry e = overflow_index_.front();
+    std::pop_heap(overflow_index_.begin(), overflow_index_.end(), later_bucket);
+    overflow_index_.pop_back();
     ++steps_;
-    if (k - current_ <= static_cast<std::int64_t>(mask_)) {
-      unlink(s);
-      place(s, k);
-    } else {
-      least = std::min(least, k);
-    }
-    s = following;
+    // stale: the slot has left the overflow since, or sits there with another time
+    if (loc_[e.slot] != -1 - overflow_list() || bucket(time_[e.slot]) != e.bucket) continue;
+    unlink(e.slot);
+    place(e.slot, e.bucket);
   }
-  overflow_min_ = least;
+  if (overflow_index_.size() > 2 * static_cast<std::size_t>(overflow_count_) + 64) index_overflow();
+  overflow_min_ = overflow_index_.empty() ? kFarBucket : overflow_index_.front().bucket;
+}
+
+void EventQueue::index_overflow() {
+  overflow_index_.clear();
+  const int end = sentinel(overflow_list());
+  for (int s = next_[end]; s != end; s = next_[s]) overflow_index_.push_back({bucket(time_[s]), s});
+  std::make_heap(overflow_index_.begin(), overflow_index_.end(), later_bucket);
 }
 
 void EventQueue::link(int slot, int list) {
@@ -293,7 +308,7 @@ bool EventQueue::consistent(int slots) const {
 std::size_t EventQueue::memory_bytes() const {
   return time_.capacity() * sizeof(double) +
          (loc_.capacity() + next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) +
-         heap_.capacity() * sizeof(Entry);
+         heap_.capacity() * sizeof(Entry) + overflow_index_.capacity() * sizeof(OverflowEntry);
 }
 
 }  // namespace vp

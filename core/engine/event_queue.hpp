@@ -86,6 +86,7 @@ class EventQueue {
   void place(int slot, std::int64_t k);  // into the heap or the list its time (of bucket k) belongs to
   void advance();                        // while the heap is empty and finite events exist: pour the next bucket
   void redistribute();                   // overflow events now within the ring's span move in
+  void index_overflow();                 // the overflow's index made again from the list (no stale entries)
   void retune_if_needed();               // the width measured poor since the last rebuild: rebuild
 
   std::vector<double> time_;       // per slot
@@ -103,7 +104,17 @@ class EventQueue {
   std::uint64_t mask_ = 0;  // buckets - 1 (a power of two)
   double origin_ = 0, inv_width_ = 1;
   std::int64_t current_ = 0;       // the near heap holds every event of bucket <= current_
-  std::int64_t overflow_min_ = 0;  // least bucket in the overflow list (if any)
+  std::int64_t overflow_min_ = 0;  // least bucket in the overflow list (if any), or less
+  // An index of the overflow list: a min-heap by bucket, so that the events coming within the
+  // ring's span are found without walking the whole list. Entries go stale when their slot
+  // leaves the overflow or is placed again; they are skipped when popped and dropped when they
+  // outnumber the live ones. (The list had been walked whole each time its earliest event came
+  // within the ring: 37 entries per event, each a cache miss, in a box of 10^6 disks.)
+  struct OverflowEntry {
+    std::int64_t bucket;
+    std::int32_t slot;
+  };
+  std::vector<OverflowEntry> overflow_index_;
   int ring_count_ = 0, overflow_count_ = 0;
   std::uint64_t updates_ = 0, steps_ = 0;  // since the last rebuild: updates, buckets stepped or entries moved
 };
