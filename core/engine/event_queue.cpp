@@ -129,6 +129,8 @@ void EventQueue::place(int slot, std::int64_t k) {
     overflow_min_ = std::min(overflow_min_, k);
     overflow_index_.push_back({k, slot});
     std::push_heap(overflow_index_.begin(), overflow_index_.end(), later_bucket);
+    // events re-predicted while in the overflow leave stale entries: bound them (amortised O(1))
+    if (overflow_index_.size() > 2 * static_cast<std::size_t>(overflow_count_) + 64) index_overflow();
   }
 }
 
