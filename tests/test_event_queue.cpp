@@ -141,3 +141,22 @@ TEST_CASE("event queue: times read from a checkpoint are rebuilt and checked", "
   REQUIRE(r.top_time() == 1);
   REQUIRE_FALSE(r.consistent(11));
 }
+
+TEST_CASE("event queue: far events predicted again and again keep the overflow's index small", "[queue]") {
+  // Slots 1..99 at times of order 1 set the width; slot 0 is moved over and over among times
+  // far beyond the ring (the overflow). Each move leaves a stale entry in the overflow's index:
+  // it must stay bounded by the live overflow, not grow with the number of moves.
+  EventQueue q;
+  q.reset(100);
+  Rng rng(3, 0);
+  for (int s = 1; s < 100; ++s) q.update(s, rng.uniform());
+  q.rebuild();
+  q.update(0, 1e9);
+  const std::size_t bytes = q.memory_bytes();
+  for (int k = 0; k < 100000; ++k) q.update(0, 1e9 + rng.uniform() * 1e9);
+  CHECK(q.memory_bytes() < bytes + 4096);
+  CHECK(q.check());
+  CHECK(q.top() != 0);  // the far event is not the earliest
+  for (int s = 1; s < 100; ++s) q.update(s, kInf);
+  CHECK(q.top() == 0);  // and is found once it is the only one left
+}
