@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
 
@@ -165,4 +166,39 @@ TEST_CASE("disks, wall and piston starting in contact, at rest", "[engine][hard]
   CHECK(e.counters().pair > 1000);
   CHECK(e.counters().piston > 10);
   CHECK(e.piston_height_at(e.now()) > top);  // the wall's kicks lifted the piston
+}
+
+// Large systems (issue 17): the layouts the engine takes past the cache, checked in full.
+TEST_CASE("a box of 10^5 disks at packing fraction 0.3, validated every 10^3 events for 10^6 events",
+          "[engine][hard][validate][large]") {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 100000;
+  s.width = s.height = std::sqrt(s.n * kPi / 4 / 0.3);
+  Engine e(s, 3);
+  const double energy = e.total_energy();
+  for (int k = 0; k < 1000000; ++k) {
+    REQUIRE(e.step());
+    if (k % 1000 == 0) e.validate();
+  }
+  e.validate();
+  CHECK(e.counters().pair > 250000);                        // not vacuous: the events were mostly collisions
+  CHECK(std::fabs(e.total_energy() / energy - 1) < 1e-11);  // elastic: energy to round-off
+}
+
+TEST_CASE("a column of 42000 disks (N/W = 6), validated every 10^3 events for 10^6 events",
+          "[engine][hard][validate][large]") {
+  SceneParams s;
+  s.n = 42000;
+  s.width = s.n / 6.0;
+  Engine e(s, 4);
+  for (int k = 0; k < 1000000; ++k) {
+    REQUIRE(e.step());
+    if (k % 1000 == 0) e.validate();
+  }
+  e.validate();
+  CHECK(e.counters().pair > 100000);
+  CHECK(e.counters().wall > 1000);
+  CHECK(e.counters().piston > 10);
 }

@@ -156,6 +156,28 @@ TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of 
   }
 }
 
+TEST_CASE("a large bulk box (10^5 disks): compressibility factor on the Henderson equation of state",
+          "[run][physics][large]") {
+  // The same check at ten times the size, where the box no longer fits the cache and the
+  // engine's layout for large systems is in use: as many collisions, half the trajectories'
+  // collisions per particle.
+  for (double phi : {0.1, 0.3}) {
+    SceneParams s;
+    s.wall = WallKind::periodic;
+    s.alpha = 1;
+    s.n = 100000;
+    s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
+    s.transient = 2;
+    s.duration = 12;
+    s.trajectories = 2;
+    s.seed = 16;
+    const RunOutput out = run(s);
+    INFO("packing fraction " << phi);
+    const double henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
+    check_within("compressibility factor", get(out.summary, "bulk", "compressibility_factor"), henderson, 0, 0.001);
+  }
+}
+
 TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)", "[run][determinism]") {
   SceneParams s;
   s.n = 60;

@@ -165,36 +165,58 @@ void Engine::validate() const {
         (std::isfinite(grid_.z_hi(row)) && zs[i] > grid_.z_hi(row) + slack))
       throw EngineError("validate: " + describe(i) + " is outside its cell" + when);
   }
-  // Overlaps, in cell order: consecutive disks look at the same neighbouring cells.
-  for (int c = 0; c < grid_.cells(); ++c)
-    for (int i : grid_.members(c)) check_overlaps(i, xs, zs, when);
+  // Overlaps, from the positions copied in cell order (each cell's members side by side): the
+  // neighbouring cells are then read from contiguous memory, where in index order each partner
+  // had been a cache miss in a large system.
+  CellOrdered cells;
+  cells.start.reserve(static_cast<std::size_t>(grid_.cells()) + 1);
+  for (int c = 0; c < grid_.cells(); ++c) {
+    cells.start.push_back(static_cast<int>(cells.id.size()));
+    for (int i : grid_.members(c)) {
+      cells.id.push_back(i);
+      cells.x.push_back(xs[i]);
+      cells.z.push_back(zs[i]);
+    }
+  }
+  cells.start.push_back(static_cast<int>(cells.id.size()));
+  for (int c = 0; c < grid_.cells(); ++c) check_overlaps(c, cells, when);
   if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
 }
 
-// Overlaps of disk i with the disks of higher index in its cell's neighbourhood (positions at
-// now(): xs, zs), beyond 1e-9 d and the coordinates' own round-off.
-void Engine::check_overlaps(int i, const std::vector<double>& xs, const std::vector<double>& zs,
-                            const std::string& when) const {
+// Overlaps of the disks of cell c with the disks of higher index in its neighbourhood, beyond
+// 1e-9 d and the coordinates' own round-off.
+void Engine::check_overlaps(int c, const CellOrdered& cells, const std::string& when) const {
   const double d = scene_.diameter;
   const double tol = 1e-9 * d;
+  const double w = scene_.width;
   const GridShape& gs = grid_.shape();
-  const int c = grid_.cell_of(i);
+  if (cells.start[c] == cells.start[c + 1]) return;
+  // The neighbourhood, each cell once (with fewer than 3 columns or rows they repeat).
   const int col = grid_.column(c), row = grid_.row(c);
+  int neighbours[9], count = 0;
   for (int oz = -1; oz <= 1; ++oz) {
     int r = row + oz;
-    if (gs.periodic_z)
-      r = (r + gs.nz) % gs.nz;
-    else if (r < 0 || r >= gs.nz)
-      continue;
+    if (gs.periodic_z) r = r < 0 ? r + gs.nz : (r >= gs.nz ? r - gs.nz : r);
+    if (r < 0 || r >= gs.nz) continue;
     for (int ox = -1; ox <= 1; ++ox) {
-      const int cc = (col + ox + gs.nx) % gs.nx;
-      for (int j : grid_.members(grid_.cell(cc, r))) {
+      const int k = col + ox, other = grid_.cell(k < 0 ? k + gs.nx : (k >= gs.nx ? k - gs.nx : k), r);
+      if (std::find(neighbours, neighbours + count, other) == neighbours + count) neighbours[count++] = other;
+    }
+  }
+  for (int a = cells.start[c]; a < cells.start[c + 1]; ++a) {
+    const int i = cells.id[a];
+    const double xi = cells.x[a], zi = cells.z[a];
+    for (int n = 0; n < count; ++n) {
+      for (int b = cells.start[neighbours[n]]; b < cells.start[neighbours[n] + 1]; ++b) {
+        const int j = cells.id[b];
         if (j <= i) continue;
-        double dx = xs[j] - xs[i], dz = zs[j] - zs[i];
-        dx -= scene_.width * std::round(dx / scene_.width);
-        if (gs.periodic_z) dz -= gs.period_z * std::round(dz / gs.period_z);
+        double dx = cells.x[b] - xi, dz = cells.z[b] - zi;
+        // the nearest image (std::round only where it is not this one: the same values)
+        if (std::fabs(dx) >= 0.5 * w) dx -= w * std::round(dx / w);
+        if (gs.periodic_z && std::fabs(dz) >= 0.5 * gs.period_z) dz -= gs.period_z * std::round(dz / gs.period_z);
+        if (dx * dx + dz * dz >= d * d) continue;  // a diameter apart: no overlap whatever the allowance
         const double limit =
-            std::max(0.0, d - tol - position_roundoff(std::max({std::fabs(zs[i]), std::fabs(zs[j]), scene_.width})));
+            std::max(0.0, d - tol - position_roundoff(std::max({std::fabs(zi), std::fabs(cells.z[b]), w})));
         if (dx * dx + dz * dz < limit * limit)
           throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
                             format_number(std::sqrt(dx * dx + dz * dz)) + when);

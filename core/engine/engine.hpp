@@ -176,8 +176,11 @@ class Engine {
   void rebase();
   void set_rebase_horizon();
   std::string describe(int i) const;
-  void check_overlaps(int i, const std::vector<double>& xs, const std::vector<double>& zs,
-                      const std::string& when) const;
+  struct CellOrdered {           // the disks' positions at now(), cell by cell (for validate)
+    std::vector<int> start, id;  // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
+    std::vector<double> x, z;
+  };
+  void check_overlaps(int c, const CellOrdered& cells, const std::string& when) const;
 
   const SceneParams scene_;
   const EngineTuning tuning_;
