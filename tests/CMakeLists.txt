@@ -17,6 +17,7 @@ add_executable(vibropiston_tests
   test_observables.cpp
   test_parallel.cpp
   test_derived.cpp
+  test_derivative.cpp
   test_golden.cpp
   test_run.cpp
   test_scene.cpp

@@ -224,11 +224,14 @@ duration = 100000
   int checked = 0;
   for (const auto& pt : data[0].points) {
     const auto& n = f.numbers.at(pt.name);
-    const double dev = n.at("deviation_se").get<double>();
-    const double err = n.at("Teff_over_Tw").at("error").get<double>();
-    CHECK(std::abs(dev) < 3);
-    CHECK(err < 0.05);
-    CHECK(err > 0);
+    for (const char* method : {"fit", "model_free"}) {
+      INFO(pt.name << ", " << method);
+      const double dev = n.at("deviation_se").at(method).get<double>();
+      const double err = n.at("Teff_over_Tw").at(method).at("error").get<double>();
+      CHECK(std::abs(dev) < 3);
+      CHECK(err < 0.05);
+      CHECK(err > 0);
+    }
     ++checked;
   }
   CHECK(checked == 4);

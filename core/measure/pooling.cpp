@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/engine/constants.hpp"
 #include "core/measure/observables.hpp"
@@ -111,7 +112,7 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   // telescoping pieces as independent and overstate the error about 5-fold.
   const int n_traj = static_cast<int>(blocked.per_trajectory.size());
   auto boundary_error = [&](double sum, double sum2, double total) {
-    if (!(all.samples > 0) || total == 0) return 0.0;
+    if (!(all.samples > 0) || total == 0 || n_traj < 1) return std::numeric_limits<double>::quiet_NaN();
     const double mean_x = sum / all.samples, var_x = std::max(0.0, sum2 / all.samples - mean_x * mean_x);
     return std::sqrt(2.0 * n_traj * var_x) / std::fabs(total);
   };

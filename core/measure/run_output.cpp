@@ -1,5 +1,6 @@
 #include "core/measure/run_output.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -9,10 +10,15 @@ namespace vp {
 
 namespace {
 
+// null where a number cannot be estimated (an error from one block or one trajectory)
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
 nlohmann::json value_error(const Estimate& e) {
-  nlohmann::json j = {{"value", e.value}, {"error", e.error}};
-  j["error_trajectories"] = e.error_trajectories;
-  return j;
+  return {{"value", finite_or_null(e.value)},
+          {"error", finite_or_null(e.error)},
+          {"error_trajectories", finite_or_null(e.error_trajectories)}};
 }
 
 }  // namespace
@@ -104,7 +110,8 @@ std::string results_table(const SceneParams& scene, const RunEstimates& est, con
         << scene.trajectories << " trajectories x " << scene.duration << " collisions per particle\n";
   auto row = [&table](const std::string& name, const Estimate& e) {
     table << "  " << std::left << std::setw(28) << name << std::right << std::setw(14) << format_number(e.value, 7)
-          << " +- " << std::left << std::setw(11) << format_number(e.error, 2) << "\n";
+          << " +- " << std::left << std::setw(11) << (std::isfinite(e.error) ? format_number(e.error, 2) : "n/a")
+          << "\n";
   };
   if (scene.has_piston()) {
     const PistonEstimates& p = est.piston;

@@ -4,16 +4,19 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "core/engine/tally.hpp"
 
 namespace vp {
 
+// An error that cannot be estimated (one block, one trajectory) is NaN, never zero: the
+// outputs show it as null (JSON) or n/a (tables).
 struct Estimate {
   double value = 0;
-  double error = 0;               // jackknife over blocks long against the correlation time
-  double error_trajectories = 0;  // spread of per-trajectory values / sqrt(n); 0 if n < 2
+  double error = std::numeric_limits<double>::quiet_NaN();  // jackknife over blocks long against the correlation time
+  double error_trajectories = std::numeric_limits<double>::quiet_NaN();  // spread of per-trajectory values / sqrt(n)
 };
 
 // Integrated autocorrelation time (in units of the series' spacing), tau = 1/2 + sum rho(k),

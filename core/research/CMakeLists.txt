@@ -4,6 +4,7 @@ add_library(vibropiston_research STATIC
   plan.cpp
   sweep.cpp
   fit.cpp
+  derivative.cpp
   sweep_data.cpp
   gnuplot.cpp
   derived.cpp

@@ -1,49 +1,85 @@
-// Quantities derived from a plan's points: ratios with propagated errors, the effective
-// temperature and compressibility of an (alpha, alpha_P) group from the fitted law
-// L* = A ln(1 + B m/M), and the plateau of T_eff/T_P.
+// Quantities derived from a plan's points: ratios with propagated errors, and per (alpha,
+// alpha_P) group the effective temperature T_eff = sigma*^2 / (-dL*/dmu), the
+// compressibility kappa = -(1/L*) dL*/dmu, the plateau b of T_eff/T_P and the power law of
+// kappa, each from two derivatives dL*/dmu side by side: the fitted law's (the research's
+// method) and the model-free local slopes (core/research/derivative.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/research/derivative.hpp"
 #include "core/research/fit.hpp"
 #include "core/research/sweep_data.hpp"
 
 namespace vp {
 
+// A value and its standard error; an error that cannot be estimated is NaN (never zero).
 struct Value {
   double v = 0, e = 0;
 };
 
 Value ratio(Value a, Value b);  // a / b, relative errors in quadrature
 
-// Effective temperature and compressibility of one (alpha, alpha_P) group: the fit
-// L* = A ln(1 + B m/M) and, at each point, T_eff/T_unit = sigma*^2 / (-dL*/dmu) and
-// kappa = -(1/L*) dL*/dmu, with errors from sigma* and from the fit's covariance.
+// Where dL*/dmu comes from.
+enum class SlopeMethod { fit, model_free };
+constexpr SlopeMethod kSlopeMethods[] = {SlopeMethod::fit, SlopeMethod::model_free};
+const char* slope_method_key(SlopeMethod m);    // "fit", "model_free" (JSON keys, CSV suffixes)
+const char* slope_method_label(SlopeMethod m);  // "fit", "model-free" (legends, reports)
+
+// What one method's dL*/dmu gives at a point; temperatures in the point's unit.
+struct Derived {
+  Value slope, teff, kappa;
+};
+
 struct TeffPoint {
   const PointData* p;
   double mu;
-  Value L_star, sigma_star, slope, teff, kappa, TP, TL;  // temperatures in the point's unit
+  Value L_star, sigma_star, TP, TL;
+  Derived fit, model_free;
+  const Derived& by(SlopeMethod m) const { return m == SlopeMethod::fit ? fit : model_free; }
 };
 
 struct TeffGroup {
   std::string label;
   double alpha = 0, alpha_p = 0;
+  MassLaw law = MassLaw::log;
   FitResult fit;
-  bool ok = false;
-  std::vector<TeffPoint> points;
+  bool ok = false;  // the law's fit converged
+  LocalSlopes local;
+  std::vector<TeffPoint> points;      // by M/m; points without an error of L* or sigma* are left out
+  std::vector<std::string> warnings;  // points left out, a poor fit, the two T_eff at odds
+  // The slopes' covariance by method (the fit's from its parameters, inflated like its errors).
+  std::vector<std::vector<double>> slope_covariance[2];
+  bool has(SlopeMethod m) const { return m == SlopeMethod::fit ? ok : local.ok; }
+  const std::vector<std::vector<double>>& covariance(SlopeMethod m) const {
+    return slope_covariance[m == SlopeMethod::fit ? 0 : 1];
+  }
 };
 
-TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& label);
+// A reduced chi-square of the law above this: model error likely (analyze warns).
+constexpr double kPoorFitChi2 = 3;
+// The two T_eff of a point differing by more than this many combined standard errors: warned.
+constexpr double kMethodsApartSe = 2;
+
+TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& label, MassLaw law = MassLaw::log,
+                     LocalSlopeMethod local = {});
 std::string fit_text(const TeffGroup& g);  // the fit's parameters, correlation and chi2/dof, as a line
 nlohmann::json fit_json(const TeffGroup& g);
-nlohmann::json ve(Value v);  // {"value": ..., "error": ...}
-// The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: weighted mean, its error
-// inflated by sqrt(chi2/dof) when the points scatter more than their errors.
-Value plateau(const TeffGroup& tg, double from_mass_ratio);
+nlohmann::json ve(Value v);  // {"value": ..., "error": ...}; null where not finite
+// {"fit": ve(..), "model_free": ve(..)}
+nlohmann::json both_json(Value fit, Value model_free);
 
-// "v ± e" with 6 and 2 significant digits.
+// The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: the generalised least-squares
+// mean over the group's points (their slopes are correlated), its error inflated by
+// sqrt(chi2/dof) when the points scatter more than their errors. NaN if no point qualifies.
+Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
+// ln kappa = a + s ln(M/m) by generalised least squares (the research: s = -3/4); not
+// converged with fewer than two points.
+FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m);
+
+// "v ± e" with 6 and 2 significant digits; "v ± n/a" where the error cannot be estimated.
 std::string pm(double v, double e);
 
 }  // namespace vp

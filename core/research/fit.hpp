@@ -1,9 +1,10 @@
-// Weighted least-squares fits used by the analysis: the logarithmic law L*(M/m) of the
-// piston height, and straight lines. Each gives its parameters, their covariance and the
+// Weighted least-squares fits used by the analysis: the laws L*(M/m) of the piston height,
+// straight lines and means (correlated or not). Each gives its parameters, their covariance and the
 // reduced chi-square.
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace vp {
@@ -18,8 +19,31 @@ struct FitResult {
   double error(int k) const;
 };
 
-// L* = A ln(1 + B / mu) by Levenberg-Marquardt (Eigen), weights 1/err^2; mu = M/m.
-// The covariance is (J^T W J)^-1, not rescaled by the reduced chi-square.
+// The laws L*(mu) of the piston's mean height against mu = M/m that a plan may fit
+// (`[analysis] law`): the research's, and one with a correction of first order in m/M for
+// data the research's law does not fit.
+enum class MassLaw {
+  log,            // L* = A ln(1 + B/mu)                (params A, B)
+  log_corrected,  // L* = A ln(1 + B/mu) (1 + C/mu)     (params A, B, C)
+};
+const char* mass_law_key(MassLaw law);                  // "log", "log_corrected"
+const char* mass_law_formula(MassLaw law);              // "L* = A ln(1 + B m/M)", ...
+std::vector<std::string> mass_law_params(MassLaw law);  // "A", "B"[, "C"]
+// The law named by `key`; false if there is none.
+bool mass_law_from_key(const std::string& key, MassLaw& law);
+
+// The law fitted by Levenberg-Marquardt (Eigen), weights 1/err^2. The covariance is
+// (J^T W J)^-1, not rescaled by the reduced chi-square.
+FitResult fit_mass_law(MassLaw law, const std::vector<double>& mu, const std::vector<double>& y,
+                       const std::vector<double>& err);
+double mass_law(MassLaw law, const FitResult& fit, double mu);
+// dL*/dmu at mu.
+double mass_law_slope(MassLaw law, const FitResult& fit, double mu);
+// The gradient of dL*/dmu at mu with respect to the parameters: the slopes' covariance at
+// two masses is gradient(mu1)^T C gradient(mu2).
+std::vector<double> mass_law_slope_gradient(MassLaw law, const FitResult& fit, double mu);
+
+// The research's law (MassLaw::log), as above.
 FitResult fit_log_law(const std::vector<double>& mu, const std::vector<double>& y, const std::vector<double>& err);
 double log_law(const FitResult& fit, double mu);
 // dL*/dmu at mu, and its standard error from the parameter covariance.
@@ -28,7 +52,15 @@ std::array<double, 2> log_law_slope(const FitResult& fit, double mu);
 // y = a + b x, weights 1/err^2 (params {a, b}).
 FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err);
 
+// y = a + b x for correlated y (covariance `cov`), params {a, b}: generalised least squares;
+// for a singular covariance, weighted by the variances with the full covariance propagated
+// (chi2 from its pseudo-inverse, dof = its rank - 2).
+FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<double>& y,
+                              const std::vector<std::vector<double>>& cov);
+
 // Inverse-variance weighted mean {value, error, chi2 about it}.
 std::array<double, 3> weighted_mean(const std::vector<double>& y, const std::vector<double>& err);
+// The generalised least-squares mean of correlated values {value, error, chi2 about it}.
+std::array<double, 3> correlated_mean(const std::vector<double>& y, const std::vector<std::vector<double>>& cov);
 
 }  // namespace vp

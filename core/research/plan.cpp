@@ -6,10 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "core/engine/format.hpp"
+#include "core/research/fit.hpp"
 
 namespace vp {
 
@@ -175,9 +177,29 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   }
   if (const toml::node* a = root.get("analysis")) {
     const auto* t = a->as_table();
-    if (!t) fail(path, a, "'analysis' must be a table of numbers");
-    for (const auto& [k, v] : *t)
-      plan.analysis[std::string(k.str())] = number_of(path, *t, "analysis", std::string(k.str()), 0, -1e300, 1e300);
+    if (!t) fail(path, a, "'analysis' must be a table");
+    // key -> allowed range
+    static const std::map<std::string, std::pair<double, double>> numbers = {
+        {"plateau_mass_ratio", {0, 1e12}}, {"derivative_window", {3, 99}}, {"derivative_degree", {1, 6}}};
+    for (const auto& [k, v] : *t) {
+      const std::string key(k.str());
+      if (key == "law") {
+        const auto* text = v.as_string();
+        MassLaw law;
+        if (!text || !mass_law_from_key(text->get(), law))
+          fail(path, &v, "'analysis.law' must be \"log\" or \"log_corrected\"");
+        plan.law = text->get();
+      } else if (const auto range = numbers.find(key); range != numbers.end()) {
+        plan.analysis[key] = number_of(path, *t, "analysis", key, 0, range->second.first, range->second.second);
+      } else {
+        fail(path, &v,
+             "unknown key 'analysis." + key +
+                 "' (allowed: law, plateau_mass_ratio, derivative_window, derivative_degree)");
+      }
+    }
+    if (plan.analysis.count("derivative_degree") && plan.analysis.count("derivative_window") &&
+        plan.analysis["derivative_window"] < plan.analysis["derivative_degree"] + 1)
+      fail(path, a, "'analysis.derivative_window' must be at least derivative_degree + 1");
   }
   const toml::node* p = root.get("profiles");
   if (!p || !p->as_table()) fail(path, p, "'profiles' (tables smoke, quick, paper) is required");
@@ -247,6 +269,7 @@ nlohmann::json plan_record(const Plan& plan, const std::string& profile, const s
   j["profile"] = profile;
   j["max_packing_fraction"] = plan.dilute.max_packing_fraction;
   j["analysis"] = plan.analysis;
+  j["analysis"]["law"] = plan.law;
   for (const auto& [key, values] : plan.grid) j["grid"][key] = values;
   j["points"] = nlohmann::json::array();
   for (const auto& p : points) {

@@ -41,7 +41,10 @@ struct Plan {
   std::vector<std::pair<std::string, std::string>> base;
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;  // sorted by key
   DiluteRule dilute;
-  std::map<std::string, double> analysis;  // figure options (e.g. plateau_mass_ratio)
+  // [analysis]: the figures' numeric options (plateau_mass_ratio, derivative_window,
+  // derivative_degree) and the law fitted to L*(M/m) ("log", "log_corrected").
+  std::map<std::string, double> analysis;
+  std::string law = "log";
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> profiles;
 };
 

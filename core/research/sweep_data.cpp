@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -27,6 +28,43 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
     rows.push_back(cells);
   }
   return rows;
+}
+
+CsvTable read_csv_table(const std::string& path) {
+  CsvTable t;
+  t.path = path;
+  auto rows = read_csv(path);
+  if (rows.empty()) throw InputError("'" + path + "' is empty (no header)");
+  t.header = rows.front();
+  t.rows.assign(rows.begin() + 1, rows.end());
+  return t;
+}
+
+int CsvTable::column(const std::string& name) const {
+  const auto at = std::find(header.begin(), header.end(), name);
+  if (at != header.end()) return static_cast<int>(at - header.begin());
+  std::string names;
+  for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
+  throw InputError("'" + path + "' has no column '" + name + "' (columns: " + names + ")");
+}
+
+const std::string& CsvTable::text(std::size_t row, int column) const {
+  if (static_cast<std::size_t>(column) >= rows[row].size())
+    throw InputError("'" + path + "' line " + std::to_string(row + 2) + ": no value in column '" + header[column] +
+                     "' (a truncated file?)");
+  return rows[row][column];
+}
+
+double CsvTable::number(std::size_t row, int column) const {
+  const std::string& cell = text(row, column);
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(cell, &used);
+    if (used == cell.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError("'" + path + "' line " + std::to_string(row + 2) + ": column '" + header[column] + "' = '" + cell +
+                   "' is not a number");
 }
 
 ScaledUnits units_of(const PointData& p) {
@@ -91,7 +129,9 @@ double PointData::value(const std::string& group, const std::string& key) const 
 
 double PointData::error(const std::string& group, const std::string& key) const {
   if (!has(group, key)) throw InputError("'" + dir + "/summary.json' has no field " + group + "." + key);
-  return summary[group][key].at("error").get<double>();
+  // null: too few blocks for an error (a NaN, never a zero)
+  const auto& e = summary[group][key].at("error");
+  return e.is_null() ? std::numeric_limits<double>::quiet_NaN() : e.get<double>();
 }
 
 nlohmann::json without_perf(nlohmann::json summary) {

@@ -39,6 +39,19 @@ nlohmann::json without_perf(nlohmann::json summary);
 // A CSV file as rows of cells (no quoting: the program's own files have none).
 std::vector<std::vector<std::string>> read_csv(const std::string& path);
 
+// A CSV file of the program's whose columns are found by their header's names, so that a
+// column added or moved does not change what is read. Errors are InputError naming the file
+// (and the column, the line).
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // after the header
+  int column(const std::string& name) const;   // throws if there is no such column
+  double number(std::size_t row, int column) const;
+  const std::string& text(std::size_t row, int column) const;
+};
+CsvTable read_csv_table(const std::string& path);
+
 // The units of a point's scaled quantities (from its summary's params).
 ScaledUnits units_of(const PointData& p);
 
