@@ -11,6 +11,7 @@ add_executable(vibropiston_tests
   test_engine_hard.cpp
   test_exact.cpp
   test_rng.cpp
+  test_analysis.cpp
   test_atomic_file.cpp
   test_scene_file.cpp
   test_trajectory.cpp

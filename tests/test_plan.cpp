@@ -100,6 +100,10 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
       {"figure = \"5\"\n[base]\nv_wall = 3\n[dilute]\nv_wall = 40\n", "also sets v_wall"},
       {"figure = \"5\"\n[dilute]\nmax_packing_fraction = 2\n", "dilute.max_packing_fraction"},
       {"figure = \"5\"\n[grid\n", "line 2"},
+      {"figure = \"8\"\n[analysis]\nlaw = \"cubic\"\n", "'analysis.law' must be \"log\" or \"log_corrected\""},
+      {"figure = \"8\"\n[analysis]\nplateau = 60\n", "unknown key 'analysis.plateau'"},
+      {"figure = \"8\"\n[analysis]\nderivative_window = 2\n", "'analysis.derivative_window' = 2 is out of range"},
+      {"figure = \"8\"\n[analysis]\nderivative_window = 3\nderivative_degree = 3\n", "at least derivative_degree + 1"},
   };
   int k = 0;
   for (const auto& [text, needle] : cases) {
@@ -116,6 +120,9 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
       CHECK(what.find('\n') == std::string::npos);
     }
   }
+  const std::string good =
+      write_plan("law", std::string("figure = \"8\"\n[analysis]\nlaw = \"log_corrected\"\n") + kProfiles);
+  CHECK(load_plan(good).law == "log_corrected");
   const std::string no_paper = write_plan("nopaper", "figure = \"5\"\n[profiles.smoke]\n[profiles.quick]\n");
   CHECK_THROWS_WITH(load_plan(no_paper), Contains("profile 'paper' is missing"));
 }

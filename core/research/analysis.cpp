@@ -55,7 +55,7 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
       csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), p->param("v_wall"),
                        p->value(group, key), p->error(group, key), p->value("gas", "max_packing_fraction")});
       md << "| " << p->name << " | " << pm(p->value(group, key), p->error(group, key)) << " |\n";
-      out.numbers[p->name][key] = {{"value", p->value(group, key)}, {"error", p->error(group, key)}};
+      out.numbers[p->name][key] = ve({p->value(group, key), p->error(group, key)});
     }
     plot.series.push_back(s);
   }
@@ -90,9 +90,10 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
       csv << csv_line({p.param("mass_ratio"), tau - tau0, z});
     }
     plot.series.push_back(s);
-    out.markdown +=
-        "- " + p.name + ": L* = " + pm(p.value("piston", "L") / u.length, p.error("piston", "L") / u.length) +
-        ", σ*_Z = " + pm(p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length) + "\n";
+    const Value L{p.value("piston", "L") / u.length, p.error("piston", "L") / u.length};
+    const Value sigma{p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length};
+    out.markdown += "- " + p.name + ": L* = " + pm(L.v, L.e) + ", σ*_Z = " + pm(sigma.v, sigma.e) + "\n";
+    out.numbers[p.name] = {{"L_star", ve(L)}, {"sigma_star", ve(sigma)}};
   }
   add_plot_files(out, csv.str(), {plot});
 }
@@ -117,8 +118,10 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
     }
     lin.series.push_back(s);
     log.series.push_back(s);
-    out.markdown += "- " + p.name + ": <ℓ³> = " + pm(p.value("piston", "ell3"), p.error("piston", "ell3")) +
-                    ", <ℓ⁴> = " + pm(p.value("piston", "ell4"), p.error("piston", "ell4")) + "\n";
+    const Value ell3{p.value("piston", "ell3"), p.error("piston", "ell3")};
+    const Value ell4{p.value("piston", "ell4"), p.error("piston", "ell4")};
+    out.markdown += "- " + p.name + ": <ℓ³> = " + pm(ell3.v, ell3.e) + ", <ℓ⁴> = " + pm(ell4.v, ell4.e) + "\n";
+    out.numbers[p.name] = {{"ell3", ve(ell3)}, {"ell4", ve(ell4)}};
   }
   add_plot_files(out, csv.str(), {lin, log});
 }
@@ -155,7 +158,7 @@ void table_moments(const SweepData& d, FigureOutput& out) {
          << " | " << pm(e3, e3e) << " | " << pm(e4, e4e) << " |\n";
       s3.points.push_back({p->param("mass_ratio"), e3, e3e});
       s4.points.push_back({p->param("mass_ratio"), e4, e4e});
-      out.numbers[p->name] = {{"ell3", {{"value", e3}, {"error", e3e}}}, {"ell4", {{"value", e4}, {"error", e4e}}}};
+      out.numbers[p->name] = {{"ell3", ve({e3, e3e})}, {"ell4", ve({e4, e4e})}};
     }
     p3.series.push_back(s3);
     p4.series.push_back(s4);
@@ -191,7 +194,11 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
     csv << csv_line({p->param("v_wall"), L.v, L.e, s.v, s.e, p->value("gas", "max_packing_fraction")});
     ss.points.push_back({p->param("v_wall"), s.v, s.e});
     sl.points.push_back({p->param("v_wall"), L.v, L.e});
-    if (p->value("gas", "max_packing_fraction") <= limit) {
+    const bool has_errors = std::isfinite(s.e) && s.e > 0 && std::isfinite(L.e) && L.e > 0;
+    if (!has_errors)
+      out.warnings.push_back(out.id + ": point " + p->name +
+                             " left out of the means: no error of L* or sigma* (too few blocks; run it longer)");
+    if (has_errors && p->value("gas", "max_packing_fraction") <= limit) {
       ys.push_back(s.v), es.push_back(s.e), yl.push_back(L.v), el.push_back(L.e);
     }
   }

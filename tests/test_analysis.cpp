@@ -1,0 +1,327 @@
+// Every figure's numbers (core/research/analysis.cpp) on synthetic sweeps with known answers:
+// values passed through exactly, means and fits of data drawn with noise of known size
+// compared within stated standard errors, the equilibrium Beta law's T_eff = T_w, and bad
+// sweep data (a renamed column, a missing error) named in one line.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/engine/scene.hpp"
+#include "core/research/analysis.hpp"
+#include "exact.hpp"
+
+using namespace vp;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinRel;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A sweep of figure `figure` whose points are built by the test; files go under a fresh
+// directory per point. Sawtooth units: v_W = 40, g0 = 1, m = 1: lengths 1600, temperatures 1600.
+struct Synthetic {
+  SweepData data;
+  fs::path root;
+  explicit Synthetic(const std::string& figure, const std::string& name) {
+    root = fs::temp_directory_path() / ("vibropiston_analysis_" + name);
+    fs::remove_all(root);
+    data.plan = {{"plan", name}, {"figure", figure}, {"profile", "quick"}, {"max_packing_fraction", 0.01}};
+    data.points.reserve(64);  // add() hands out references that must stay valid
+  }
+  ~Synthetic() { fs::remove_all(root); }
+  PointData& add(double alpha, double alpha_p, double mass_ratio, double v_wall = 40) {
+    REQUIRE(data.points.size() < data.points.capacity());
+    PointData p;
+    p.name = "alpha=" + std::to_string(alpha) + "_alpha_p=" + std::to_string(alpha_p) +
+             "_mass_ratio=" + std::to_string(mass_ratio) + "_v_wall=" + std::to_string(v_wall);
+    p.dir = (root / p.name).string();
+    fs::create_directories(p.dir);
+    p.summary["params"] = {
+        {"mass", 1.0},    {"gravity", 1.0},     {"v_wall", v_wall},         {"wall", "sawtooth"},
+        {"alpha", alpha}, {"alpha_p", alpha_p}, {"mass_ratio", mass_ratio}, {"wall_temperature", 1.0}};
+    p.summary["gas"]["max_packing_fraction"] = 0.001;
+    data.points.push_back(p);
+    return data.points.back();
+  }
+};
+
+void set(PointData& p, const char* group, const char* key, double value, double error) {
+  p.summary[group][key] = {{"value", value}, {"error", error}};
+}
+
+void write(const PointData& p, const char* file, const std::string& text) {
+  std::ofstream(fs::path(p.dir) / file) << text;
+}
+
+const std::string& file_of(const FigureOutput& f, const std::string& name) {
+  for (const auto& [n, text] : f.files)
+    if (n == name) return text;
+  FAIL("no file " << name);
+  static const std::string none;
+  return none;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+double value(const nlohmann::json& j) {
+  return j.at("value").get<double>();
+}
+double error(const nlohmann::json& j) {
+  return j.at("error").get<double>();
+}
+
+bool any_contains(const std::vector<std::string>& lines, const std::string& what) {
+  for (const auto& l : lines)
+    if (l.find(what) != std::string::npos) return true;
+  return false;
+}
+
+constexpr double kUnit = 1600;  // v_W^2/g0 and m v_W^2 at v_W = 40
+
+}  // namespace
+
+TEST_CASE("fig1: the first trajectory's trace in scaled units from tau = 0, L* and sigma*", "[analysis]") {
+  Synthetic s("1", "fig1");
+  PointData& p = s.add(0.95, 0.99, 30);
+  set(p, "piston", "L", 8000, 16);
+  set(p, "piston", "sigma", 400, 8);
+  write(p, "timeseries.csv", "trajectory,tau,t,Z,V\n0,5,1,1600,0\n1,5,1,9999,0\n0,6,2,3200,0\n0,7,3,4800,0\n");
+  const FigureOutput f = analyze_sweep(s.data);
+  const auto rows = csv_rows(file_of(f, "fig1.csv"));
+  REQUIRE(rows.size() == 4);  // header + the three rows of trajectory 0
+  CHECK(std::stod(rows[1][1]) == 0);
+  CHECK(std::stod(rows[3][1]) == 2);
+  CHECK(std::stod(rows[3][2]) == 3);  // Z* = 4800 / 1600
+  const auto& n = f.numbers.at(p.name);
+  CHECK_THAT(value(n.at("L_star")), WithinRel(5.0, 1e-12));
+  CHECK_THAT(error(n.at("sigma_star")), WithinRel(0.005, 1e-12));
+}
+
+TEST_CASE("fig2: P(ell) with the unit Gaussian, empty bins left out; a renamed column is named", "[analysis]") {
+  Synthetic s("2", "fig2");
+  PointData& p = s.add(0.94, 0.99, 60);
+  set(p, "piston", "ell3", 0.15, 0.04);
+  set(p, "piston", "ell4", 3.1, 0.08);
+  write(p, "hist_ell.csv",
+        "ell_lo,ell_hi,ell,p,p_error,gaussian\n-0.5,0.5,0,0.39,0.01,0.39\n0.5,1.5,1,0,0,0.24\n1.5,2.5,2,0.05,0.002,"
+        "0.054\n");
+  const FigureOutput f = analyze_sweep(s.data);
+  const auto rows = csv_rows(file_of(f, "fig2.csv"));
+  REQUIRE(rows.size() == 3);
+  CHECK_THAT(std::stod(rows[2][4]), WithinRel(std::exp(-2.0) / std::sqrt(2 * 3.14159265358979323846), 1e-9));
+  CHECK(value(f.numbers.at(p.name).at("ell3")) == 0.15);
+  CHECK(error(f.numbers.at(p.name).at("ell4")) == 0.08);
+  write(p, "hist_ell.csv", "ell_lo,ell_hi,ell,prob,p_error,gaussian\n-0.5,0.5,0,0.39,0.01,0.39\n");
+  try {
+    analyze_sweep(s.data);
+    FAIL("a renamed column was read");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("hist_ell.csv") && Contains("no column 'p'"));
+  }
+}
+
+TEST_CASE("table3 and fig5-7: each point's moments and ratios passed through, errors null when unknown", "[analysis]") {
+  Synthetic s("3", "table3");
+  PointData& a = s.add(0.98, 0.99, 24);
+  set(a, "piston", "ell3", 0.21, 0.03);
+  set(a, "piston", "ell4", 2.98, 0.06);
+  PointData& b = s.add(0.98, 0.8, 60);
+  set(b, "piston", "ell3", 0.1, std::nan(""));
+  set(b, "piston", "ell4", 3.05, 0.07);
+  b.summary["piston"]["ell3"]["error"] = nullptr;  // one block: as summary.json writes it
+  const FigureOutput t = analyze_sweep(s.data);
+  CHECK(value(t.numbers.at(a.name).at("ell3")) == 0.21);
+  CHECK(t.numbers.at(b.name).at("ell3").at("error").is_null());
+  CHECK_THAT(t.markdown, Contains("0.1 ± n/a"));
+  for (const auto& [figure, group, key] :
+       {std::tuple<const char*, const char*, const char*>{"5", "piston", "sigma_over_L"},
+        {"6", "piston", "sigma_over_L"},
+        {"7", "gas", "T_P_over_T_L"}}) {
+    Synthetic r(figure, std::string("fig") + figure);
+    for (double mu : {24.0, 60.0, 120.0}) set(r.add(0.94, 0.99, mu), group, key, 0.01 * mu, 1e-4 * mu);
+    const FigureOutput f = analyze_sweep(r.data);
+    INFO("fig" << figure);
+    for (const auto& p : r.data.points) {
+      CHECK(value(f.numbers.at(p.name).at(key)) == p.value(group, key));
+      CHECK(error(f.numbers.at(p.name).at(key)) == p.error(group, key));
+    }
+  }
+}
+
+TEST_CASE("fig4: the v_W-independent sigma* and L* as weighted means within 3 SE; dense points left out",
+          "[analysis]") {
+  // sigma* = 0.2 and L* = 5 at every v_W, noise of 1% (sigma*) and 0.3% (L*), fixed seed.
+  Synthetic s("4", "fig4");
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> unit_normal(0, 1);
+  for (double v : {20.0, 28.0, 40.0, 56.0, 80.0}) {
+    PointData& p = s.add(0.95, 0.99, 60, v);
+    const double unit = v * v;
+    set(p, "piston", "sigma", unit * 0.2 * (1 + 0.01 * unit_normal(rng)), unit * 0.002);
+    set(p, "piston", "L", unit * 5 * (1 + 0.003 * unit_normal(rng)), unit * 0.015);
+  }
+  PointData& dense = s.add(0.95, 0.99, 60, 5);  // far off the dilute limit: must not enter the means
+  set(dense, "piston", "sigma", 25 * 0.3, 0.01);
+  set(dense, "piston", "L", 25 * 4, 0.01);
+  dense.summary["gas"]["max_packing_fraction"] = 0.2;
+  const FigureOutput f = analyze_sweep(s.data);
+  const auto& ms = f.numbers.at("sigma_star_mean");
+  const auto& ml = f.numbers.at("L_star_mean");
+  CHECK(ms.at("dof").get<int>() == 4);
+  CHECK(std::abs(value(ms) - 0.2) < 3 * error(ms));
+  CHECK_THAT(error(ms), WithinRel(0.002 / std::sqrt(5.0), 1e-9));
+  CHECK(std::abs(value(ml) - 5) < 3 * error(ml));
+  CHECK(any_contains(f.warnings, "not dilute"));
+}
+
+namespace {
+
+// Points on L* = A ln(1 + B/mu) exactly, with T_eff* = teff (sigma* from it) and T_P* = teff / b,
+// T_L* = T_P*; errors L* 0.01%, sigma* 0.1%, T_P 0.1%.
+void add_log_law_group(Synthetic& s, double alpha, double A, double B, double teff, double b,
+                       const std::vector<double>& masses) {
+  for (double mu : masses) {
+    PointData& p = s.add(alpha, 0.99, mu);
+    const double L_star = A * std::log1p(B / mu), slope = -A * B / (mu * (mu + B));
+    const double sigma_star = std::sqrt(teff * -slope), TP = teff / b;
+    set(p, "piston", "L", L_star * kUnit, 1e-4 * L_star * kUnit);
+    set(p, "piston", "sigma", sigma_star * kUnit, 1e-3 * sigma_star * kUnit);
+    set(p, "piston", "T_P", TP * kUnit, 1e-3 * TP * kUnit);
+    set(p, "gas", "T_L", TP * kUnit, 1e-3 * TP * kUnit);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fig8: T_eff/T_P and T_eff/T_L by both methods in analysis.json and the CSV", "[analysis]") {
+  Synthetic s("8", "fig8");
+  add_log_law_group(s, 0.9, 0.75, 200, 0.4, 0.9, {24, 36, 60, 90, 120, 150});
+  const FigureOutput f = analyze_sweep(s.data);
+  for (const auto& p : s.data.points) {
+    const auto& n = f.numbers.at(p.name).at("Teff_over_TP");
+    INFO(p.name);
+    CHECK_THAT(value(n.at("fit")), WithinRel(0.9, 1e-5));
+    // noise-free data: the model-free slope's bias alone, under 0.5% here (tests/test_derivative.cpp
+    // bounds it against the quick profile's errors)
+    CHECK_THAT(value(n.at("model_free")), WithinRel(0.9, 0.005));
+    CHECK(error(n.at("model_free")) > error(n.at("fit")));  // no law: wider errors
+  }
+  const auto rows = csv_rows(file_of(f, "fig8.csv"));
+  REQUIRE(rows.size() == 7);
+  CHECK(rows[0].size() == 21);
+  CHECK(rows[0][19] == "Teff_over_TP_model_free");
+  CHECK(rows[1].size() == 21);
+  CHECK(f.warnings.empty());
+}
+
+TEST_CASE("fig9: the plateau b per alpha and its straight line in 1 - alpha^2 recovered", "[analysis]") {
+  // b = c0 + c1 (1 - alpha^2) exactly with c0 = 0.33, c1 = 2.8, at five alphas.
+  Synthetic s("9", "fig9");
+  s.data.plan["analysis"] = {{"plateau_mass_ratio", 60}};
+  const double c0 = 0.33, c1 = 2.8;
+  for (double alpha : {0.85, 0.88, 0.91, 0.94, 0.97})
+    add_log_law_group(s, alpha, 0.3 / (1 - alpha), 150, 0.5, c0 + c1 * (1 - alpha * alpha), {24, 36, 60, 90, 120, 150});
+  const FigureOutput f = analyze_sweep(s.data);
+  REQUIRE(f.numbers.at("plateaus").size() == 5);
+  for (const auto& pl : f.numbers.at("plateaus")) {
+    const double alpha = pl.at("alpha").get<double>(), b = c0 + c1 * (1 - alpha * alpha);
+    CHECK_THAT(value(pl.at("b").at("fit")), WithinRel(b, 1e-5));
+    CHECK_THAT(value(pl.at("b").at("model_free")), WithinRel(b, 0.005));  // its bias alone (noise-free data)
+  }
+  REQUIRE(f.numbers.at("line_fits").size() == 1);
+  const auto& line = f.numbers.at("line_fits")[0];
+  CHECK_THAT(value(line.at("intercept").at("fit")), WithinRel(c0, 1e-4));
+  CHECK_THAT(value(line.at("slope").at("fit")), WithinRel(c1, 1e-4));
+  CHECK_THAT(value(line.at("slope").at("model_free")), WithinRel(c1, 0.01));
+}
+
+TEST_CASE("fig10: kappa and its log-log slope by both methods, exact for the log law", "[analysis]") {
+  Synthetic s("10", "fig10");
+  const double A = 3.7, B = 154;
+  add_log_law_group(s, 0.95, A, B, 0.4, 0.6, {10, 15, 24, 36, 60, 90, 150, 240});
+  const FigureOutput f = analyze_sweep(s.data);
+  for (const auto& p : s.data.points) {
+    const double mu = p.param("mass_ratio");
+    const double kappa = B / (mu * (mu + B)) / std::log1p(B / mu);
+    const auto& k = f.numbers.at(p.name).at("kappa");
+    INFO(p.name);
+    CHECK_THAT(value(k.at("fit")), WithinRel(kappa, 1e-5));
+    CHECK_THAT(value(k.at("model_free")), WithinRel(kappa, 0.01));  // its bias alone (largest at the ends)
+  }
+  const auto& slope = f.numbers.at("kappa_slopes")[0].at("slope");
+  CHECK(value(slope.at("fit")) < -0.6);
+  CHECK_THAT(value(slope.at("model_free")), WithinRel(value(slope.at("fit")), 0.01));
+  CHECK(error(slope.at("model_free")) > 0);
+}
+
+TEST_CASE("fig11: the Z-V correlations passed through, the joint histogram as its grid", "[analysis]") {
+  Synthetic s("11", "fig11");
+  PointData& p = s.add(0.95, 0.99, 30);
+  set(p, "zv", "corr_z_v", 1e-4, 2e-3);
+  set(p, "zv", "corr_z_v2", 0.001, 0.007);
+  p.summary["zv"]["joint_product_distance"] = 0.02;
+  write(p, "hist_zv.csv",
+        "ell_lo,ell_hi,u_lo,u_hi,p_joint,p_product\n-1,0,-1,0,0.25,0.24\n-1,0,0,1,0.26,0.25\n0,1,-1,0,0.24,0.25\n0,1,0,"
+        "1,0.25,0.26\n");
+  const FigureOutput f = analyze_sweep(s.data);
+  const auto& n = f.numbers.at(p.name);
+  CHECK(value(n.at("corr_z_v2")) == 0.001);
+  CHECK(n.at("joint_product_distance").get<double>() == 0.02);
+  const auto rows = csv_rows(file_of(f, "fig11.csv"));
+  REQUIRE(rows.size() == 5);
+  CHECK(std::stod(rows[4][1]) == 0.5);  // ell at the bin centre
+  CHECK(std::stod(rows[4][4]) == 0.26);
+}
+
+TEST_CASE("fdt: the equilibrium Beta law gives T_eff = T_w by both methods, within 3 SE", "[analysis]") {
+  // Thermal wall, point particles: x = exp(-m g Z / T) is Beta(M/m, N+1) (tests/exact.hpp), so
+  // L and sigma_Z are known exactly and -T dL/dM = g sigma_Z^2 holds exactly. Noise: L 0.1%,
+  // sigma 1%, fixed seed.
+  Synthetic s("fdt", "fdt");
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> unit_normal(0, 1);
+  const int n = 420;
+  for (double mu : {20.0, 40.0, 80.0, 160.0, 320.0}) {
+    PointData& p = s.add(1, 1, mu);
+    p.summary["params"]["wall"] = "thermal";
+    p.summary["params"]["wall_temperature"] = 1000.0;
+    const auto m = exact::equilibrium_points(n, mu, 1000, 1, 1);
+    set(p, "piston", "L", m.L * (1 + 1e-3 * unit_normal(rng)), 1e-3 * m.L);
+    set(p, "piston", "sigma", m.sigma * (1 + 1e-2 * unit_normal(rng)), 1e-2 * m.sigma);
+    set(p, "piston", "T_P", 1000 * (1 + 0.01 * unit_normal(rng)), 10);
+    set(p, "gas", "T_L", 1000 * (1 + 0.01 * unit_normal(rng)), 10);
+  }
+  const FigureOutput f = analyze_sweep(s.data);
+  INFO(f.markdown);
+  for (const auto& p : s.data.points)
+    for (const char* method : {"fit", "model_free"}) {
+      INFO(p.name << " " << method);
+      const auto& t = f.numbers.at(p.name).at("Teff_over_Tw").at(method);
+      CHECK(std::abs(value(t) - 1) < 3 * error(t));
+      CHECK(error(t) < 0.05);
+    }
+  CHECK(f.numbers.at("pass").at("fit").get<bool>());
+  CHECK(f.numbers.at("pass").at("model_free").get<bool>());
+}
+
+TEST_CASE("a group with fewer than 3 masses: warned, no derivative, no crash", "[analysis]") {
+  Synthetic s("8", "fig8_two");
+  add_log_law_group(s, 0.9, 0.75, 200, 0.4, 0.9, {24, 60});
+  const FigureOutput f = analyze_sweep(s.data);
+  CHECK(any_contains(f.warnings, "at least 3"));
+  for (const char* method : {"fit", "model_free"})
+    CHECK(f.numbers.at(s.data.points[0].name).at("Teff_over_TP").at(method).at("value").is_null());
+}
