@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "app/cli.hpp"
+#include "core/engine/format.hpp"
 #include "core/engine/scene.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "core/research/analysis.hpp"
@@ -15,6 +17,17 @@ namespace vp::cli {
 namespace {
 
 // Runs `gnuplot script` inside dir; returns false (with the reason) if it could not.
+// Disk-disk collisions and CPU-seconds the plan's finished points took (their summaries' counts
+// and perf).
+std::pair<double, double> simulated(const SweepData& s) {
+  double collisions = 0, cpu = 0;
+  for (const auto& p : s.points) {
+    collisions += p.summary.value("counts", nlohmann::json::object()).value("pair_collisions", 0.0);
+    cpu += p.summary.value("perf", nlohmann::json::object()).value("cpu_seconds", 0.0);
+  }
+  return {collisions, cpu};
+}
+
 bool run_gnuplot(const std::string& dir, const std::string& script, std::string& why) {
   const pid_t pid = fork();
   if (pid < 0) {
@@ -78,7 +91,13 @@ int do_analyze(const AnalyzeArgs& args) {
       }
       report << "## " << f.id << ": " << f.title << "\n\nPlan `" << s.plan.value("plan", "") << "`, profile `"
              << s.plan.value("profile", "") << "`, " << s.points.size() << " of " << s.plan["points"].size()
-             << " points finished.\n\n";
+             << " points finished";
+      if (const auto totals = simulated(s); totals.first > 0)
+        report << " (" << format_number(totals.first / 1e6, 4) << " M collisions, " << format_number(totals.second, 4)
+               << " CPU-seconds)";
+      report << ".\n\n";
+      if (!s.plan.value("description", "").empty())
+        report << "**What it shows.** " << s.plan.value("description", "") << "\n\n";
       if (drawn)
         for (const auto& png : f.pngs) report << "![" << f.id << "](" << png << ")\n\n";
       report << "Data: `" << f.id << ".csv`, plot script: `" << f.gnuplot_script << "`.\n\n" << f.markdown << "\n";

@@ -101,6 +101,17 @@ TEST_CASE("sweep and analyze from the command line: smoke plan, report with its 
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   CHECK(rows == 24);
+  // A point whose summary lacks the figure's field: left out with a warning naming the file and field.
+  fs::path some_point;
+  for (const auto& e : fs::directory_iterator(dir / "points")) some_point = e.path();
+  nlohmann::json summary;
+  std::ifstream(some_point / "summary.json") >> summary;
+  summary["piston"].erase("sigma_over_L");
+  std::ofstream(some_point / "summary.json") << summary.dump();
+  r = vibropiston("analyze --no-plots --quiet " + dir.string());
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("left out: '" + (some_point / "summary.json").string() + "' has no piston.sigma_over_L"));
   fs::remove_all(dir);
 }
 

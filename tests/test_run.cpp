@@ -138,44 +138,40 @@ TEST_CASE("balance ratios: reported errors match the spread over trajectories", 
   }
 }
 
-TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of state", "[run][physics]") {
+namespace {
+
+// The periodic elastic box's compressibility factor P A/(N T) at packing fractions 0.1 and 0.3
+// against Henderson's equation of state (accurate to well under 0.1% there), within 3 SE
+// with errors of at most 0.1%.
+void check_henderson(int n, double transient, double duration, std::uint64_t seed) {
   for (double phi : {0.1, 0.3}) {
     SceneParams s;
     s.wall = WallKind::periodic;
     s.alpha = 1;
-    s.n = 10000;
+    s.n = n;
     s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
-    s.transient = 10;
-    s.duration = 120;
+    s.transient = transient;
+    s.duration = duration;
     s.trajectories = 2;
-    s.seed = 6;
+    s.seed = seed;
     const RunOutput out = run(s);
-    INFO("packing fraction " << phi);
+    INFO("N = " << n << ", packing fraction " << phi);
     const double henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
     check_within("compressibility factor", get(out.summary, "bulk", "compressibility_factor"), henderson, 0, 0.001);
   }
 }
 
+}  // namespace
+
+TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of state", "[run][physics]") {
+  check_henderson(10000, 10, 120, 6);
+}
+
 TEST_CASE("a large bulk box (10^5 disks): compressibility factor on the Henderson equation of state",
           "[run][physics][large]") {
-  // The same check at ten times the size, where the box no longer fits the cache and the
-  // engine's layout for large systems is in use: as many collisions, half the trajectories'
+  // The same check at ten times the size, past the cache: as many collisions, a tenth of the
   // collisions per particle.
-  for (double phi : {0.1, 0.3}) {
-    SceneParams s;
-    s.wall = WallKind::periodic;
-    s.alpha = 1;
-    s.n = 100000;
-    s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
-    s.transient = 2;
-    s.duration = 12;
-    s.trajectories = 2;
-    s.seed = 16;
-    const RunOutput out = run(s);
-    INFO("packing fraction " << phi);
-    const double henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
-    check_within("compressibility factor", get(out.summary, "bulk", "compressibility_factor"), henderson, 0, 0.001);
-  }
+  check_henderson(100000, 2, 12, 16);
 }
 
 TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)", "[run][determinism]") {
@@ -199,4 +195,23 @@ TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)
   RunOutput c = run_scene(s, two);
   c.summary.erase("perf");
   CHECK(c.summary.dump() != a.summary.dump());
+}
+
+TEST_CASE("run: an error that cannot be estimated is null in the summary and n/a in the table, never 0", "[run]") {
+  SceneParams s;
+  s.n = 60;
+  s.width = 15;
+  s.transient = 20;
+  s.duration = 100;
+  s.trajectories = 1;  // no spread over trajectories to speak of
+  const RunOutput out = run(s);
+  const auto& L = out.summary.at("piston").at("L");
+  CHECK(L.at("error_trajectories").is_null());
+  CHECK(L.at("value").is_number());
+  // so short a run against the piston's correlation time is a single block: no jackknife either
+  REQUIRE(out.summary.at("errors").at("blocks").get<int>() == 1);
+  CHECK(L.at("error").is_null());
+  INFO(out.table);
+  CHECK(out.table.find("+- 0 ") == std::string::npos);
+  CHECK(out.table.find("n/a") != std::string::npos);
 }

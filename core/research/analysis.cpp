@@ -50,7 +50,11 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
   for (const auto& g : group_by(d, keys)) {
     Plot::Series s{series_label(*g.front(), keys), {}};
     for (const auto* p : g) {
-      if (!p->has(group, key)) continue;
+      if (!p->has(group, key)) {
+        out.warnings.push_back(out.id + ": point " + p->name + " left out: '" + p->dir + "/summary.json' has no " +
+                               group + "." + key);
+        continue;
+      }
       s.points.push_back({p->param("mass_ratio"), p->value(group, key), p->error(group, key)});
       csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), p->param("v_wall"),
                        p->value(group, key), p->error(group, key), p->value("gas", "max_packing_fraction")});
@@ -269,6 +273,8 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
          "dLstar_dmu_model_free_error,Teff_star_model_free,Teff_star_model_free_error,Teff_over_TL_model_free,"
          "Teff_over_TL_model_free_error,Teff_over_TP_model_free,Teff_over_TP_model_free_error\n";
   int c = 0;
+  int flat_count[2][2] = {{0, 0}, {0, 0}};  // per method: groups not flat, flat
+  std::string conclusion;
   for (const auto& g : group_by(d, {"alpha", "alpha_p"})) {
     const TeffGroup tg = teff_group_of(d, g, out);
     out.markdown += "- " + tg.label + ": " + fit_text(tg) + "\n";
@@ -318,7 +324,36 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
                       " | " + pm(f_rp.v, f_rp.e) + " | " + pm(m_rp.v, m_rp.e) + " |\n";
     }
     out.markdown += "\n";
+    // The research's conclusion: T_eff/T_P does not depend on M/m.
+    nlohmann::json trend = {{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p}};
+    std::string line = "  - T_eff/T_P against ln(M/m) (the research: flat):";
+    for (SlopeMethod m : kSlopeMethods) {
+      const FitResult f = tg.has(m) ? teff_over_tp_trend(tg, m) : FitResult{};
+      if (!f.converged) continue;
+      const double dev = f.params[1] / f.error(1);
+      const bool flat = std::abs(dev) < 2;
+      ++flat_count[m == SlopeMethod::fit ? 0 : 1][flat ? 1 : 0];
+      conclusion += std::string(" ") + tg.label + ", " + slope_method_label(m) + ": " + pm(f.params[1], f.error(1)) +
+                    " (" + format_number(dev, 2) + " SE: " + (flat ? "holds" : "does not hold") + ");";
+      trend["slope"][slope_method_key(m)] = ve({f.params[1], f.error(1)});
+      trend["deviation_se"][slope_method_key(m)] = dev;
+      trend["flat"][slope_method_key(m)] = flat;
+      line += std::string(" ") + slope_method_label(m) + " slope " + pm(f.params[1], f.error(1)) + " (" +
+              format_number(dev, 2) + " SE: " + (flat ? "flat" : "not flat") + ");";
+    }
+    if (trend.contains("slope")) {
+      out.numbers["trends"].push_back(trend);
+      out.markdown += line + "\n";
+    }
   }
+  out.markdown +=
+      "\n**The research's conclusion, T_eff/T_P flat in M/m** (slope against ln(M/m) within 2 SE of 0):" + conclusion;
+  for (SlopeMethod m : kSlopeMethods) {
+    const int k = m == SlopeMethod::fit ? 0 : 1;
+    out.markdown += std::string(" ") + slope_method_label(m) + " holds in " + std::to_string(flat_count[k][1]) +
+                    " of " + std::to_string(flat_count[k][0] + flat_count[k][1]) + " groups;";
+  }
+  out.markdown += "\n";
   add_plot_files(out, csv.str(), {pL, pTL, pTP});
 }
 
@@ -345,6 +380,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
   }
   Plot p{"fig9_plateau.png", "plateau b of T_{eff}/T_P against 1 - α^2", "1 - α^2", "b", false, false, "", {}, {}};
   std::map<double, nlohmann::json> lines;  // per alpha_P
+  std::string conclusion;
   int c = 0;
   for (SlopeMethod m : kSlopeMethods) {
     const int k = m == SlopeMethod::fit ? 0 : 1;
@@ -356,7 +392,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
       if (pts.size() < 2) continue;
       std::vector<double> x, y, e;
       for (const auto& q : pts) x.push_back(q[0]), y.push_back(q[1]), e.push_back(q[2]);
-      const FitResult f = fit_line(x, y, e);
+      const FitResult f = inflated(fit_line(x, y, e));
       p.functions.push_back(format_number(f.params[0], 10) + "+" + format_number(f.params[1], 10) +
                             "*x with lines dt 2 lc " + std::to_string(c) + " title " +
                             gp_quote(method_title("line, α_P = " + format_number(ap, 6), m)));
@@ -372,8 +408,19 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
       line["covariance"][key] = f.covariance;
       line["chi2"][key] = f.chi2;
       line["dof"][key] = f.dof;
+      // The research's conclusion: b is a straight line in 1 - alpha^2.
+      const double limit = chi2_quantile_95(f.dof);
+      const bool straight = f.dof > 0 && f.chi2 <= limit;
+      line["straight"][key] = straight;
+      conclusion +=
+          std::string(" ") + slope_method_label(m) + ", α_P = " + format_number(ap, 6) + ": chi2/dof " +
+          format_number(f.chi2, 3) + "/" + std::to_string(f.dof) +
+          (f.dof > 0 ? " (95% limit " + format_number(limit, 3) + "): " + (straight ? "holds" : "does not hold")
+                     : std::string(": too few points to test")) +
+          ";";
     }
   }
+  if (!conclusion.empty()) out.markdown += "\n**The research's conclusion, b linear in 1 - α²**:" + conclusion + "\n";
   for (auto& [ap, line] : lines) out.numbers["line_fits"].push_back(line);
   add_plot_files(out, csv.str(), {p});
 }
@@ -389,6 +436,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
          "kappa_model_free_error,scaled_variance_model_free,scaled_variance_model_free_error,b_model_free\n";
   int c = 0;
   bool reference_drawn = false;
+  std::string conclusion;
   for (const auto& g : group_by(d, {"alpha", "alpha_p"})) {
     const TeffGroup tg = teff_group_of(d, g, out);
     out.numbers["fits"].push_back(fit_json(tg));
@@ -428,6 +476,12 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
       slope_json["slope"][key] = ve({f.params[1], f.error(1)});
       slope_json["chi2"][key] = f.chi2;
       slope_json["dof"][key] = f.dof;
+      // The research's conclusion: kappa ~ (M/m)^(-3/4).
+      const double dev = (f.params[1] + 0.75) / f.error(1);
+      slope_json["deviation_se_from_three_quarters"][key] = dev;
+      conclusion += std::string(" ") + tg.label + ", " + slope_method_label(m) + ": " + pm(f.params[1], f.error(1)) +
+                    ", " + format_number(dev, 2) + " SE from -3/4 (" + (std::abs(dev) < 2 ? "holds" : "does not hold") +
+                    ");";
       pk.functions.push_back(format_number(std::exp(f.params[0]), 10) + "*x**(" + format_number(f.params[1], 10) +
                              ") with lines dt 3 lc " + std::to_string(c) + " title " +
                              gp_quote(method_title("power law", m)));
@@ -449,6 +503,9 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
       }
     }
   }
+  if (!conclusion.empty())
+    out.markdown +=
+        "\n**The research's conclusion, κ ∝ (M/m)^(-3/4)** (log-log slope within 2 SE of -3/4):" + conclusion + "\n";
   add_plot_files(out, csv.str(), {pk, pr});
 }
 

@@ -202,13 +202,14 @@ nlohmann::json both_json(Value fit, Value model_free) {
   return {{"fit", ve(fit)}, {"model_free", ve(model_free)}};
 }
 
-Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
-  const std::vector<std::size_t> idx = with_temperature(tg, m, from_mass_ratio);
-  if (idx.empty()) return {kNaN, kNaN};
-  // ln(T_eff/T_P) at point i: its slope term is shared with the other points, its sigma* and
-  // T_P terms are its own.
-  std::vector<double> r;
-  std::vector<std::vector<double>> cov(idx.size(), std::vector<double>(idx.size()));
+namespace {
+
+// T_eff/T_P at the points idx and their covariance: the slope term is shared between points,
+// the sigma* and T_P terms are each point's own.
+void teff_over_tp(const TeffGroup& tg, SlopeMethod m, const std::vector<std::size_t>& idx, std::vector<double>& r,
+                  std::vector<std::vector<double>>& cov) {
+  r.clear();
+  cov.assign(idx.size(), std::vector<double>(idx.size()));
   for (std::size_t a = 0; a < idx.size(); ++a) {
     const TeffPoint& t = tg.points[idx[a]];
     r.push_back(t.by(m).teff.v / t.TP.v);
@@ -221,9 +222,35 @@ Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
       if (a == b) c += std::pow(2 * ta.sigma_star.e / ta.sigma_star.v, 2) + std::pow(ta.TP.e / ta.TP.v, 2);
       cov[a][b] = r[a] * r[b] * c;
     }
+}
+
+}  // namespace
+
+Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
+  const std::vector<std::size_t> idx = with_temperature(tg, m, from_mass_ratio);
+  if (idx.empty()) return {kNaN, kNaN};
+  std::vector<double> r;
+  std::vector<std::vector<double>> cov;
+  teff_over_tp(tg, m, idx, r, cov);
   const auto mean = correlated_mean(r, cov);
   const double scale = r.size() > 1 ? std::max(1.0, std::sqrt(mean[2] / static_cast<double>(r.size() - 1))) : 1.0;
   return {mean[0], mean[1] * scale};
+}
+
+FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m) {
+  const std::vector<std::size_t> idx = with_temperature(tg, m, 0);
+  if (idx.size() < 3) return {};
+  std::vector<double> x, r;
+  std::vector<std::vector<double>> cov;
+  teff_over_tp(tg, m, idx, r, cov);
+  for (std::size_t i : idx) x.push_back(std::log(tg.points[i].mu));
+  return inflated(fit_line_correlated(x, r, cov));
+}
+
+double chi2_quantile_95(int dof) {
+  if (dof < 1) return kNaN;
+  const double k = dof, z = 1.6448536269514722;
+  return k * std::pow(1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k)), 3);
 }
 
 FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m) {
@@ -236,7 +263,7 @@ FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m) {
     y.push_back(std::log(tg.points[idx[a]].by(m).kappa.v));
     for (std::size_t b = 0; b < idx.size(); ++b) cov[a][b] = ln_kappa_covariance(tg, m, idx[a], idx[b]);
   }
-  return fit_line_correlated(x, y, cov);
+  return inflated(fit_line_correlated(x, y, cov));
 }
 
 }  // namespace vp

@@ -75,6 +75,12 @@ nlohmann::json both_json(Value fit, Value model_free);
 // mean over the group's points (their slopes are correlated), its error inflated by
 // sqrt(chi2/dof) when the points scatter more than their errors. NaN if no point qualifies.
 Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
+// T_eff/T_P = a + s ln(M/m) with the points' covariance: the research finds it flat (s = 0).
+// Not converged with fewer than three points. (This and the next: errors scaled by
+// sqrt(chi2/dof) where above 1.)
+FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m);
+// The 95% quantile of chi-square with `dof` degrees of freedom (Wilson-Hilferty, within 1%).
+double chi2_quantile_95(int dof);
 // ln kappa = a + s ln(M/m) by generalised least squares (the research: s = -3/4); not
 // converged with fewer than two points.
 FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m);

@@ -244,6 +244,13 @@ FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<do
   return f;
 }
 
+FitResult inflated(FitResult f) {
+  const double scale = f.dof > 0 ? std::max(1.0, f.reduced_chi2()) : 1.0;
+  for (auto& row : f.covariance)
+    for (double& c : row) c *= scale;
+  return f;
+}
+
 std::array<double, 3> correlated_mean(const std::vector<double>& y, const std::vector<std::vector<double>>& cov) {
   const int n = static_cast<int>(y.size());
   if (n < 1 || cov.size() != y.size()) throw std::invalid_argument("mean: sizes differ");

@@ -58,6 +58,10 @@ FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, c
 FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<std::vector<double>>& cov);
 
+// The fit with its covariance scaled by chi2/dof where that exceeds 1 (the PDG convention:
+// points that scatter more than their errors say the line or law is only approximate).
+FitResult inflated(FitResult f);
+
 // Inverse-variance weighted mean {value, error, chi2 about it}.
 std::array<double, 3> weighted_mean(const std::vector<double>& y, const std::vector<double>& err);
 // The generalised least-squares mean of correlated values {value, error, chi2 about it}.

@@ -32,12 +32,14 @@ std::string gnuplot(std::vector<Plot> plots) {
       gp << "EOD\n";
       ids.push_back(block++);
     }
-    gp << "reset\nset terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'\nset grid\nset key outside right\n";
+    // the key under the plot (legends of two methods per group are long), the x range padded so
+    // that the end points' error bars show
+    gp << "reset\nset terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'\nset grid\nset key below\n";
     gp << "set output " << gp_quote(p.png) << "\nset title " << gp_quote(p.title) << "\nset xlabel "
        << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n";
-    if (p.logx) gp << "set logscale x\n";
+    if (p.logx) gp << "set logscale x\nset xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)\n";
     if (p.logy) gp << "set logscale y\n";
-    gp << "set autoscale xfix\n" << p.extra;
+    gp << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, 0, 0\n" << p.extra;
     if (p.series.empty() && p.functions.empty()) {
       gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset "
             "output\n";

@@ -106,18 +106,23 @@ Plan parse_plan(const std::string& text, const std::string& path) {
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw InputError("plan '" + path + "' line " + std::to_string(e.source().begin.line) + ": " + what);
   }
-  static const std::set<std::string> known = {"figure", "title", "base", "grid", "dilute", "analysis", "profiles"};
+  static const std::set<std::string> known = {"figure", "title",  "description", "base",
+                                              "grid",   "dilute", "analysis",    "profiles"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
       fail(path, &v,
            "unknown key '" + std::string(k.str()) +
-               "' (allowed: figure, title, base, grid, dilute, analysis, profiles)");
+               "' (allowed: figure, title, description, base, grid, dilute, analysis, profiles)");
   const toml::node* figure = root.get("figure");
   if (!figure || scalar_text(*figure).empty()) fail(path, figure, "'figure' (\"1\" ... \"11\" or \"fdt\") is required");
   plan.figure = scalar_text(*figure);
   static const std::set<std::string> figures = {"1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "fdt"};
   if (!figures.count(plan.figure)) fail(path, figure, "'figure' = '" + plan.figure + "' is not one of 1 ... 11, fdt");
   if (const toml::node* t = root.get("title")) plan.title = scalar_text(*t);
+  if (const toml::node* t = root.get("description")) {
+    if (!t->as_string()) fail(path, t, "'description' must be a string");
+    plan.description = t->as_string()->get();
+  }
   plan.base = scene_table(path, root.get("base"), "base");
 
   if (const toml::node* g = root.get("grid")) {
@@ -266,6 +271,7 @@ nlohmann::json plan_record(const Plan& plan, const std::string& profile, const s
   j["plan"] = plan.name;
   j["figure"] = plan.figure;
   j["title"] = plan.title;
+  j["description"] = plan.description;
   j["profile"] = profile;
   j["max_packing_fraction"] = plan.dilute.max_packing_fraction;
   j["analysis"] = plan.analysis;

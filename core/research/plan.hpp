@@ -37,6 +37,7 @@ struct Plan {
   std::string name;    // the file's stem
   std::string figure;  // which analysis: "1" ... "11", "fdt"
   std::string title;
+  std::string description;  // what the figure shows and what to look for (the report's text)
   std::string path;
   std::vector<std::pair<std::string, std::string>> base;
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;  // sorted by key

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Writes docs/REPRODUCTION.md and docs/reproduction/ from an analyze report of every plan
+# (bench/reproduce.sh quick calls it): a header, the research's conclusions as the report
+# tested them, then the report's sections with their figures and data.
+# Usage: bench/write_reproduction.sh REPORT_DIR PROFILE SECONDS
+set -euo pipefail
+cd "$(dirname "$0")/.."
+report=${1:?usage: bench/write_reproduction.sh REPORT_DIR PROFILE SECONDS}
+profile=${2:?profile}
+seconds=${3:?seconds}
+[ -f "$report/report.md" ] || { echo "write_reproduction: no $report/report.md" >&2; exit 2; }
+doc=docs/REPRODUCTION.md
+files=docs/reproduction
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/files"
+for f in "$report"/*.png "$report"/*.csv "$report"/*.gp; do [ -e "$f" ] && cp "$f" "$tmp/files/"; done
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+# The plans' collisions and CPU-seconds, from the report's "points finished (...)" lines.
+totals=$(sed -n 's/.*points finished (\([0-9.e+]*\) M collisions, \([0-9.e+]*\) CPU-seconds).*/\1 \2/p' "$report/report.md" |
+  awk '{c += $1; s += $2} END {printf "%.0f M collisions, %.0f CPU-seconds", c, s}')
+{
+  cat <<EOF
+# Reproducing the research: the \`$profile\` profile
+
+Every figure and table of [docs/MODEL.md](MODEL.md) section 4, and the equilibrium check of
+section 5, from \`sweep\` + \`analyze\` with the \`$profile\` profile of \`assets/plans/\`. This file
+is written by the command that makes its numbers (do not edit it by hand):
+
+\`\`\`sh
+bench/reproduce.sh $profile sweeps/$profile   # for each plan: vibropiston sweep PLAN --profile $profile --out sweeps/$profile/PLAN
+                                    # then vibropiston analyze sweeps/$profile/* --out sweeps/$profile/report, then this file
+\`\`\`
+
+Made $(date -u +%Y-%m-%d) on $(nproc) cores ($cpu): $totals in all (each
+section gives its plan's share); this call took $seconds s of wall-clock time (points already
+finished in its output directory are not run again). The figures and data are
+\`docs/reproduction/*\`, copied from the report. How the numbers are made (fits, the two
+derivatives dL/dM, effective temperatures, errors) is in [\`OUTPUT.md\`](OUTPUT.md). Every point
+keeps the column dilute by choosing its own \`v_W\` (README, "Dilution"); results are in the
+scaled units \`L* = L g0/v_W^2\`, temperatures in \`m v_W^2\`. Error bars are one standard error.
+
+## The research's conclusions, tested
+
+Each with the research's fitted law \`L* = A ln(1 + B m/M)\` ("fit") and with the model-free
+derivative ("model-free"); the numbers are in the sections below.
+
+EOF
+  grep '^\*\*The research.s conclusion' "$report/report.md" | sed 's/^/- /' || echo "- (no conclusion lines in this report)"
+  echo
+  # The report's sections, with their files under reproduction/.
+  sed -n '/^## /,$p' "$report/report.md" |
+    sed -E 's#\]\(([^)]+\.png)\)#](reproduction/\1)#; s#^Data: `([^`]+)`, plot script: `([^`]+)`#Data: `reproduction/\1`, plot script: `reproduction/\2`#'
+} > "$tmp/REPRODUCTION.md"
+rm -rf "$files"
+mkdir -p "$files"
+cp "$tmp"/files/* "$files/"
+mv "$tmp/REPRODUCTION.md" "$doc"
+echo "wrote $doc and $files/ ($(ls "$files" | wc -l) files)"

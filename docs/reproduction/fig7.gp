@@ -1,0 +1,53 @@
+# gnuplot script written by vibropiston analyze; run it in this directory
+set terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'
+set grid
+set key outside right
+$d0 << EOD
+24 1.70171974342 0.0514203139199
+36 1.92218695185 0.060160183014
+60 2.47055046704 0.0767473874903
+90 3.02959652736 0.116744290929
+120 3.66251483863 0.129171146626
+150 4.23372974185 0.154121833212
+EOD
+$d1 << EOD
+24 1.33102299039 0.0503142727856
+36 1.36460507371 0.0426064679659
+60 1.46308287816 0.0467128747627
+90 1.73000360804 0.0509860779493
+120 2.03329703777 0.0753162269921
+150 2.21179689068 0.0996714161735
+EOD
+$d2 << EOD
+24 1.03860072767 0.0371929627551
+36 0.969960536503 0.0323845834624
+60 0.94292248226 0.0328410739308
+90 0.987478901815 0.0373101258376
+120 1.00903640956 0.0325424114096
+150 1.07547819303 0.0416997716834
+EOD
+$d3 << EOD
+24 0.934597413038 0.0326769412227
+36 0.883904967553 0.0321048946618
+60 0.883335978648 0.0271865944942
+90 0.761482386048 0.0257135618873
+120 0.832490729581 0.0362932070766
+150 0.734570770693 0.0229915611127
+EOD
+reset
+set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
+set grid
+set key below
+set output "fig7_TP_over_TL.png"
+set title "T_P/T_L against M/m for several alpha (alpha_P = 0.99)"
+set xlabel "M/m"
+set ylabel "T_P/T_L"
+set logscale x
+set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+set autoscale xfix
+set offsets graph 0.03, graph 0.03, 0, 0
+plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.85, α_P = 0.99", \
+     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99", \
+     $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99", \
+     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.99"
+unset output

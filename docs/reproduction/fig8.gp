@@ -1,0 +1,135 @@
+# gnuplot script written by vibropiston analyze; run it in this directory
+set terminal pngcairo size 960,640 enhanced font 'DejaVu Sans,12'
+set grid
+set key outside right
+$d0 << EOD
+24 1.66377133241 0.00397259870785
+36 1.40573241852 0.00317541716066
+60 1.0998117367 0.00238650175251
+90 0.87616902079 0.00199538922108
+120 0.732065891793 0.0016693573556
+150 0.630983320757 0.00138218355516
+EOD
+$d1 << EOD
+24 7.38434288865 0.0203017487217
+36 6.24125189758 0.0122788656039
+60 4.80729250333 0.00857815572714
+90 3.77189070353 0.00748465006029
+120 3.08889932719 0.0055503317368
+150 2.6219299561 0.00421001192792
+EOD
+reset
+set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
+set grid
+set key below
+set output "fig8_fit.png"
+set title "L* and the fitted law"
+set xlabel "M/m"
+set ylabel "L*"
+set logscale x
+set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+set autoscale xfix
+set offsets graph 0.03, graph 0.03, 0, 0
+plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99", \
+     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99", \
+     0.7485324567*log(1+199.3099575/x) with lines dt 2 lc 1 title 'fit', \
+     3.765764363*log(1+152.5883804/x) with lines dt 2 lc 2 title 'fit'
+unset output
+$d2 << EOD
+24 1.13854661174 0.0530597346703
+36 1.16671488927 0.0514843717281
+60 1.33133872687 0.065041286249
+90 1.63049928429 0.0770379691607
+120 1.84915323449 0.0918253497927
+150 1.95664757528 0.114392309839
+EOD
+$d3 << EOD
+24 1.18686671757 0.0681221483642
+36 1.1870287164 0.0527676175561
+60 1.32953159426 0.0656337734185
+90 1.61239124854 0.0764188048646
+120 1.81674148103 0.091704765605
+150 1.91181766888 0.115629345931
+EOD
+$d4 << EOD
+24 0.686505903662 0.0359495365401
+36 0.598296491274 0.029009736953
+60 0.547329114609 0.0249970783438
+90 0.604187523995 0.0300229420867
+120 0.577376455634 0.0296658981656
+150 0.602811146102 0.0318571522131
+EOD
+$d5 << EOD
+24 0.801310196532 0.0471024368752
+36 0.640677853001 0.0290282276142
+60 0.547502696569 0.0238791025307
+90 0.58466030365 0.0283677660814
+120 0.549673049915 0.0280969978955
+150 0.568430099247 0.0305147290631
+EOD
+reset
+set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
+set grid
+set key below
+set output "fig8_Teff_over_TL.png"
+set title "T_{eff}/T_L against M/m (fit and model-free dL/dM)"
+set xlabel "M/m"
+set ylabel "T_{eff}/T_L"
+set logscale x
+set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+set autoscale xfix
+set offsets graph 0.03, graph 0.03, 0, 0
+plot $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
+     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
+     $d4 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d5 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
+unset output
+$d6 << EOD
+24 0.858047432447 0.038030053936
+36 0.862654889497 0.0356652890243
+60 0.892874485173 0.043389955903
+90 0.928252307778 0.0453639182736
+120 0.902903597287 0.0477266957145
+150 0.926285899152 0.0582112378252
+EOD
+$d7 << EOD
+24 0.894463106889 0.0496965482404
+36 0.877674687783 0.0365913953044
+60 0.891662515173 0.0437900266814
+90 0.917943302349 0.0449902475018
+120 0.887077602852 0.0475737825443
+150 0.905063216699 0.0585804254282
+EOD
+$d8 << EOD
+24 0.665064420727 0.0345391995462
+36 0.608362262439 0.0281486141765
+60 0.586727687048 0.0275579423127
+90 0.604812746019 0.0323823693657
+120 0.560637661718 0.0306958126062
+150 0.564897865358 0.0317319708854
+EOD
+$d9 << EOD
+24 0.776283057197 0.0453325675784
+36 0.651456650391 0.0279650683541
+60 0.586913764017 0.026394587265
+90 0.585265318623 0.0307005820119
+120 0.533737408941 0.0290904521055
+150 0.532679184429 0.030340891995
+EOD
+reset
+set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
+set grid
+set key below
+set output "fig8_Teff_over_TP.png"
+set title "T_{eff}/T_P against M/m (fit and model-free dL/dM)"
+set xlabel "M/m"
+set ylabel "T_{eff}/T_P"
+set logscale x
+set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+set autoscale xfix
+set offsets graph 0.03, graph 0.03, 0, 0
+plot $d6 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
+     $d7 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
+     $d8 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d9 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
+unset output
