@@ -241,6 +241,7 @@ void Viewer::advance_simulation() {
   if (paused_ && !step_once_) return;
   try {
     live_.advance(tau_per_second_ / kFramesPerSecond);
+    history_.restart_tau = live_.restart_tau();  // moves when a transient after a change ends
   } catch (const EngineError& e) {
     paused_ = true;
     message_ = std::string("engine stopped: ") + e.what() + " (reset with r, or set tc)";
@@ -255,7 +256,10 @@ void Viewer::advance_simulation() {
 void Viewer::draw_frame(const Snapshot& snap) {
   const render::PanelLayout panel =
       render::panel_layout(0, g_.width, g_.height, kMinInfoWidth, std::min(g_.height / 2, kMaxControlsHeight));
-  const double column_top = std::max(1.25 * snap.piston_z, std::isfinite(snap.L) ? snap.L + 6 * snap.sigma : 0.0);
+  const double wanted = std::max(1.25 * snap.piston_z, std::isfinite(snap.L) ? snap.L + 6 * snap.sigma : 0.0);
+  if (!paused_) column_top_ *= 0.999;  // (a paused view stays still)
+  column_top_ = std::max(column_top_, wanted);
+  const double column_top = column_top_;
   render::PanelOverlay po;
   po.snapshot = &snap;
   po.layout = g_.scene->draw(snap, panel.view, view_, column_top, g_.width, g_.height);

@@ -87,7 +87,10 @@ class Viewer {
   std::uint64_t frame_ = 0;
   bool paused_ = false, step_once_ = false, quit_ = false, help_ = true, log_histogram_ = false;
   double tau_per_second_ = 50;  // simulation speed
-  std::string message_;         // shown in the controls (errors, saved files)
+  // Top of the whole-column view: at once above a rising piston, slowly (6% a second of
+  // running) down to a falling one, so a piston that sinks is seen sinking.
+  double column_top_ = 0;
+  std::string message_;  // shown in the controls (errors, saved files)
   std::unique_ptr<render::VideoWriter> recording_;
   std::string recording_path_;
   int screenshots_ = 0;

@@ -92,10 +92,17 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
   ImGui::Separator();
   ImGui::Text("tau %s   Z* %s", number(s.tau, "%.1f").c_str(), number(s.piston_z / s.unit_length, "%.4f").c_str());
-  ImGui::Text("L* %s   sigma*_Z %s", number(s.L / s.unit_length, "%.4f").c_str(),
-              number(s.sigma / s.unit_length, "%.4f").c_str());
-  ImGui::Text("<ell^3> %s   <ell^4> %s", number(s.ell3, "%.3f").c_str(), number(s.ell4, "%.3f").c_str());
-  ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
+  if (s.settling) {
+    // statistics of the transient after a change would mislead: say so instead
+    ImGui::Text("settling: %s collisions per particle to go", number(s.settling_left, "%.0f").c_str());
+    ImGui::Text("(statistics start after the scene's transient)");
+    ImGui::Text(" ");
+  } else {
+    ImGui::Text("L* %s   sigma*_Z %s", number(s.L / s.unit_length, "%.4f").c_str(),
+                number(s.sigma / s.unit_length, "%.4f").c_str());
+    ImGui::Text("<ell^3> %s   <ell^4> %s", number(s.ell3, "%.3f").c_str(), number(s.ell4, "%.3f").c_str());
+    ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
+  }
   ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -158,13 +165,13 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   ImGui::Dummy(ImVec2(width, chart_h));
 
   // speed legend
-  ImGui::Text("speed |v| / v_W");
+  ImGui::Text("speed |v| / %s", s.speed_unit_name.c_str());
   a = ImGui::GetCursorScreenPos();
   const float bar_h = line * 0.6f;
   for (int k = 0; k < 64; ++k)
     dl->AddRectFilled(ImVec2(a.x + width * k / 64, a.y), ImVec2(a.x + width * (k + 1) / 64 + 1, a.y + bar_h),
                       colour_at(k / 63.0));
-  const double top = p.layout.speed_top / (s.v_wall > 0 ? s.v_wall : 1);
+  const double top = p.layout.speed_top / (s.speed_unit > 0 ? s.speed_unit : 1);
   dl->AddText(ImVec2(a.x, a.y + bar_h), IM_COL32(200, 200, 200, 255), "0");
   const std::string top_text = number(top, "%.3g");
   dl->AddText(ImVec2(a.x + width - ImGui::CalcTextSize(top_text.c_str()).x, a.y + bar_h), IM_COL32(200, 200, 200, 255),

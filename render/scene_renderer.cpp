@@ -206,7 +206,7 @@ void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int 
 SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const ViewOptions& o, double column_top,
                                 int fw, int fh) {
   SceneLayout layout;
-  layout.speed_top = o.speed_top > 0 ? o.speed_top : (s.v_wall > 0 ? 2.5 * s.v_wall : 3.0);
+  layout.speed_top = o.speed_top > 0 ? o.speed_top : (s.speed_unit > 0 ? 2.5 * s.speed_unit : 3.0);
   glEnable(GL_SCISSOR_TEST);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -13,6 +13,7 @@ TEST_CASE("moving every slider through its range keeps validate() true", "[live]
   s.n = 100;
   s.width = 20;
   s.v_wall = 10;
+  s.transient = 20;
   LiveSimulation live(s);
   const std::vector<std::pair<std::string, std::vector<double>>> sweeps = {
       {"alpha", {0.5, 0.7, 0.9, 0.99, 1.0}}, {"alpha_p", {0.5, 0.8, 1.0}}, {"mass_ratio", {1, 10, 100, 1000, 60}},
@@ -25,7 +26,8 @@ TEST_CASE("moving every slider through its range keeps validate() true", "[live]
       live.set(key, v);
       ++changes;
       INFO(key << " = " << v);
-      CHECK(live.restart_tau() == live.tau());  // statistics restarted
+      CHECK(live.settling());  // statistics restart after the transient
+      CHECK(live.settling_left() == Approx(s.transient));
       for (int f = 0; f < 30; ++f) {
         live.advance(0.5);
         live.engine().validate();
@@ -50,6 +52,7 @@ TEST_CASE("T_eff so far: two masses give dL/dM", "[live]") {
   s.wall_temperature = 100;
   s.alpha = s.alpha_p = 1;
   s.mass_ratio = 10;
+  s.transient = 50;
   LiveSimulation live(s);
   CHECK(std::isnan(live.effective_temperature()));
   for (int f = 0; f < 400; ++f) live.advance(1);
@@ -60,4 +63,46 @@ TEST_CASE("T_eff so far: two masses give dL/dM", "[live]") {
   // a rough estimate (a finite difference of two short runs): the right sign and size
   CHECK(teff > 30);
   CHECK(teff < 300);
+}
+
+TEST_CASE("after a change the statistics wait for the transient, which runs fast, then restart", "[live]") {
+  // The heavy preset's piston falls to its new height: counted, it had read T_P/T_L = 72.
+  SceneParams s;
+  s.transient = 200;
+  LiveSimulation live(s);
+  while (live.settling()) live.advance(0.01);
+  for (int f = 0; f < 60; ++f) live.advance(1);
+  CHECK(std::isfinite(live.snapshot().L));
+  live.apply(live_preset("heavy", live.scene()));
+  int frames = 0;
+  double left = live.settling_left();
+  while (live.settling()) {
+    const Snapshot snap = live.snapshot();
+    CHECK(snap.settling);
+    CHECK(std::isnan(snap.L));  // no numbers while settling
+    CHECK(std::isnan(snap.T_P));
+    live.advance(0.01);  // a slow pace: the transient does not wait for it
+    CHECK(live.settling_left() < left);
+    left = live.settling_left();
+    REQUIRE(++frames < 1000);
+  }
+  // 200 collisions per particle of 420 disks at a bounded number of events per frame
+  CHECK(frames > 1);
+  CHECK(live.restart_tau() == Approx(live.tau()).margin(0.01));
+  for (int f = 0; f < 60; ++f) live.advance(1);
+  const Snapshot snap = live.snapshot();
+  CHECK_FALSE(snap.settling);
+  CHECK(std::isfinite(snap.L));
+  CHECK(snap.T_P / snap.T_L < 5);  // the settled heavy piston: no fall counted
+}
+
+TEST_CASE("the speed colours' unit is the scene's own: v_W or sqrt(T_w/m)", "[live]") {
+  SceneParams s;
+  LiveSimulation live(s);
+  CHECK(live.snapshot().speed_unit == s.v_wall);
+  CHECK(live.snapshot().speed_unit_name == "v_W");
+  live.apply(live_preset("equilibrium", live.scene()));
+  const Snapshot snap = live.snapshot();
+  CHECK(snap.speed_unit == Approx(std::sqrt(live.scene().wall_temperature / live.scene().mass)));
+  CHECK(snap.speed_unit_name == "sqrt(T_w/m)");
 }

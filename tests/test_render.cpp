@@ -43,6 +43,7 @@ Snapshot known_snapshot() {
   s.width = 40;
   s.diameter = 4;
   s.v_wall = 10;
+  s.speed_unit = 10;  // v_W: the colour map's unit at the sawtooth
   s.mass_ratio = 60;
   s.wall = "sawtooth";
   s.unit_length = 100;

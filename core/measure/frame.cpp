@@ -26,7 +26,10 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
   snap.alpha = s.alpha;
   snap.alpha_p = s.alpha_p;
   snap.wall = wall_name(s.wall);
-  snap.unit_length = scaled_units(s).length;
+  const ScaledUnits units = scaled_units(s);
+  snap.unit_length = units.length;
+  snap.speed_unit = std::sqrt(units.temperature / s.mass);
+  snap.speed_unit_name = s.wall == WallKind::thermal ? "sqrt(T_w/m)" : "v_W";
   snap.frame = view.index;
   snap.time = measured_time;
   snap.tau = e.tau();

@@ -33,6 +33,12 @@ struct Snapshot {
   double alpha = 1, alpha_p = 1;
   std::string wall;
   double unit_length = 1;  // v_W^2/g0 (sawtooth) or T_w/(m g0) (thermal)
+  double speed_unit = 1;   // v_W (sawtooth) or sqrt(T_w/m) (thermal): the colour map's unit
+  std::string speed_unit_name = "v_W";
+  // A live simulation running its transient after a change: no statistics yet (the
+  // collisions per particle still to run).
+  bool settling = false;
+  double settling_left = 0;
   // the state at the frame time
   std::uint64_t frame = 0;
   double time = 0;  // simulated time since the measurement began

@@ -81,7 +81,30 @@ void LiveSimulation::rebuild(const SceneParams& scene, bool keep_state) {
     const double tau = engine_->tau();
     time_per_tau_ = tau > 0 ? frame_abs_ / tau : 1.0;
   }
-  restart_statistics();
+  begin_settling();
+}
+
+void LiveSimulation::begin_settling() {
+  engine_->stop_measuring();
+  engine_->tally() = Tally{};
+  dwell_ = DwellHistogram{};
+  measured_time_ = 0;
+  settle_until_tau_ = tau() + scene_.transient;
+  if (!settling()) restart_statistics();
+}
+
+// One frame of the transient: up to kSettleEventsPerFrame events, the frame at the last one.
+void LiveSimulation::settle_step() {
+  Engine& e = *engine_;
+  const double before_abs = frame_abs_, before_tau = e.tau();
+  const double target = settle_until_tau_ - tau_base_;  // in the engine's own count
+  for (std::uint64_t k = 0; k < kSettleEventsPerFrame && e.tau() < target; ++k)
+    if (!e.step()) break;
+  frame_abs_ = std::max(frame_abs_, e.time_offset() + e.now());
+  ++frame_;
+  const double dtau = e.tau() - before_tau;
+  if (dtau > 0) time_per_tau_ = 0.9 * time_per_tau_ + 0.1 * (frame_abs_ - before_abs) / dtau;
+  if (!settling()) restart_statistics();
 }
 
 void LiveSimulation::restart_statistics() {
@@ -98,6 +121,10 @@ void LiveSimulation::restart_statistics() {
 LiveSegment LiveSimulation::current() const {
   LiveSegment s;
   s.mass_ratio = scene_.mass_ratio;
+  if (settling()) {  // nothing measured yet
+    s.L = s.sigma = s.T_P = s.T_L = std::nan("");
+    return s;
+  }
   s.tau = tau() - restart_tau_;
   const Tally& t = const_cast<Engine&>(*engine_).tally();
   if (t.time > 0) {
@@ -110,6 +137,10 @@ LiveSegment LiveSimulation::current() const {
 }
 
 void LiveSimulation::advance(double tau) {
+  if (settling()) {
+    settle_step();
+    return;
+  }
   Engine& e = *engine_;
   const double before_tau = e.tau(), before_abs = frame_abs_;
   frame_abs_ += tau * time_per_tau_;
@@ -137,6 +168,8 @@ Snapshot LiveSimulation::snapshot() const {
   const double local = frame_abs_ - e.time_offset();
   Snapshot snap = make_snapshot(FrameView{e, local, frame_, true, e.tally(), dwell_, z_ref_}, measured_time_);
   snap.tau = tau();
+  snap.settling = settling();
+  snap.settling_left = settling_left();
   return snap;
 }
 

@@ -1,10 +1,15 @@
 // An open-ended simulation for the interactive viewer: advanced frame by frame in simulated
 // time, with parameters (the sliders: alpha, alpha_p, mass_ratio, v_wall, gravity) changed
 // between events. A change rebuilds the engine from the bodies' current positions and
-// velocities, so every prediction is made afresh and validate() holds; the running statistics
-// restart, and the finished segment is kept (a change of M/m gives dL/dM, hence T_eff so far).
+// velocities, so every prediction is made afresh and validate() holds; the finished segment is
+// kept (a change of M/m gives dL/dM, hence T_eff so far). The running statistics restart only
+// after the scene's transient (collisions per particle), which runs as fast as the machine
+// allows, a bounded number of events per frame: a piston falling to its new height would
+// otherwise be counted (140 frames after the heavy preset T_P/T_L had read 72).
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +54,10 @@ class LiveSimulation {
 
   double tau() const { return tau_base_ + engine_->tau(); }  // over the whole session
   double restart_tau() const { return restart_tau_; }        // tau when the statistics last restarted
+  // Running the transient after a change (no statistics until it ends), and how much is left.
+  bool settling() const { return tau() < settle_until_tau_; }
+  double settling_left() const { return std::max(0.0, settle_until_tau_ - tau()); }
+  static constexpr std::uint64_t kSettleEventsPerFrame = 40000;  // about 30 ms here
   const std::vector<LiveSegment>& segments() const { return segments_; }
   LiveSegment current() const;
   // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
@@ -58,6 +67,8 @@ class LiveSimulation {
 
  private:
   void rebuild(const SceneParams& scene, bool keep_state);
+  void begin_settling();
+  void settle_step();
   void restart_statistics();
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
@@ -68,6 +79,7 @@ class LiveSimulation {
   double z_ref_ = 0;
   DwellHistogram dwell_;
   double restart_tau_ = 0;
+  double settle_until_tau_ = 0;
   double tau_base_ = 0;  // collisions per particle of the engines before this one
   std::uint64_t frame_ = 0;
   std::vector<LiveSegment> segments_;
