@@ -10,11 +10,6 @@ namespace vp {
 
 namespace {
 
-// null where a number cannot be estimated (an error from one block or one trajectory)
-nlohmann::json finite_or_null(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
-
 nlohmann::json value_error(const Estimate& e) {
   return {{"value", finite_or_null(e.value)},
           {"error", finite_or_null(e.error)},
@@ -22,6 +17,10 @@ nlohmann::json value_error(const Estimate& e) {
 }
 
 }  // namespace
+
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 nlohmann::json params_json(const SceneParams& scene) {
   nlohmann::json p;

@@ -24,6 +24,10 @@ std::string hist_ell_csv(const std::vector<EllBin>& bins);
 std::string hist_zv_csv(const JointZV& joint);
 std::string profiles_csv(const ProfileTable& profiles);
 
+// A number as JSON, null where it is not finite (an error that cannot be estimated is null,
+// never 0: summary.json and analysis.json alike).
+nlohmann::json finite_or_null(double x);
+
 // Every scene key with its value, as summary.json's "params".
 nlohmann::json params_json(const SceneParams& scene);
 

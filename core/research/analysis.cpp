@@ -13,6 +13,7 @@
 #include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/run_output.hpp"
 #include "core/research/derived.hpp"
 #include "core/research/fit.hpp"
 #include "core/research/gnuplot.hpp"
@@ -597,12 +598,12 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
           {tg.alpha, tg.alpha_p, t.mu, f.v, f.e, t.TP.v, t.TP.e, t.TL.v, t.TL.e, dev[0], mf.v, mf.e, dev[1]});
       out.markdown +=
           "| " + format_number(t.mu, 6) + cells + " | " + pm(t.TP.v, t.TP.e) + " | " + pm(t.TL.v, t.TL.e) + " |\n";
-      auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-      out.numbers[t.p->name] = {{"Teff_over_Tw", both_json(f, mf)},
-                                {"deviation_se", {{"fit", finite(dev[0])}, {"model_free", finite(dev[1])}}},
-                                {"TP_over_Tw", ve(t.TP)},
-                                {"TL_over_Tw", ve(t.TL)},
-                                {"pass", {{"fit", ok[0]}, {"model_free", ok[1]}}}};
+      out.numbers[t.p->name] = {
+          {"Teff_over_Tw", both_json(f, mf)},
+          {"deviation_se", {{"fit", finite_or_null(dev[0])}, {"model_free", finite_or_null(dev[1])}}},
+          {"TP_over_Tw", ve(t.TP)},
+          {"TL_over_Tw", ve(t.TL)},
+          {"pass", {{"fit", ok[0]}, {"model_free", ok[1]}}}};
     }
     p.series = {se[0], se[1], sp, sl};
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/engine/format.hpp"
+#include "core/measure/run_output.hpp"
 
 namespace vp {
 
@@ -194,8 +195,7 @@ nlohmann::json fit_json(const TeffGroup& g) {
 }
 
 nlohmann::json ve(Value v) {
-  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-  return {{"value", finite(v.v)}, {"error", finite(v.e)}};
+  return {{"value", finite_or_null(v.v)}, {"error", finite_or_null(v.e)}};
 }
 
 nlohmann::json both_json(Value fit, Value model_free) {
