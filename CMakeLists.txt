@@ -34,6 +34,16 @@ if(VIBROPISTON_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(EMSCRIPTEN)
+  # The browser build (web/build.sh: emcmake cmake): the engine and measure layers, the scene
+  # renderer on WebGL2 and the page; no command line, research layer, tests or benchmarks.
+  include(cmake/web_host_headers.cmake)
+  add_subdirectory(core)
+  add_subdirectory(render)
+  add_subdirectory(web)
+  return()
+endif()
+
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -49,6 +59,27 @@ endif()
 set(VIBROPISTON_HAVE_VIEWER OFF)
 add_subdirectory(app)
 add_subdirectory(bench)
+
+# The browser demo, built beside the native program when Debian's emscripten and the page's
+# npm packages are installed (web/build.sh; its own build folder, build/web).
+find_program(VIBROPISTON_EMCMAKE emcmake)
+set(web_default OFF)
+if(VIBROPISTON_EMCMAKE AND EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/uplot)
+  set(web_default ON)
+endif()
+option(VIBROPISTON_BUILD_WEB "Build the browser demo (web/build.sh) with the native build" ${web_default})
+set(VIBROPISTON_WEB_SITE "")
+if(VIBROPISTON_BUILD_WEB)
+  set(VIBROPISTON_WEB_SITE ${CMAKE_BINARY_DIR}/web/site)
+  set(web_werror "")
+  if(VIBROPISTON_WERROR)
+    set(web_werror VIBROPISTON_WERROR=1)
+  endif()
+  add_custom_target(vibropiston_web_site ALL
+    COMMAND ${CMAKE_COMMAND} -E env ${web_werror} ${PROJECT_SOURCE_DIR}/web/build.sh ${CMAKE_BINARY_DIR}/web
+    COMMENT "Building the browser demo (emscripten)"
+    USES_TERMINAL VERBATIM)
+endif()
 
 if(VIBROPISTON_BUILD_TESTS)
   enable_testing()

@@ -256,10 +256,7 @@ void Viewer::advance_simulation() {
 void Viewer::draw_frame(const Snapshot& snap) {
   const render::PanelLayout panel =
       render::panel_layout(0, g_.width, g_.height, kMinInfoWidth, std::min(g_.height / 2, kMaxControlsHeight));
-  const double wanted = std::max(1.25 * snap.piston_z, std::isfinite(snap.L) ? snap.L + 6 * snap.sigma : 0.0);
-  if (!paused_) column_top_ *= 0.999;  // (a paused view stays still)
-  column_top_ = std::max(column_top_, wanted);
-  const double column_top = column_top_;
+  const double column_top = column_top_.update(snap, !paused_);  // (a paused view stays still)
   render::PanelOverlay po;
   po.snapshot = &snap;
   po.layout = g_.scene->draw(snap, panel.view, view_, column_top, g_.width, g_.height);

@@ -17,6 +17,7 @@
 #include "app/viewer_actions.hpp"
 #include "app/viewer_script.hpp"
 #include "core/measure/live.hpp"
+#include "render/column_view.hpp"
 #include "render/gl_context.hpp"
 #include "render/overlay.hpp"
 #include "render/panel_layout.hpp"
@@ -89,7 +90,7 @@ class Viewer {
   double tau_per_second_ = 50;  // simulation speed
   // Top of the whole-column view: at once above a rising piston, slowly (6% a second of
   // running) down to a falling one, so a piston that sinks is seen sinking.
-  double column_top_ = 0;
+  render::ColumnTop column_top_;
   std::string message_;  // shown in the controls (errors, saved files)
   std::unique_ptr<render::VideoWriter> recording_;
   std::string recording_path_;

@@ -11,4 +11,6 @@ add_custom_target(vibropiston_check_layers ALL
 
 add_subdirectory(engine)
 add_subdirectory(measure)
-add_subdirectory(research)
+if(NOT EMSCRIPTEN)  # (the browser build needs only the two layers below)
+  add_subdirectory(research)
+endif()

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "render/bounded_queue.hpp"
+#include "render/column_view.hpp"
 #include "render/gl_context.hpp"
 #include "render/panel_layout.hpp"
 #include "render/png_writer.hpp"
@@ -24,7 +25,7 @@ struct PanelRun {
   std::exception_ptr error;
   std::thread thread;
   PanelHistory history;
-  double column_top = 0;
+  ColumnTop column_top;
 };
 
 }  // namespace
@@ -117,16 +118,12 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
         PanelRun& p = *panels[k];
         const Snapshot& s = current[k];
         p.history.add(s);
-        // a steady frame for the whole column: it only ever zooms out
-        const double want = std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0
-                                ? std::max(s.L + 6 * s.sigma, 1.05 * s.piston_z)
-                                : 1.25 * s.piston_z;
-        p.column_top = std::max(p.column_top, want);
+        const double column_top = p.column_top.update(s, false);  // (a movie only ever zooms out)
         const PanelLayout panel =
             panel_layout(o.width * k / n_panels, o.width * (k + 1) / n_panels, o.height, kMinInfoWidth, 0);
         PanelOverlay po;
         po.snapshot = &s;
-        po.layout = scene_renderer.draw(s, panel.view, o.view, p.column_top, o.width, o.height);
+        po.layout = scene_renderer.draw(s, panel.view, o.view, column_top, o.width, o.height);
         po.info = panel.info;
         po.history = &p.history;
         po.collisions_per_second = o.tau_per_second * s.n / 2;

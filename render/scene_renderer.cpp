@@ -55,38 +55,23 @@ const std::vector<float>& speed_colour_map() {
 }
 
 SceneRenderer::SceneRenderer() {
-  // disks: a unit quad (triangle strip) and per-instance (x, z, speed)
-  const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  // disks: per vertex a quad corner, the disk's centre and its speed
   glGenVertexArrays(1, &disk_vao_);
   glBindVertexArray(disk_vao_);
-  glGenBuffers(1, &quad_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glGenBuffers(1, &instance_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-  glVertexAttribDivisor(1, 1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 3 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
-  glVertexAttribDivisor(2, 1);
+  glGenBuffers(static_cast<GLsizei>(stream_buffers_.size()), stream_buffers_.data());
+  for (GLuint attribute : {0, 1, 2}) glEnableVertexAttribArray(attribute);
 
   glGenVertexArrays(1, &solid_vao_);
   glBindVertexArray(solid_vao_);
-  glGenBuffers(1, &solid_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, solid_vbo_);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(2 * sizeof(float)));
   glBindVertexArray(0);
 
   const auto& map = speed_colour_map();
   glGenTextures(1, &colour_map_);
   glBindTexture(GL_TEXTURE_2D, colour_map_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, 256, 1, 0, GL_RGB, GL_FLOAT, map.data());
+  // (half floats: WebGL2 filters 16-bit float textures but not 32-bit ones)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB16F, 256, 1, 0, GL_RGB, GL_FLOAT, map.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -95,9 +80,7 @@ SceneRenderer::SceneRenderer() {
 
 SceneRenderer::~SceneRenderer() {
   glDeleteTextures(1, &colour_map_);
-  glDeleteBuffers(1, &quad_vbo_);
-  glDeleteBuffers(1, &instance_vbo_);
-  glDeleteBuffers(1, &solid_vbo_);
+  glDeleteBuffers(static_cast<GLsizei>(stream_buffers_.size()), stream_buffers_.data());
   glDeleteVertexArrays(1, &disk_vao_);
   glDeleteVertexArrays(1, &solid_vao_);
 }
@@ -111,6 +94,21 @@ void SceneRenderer::rect(double x0, double z0, double x1, double z1, const float
   solids_batch_.insert(solids_batch_.end(), v, v + 6);
 }
 
+void SceneRenderer::add_disk_quad(float x, float z, float speed) {
+  // the triangles a strip of corners (-1,-1) (1,-1) (-1,1) (1,1) makes
+  static constexpr float kCorners[6][2] = {{-1, -1}, {1, -1}, {-1, 1}, {-1, 1}, {1, -1}, {1, 1}};
+  for (const auto& c : kCorners) disk_vertices_.insert(disk_vertices_.end(), {c[0], c[1], x, z, speed});
+}
+
+// Each upload goes to the next buffer of a ring: re-specifying a buffer that a draw of this
+// frame still reads makes WebGL (ANGLE) wait for that draw, 1-2 ms each in software.
+void SceneRenderer::upload(const void* data, std::size_t bytes) {
+  const GLuint buffer = stream_buffers_[stream_next_];
+  stream_next_ = (stream_next_ + 1) % stream_buffers_.size();
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+}
+
 void SceneRenderer::flush_solids(const ViewPlacement& v, int fw, int fh) {
   if (solids_batch_.empty()) return;
   float scale[2], offset[2];
@@ -119,9 +117,9 @@ void SceneRenderer::flush_solids(const ViewPlacement& v, int fw, int fh) {
   glUniform2fv(solids_.uniform("world_scale"), 1, scale);
   glUniform2fv(solids_.uniform("world_offset"), 1, offset);
   glBindVertexArray(solid_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, solid_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(solids_batch_.size() * sizeof(Vertex)), solids_batch_.data(),
-               GL_STREAM_DRAW);
+  upload(solids_batch_.data(), solids_batch_.size() * sizeof(Vertex));
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(2 * sizeof(float)));
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(solids_batch_.size()));
   solids_batch_.clear();
 }
@@ -156,21 +154,27 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
   glUniform1i(disks_.uniform("colour_map"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_map_);
-  instances_.clear();
+  // Each disk a quad of two triangles (corner, centre, speed per vertex), and its periodic
+  // images at -W and +W where they reach into the view. (Not instanced: software WebGL runs
+  // an instanced draw as one draw per instance, 25 ms a frame for the column's images.)
+  disk_vertices_.clear();
+  const double drawn = std::max(s.diameter / 2, 0.75 * px);
+  const double reach = drawn + 2 * px;  // with the anti-aliased rim
   for (int i = 0; i < s.n; ++i) {
     if (s.z[i] + s.diameter < v.z0 || s.z[i] - s.diameter > v.z1) continue;
-    instances_.insert(instances_.end(), {s.x[i], s.z[i], s.speed[i]});
+    for (double image : {-s.width, 0.0, s.width}) {
+      const float x = s.x[i] + static_cast<float>(image);
+      if (x + reach < v.x0 || x - reach > v.x1) continue;
+      add_disk_quad(x, s.z[i], s.speed[i]);
+    }
   }
   glBindVertexArray(disk_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances_.size() * sizeof(float)), instances_.data(),
-               GL_STREAM_DRAW);
-  const GLsizei count = static_cast<GLsizei>(instances_.size() / 3);
-  const GLint shift = disks_.uniform("x_shift");
-  for (double image : {-s.width, 0.0, s.width}) {
-    glUniform1f(shift, static_cast<float>(image));
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
-  }
+  upload(disk_vertices_.data(), disk_vertices_.size() * sizeof(float));
+  const GLsizei stride = kDiskVertexFloats * sizeof(float);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(disk_vertices_.size() / kDiskVertexFloats));
 
   // the piston: a bar from its face up, at least kPistonPixels thick
   const double thick = std::max(s.diameter, kPistonPixels * px);

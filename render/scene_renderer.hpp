@@ -4,6 +4,8 @@
 // overlay's job; this reports where things went so the overlay can label them.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -63,10 +65,17 @@ class SceneRenderer {
 
   Program disks_{"disk.vert", "disk.frag"};
   Program solids_{"solid.vert", "solid.frag"};
-  GLuint disk_vao_ = 0, quad_vbo_ = 0, instance_vbo_ = 0;
-  GLuint solid_vao_ = 0, solid_vbo_ = 0;
+  void upload(const void* data, std::size_t bytes);  // into the next stream buffer, bound
+
+  void add_disk_quad(float x, float z, float speed);
+  static constexpr int kDiskVertexFloats = 5;  // corner (2), centre (2), speed
+
+  GLuint disk_vao_ = 0;
+  GLuint solid_vao_ = 0;
+  std::array<GLuint, 16> stream_buffers_{};  // more than a frame's uploads
+  std::size_t stream_next_ = 0;
   GLuint colour_map_ = 0;
-  std::vector<float> instances_;
+  std::vector<float> disk_vertices_;
   std::vector<Vertex> solids_batch_;
 };
 

@@ -80,10 +80,10 @@ GLuint compile_shader(GLenum stage, const std::string& file_name, const std::str
 }
 
 Program::Program(const std::string& vertex_file, const std::string& fragment_file) {
-  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex_file, std::string(embedded(vertex_file)));
+  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex_file, kShaderPreamble + std::string(embedded(vertex_file)));
   GLuint fs = 0;
   try {
-    fs = compile_shader(GL_FRAGMENT_SHADER, fragment_file, std::string(embedded(fragment_file)));
+    fs = compile_shader(GL_FRAGMENT_SHADER, fragment_file, kShaderPreamble + std::string(embedded(fragment_file)));
   } catch (...) {
     glDeleteShader(vs);
     throw;

@@ -1,4 +1,3 @@
-#version 330 core
 in vec2 local;
 in float coverage;
 in float edge;

@@ -1,4 +1,3 @@
-#version 330 core
 in vec2 uv_v;
 in vec4 colour_v;
 

@@ -1,4 +1,3 @@
-#version 330 core
 // Dear ImGui's draw lists: pixel positions (origin top left), font-atlas coordinates, colour.
 layout(location = 0) in vec2 position;
 layout(location = 1) in vec2 uv;

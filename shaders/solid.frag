@@ -1,4 +1,3 @@
-#version 330 core
 in vec4 colour_v;
 out vec4 colour;
 

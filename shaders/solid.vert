@@ -1,4 +1,3 @@
-#version 330 core
 // Flat-coloured triangles (piston, floor, frames, bars, shaded profiles) in world units.
 layout(location = 0) in vec2 position;
 layout(location = 1) in vec4 colour_in;

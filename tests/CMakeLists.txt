@@ -29,6 +29,7 @@ add_executable(vibropiston_tests
   test_plan.cpp
   test_frame.cpp
   test_live.cpp
+  test_state_file.cpp
   test_checkpoint.cpp
   test_sweep.cpp
 )
@@ -73,3 +74,12 @@ set_tests_properties(mpi_sweep PROPERTIES LABELS mpi SKIP_RETURN_CODE 77 TIMEOUT
 add_test(NAME layer_check_refuses_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers/bad_engine -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(layer_check_refuses_upward_include PROPERTIES WILL_FAIL TRUE)
+
+# The browser demo (label web): the page built by web/build.sh into build/web/site (when
+# emscripten and web/node_modules are there), loaded in Debian's Chromium, headless, with
+# software WebGL, from a server on 127.0.0.1 the test starts and stops; skipped without them.
+add_executable(vibropiston_state_tool web/state_tool.cpp)
+target_link_libraries(vibropiston_state_tool PRIVATE vibropiston_measure)
+add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh ${VIBROPISTON_WEB_SITE}
+                               $<TARGET_FILE:vibropiston_state_tool>)
+set_tests_properties(web_page PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -214,7 +214,9 @@ TEST_CASE("render statistics equal run statistics; frames byte-identical on reru
 TEST_CASE("a shader compile error names the file and the line", "[render]") {
   OffscreenContext ctx(16, 16);
   try {
-    compile_shader(GL_FRAGMENT_SHADER, "broken.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = oops; }\n");
+    // (with the preamble every shader is given: its `#line 1` keeps the file's own numbers)
+    compile_shader(GL_FRAGMENT_SHADER, "broken.frag",
+                   std::string(kShaderPreamble) + "out vec4 c;\nvoid main() {\n c = oops; }\n");
     FAIL("compiled");
   } catch (const RenderError& e) {
     CHECK_THAT(std::string(e.what()), Contains("shaders/broken.frag:3:"));  // FILE:LINE:COLUMN

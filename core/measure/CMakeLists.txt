@@ -13,6 +13,7 @@ add_library(vibropiston_measure STATIC
   live.cpp
   checkpoint.cpp
   atomic_file.cpp
+  state_file.cpp
 )
 target_link_libraries(vibropiston_measure
   PUBLIC vibropiston_engine nlohmann_json::nlohmann_json Threads::Threads

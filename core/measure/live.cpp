@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/engine/format.hpp"
 #include "core/measure/observables.hpp"
@@ -41,6 +42,35 @@ SceneParams live_preset(const std::string& name, const SceneParams& base) {
     s.alpha = s.alpha_p = 1;
   }
   return s;
+}
+
+const std::string& live_preset_description(const std::string& name) {
+  static const std::map<std::string, std::string> descriptions = {
+      {"default",
+       "The research's column: 420 inelastic disks (alpha 0.95) on a sawtooth floor moving at v_W, under a "
+       "piston 60 times a disk's mass. The piston floats where the gas's pressure holds it; the histogram of "
+       "ell = (Z - L)/sigma_Z is near the unit Gaussian, and <ell^3>, <ell^4> say how far (0 and 3 for a "
+       "Gaussian)."},
+      {"light",
+       "A light piston (M/m 30, the research's first figure): it rides higher and its excursions are larger. "
+       "Compare T_P/T_L with the equilibrium preset's: in a driven, inelastic gas the piston and the gas just "
+       "below it need not share a temperature."},
+      {"heavy",
+       "A heavy piston (M/m 150): it sinks and compresses the gas below it. The readouts say 'settling' while "
+       "it falls to its new height and start only after the scene's transient, so the fall is not counted. "
+       "Its excursions relative to its height, sigma_Z/L, are smaller."},
+      {"dense",
+       "A slower floor (v_W 4): the same piston on a colder, denser gas, short enough to see every disk at true "
+       "aspect, and its clusters."},
+      {"equilibrium",
+       "An elastic gas (alpha = alpha_P = 1) on a thermal floor at T_w: nothing is lost, so this is thermal "
+       "equilibrium. The piston's temperature equals the gas's (T_P/T_L near 1): the reference against which "
+       "the driven presets are read."},
+  };
+  const auto it = descriptions.find(name);
+  if (it == descriptions.end())
+    throw InputError("preset '" + name + "' is not one of default, light, heavy, dense, equilibrium");
+  return it->second;
 }
 
 const std::vector<std::string>& LiveSimulation::slider_keys() {

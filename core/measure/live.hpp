@@ -32,6 +32,8 @@ struct LiveSegment {
 // dense (v_W 4), equilibrium (thermal wall, elastic). InputError on another name.
 const std::vector<std::string>& live_preset_names();
 SceneParams live_preset(const std::string& name, const SceneParams& base);
+// One paragraph on what a preset shows and what to watch (for the front ends' help).
+const std::string& live_preset_description(const std::string& name);
 
 class LiveSimulation {
  public:

@@ -1,0 +1,61 @@
+// What the page's tests share: a static server on 127.0.0.1 for the built folder, and Debian's
+// Chromium, headless with its software WebGL (SwiftShader), driven by puppeteer-core from
+// web/node_modules (which never downloads a browser).
+import { createRequire } from 'node:module';
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
+
+const here = path.dirname(new URL(import.meta.url).pathname);
+const root = path.resolve(here, '../..');
+
+export async function puppeteer() {
+  const require = createRequire(path.join(root, 'web/package.json'));
+  return (await import(require.resolve('puppeteer-core'))).default;
+}
+
+const types = {
+  '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
+  '.wasm': 'application/wasm', '.png': 'image/png', '.json': 'application/json',
+};
+
+// Serves `dir` (no listing, nothing outside it); resolves to { server, url }.
+export function serve(folder, extra = {}) {
+  const dir = path.resolve(folder);
+  const server = createServer(async (req, res) => {
+    const name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (extra[name] !== undefined) {
+      res.writeHead(200, { 'content-type': 'application/json' });
+      res.end(extra[name]);
+      return;
+    }
+    const file = path.join(dir, name === '/' ? 'index.html' : name);
+    if (!file.startsWith(dir)) {
+      res.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
+      res.end(body);
+    } catch {
+      res.writeHead(404).end();
+    }
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({ server, url: `http://127.0.0.1:${server.address().port}/` })));
+}
+
+export const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+
+export async function launch() {
+  const p = await puppeteer();
+  return p.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: ['--no-sandbox', '--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+      '--disable-gpu-sandbox', '--no-first-run', '--disable-background-timer-throttling',
+      '--disable-renderer-backgrounding', '--disable-backgrounding-occluded-windows', '--disable-extensions',
+      '--disable-component-extensions-with-background-pages', '--mute-audio', '--disable-default-apps',
+      '--disable-features=Translate,MediaRouter,OptimizationHints'],
+  });
+}

@@ -1,0 +1,185 @@
+// The browser demo in Debian's Chromium (headless, software WebGL), served from 127.0.0.1:
+//   node tests/web/page_test.mjs SITE_DIR STATE_TOOL
+// Each check prints "ok" or "FAIL: why"; the exit status is 1 if any failed.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { launch, serve } from './harness.mjs';
+
+const [site, stateTool] = process.argv.slice(2);
+if (!site || !stateTool) {
+  console.error('usage: node page_test.mjs SITE_DIR STATE_TOOL');
+  process.exit(2);
+}
+
+// ---- the native state for the bit-for-bit check -------------------------------------------
+const scratch = mkdtempSync(path.join(tmpdir(), 'vibropiston-web-'));
+const stateFile = path.join(scratch, 'state.json');
+const EVENTS = 100000;
+execFileSync(stateTool, ['write', stateFile, '50000']);
+const nativeHash = execFileSync(stateTool, ['hash', stateFile, String(EVENTS)]).toString().trim();
+
+const { server, url } = await serve(site, { '/test-state.json': readFileSync(stateFile, 'utf8') });
+const browser = await launch();
+let failures = 0;
+function check(what, ok, detail = '') {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
+  if (!ok) ++failures;
+}
+
+// A page at `query`, ready; with the console errors it logs.
+async function open(query = '') {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1720, height: 900 });
+  const errors = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url + query);
+  await page.waitForFunction(() => window.vibropiston && (window.vibropiston.ready || window.vibropiston.fatal), { timeout: 60000 });
+  return { page, errors };
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const readouts = (page) => page.evaluate(() => JSON.parse(vibropiston.demo.readouts()));
+// (from the engine itself: the page's last readouts may predate a change)
+const untilSettled = (page, timeout = 60000) =>
+  page.waitForFunction(() => {
+    const r = JSON.parse(vibropiston.demo.readouts());
+    return !r.settling && r.L_star !== null && r.tp_over_tl !== null;
+  }, { timeout, polling: 100 });
+// The canvas's pixels as an array of RGBA bytes (the drawing buffer is preserved).
+const canvasPixels = (page) =>
+  page.evaluate(() => {
+    const scene = document.getElementById('scene');
+    const c = document.createElement('canvas');
+    c.width = scene.width;
+    c.height = scene.height;
+    const g = c.getContext('2d');
+    g.drawImage(scene, 0, 0);
+    return { width: c.width, height: c.height, data: Array.from(g.getImageData(0, 0, c.width, c.height).data) };
+  });
+const canvasImage = (page) => page.evaluate(() => document.getElementById('scene').toDataURL('image/png'));
+
+try {
+  // ---- loads, draws, no console error ----------------------------------------------------
+  {
+    const { page, errors } = await open();
+    check('the page loads the engine and draws', await page.evaluate(() => vibropiston.ready === true && !vibropiston.fatal));
+    await page.waitForFunction(() => vibropiston.frames >= 60, { timeout: 60000 });
+    check('no console error', errors.length === 0, errors.join(' | '));
+
+    // disks and piston where the state puts them: pause, draw this state, read the pixels
+    await page.keyboard.press('Space');
+    await page.evaluate(() => {
+      vibropiston.dirty = true;
+    });
+    await sleep(300);
+    const layout = await page.evaluate(() => JSON.parse(vibropiston.demo.layout()));
+    const img = await canvasPixels(page);
+    const px = (x, y) => img.data.slice(4 * (y * img.width + x), 4 * (y * img.width + x) + 3);
+    const bright = (p) => p[0] + p[1] + p[2];
+    const c = layout.closeup;
+    const toX = (x) => Math.floor(c.x + ((x - c.x0) / (c.x1 - c.x0)) * c.w);
+    const toY = (z) => Math.floor(c.y + c.h - ((z - c.z0) / (c.z1 - c.z0)) * c.h);
+    const pistonRow = toY(layout.piston_z);
+    const midX = Math.floor(c.x + c.w / 2);
+    const above = bright(px(midX, pistonRow - 4)), below = bright(px(midX, Math.min(c.y + c.h - 2, pistonRow + 40)));
+    check('the piston is drawn at its height in the close-up', above > 500 && above > below + 200, `row ${pistonRow}: ${above} above, ${below} below`);
+    const radius = (layout.diameter / 2) * c.pixels_per_unit;
+    const background = bright(px(midX, pistonRow + 8));
+    let seen = 0, lit = 0;
+    for (const [x, z] of layout.disks) {
+      const X = toX(x), Y = toY(z);
+      if (X < c.x + radius + 2 || X > c.x + c.w - radius - 2 || Y < c.y + radius + 2 || Y > c.y + c.h - radius - 2) continue;
+      ++seen;
+      if (Math.abs(bright(px(X, Y)) - background) > 60) ++lit;
+    }
+    check('disks are drawn at their centres in the close-up', seen === 0 || lit === seen, `${lit} of ${seen} centres lit`);
+    const column = layout.column;
+    check('the column view is drawn', column.shown && column.w >= 3);
+
+    // pausing freezes the canvas; resuming changes it
+    const a = await canvasImage(page);
+    await sleep(600);
+    const b = await canvasImage(page);
+    check('paused: two screenshots identical', a === b);
+    await page.keyboard.press('Space');
+    await sleep(600);
+    check('resumed: the canvas changes', (await canvasImage(page)) !== b);
+
+    // M/m = 1000 through the slider sinks the piston
+    await untilSettled(page);
+    const before = (await readouts(page)).L_star;
+    await page.evaluate(() => {
+      const s = document.getElementById('slider-mass_ratio');
+      s.value = '1';
+      s.dispatchEvent(new Event('change'));
+    });
+    const scene = (await readouts(page)).scene;
+    check('the M/m slider sets M/m = 1000', scene.mass_ratio === 1000, `M/m ${scene.mass_ratio}`);
+    await untilSettled(page, 120000);
+    const after = (await readouts(page)).L_star;
+    check('M/m = 1000 sinks the piston', after < 0.6 * before, `L* ${before.toFixed(3)} -> ${after.toFixed(3)}`);
+    check('still no console error', errors.length === 0, errors.join(' | '));
+    await page.close();
+  }
+
+  // ---- the URL ---------------------------------------------------------------------------
+  {
+    const { page } = await open('?preset=heavy&seed=3');
+    const r = await readouts(page);
+    check('a URL preset applies', r.scene.mass_ratio === 150 && r.scene.seed === 3, `M/m ${r.scene.mass_ratio}, seed ${r.scene.seed}`);
+    check('the preset menu shows it', (await page.$eval('#preset', (e) => e.value)) === 'heavy');
+    // no readout before the transient has passed (2000 collisions per particle)
+    const start = r.tau;
+    const trace = await page.evaluate(async () => {
+      const out = [];
+      while (out.length < 2000) {
+        await new Promise(requestAnimationFrame);
+        const r = vibropiston.last;
+        if (!r) continue;
+        const text = document.getElementById('readouts').textContent;
+        out.push({ tau: r.tau, settling: r.settling, shown: text.includes('L*') || text.includes('T_P/T_L') });
+        if (!r.settling) break;
+      }
+      return out;
+    });
+    const transientEnd = start + r.settling_left;  // the preset's transient, 2000 collisions per particle
+    const early = trace.filter((t) => t.shown && (t.settling || t.tau < transientEnd));
+    const last = trace[trace.length - 1];
+    check('heavy: settling at first', r.settling && transientEnd >= 2000, `${r.settling_left.toFixed(0)} to go at tau ${start.toFixed(0)}`);
+    check('heavy: no readout before the transient has passed', early.length === 0 && !last.settling && last.tau >= transientEnd,
+      `${early.length} early, readouts from tau ${last.tau.toFixed(0)}, transient to ${transientEnd.toFixed(0)}`);
+    await page.close();
+  }
+  {
+    const { page } = await open('?mass_ratio=-5&colour=3&speed=1e9');
+    const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
+    const r = await readouts(page);
+    check('an out-of-range URL value shows its message', /'mass_ratio'.*range/.test(text) && r.scene.mass_ratio === 60, text.replaceAll('\n', ' | '));
+    check('an unknown URL key shows its message', /'colour' is unknown/.test(text));
+    check("a page key's range is named", /'speed' = 1e9 is out of range: 1 to 2000/.test(text));
+    await page.close();
+  }
+
+  // ---- the same physics, bit for bit ---------------------------------------------------------
+  {
+    const { page } = await open();
+    const hash = await page.evaluate(async (events) => {
+      const text = await (await fetch('test-state.json')).text();
+      const error = vibropiston.demo.load_state(text);
+      return error ? `error: ${error}` : vibropiston.demo.advance_state(events);
+    }, EVENTS);
+    check(`a native state advanced ${EVENTS} events in the page reaches the native hash`, hash === nativeHash, `page ${hash}, native ${nativeHash}`);
+    await page.close();
+  }
+} catch (e) {
+  check('the test ran to its end', false, e.stack || String(e));
+} finally {
+  await browser.close();
+  server.close();
+  rmSync(scratch, { recursive: true, force: true });
+}
+console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+process.exit(failures ? 1 : 0);

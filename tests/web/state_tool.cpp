@@ -1,0 +1,47 @@
+// The native half of the page's bit-for-bit test:
+//   state_tool write FILE EVENTS [KEY=VALUE ...]  a random start of the scene run EVENTS events,
+//                                                 its bodies written as a state file
+//   state_tool hash FILE EVENTS                   the state hash after EVENTS events from FILE
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/engine/engine.hpp"
+#include "core/measure/state_file.hpp"
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 4) throw std::runtime_error("usage: state_tool write|hash FILE EVENTS [KEY=VALUE ...]");
+    const std::string mode = argv[1], path = argv[2];
+    const auto events = static_cast<std::uint64_t>(std::stod(argv[3]));
+    if (mode == "write") {
+      vp::SceneParams scene;
+      for (int k = 4; k < argc; ++k) {
+        const std::string kv = argv[k];
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw std::runtime_error("'" + kv + "' is not KEY=VALUE");
+        vp::set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
+      }
+      vp::Engine engine(scene, 0);
+      engine.advance_events(events);
+      std::ofstream(path) << vp::state_file_text(vp::engine_start(engine, 0));
+      return 0;
+    }
+    if (mode == "hash") {
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      const vp::EngineStart start = vp::parse_state_file(text.str(), path);
+      vp::Engine engine(start.scene, start.disks, start.piston, start.stream);
+      engine.advance_events(events);
+      std::printf("%016llx\n", static_cast<unsigned long long>(engine.state_hash()));
+      return 0;
+    }
+    throw std::runtime_error("mode '" + mode + "' is not write or hash");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "state_tool: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,31 @@
+# The browser demo (emscripten only): one folder of static files, ${CMAKE_BINARY_DIR}/site,
+# servable as it is: index.html, app.js, style.css, vibropiston.js + .wasm (the engine, the
+# measure layer and the scene renderer, compiled with the native build's floating-point
+# flags), and the chart library from web/node_modules (installed by .ci/install-deps).
+set(site ${CMAKE_BINARY_DIR}/site)
+set(uplot ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/uplot/dist)
+if(NOT EXISTS ${uplot}/uPlot.esm.js)
+  message(FATAL_ERROR "web/node_modules lacks uPlot: run .ci/install-deps (npm ci in web/)")
+endif()
+
+add_executable(vibropiston_web demo.cpp)
+set_target_properties(vibropiston_web PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${site})
+target_link_libraries(vibropiston_web PRIVATE vibropiston_render_scene)
+# Exceptions as WebAssembly's own (the engine reports bad input and broken invariants by
+# throwing); an ES module the page imports; WebGL2 only; memory that grows with N; function
+# names kept in the .wasm (readable stack traces in a bug report, no cost in speed).
+set(web_flags -fwasm-exceptions -msimd128)
+target_compile_options(vibropiston_web PRIVATE ${web_flags})
+foreach(lib vibropiston_engine vibropiston_measure vibropiston_render_scene)
+  target_compile_options(${lib} PRIVATE ${web_flags})
+endforeach()
+target_link_options(vibropiston_web PRIVATE ${web_flags} --bind -sENVIRONMENT=web -sMODULARIZE=1 -sEXPORT_ES6=1
+  -sEXPORT_NAME=createVibropiston -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
+  -sFILESYSTEM=0 --profiling-funcs)
+
+set(page_files index.html app.js charts.js url_state.js style.css)
+foreach(f ${page_files})
+  configure_file(${f} ${site}/${f} COPYONLY)
+endforeach()
+configure_file(${uplot}/uPlot.esm.js ${site}/uPlot.esm.js COPYONLY)
+configure_file(${uplot}/uPlot.min.css ${site}/uPlot.min.css COPYONLY)

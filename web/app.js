@@ -1,0 +1,426 @@
+// The page: the compiled engine and renderer (vibropiston.js/.wasm) driven by HTML controls.
+// Each animation frame advances the simulation by 1/60 s of its pace (tau per second), as
+// `vibropiston view` does, whatever the browser's frame rate, and draws it on the canvas with
+// the movie's own renderer. The readouts and charts come from the shared live simulation.
+import createVibropiston from './vibropiston.js';
+import { HistogramChart, TraceChart } from './charts.js';
+import { PAGE_KEYS, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
+
+const FRAMES_PER_SECOND = 60;  // the pace's unit, as in `view`
+const $ = (id) => document.getElementById(id);
+
+// Sliders: the live parameters, with the viewer's ranges.
+const SLIDERS = [
+  { key: 'alpha', label: 'alpha', min: 0.5, max: 1, log: false },
+  { key: 'alpha_p', label: 'alpha_P', min: 0.5, max: 1, log: false },
+  { key: 'mass_ratio', label: 'M/m', min: 1, max: 1000, log: true },
+  { key: 'v_wall', label: 'v_W', min: 1, max: 200, log: true },
+  { key: 'gravity', label: 'gravity', min: 0.1, max: 10, log: true },
+];
+
+const KEYS = [
+  ['space', 'pause / resume'], ['s', 'single step'], ['r', 'reset'], ['n', 'reseed'], ['+', 'faster'],
+  ['-', 'slower'], ['v', 'cycle views'], ['l', 'log-scale histogram'], ['p', 'screenshot (PNG)'],
+  ['m', 'start / stop recording (WebM)'], ['h', 'this help'],
+];
+
+const page = {
+  demo: null,
+  paused: false,
+  failed: false,
+  speed: 50,  // tau per second
+  view: 'both',
+  log: false,
+  preset: 'default',
+  url: {},  // what the URL says (kept in step with the controls)
+  frames: 0,
+  fps: 0,
+  readoutsEvery: 6,  // frames between updates of the readouts
+  chartsEvery: 12,   // and of the charts
+  messages: [],
+  recorder: null,
+  rate: { tau: 0, time: 0, value: 0 },
+};
+window.vibropiston = page;  // for the page's tests and the curious
+
+function showMessages(lines) {
+  page.messages.push(...lines);
+  const m = $('message');
+  m.textContent = page.messages.join('\n');
+  m.hidden = page.messages.length === 0;
+  for (const line of lines) console.warn(line);
+}
+function clearMessages() {
+  page.messages = [];
+  $('message').hidden = true;
+}
+
+function fatal(text) {
+  const m = $('message');
+  m.textContent = text;
+  m.hidden = false;
+  document.body.classList.add('failed');
+  page.fatal = text;
+}
+
+// ---- state in the URL ---------------------------------------------------------------
+
+function updateUrl() {
+  history.replaceState(null, '', writeQuery(page.url));
+}
+
+function applyQuery() {
+  const sliderKeys = SLIDERS.map((s) => s.key);
+  const known = ['preset', 'seed', ...sliderKeys, ...Object.keys(PAGE_KEYS)];
+  const { entries, messages } = readQuery(location.search, known);
+  const get = (key) => entries.filter(([k]) => k === key).map(([, v]) => v).pop();
+  const preset = get('preset');
+  if (preset !== undefined) {
+    const error = page.demo.preset(preset);
+    if (error) messages.push(`URL: ${error}; default kept`);
+    else {
+      page.preset = preset;
+      page.url.preset = preset;
+    }
+  }
+  const seed = get('seed');
+  if (seed !== undefined) {
+    const n = urlNumber('seed', seed);
+    const error = n.message ? n.message : page.demo.reseed(n.value);
+    if (error) messages.push(n.message ? error : `URL: ${error}; default kept`);
+    else page.url.seed = n.value;
+  }
+  for (const key of sliderKeys) {
+    const text = get(key);
+    if (text === undefined) continue;
+    const n = urlNumber(key, text);
+    const error = n.message ? n.message : page.demo.set(key, n.value);
+    if (error) messages.push(n.message ? error : `URL: ${error}; default kept`);
+    else page.url[key] = n.value;
+  }
+  for (const key of Object.keys(PAGE_KEYS)) {
+    const text = get(key);
+    if (text === undefined) continue;
+    const v = pageValue(key, text);
+    if (v.message) {
+      messages.push(v.message);
+      continue;
+    }
+    page.url[key] = text;
+    if (key === 'speed') page.speed = v.value;
+    if (key === 'view') setView(v.value);
+    if (key === 'log') page.log = v.value === '1';
+    if (key === 'size') page.size = v.value;
+  }
+  if (messages.length) showMessages(messages);
+}
+
+// ---- controls -------------------------------------------------------------------------
+
+const speedToSlider = (v) => Math.log(v) / Math.log(2000);
+const sliderToSpeed = (s) => Math.exp(s * Math.log(2000));
+
+function toSlider(spec, value) {
+  return spec.log ? Math.log(value / spec.min) / Math.log(spec.max / spec.min) : (value - spec.min) / (spec.max - spec.min);
+}
+function fromSlider(spec, s) {
+  return spec.log ? spec.min * Math.exp(s * Math.log(spec.max / spec.min)) : spec.min + s * (spec.max - spec.min);
+}
+const shown = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Number(v.toPrecision(4)).toString());
+
+function buildControls() {
+  const box = $('sliders');
+  for (const spec of SLIDERS) {
+    const label = document.createElement('label');
+    label.className = 'slider';
+    label.innerHTML = `${spec.label} <input type="range" min="0" max="1" step="0.001" id="slider-${spec.key}"><output id="value-${spec.key}"></output>`;
+    box.appendChild(label);
+    const input = label.querySelector('input');
+    input.addEventListener('input', () => {
+      $(`value-${spec.key}`).textContent = shown(fromSlider(spec, Number(input.value)));
+    });
+    // the engine is rebuilt once, when the slider is let go (statistics restart after the transient)
+    input.addEventListener('change', () => setParameter(spec.key, Number(shown(fromSlider(spec, Number(input.value))))));
+  }
+  const presets = page.module.preset_names().split(',');
+  for (const name of presets) {
+    const option = document.createElement('option');
+    option.value = option.textContent = name;
+    $('preset').appendChild(option);
+  }
+  $('preset').addEventListener('change', () => applyPreset($('preset').value));
+  $('view').addEventListener('change', () => {
+    setView($('view').value);
+    page.url.view = page.view === 'both' ? undefined : page.view;
+    updateUrl();
+  });
+  $('log').addEventListener('change', () => {
+    page.log = $('log').checked;
+    page.url.log = page.log ? '1' : undefined;
+    updateUrl();
+  });
+  $('speed').addEventListener('input', () => {
+    page.speed = Number(shown(sliderToSpeed(Number($('speed').value))));
+    page.url.speed = page.speed;
+    syncControls();
+    updateUrl();
+  });
+  $('pause').addEventListener('click', togglePause);
+  $('step').addEventListener('click', step);
+  $('reset').addEventListener('click', reset);
+  $('reseed').addEventListener('click', reseed);
+  $('screenshot').addEventListener('click', screenshot);
+  $('record').addEventListener('click', toggleRecording);
+  $('copy-link').addEventListener('click', () => navigator.clipboard?.writeText(location.href));
+  const help = $('help-keys');
+  for (const [key, what] of KEYS) help.insertAdjacentHTML('beforeend', `<tr><td>${key}</td><td>${what}</td></tr>`);
+  document.addEventListener('keydown', onKey);
+}
+
+// Puts every control at the engine's current value.
+function syncControls() {
+  const r = JSON.parse(page.demo.readouts());
+  for (const spec of SLIDERS) {
+    const v = r.scene[spec.key];
+    $(`slider-${spec.key}`).value = toSlider(spec, Math.min(Math.max(v, spec.min), spec.max));
+    $(`value-${spec.key}`).textContent = shown(v);
+    $(`slider-${spec.key}`).disabled = spec.key === 'v_wall' && r.scene.wall !== 'sawtooth';
+  }
+  $('speed').value = speedToSlider(page.speed);
+  $('speed-value').textContent = shown(page.speed);
+  $('preset').value = page.preset;
+  $('preset-text').textContent = page.module.preset_description(page.preset);
+  $('view').value = page.view;
+  $('log').checked = page.log;
+  $('pause').textContent = page.paused ? 'Resume' : 'Pause';
+  $('paused-mark').hidden = !page.paused;
+}
+
+function setParameter(key, value) {
+  const error = page.demo.set(key, value);
+  if (error) showMessages([error]);
+  else {
+    page.url[key] = value;
+    updateUrl();
+  }
+  syncControls();
+}
+
+function applyPreset(name) {
+  const error = page.demo.preset(name);
+  if (error) {
+    showMessages([error]);
+    return;
+  }
+  page.preset = name;
+  page.url = { preset: name === 'default' ? undefined : name, speed: page.url.speed, view: page.url.view, log: page.url.log };
+  page.trace.clear();
+  syncControls();
+  updateUrl();
+}
+
+function setView(name) {
+  const error = page.demo.set_view(name);
+  if (error) showMessages([error]);
+  else page.view = name;
+}
+
+function togglePause() {
+  page.paused = !page.paused;
+  syncControls();
+}
+
+function step() {
+  page.paused = true;
+  page.stepOnce = true;
+  syncControls();
+}
+
+function reset() {
+  page.demo.reset();
+  page.failed = false;
+  clearMessages();
+  page.trace.clear();
+  syncControls();
+}
+
+function reseed() {
+  const r = JSON.parse(page.demo.readouts());
+  const error = page.demo.reseed(r.scene.seed + 1);
+  if (error) showMessages([error]);
+  page.url.seed = r.scene.seed + 1;
+  updateUrl();
+  page.trace.clear();
+}
+
+function onKey(event) {
+  if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
+  const actions = {
+    ' ': togglePause, s: step, r: reset, n: reseed, v: () => {
+      const views = ['both', 'column', 'closeup'];
+      setView(views[(views.indexOf(page.view) + 1) % views.length]);
+      syncControls();
+    },
+    l: () => {
+      page.log = !page.log;
+      syncControls();
+    },
+    p: screenshot, m: toggleRecording, h: () => {
+      $('help').hidden = !$('help').hidden;
+    },
+    '+': () => faster(1.25), '=': () => faster(1.25), '-': () => faster(0.8),
+  };
+  const action = actions[event.key];
+  if (!action) return;
+  event.preventDefault();
+  action();
+}
+
+function faster(factor) {
+  page.speed = Math.min(2000, Math.max(1, page.speed * factor));
+  syncControls();
+}
+
+// ---- output ---------------------------------------------------------------------------
+
+function download(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+function screenshot() {
+  const r = JSON.parse(page.demo.readouts());
+  $('scene').toBlob((blob) => download(blob, `vibropiston-${page.preset}-tau${Math.round(r.tau)}.png`), 'image/png');
+}
+
+function toggleRecording() {
+  if (page.recorder) {
+    page.recorder.stop();
+    return;
+  }
+  if (typeof MediaRecorder === 'undefined') {
+    showMessages(['this browser cannot record the canvas (no MediaRecorder)']);
+    return;
+  }
+  const chunks = [];
+  const recorder = new MediaRecorder($('scene').captureStream(FRAMES_PER_SECOND), { mimeType: 'video/webm' });
+  recorder.ondataavailable = (e) => chunks.push(e.data);
+  recorder.onstop = () => {
+    page.recorder = null;
+    $('recording-mark').hidden = true;
+    $('record').textContent = 'Record WebM';
+    download(new Blob(chunks, { type: 'video/webm' }), `vibropiston-${page.preset}.webm`);
+  };
+  recorder.start();
+  page.recorder = recorder;
+  $('recording-mark').hidden = false;
+  $('record').textContent = 'Stop recording';
+}
+
+// ---- readouts -------------------------------------------------------------------------
+
+const fixed = (v, digits) => (v === null || v === undefined ? '—' : v.toFixed(digits));
+
+function showReadouts(r) {
+  const rows = [
+    ['τ (collisions per particle)', fixed(r.tau, 1)],
+    ['Z*', fixed(r.z_star, 4)],
+  ];
+  if (r.settling) rows.push(['settling', `${fixed(r.settling_left, 0)} collisions per particle to go`]);
+  else
+    rows.push(
+      ['L*', fixed(r.L_star, 4)],
+      ['σ*_Z', fixed(r.sigma_star, 4)],
+      ['⟨ℓ³⟩', fixed(r.ell3, 3)],
+      ['⟨ℓ⁴⟩', fixed(r.ell4, 3)],
+      ['T_P/T_L', fixed(r.tp_over_tl, 3)],
+    );
+  rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
+  $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');
+  $('readouts').dataset.settling = r.settling ? '1' : '0';
+}
+
+function updateRate(now) {
+  const dt = (now - page.rate.time) / 1000;
+  if (dt >= 1 && page.last) {
+    const r = page.last;
+    page.rate.value = ((r.tau - page.rate.tau) * r.scene.n) / 2 / dt;
+    page.rate.tau = r.tau;
+    page.rate.time = now;
+    page.fps = page.framesInSecond / dt;
+    page.framesInSecond = 0;
+    $('rates').textContent = `${page.fps.toFixed(0)} frames/s · ${page.rate.value.toPrecision(3)} collisions/s`;
+  }
+}
+
+// ---- the frame loop ---------------------------------------------------------------------
+
+function tick(now) {
+  requestAnimationFrame(tick);
+  if (page.failed) return;
+  const moving = !page.paused || page.stepOnce;
+  page.stepOnce = false;
+  if (!moving && !page.dirty) return;  // a paused canvas stays exactly as it is
+  page.dirty = false;
+  const failure = page.demo.frame(moving ? page.speed / FRAMES_PER_SECOND : 0);
+  if (failure) {
+    page.failed = true;
+    page.paused = true;
+    showMessages([`${failure} (press reset or r)`]);
+    syncControls();
+    return;
+  }
+  ++page.frames;
+  page.framesInSecond = (page.framesInSecond || 0) + 1;
+  // The text and the charts at 10 and 5 per second: each update repaints part of the page,
+  // which in software rendering costs as much as a frame of the scene.
+  if (page.frames % page.readoutsEvery === 0 || !moving) {
+    const r = JSON.parse(page.demo.readouts());
+    page.last = r;
+    showReadouts(r);
+    if (page.frames % page.chartsEvery === 0 || !moving) {
+      page.histogram.setLog(page.log);
+      if (!r.settling) page.histogram.update(r.hist_range, r.hist_ell);
+    }
+    if (r.z_star !== null) page.trace.add(r.tau, r.z_star, r.restart_tau, page.frames % page.chartsEvery === 0);
+  }
+  updateRate(now);
+}
+
+async function main() {
+  if (!document.createElement('canvas').getContext('webgl2')) {
+    fatal('This page needs WebGL2 to draw the disks, and this browser (or its settings) offers none. ' +
+      'Any current Firefox, Chrome, Edge or Safari has it; check that hardware acceleration is not switched off.');
+    return;
+  }
+  let module;
+  try {
+    module = await createVibropiston();
+  } catch (e) {
+    fatal(`the simulation could not be loaded: ${e}`);
+    return;
+  }
+  page.module = module;
+  page.demo = new module.Demo();
+  applyQuery();
+  const [width, height] = page.size || [1280, 720];
+  const error = page.demo.open_canvas(width, height);
+  if (error) {
+    fatal(error);
+    return;
+  }
+  page.histogram = new HistogramChart($('hist-chart'), 370);
+  page.trace = new TraceChart($('trace-chart'), 370);
+  buildControls();
+  syncControls();
+  updateUrl();
+  page.rate.time = performance.now();
+  page.ready = true;
+  page.dirty = true;
+  requestAnimationFrame(tick);
+}
+
+main();

@@ -1,0 +1,60 @@
+// The page's state in its URL (?preset=heavy&mass_ratio=150&seed=3): a link reproduces a demo.
+// This module only reads and writes the text; the engine checks the physical values (the same
+// ranges and one-line messages as `--set` on the command line).
+
+// Keys the page itself checks, with their ranges; the slider keys are the engine's.
+export const PAGE_KEYS = {
+  speed: { min: 1, max: 2000, what: 'collisions per particle per second' },
+  view: { values: ['both', 'column', 'closeup'] },
+  log: { values: ['0', '1'] },
+  size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
+};
+
+// The query as [key, value] pairs in order, and messages for keys the page does not know.
+export function readQuery(search, knownKeys) {
+  const params = new URLSearchParams(search);
+  const entries = [];
+  const messages = [];
+  for (const [key, value] of params) {
+    if (!knownKeys.includes(key)) {
+      messages.push(`URL key '${key}' is unknown (allowed: ${knownKeys.join(', ')}); ignored`);
+      continue;
+    }
+    entries.push([key, value]);
+  }
+  return { entries, messages };
+}
+
+// A number from URL text, or a message naming the key (the default is then kept).
+export function urlNumber(key, text) {
+  const value = Number(text);
+  if (text.trim() === '' || !Number.isFinite(value)) return { message: `URL key '${key}' = '${text}' is not a number; default kept` };
+  return { value };
+}
+
+// A page key's value checked against PAGE_KEYS, or a message naming the key and its range.
+export function pageValue(key, text) {
+  const rule = PAGE_KEYS[key];
+  if (rule.values) {
+    if (!rule.values.includes(text)) return { message: `URL key '${key}' = '${text}' is not one of ${rule.values.join(', ')}; default kept` };
+    return { value: text };
+  }
+  if (rule.pattern) {
+    const m = rule.pattern.exec(text);
+    const w = m ? Number(m[1]) : 0, h = m ? Number(m[2]) : 0;
+    if (!m || w < 16 || h < 16 || w > 4096 || h > 4096) return { message: `URL key '${key}' = '${text}' is out of range: ${rule.what}; default kept` };
+    return { value: [w, h] };
+  }
+  const n = urlNumber(key, text);
+  if (n.message) return n;
+  if (n.value < rule.min || n.value > rule.max) return { message: `URL key '${key}' = ${text} is out of range: ${rule.min} to ${rule.max} (${rule.what}); default kept` };
+  return n;
+}
+
+// The URL for the current state: only the keys that differ from their defaults.
+export function writeQuery(state) {
+  const params = new URLSearchParams();
+  for (const [key, value] of Object.entries(state)) if (value !== undefined && value !== null) params.set(key, String(value));
+  const text = params.toString();
+  return text ? `?${text}` : location.pathname;
+}
