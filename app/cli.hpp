@@ -67,7 +67,7 @@ struct RenderArgs {
   double seconds = 10;
   double tau_per_second = 50;
   std::string panels;
-  std::string view = "both";
+  std::string view = "auto";
   double zoom = 1;
   bool log_histogram = false;
   std::string out_dir;

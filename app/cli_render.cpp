@@ -37,7 +37,10 @@ void add_render(CLI::App& app, RenderArgs& args) {
       ->check(CLI::Range(1e-6, 1e9))
       ->capture_default_str();
   render->add_option("--panels", args.panels, "Scenes side by side: KEY=V1,V2,... (e.g. mass_ratio=30,75,150)");
-  render->add_option("--view", args.view, "column, closeup or both")->capture_default_str();
+  render
+      ->add_option("--view", args.view,
+                   "auto (stretched for a column taller than 3 widths, else both), stretched, column, closeup or both")
+      ->capture_default_str();
   render->add_option("--zoom", args.zoom, "Close-up zoom (1: the column's full width)")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
@@ -87,14 +90,7 @@ int do_render(const RenderArgs& args) {
     o.video.crf = args.crf;
     o.overlay.log_histogram = args.log_histogram;
     o.view.closeup_zoom = args.zoom;
-    if (args.view == "column")
-      o.view.mode = render::ViewMode::column;
-    else if (args.view == "closeup")
-      o.view.mode = render::ViewMode::closeup;
-    else if (args.view == "both")
-      o.view.mode = render::ViewMode::both;
-    else
-      throw InputError("--view '" + args.view + "': allowed column, closeup, both");
+    o.view.mode = render::view_mode_named(args.view, "--view");
     if (render::movie_frames(o) == 0) throw InputError("--duration: the movie must have at least one frame");
     // A movie's defaults: one trajectory, measured for as long as the movie shows (a scene
     // file or --set may say otherwise; `run` with the same resolved keys gives the same statistics).

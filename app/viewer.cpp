@@ -165,9 +165,7 @@ void Viewer::perform(ViewerCommand command) {
       history_ = {};
       break;
     case ViewerCommand::cycle_view:
-      view_.mode = view_.mode == render::ViewMode::both     ? render::ViewMode::column
-                   : view_.mode == render::ViewMode::column ? render::ViewMode::closeup
-                                                            : render::ViewMode::both;
+      view_.mode = render::next_view_mode(view_.mode);
       break;
     case ViewerCommand::toggle_log_histogram:
       log_histogram_ = !log_histogram_;
@@ -324,11 +322,10 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
     remember("preset_" + name);
   }
   int mode = static_cast<int>(view_.mode);
-  ImGui::RadioButton("column", &mode, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("close-up", &mode, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("both (v)", &mode, 2);
+  for (render::ViewMode m : render::kViewModes) {
+    if (m != render::kViewModes[0]) ImGui::SameLine();
+    ImGui::RadioButton(render::view_mode_name(m), &mode, static_cast<int>(m));
+  }
   view_.mode = static_cast<render::ViewMode>(mode);
   ImGui::SameLine();
   ImGui::Checkbox("log P (l)", &log_histogram_);

@@ -205,6 +205,22 @@ void Overlay::panel(int index, const PanelOverlay& p) {
       fg->AddText(ImVec2(x + 6, static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() / 2),
                   IM_COL32(240, 240, 240, 255), label);
   }
+  if (p.layout.stretched.shown) {
+    // the piston's M/m, its running mean, and how much x is stretched
+    const ViewPlacement& v = p.layout.stretched;
+    const float x = static_cast<float>(v.rect.x + 6);
+    fg->AddText(ImVec2(x, std::max(static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() - 8,
+                                   static_cast<float>(v.rect.y))),
+                IM_COL32(240, 240, 240, 255), label);
+    if (std::isfinite(s.L) && std::isfinite(s.sigma))
+      fg->AddText(ImVec2(static_cast<float>(v.rect.x + v.rect.w) - ImGui::CalcTextSize("L +- sigma_Z").x - 6,
+                         static_cast<float>(v.to_px_y(s.L)) + 2),
+                  IM_COL32(255, 180, 70, 255), "L +- sigma_Z");
+    const double stretch = (v.rect.w / (v.x1 - v.x0)) / v.pixels_per_unit;
+    const std::string text = "x stretched " + number(stretch, "%.3g") + "x";
+    fg->AddText(ImVec2(x, static_cast<float>(v.rect.y + v.rect.h) - ImGui::GetFontSize() - 14),
+                IM_COL32(200, 200, 200, 220), text.c_str());
+  }
 }
 
 void Overlay::mouse(float x, float y, bool left, bool right, float wheel) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/engine/scene.hpp"
 #include "render/embedded.hpp"
 
 namespace vp::render {
@@ -15,7 +16,11 @@ constexpr float kColumn[4] = {0.12f, 0.13f, 0.16f, 1};
 constexpr float kPiston[4] = {0.82f, 0.83f, 0.88f, 1};
 constexpr float kFloor[4] = {0.95f, 0.55f, 0.15f, 1};
 constexpr float kFrame[4] = {0.95f, 0.95f, 0.95f, 0.9f};
-constexpr int kPistonPixels = 6;  // the piston bar is at least this thick
+constexpr float kProfileShade[4] = {0.45f, 0.62f, 0.90f, 0.22f};
+constexpr float kSigmaBand[4] = {1.0f, 0.70f, 0.28f, 0.16f};  // L +- sigma_Z in the stretched view
+constexpr float kMeanLine[4] = {1.0f, 0.70f, 0.28f, 0.9f};    // L
+constexpr int kPistonPixels = 6;                              // the piston bar is at least this thick
+constexpr double kDotPixels = 2.2;                            // radius of a disk's dot in the stretched view
 constexpr int kFloorPixels = 6;
 constexpr int kProfilePixels = 36;  // width of the density-profile strip beside the whole column
 
@@ -35,6 +40,35 @@ void scissor(const PixelRect& r, int fh) {
 }
 
 }  // namespace
+
+ViewMode view_mode_named(const std::string& name, const std::string& key) {
+  for (ViewMode m : kViewModes)
+    if (name == view_mode_name(m)) return m;
+  throw InputError(key + " '" + name + "' is not one of auto, stretched, column, closeup, both");
+}
+
+const char* view_mode_name(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::automatic:
+      return "auto";
+    case ViewMode::stretched:
+      return "stretched";
+    case ViewMode::column:
+      return "column";
+    case ViewMode::closeup:
+      return "closeup";
+    case ViewMode::both:
+      return "both";
+  }
+  return "both";
+}
+
+ViewMode next_view_mode(ViewMode mode) {
+  const std::size_t count = sizeof kViewModes / sizeof kViewModes[0];
+  for (std::size_t k = 0; k < count; ++k)
+    if (kViewModes[k] == mode) return kViewModes[(k + 1) % count];
+  return kViewModes[0];
+}
 
 const std::vector<float>& speed_colour_map() {
   static const std::vector<float> map = [] {
@@ -100,6 +134,83 @@ void SceneRenderer::add_disk_quad(float x, float z, float speed) {
   for (const auto& c : kCorners) disk_vertices_.insert(disk_vertices_.end(), {c[0], c[1], x, z, speed});
 }
 
+// Draws the quads of disk_vertices_ in the view's world units.
+void SceneRenderer::draw_disks(const ViewPlacement& v, double radius, double pixel_world, double speed_top, int fw,
+                               int fh) {
+  disks_.use();
+  float scale[2], offset[2];
+  world_transform(v, fw, fh, scale, offset);
+  glUniform2fv(disks_.uniform("world_scale"), 1, scale);
+  glUniform2fv(disks_.uniform("world_offset"), 1, offset);
+  glUniform1f(disks_.uniform("radius"), static_cast<float>(radius));
+  glUniform1f(disks_.uniform("pixel_world"), static_cast<float>(pixel_world));
+  glUniform1f(disks_.uniform("speed_top"), static_cast<float>(speed_top));
+  glUniform1i(disks_.uniform("colour_map"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_map_);
+  glBindVertexArray(disk_vao_);
+  upload(disk_vertices_.data(), disk_vertices_.size() * sizeof(float));
+  const GLsizei stride = kDiskVertexFloats * sizeof(float);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(disk_vertices_.size() / kDiskVertexFloats));
+}
+
+// The stretched column: world x over the rectangle's width, world z over its height (each its
+// own scale), so the piston's excursions show against its mean and the gas below it. Disks
+// are dots of kDotPixels, drawn in pixel units (a disk at two scales would be an ellipse).
+void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, double speed_top, int fw, int fh) {
+  scissor(v.rect, fh);
+  const double zpx = (v.z1 - v.z0) / v.rect.h;  // world z per pixel
+  rect(0, 0, s.width, s.piston_z, kColumn);
+  // the density profile at this instant: bands 12 pixels high, bars as long as their counts
+  // relative to the fullest band, under the dots
+  const int bins = std::max(1, static_cast<int>(s.piston_z / zpx / 12));
+  const double bin = s.piston_z / bins;
+  std::vector<int> count(static_cast<std::size_t>(bins), 0);
+  for (float z : s.z) {
+    const int b = static_cast<int>(z / bin);
+    if (b >= 0 && b < bins) ++count[static_cast<std::size_t>(b)];
+  }
+  const int fullest = std::max(1, *std::max_element(count.begin(), count.end()));
+  for (int b = 0; b < bins; ++b)
+    if (count[b] > 0) rect(0, b * bin, s.width * count[b] / fullest, (b + 1) * bin, kProfileShade);
+  // the floor's teeth
+  const double floor_h = kFloorPixels * zpx, tooth = s.width / 40;
+  for (int k = 0; k < 40; ++k) {
+    const float x0 = static_cast<float>(k * tooth), x1 = static_cast<float>((k + 1) * tooth);
+    const float c[4] = {kFloor[0], kFloor[1], kFloor[2], 1};
+    const Vertex tri[3] = {{x0, static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
+                           {x1, static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
+                           {x1, 0.0f, c[0], c[1], c[2], c[3]}};
+    solids_batch_.insert(solids_batch_.end(), tri, tri + 3);
+  }
+  rect(0, -floor_h * 0.35, s.width, 0, kFloor);
+  // the piston's running mean L and its band L +- sigma_Z (once there are statistics)
+  if (std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0) {
+    rect(0, s.L - s.sigma, s.width, s.L + s.sigma, kSigmaBand);
+    rect(0, s.L - 1.5 * zpx, s.width, s.L + 1.5 * zpx, kMeanLine);  // 3 pixels
+  }
+  flush_solids(v, fw, fh);
+
+  // dots in pixel units
+  ViewPlacement pixels = v;
+  pixels.x0 = 0;
+  pixels.x1 = v.rect.w;
+  pixels.z0 = 0;
+  pixels.z1 = v.rect.h;
+  disk_vertices_.clear();
+  const double to_x = v.rect.w / (v.x1 - v.x0), to_z = v.rect.h / (v.z1 - v.z0);
+  for (int i = 0; i < s.n; ++i)
+    add_disk_quad(static_cast<float>((s.x[i] - v.x0) * to_x), static_cast<float>((s.z[i] - v.z0) * to_z), s.speed[i]);
+  draw_disks(pixels, kDotPixels, 1, speed_top, fw, fh);
+
+  // the piston: a bar kPistonPixels thick from its face up
+  rect(0, s.piston_z, s.width, s.piston_z + kPistonPixels * zpx, kPiston);
+  flush_solids(v, fw, fh);
+}
+
 // Each upload goes to the next buffer of a ring: re-specifying a buffer that a draw of this
 // frame still reads makes WebGL (ANGLE) wait for that draw, 1-2 ms each in software.
 void SceneRenderer::upload(const void* data, std::size_t bytes) {
@@ -142,18 +253,6 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
   rect(0, -floor_h * 0.35, s.width, 0, kFloor);
   flush_solids(v, fw, fh);
 
-  // disks, with their periodic images at -W and +W so the edges wrap
-  disks_.use();
-  float scale[2], offset[2];
-  world_transform(v, fw, fh, scale, offset);
-  glUniform2fv(disks_.uniform("world_scale"), 1, scale);
-  glUniform2fv(disks_.uniform("world_offset"), 1, offset);
-  glUniform1f(disks_.uniform("radius"), static_cast<float>(s.diameter / 2));
-  glUniform1f(disks_.uniform("pixel_world"), static_cast<float>(px));
-  glUniform1f(disks_.uniform("speed_top"), static_cast<float>(speed_top));
-  glUniform1i(disks_.uniform("colour_map"), 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, colour_map_);
   // Each disk a quad of two triangles (corner, centre, speed per vertex), and its periodic
   // images at -W and +W where they reach into the view. (Not instanced: software WebGL runs
   // an instanced draw as one draw per instance, 25 ms a frame for the column's images.)
@@ -168,13 +267,7 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
       add_disk_quad(x, s.z[i], s.speed[i]);
     }
   }
-  glBindVertexArray(disk_vao_);
-  upload(disk_vertices_.data(), disk_vertices_.size() * sizeof(float));
-  const GLsizei stride = kDiskVertexFloats * sizeof(float);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(disk_vertices_.size() / kDiskVertexFloats));
+  draw_disks(v, s.diameter / 2, px, speed_top, fw, fh);
 
   // the piston: a bar from its face up, at least kPistonPixels thick
   const double thick = std::max(s.diameter, kPistonPixels * px);
@@ -222,13 +315,30 @@ SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const 
   const int floor_room = kFloorPixels + 4;
   PixelRect column_rect, closeup_rect;
   const double top = std::max(column_top, s.piston_z * 1.05 + s.diameter);
-  if (o.mode != ViewMode::closeup) {
+  ViewMode mode = o.mode;
+  if (mode == ViewMode::automatic) mode = top > kStretchAspect * s.width ? ViewMode::stretched : ViewMode::both;
+  layout.mode = mode;
+  if (mode == ViewMode::stretched) {
+    ViewPlacement& v = layout.stretched;
+    v.shown = true;
+    v.rect = {area.x + margin, area.y + margin, area.w - 2 * margin, area.h - 2 * margin};
+    const double zpx = top / std::max(1, v.rect.h - floor_room);  // world z per pixel
+    v.pixels_per_unit = 1 / zpx;                                  // (in z)
+    v.x0 = 0;
+    v.x1 = s.width;
+    v.z0 = -floor_room * zpx;
+    v.z1 = v.z0 + v.rect.h * zpx;
+    draw_stretched(s, v, layout.speed_top, fw, fh);
+    glDisable(GL_SCISSOR_TEST);
+    return layout;
+  }
+  if (mode != ViewMode::closeup) {
     // Honest aspect, one scale in x and z: the whole height `top` fits, and the column is as
     // wide as that makes it (a tall dilute column is a few pixels wide; the profile strip
     // beside it shows where the gas is).
     const int h = area.h - 2 * margin;
-    const int max_w = o.mode == ViewMode::column ? area.w - 2 * margin - kProfilePixels - margin
-                                                 : std::max(4, area.w / 4 - kProfilePixels - margin);
+    const int max_w = mode == ViewMode::column ? area.w - 2 * margin - kProfilePixels - margin
+                                               : std::max(4, area.w / 4 - kProfilePixels - margin);
     const double ppu = std::min((h - floor_room) / top, max_w / s.width);
     const int w = std::max(3, static_cast<int>(std::lround(s.width * ppu)));
     ViewPlacement& c = layout.column;
@@ -248,8 +358,8 @@ SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const 
     column_rect = c.rect;
     column_rect.w = w + margin / 2 + kProfilePixels;
   }
-  if (o.mode != ViewMode::column) {
-    const int x = o.mode == ViewMode::both ? column_rect.x + column_rect.w + 3 * margin : area.x + margin;
+  if (mode != ViewMode::column) {
+    const int x = mode == ViewMode::both ? column_rect.x + column_rect.w + 3 * margin : area.x + margin;
     closeup_rect = {x, area.y + margin, area.x + area.w - margin - x, area.h - 2 * margin};
     ViewPlacement& c = layout.closeup;
     c.shown = true;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/measure/frame.hpp"
@@ -19,10 +20,24 @@ struct PixelRect {
   int x = 0, y = 0, w = 0, h = 0;  // origin at the frame's top left
 };
 
-enum class ViewMode { column, closeup, both };
+// automatic: `stretched` where the column is taller than kStretchAspect widths (the research's
+// dilute columns, drawn at true aspect, are a sliver and a close-up of a few disks), `both`
+// elsewhere. stretched: the whole column across the area, x scaled up, disks as dots over the
+// density profile, the piston against its running mean and +-sigma_Z. column, closeup, both:
+// at true aspect (the whole column with its profile strip, the window under the piston).
+enum class ViewMode { automatic, stretched, column, closeup, both };
+constexpr double kStretchAspect = 3;
+// Names as the command line, the viewer and the page spell them: auto, stretched, column,
+// closeup, both; InputError naming the allowed ones otherwise.
+ViewMode view_mode_named(const std::string& name, const std::string& key);
+const char* view_mode_name(ViewMode mode);
+// Every mode, in the order the viewer's `v` and the page's menu go through them.
+constexpr ViewMode kViewModes[] = {ViewMode::automatic, ViewMode::stretched, ViewMode::both, ViewMode::column,
+                                   ViewMode::closeup};
+ViewMode next_view_mode(ViewMode mode);
 
 struct ViewOptions {
-  ViewMode mode = ViewMode::both;
+  ViewMode mode = ViewMode::automatic;
   double closeup_zoom = 1;      // 1: the close-up is the column's width wide; 2: half of it
   double pan_x = 0, pan_z = 0;  // the close-up's window moved off its default, world units
   double speed_top = 0;         // speed at the top of the colour map (0: 2.5 v_W, or from the gas)
@@ -39,7 +54,9 @@ struct ViewPlacement {
 };
 
 struct SceneLayout {
+  ViewMode mode = ViewMode::both;          // what was drawn (automatic resolved)
   ViewPlacement column, profile, closeup;  // profile: the density strip beside the column
+  ViewPlacement stretched;                 // x and z at different scales
   double speed_top = 1;
 };
 
@@ -60,6 +77,8 @@ class SceneRenderer {
   };
   void draw_view(const Snapshot& snap, const ViewPlacement& v, double speed_top, int fw, int fh);
   void draw_profile(const Snapshot& snap, const ViewPlacement& v, int fw, int fh);
+  void draw_stretched(const Snapshot& snap, const ViewPlacement& v, double speed_top, int fw, int fh);
+  void draw_disks(const ViewPlacement& v, double radius, double pixel_world, double speed_top, int fw, int fh);
   void flush_solids(const ViewPlacement& v, int fw, int fh);
   void rect(double x0, double z0, double x1, double z1, const float rgba[4]);
 

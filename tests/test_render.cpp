@@ -248,3 +248,91 @@ TEST_CASE("render: bad input is one line, exit 2, no file left", "[render][cli]"
   }
   CHECK(fs::is_empty(dir));
 }
+
+namespace {
+
+// A tall column (the research's kind: 10 widths high) with statistics, for the stretched view.
+Snapshot tall_snapshot() {
+  Snapshot s = known_snapshot();
+  s.width = 40;
+  s.piston_z = 400;
+  s.x = {10, 20, 30};
+  s.z = {50, 200, 350};
+  s.L = 380;
+  s.sigma = 10;
+  return s;
+}
+
+Image draw_tall(int w, int h, ViewMode mode, SceneLayout* layout) {
+  OffscreenContext ctx(w, h);
+  SceneRenderer r;
+  ViewOptions o;
+  o.mode = mode;
+  *layout = r.draw(tall_snapshot(), PixelRect{0, 0, w, h}, o, 420, w, h);
+  Image img;
+  img.width = w;
+  img.height = h;
+  ctx.read_rgb(img.rgb);
+  return img;
+}
+
+}  // namespace
+
+TEST_CASE("the stretched view: chosen for a tall column, dots, piston, mean and band in place", "[render]") {
+  SceneLayout layout;
+  const Image img = draw_tall(320, 480, ViewMode::automatic, &layout);
+  CHECK(layout.mode == ViewMode::stretched);  // 420 high against 40 wide: more than 3 widths
+  REQUIRE(layout.stretched.shown);
+  CHECK_FALSE(layout.closeup.shown);
+  const ViewPlacement& v = layout.stretched;
+  CHECK(v.x1 - v.x0 == 40);  // the whole width across the view
+  const Snapshot s = tall_snapshot();
+  for (int i = 0; i < 3; ++i) {  // each dot in its speed's colour at its stretched place
+    const auto* got = img.pixel(v.to_px_x(s.x[i]), v.to_px_y(s.z[i]));
+    const auto want = colour_map_rgb(s.speed[i] / 25.0);
+    INFO("disk " << i);
+    for (int c = 0; c < 3; ++c) CHECK(std::abs(got[c] - want[c]) <= 4);
+  }
+  const int x = v.to_px_x(35);  // right of the profile bars' reach at these heights
+  const auto* piston = img.pixel(x, v.to_px_y(400) - 3);
+  CHECK(piston[0] > 200);
+  CHECK(img.pixel(x, v.to_px_y(400) + 30)[0] < 120);  // in the band, below the piston
+  const auto* mean = img.pixel(x, v.to_px_y(380));
+  CHECK(mean[0] > 180);  // the orange line of L
+  CHECK(mean[2] < 150);
+  const auto* band = img.pixel(x, v.to_px_y(375));
+  const auto* gas = img.pixel(x, v.to_px_y(300));
+  CHECK(band[0] > gas[0] + 10);  // L - sigma < z < L: shaded
+  // a short column (under 3 widths) keeps the true-aspect views
+  Snapshot short_column = known_snapshot();
+  OffscreenContext ctx(64, 64);
+  SceneRenderer r;
+  CHECK(r.draw(short_column, PixelRect{0, 0, 64, 64}, ViewOptions{}, 40, 64, 64).mode == ViewMode::both);
+}
+
+TEST_CASE("a golden image of the stretched view, within the same tolerance", "[render]") {
+  SceneLayout layout;
+  const Image img = draw_tall(120, 160, ViewMode::stretched, &layout);
+  const std::string golden = VIBROPISTON_SOURCE_DIR "/tests/golden/tall_stretched_120x160.png";
+  if (std::getenv("VIBROPISTON_UPDATE_GOLDEN")) write_png(golden, img);
+  int channels = 0;
+  const Image ref = read_png(golden, &channels);
+  REQUIRE(ref.width == 120);
+  REQUIRE(ref.height == 160);
+  int off = 0;
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(img.rgb[k + c] - ref.rgb[k + c]));
+    off += d > 8;
+  }
+  CHECK(off <= 120 * 160 / 200);
+}
+
+TEST_CASE("view modes by name, and the order `v` goes through them", "[render]") {
+  for (ViewMode m : kViewModes) CHECK(view_mode_named(view_mode_name(m), "--view") == m);
+  CHECK_THROWS_WITH(view_mode_named("sideways", "--view"), Contains("--view 'sideways' is not one of auto"));
+  ViewMode m = ViewMode::automatic;
+  for (int k = 0; k < 5; ++k) m = next_view_mode(m);
+  CHECK(m == ViewMode::automatic);
+  CHECK(next_view_mode(ViewMode::automatic) == ViewMode::stretched);
+}

@@ -18,6 +18,8 @@ const SLIDERS = [
   { key: 'gravity', label: 'gravity', min: 0.1, max: 10, log: true },
 ];
 
+const VIEWS = ['auto', 'stretched', 'both', 'column', 'closeup'];  // as `v` goes through them in `view`
+
 const KEYS = [
   ['space', 'pause / resume'], ['s', 'single step'], ['r', 'reset'], ['n', 'reseed'], ['+', 'faster'],
   ['-', 'slower'], ['v', 'cycle views'], ['l', 'log-scale histogram'], ['p', 'screenshot (PNG)'],
@@ -29,7 +31,7 @@ const page = {
   paused: false,
   failed: false,
   speed: 50,  // tau per second
-  view: 'both',
+  view: 'auto',
   log: false,
   preset: 'default',
   url: {},  // what the URL says (kept in step with the controls)
@@ -151,7 +153,7 @@ function buildControls() {
   $('preset').addEventListener('change', () => applyPreset($('preset').value));
   $('view').addEventListener('change', () => {
     setView($('view').value);
-    page.url.view = page.view === 'both' ? undefined : page.view;
+    page.url.view = page.view === 'auto' ? undefined : page.view;
     updateUrl();
   });
   $('log').addEventListener('change', () => {
@@ -257,7 +259,7 @@ function onKey(event) {
   if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
   const actions = {
     ' ': togglePause, s: step, r: reset, n: reseed, v: () => {
-      const views = ['both', 'column', 'closeup'];
+      const views = VIEWS;
       setView(views[(views.indexOf(page.view) + 1) % views.length]);
       syncControls();
     },
@@ -343,6 +345,21 @@ function showReadouts(r) {
   $('readouts').dataset.settling = r.settling ? '1' : '0';
 }
 
+// What the canvas shows, in words (the movie's overlay labels its views; the page says it here).
+function showViewCaption() {
+  const layout = JSON.parse(page.demo.layout());
+  let text = '';
+  if (layout.mode === 'stretched') {
+    const v = layout.stretched;
+    const stretch = v.w / (v.x1 - v.x0) / v.pixels_per_unit;
+    text = `Stretched view: the whole column, x scaled up ${stretch.toFixed(1)} times, disks as dots over the gas's ` +
+      `density profile; orange: the piston's running mean L and the band L ± σ_Z. Press v for the true-aspect views.`;
+  } else if (layout.mode === 'both') text = 'Left: the whole column at true aspect, its density profile and the close-up\'s window; right: the close-up under the piston.';
+  else if (layout.mode === 'column') text = 'The whole column at true aspect, with its density profile.';
+  else text = 'The close-up under the piston, at true aspect.';
+  $('view-caption').textContent = text;
+}
+
 function updateRate(now) {
   const dt = (now - page.rate.time) / 1000;
   if (dt >= 1 && page.last) {
@@ -382,6 +399,7 @@ function tick(now) {
     page.last = r;
     showReadouts(r);
     if (page.frames % page.chartsEvery === 0 || !moving) {
+      showViewCaption();
       page.histogram.setLog(page.log);
       if (!r.settling) page.histogram.update(r.hist_range, r.hist_ell);
     }

@@ -26,13 +26,6 @@ namespace {
 
 const char* kCanvas = "#scene";
 
-render::ViewMode view_mode(const std::string& name) {
-  if (name == "column") return render::ViewMode::column;
-  if (name == "closeup") return render::ViewMode::closeup;
-  if (name == "both") return render::ViewMode::both;
-  throw InputError("view '" + name + "' is not one of both, column, closeup");
-}
-
 std::string hex64(std::uint64_t v) {
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
@@ -100,7 +93,7 @@ class Demo {
     });
   }
   std::string set_view(const std::string& name) {
-    return guarded([&] { view_.mode = view_mode(name); });
+    return guarded([&] { view_.mode = render::view_mode_named(name, "view"); });
   }
   void set_closeup_zoom(double zoom) { view_.closeup_zoom = std::max(0.05, zoom); }
   void reset() {
@@ -148,9 +141,12 @@ class Demo {
   std::string layout() const {
     const Snapshot& s = last_snapshot_;
     nlohmann::json j;
+    j["mode"] = render::view_mode_name(layout_.mode);
+    j["stretched"] = placement_json(layout_.stretched);
     j["column"] = placement_json(layout_.column);
     j["closeup"] = placement_json(layout_.closeup);
     j["piston_z"] = s.piston_z;
+    j["L"] = finite_or_null(s.L);
     nlohmann::json disks = nlohmann::json::array();
     for (std::size_t i = 0; i < s.x.size() && i < 64; ++i) disks.push_back({s.x[i], s.z[i]});
     j["disks"] = disks;

@@ -5,7 +5,7 @@
 // Keys the page itself checks, with their ranges; the slider keys are the engine's.
 export const PAGE_KEYS = {
   speed: { min: 1, max: 2000, what: 'collisions per particle per second' },
-  view: { values: ['both', 'column', 'closeup'] },
+  view: { values: ['auto', 'stretched', 'both', 'column', 'closeup'] },
   log: { values: ['0', '1'] },
   size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
 };

@@ -59,6 +59,40 @@ const canvasPixels = (page) =>
     g.drawImage(scene, 0, 0);
     return { width: c.width, height: c.height, data: Array.from(g.getImageData(0, 0, c.width, c.height).data) };
   });
+// The layout of a fresh drawing of the (paused) state.
+async function drawnLayout(page) {
+  await page.evaluate(() => {
+    vibropiston.dirty = true;
+  });
+  await sleep(300);
+  return page.evaluate(() => JSON.parse(vibropiston.demo.layout()));
+}
+
+// The piston bright at its row and dark below it; every disk centre well inside the view lit.
+async function checkPixels(page, layout, view, name, dots) {
+  const img = await canvasPixels(page);
+  const px = (x, y) => img.data.slice(4 * (y * img.width + x), 4 * (y * img.width + x) + 3);
+  const bright = (p) => p[0] + p[1] + p[2];
+  const v = view;
+  const toX = (x) => Math.floor(v.x + ((x - v.x0) / (v.x1 - v.x0)) * v.w);
+  const toY = (z) => v.y + v.h - Math.floor(((z - v.z0) / (v.z1 - v.z0)) * v.h);
+  const pistonRow = toY(layout.piston_z);
+  const probeX = Math.floor(v.x + 0.97 * v.w);  // (right of the stretched view's profile bars)
+  const above = bright(px(probeX, pistonRow - 3)), below = bright(px(probeX, Math.min(v.y + v.h - 2, pistonRow + 40)));
+  check(`the piston is drawn at its height in ${name}`, above > 500 && above > below + 200, `row ${pistonRow}: ${above} above, ${below} below`);
+  const radius = dots ? 2 : (layout.diameter / 2) * v.pixels_per_unit;
+  let seen = 0, lit = 0;
+  for (const [x, z] of layout.disks) {
+    const X = toX(x), Y = toY(z);
+    if (X < v.x + radius + 2 || X > v.x + v.w - radius - 2 || Y < v.y + radius + 2 || Y > v.y + v.h - radius - 2) continue;
+    ++seen;
+    const p = px(X, Y);
+    // a disk's colour from the speed map, not the column's grey-blue (or a profile bar's)
+    if (bright(p) > 150 || Math.abs(p[0] - p[2]) > 40) ++lit;
+  }
+  check(`disks are drawn at their centres in ${name}`, (dots ? seen >= 10 : true) && lit >= 0.9 * seen, `${lit} of ${seen} centres lit`);
+}
+
 const canvasImage = (page) => page.evaluate(() => document.getElementById('scene').toDataURL('image/png'));
 
 try {
@@ -71,33 +105,14 @@ try {
 
     // disks and piston where the state puts them: pause, draw this state, read the pixels
     await page.keyboard.press('Space');
-    await page.evaluate(() => {
-      vibropiston.dirty = true;
-    });
-    await sleep(300);
-    const layout = await page.evaluate(() => JSON.parse(vibropiston.demo.layout()));
-    const img = await canvasPixels(page);
-    const px = (x, y) => img.data.slice(4 * (y * img.width + x), 4 * (y * img.width + x) + 3);
-    const bright = (p) => p[0] + p[1] + p[2];
-    const c = layout.closeup;
-    const toX = (x) => Math.floor(c.x + ((x - c.x0) / (c.x1 - c.x0)) * c.w);
-    const toY = (z) => Math.floor(c.y + c.h - ((z - c.z0) / (c.z1 - c.z0)) * c.h);
-    const pistonRow = toY(layout.piston_z);
-    const midX = Math.floor(c.x + c.w / 2);
-    const above = bright(px(midX, pistonRow - 4)), below = bright(px(midX, Math.min(c.y + c.h - 2, pistonRow + 40)));
-    check('the piston is drawn at its height in the close-up', above > 500 && above > below + 200, `row ${pistonRow}: ${above} above, ${below} below`);
-    const radius = (layout.diameter / 2) * c.pixels_per_unit;
-    const background = bright(px(midX, pistonRow + 8));
-    let seen = 0, lit = 0;
-    for (const [x, z] of layout.disks) {
-      const X = toX(x), Y = toY(z);
-      if (X < c.x + radius + 2 || X > c.x + c.w - radius - 2 || Y < c.y + radius + 2 || Y > c.y + c.h - radius - 2) continue;
-      ++seen;
-      if (Math.abs(bright(px(X, Y)) - background) > 60) ++lit;
-    }
-    check('disks are drawn at their centres in the close-up', seen === 0 || lit === seen, `${lit} of ${seen} centres lit`);
-    const column = layout.column;
-    check('the column view is drawn', column.shown && column.w >= 3);
+    const layout = await drawnLayout(page);
+    check('the default scene is drawn in the stretched view', layout.mode === 'stretched', layout.mode);
+    await checkPixels(page, layout, layout.stretched, 'the stretched view', true);
+    await page.keyboard.press('v');  // auto -> stretched -> both: the true-aspect close-up
+    await page.keyboard.press('v');
+    const both = await drawnLayout(page);
+    check('v goes to the true-aspect views', both.mode === 'both' && both.column.shown && both.closeup.shown, both.mode);
+    await checkPixels(page, both, both.closeup, 'the close-up', false);
 
     // pausing freezes the canvas; resuming changes it
     const a = await canvasImage(page);
