@@ -87,6 +87,7 @@ struct ViewArgs {
   unsigned long long exit_after_frames = 0;
   double tau_per_second = 50;
   std::string layout_file;
+  std::string readouts_log;
   bool validate = false;
 };
 

@@ -29,6 +29,8 @@ void add_view(CLI::App& app, ViewArgs& args) {
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
   view->add_option("--layout-file", args.layout_file, "Write the controls' screen rectangles here as JSON (tests)");
+  view->add_option("--readouts-log", args.readouts_log,
+                   "Append the panel's readouts here, one JSON line a frame (core/measure/live_readouts.hpp)");
   view->add_flag("--validate", args.validate,
                  "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
 }

@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include "core/measure/atomic_file.hpp"
+#include "core/measure/live_readouts.hpp"
 
 namespace vp::cli {
 
@@ -40,6 +42,10 @@ Viewer::Viewer(const ViewArgs& args, const SceneParams& scene, std::vector<Scrip
                FrameSize size)
     : args_(args), sdl_(sdl), script_(std::move(script)), live_(scene), tau_per_second_(args.tau_per_second) {
   make_graphics(size.width, size.height);
+  if (!args.readouts_log.empty()) {
+    readouts_log_.open(args.readouts_log, std::ios::trunc);
+    if (!readouts_log_) throw OutputError("--readouts-log: cannot write '" + args.readouts_log + "'");
+  }
 }
 
 Viewer::~Viewer() {
@@ -58,6 +64,11 @@ std::uint64_t Viewer::run() {
     draw_frame(snap);
     show_and_record();
     if (!args_.layout_file.empty() && (frame_ < 3 || frame_ % 30 == 0)) write_layout();
+    if (readouts_log_.is_open()) {
+      nlohmann::json line = live_readouts(live_);
+      line["frame"] = frame_;
+      readouts_log_ << line.dump() << '\n' << std::flush;
+    }
     ++frame_;
     if (args_.exit_after_frames && frame_ >= args_.exit_after_frames) quit_ = true;
     pace();
@@ -228,6 +239,7 @@ void Viewer::set_value(const std::string& key, double value) {
 
 void Viewer::apply_preset(const std::string& name) {
   live_.apply(live_preset(name, live_.scene()));
+  preset_ = name;
   history_.restart_tau = live_.restart_tau();
 }
 
@@ -338,6 +350,7 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
   ImGui::Text("T_P %.4g  T_L %.4g  T_eff so far %s", seg.T_P, seg.T_L,
               std::isfinite(teff) ? std::to_string(teff).c_str() : "-- (change M/m)");
   ImGui::Text("%.0f frames/s   %s", fps_shown_, message_.c_str());
+  if (!help_) ImGui::TextDisabled("h: keys and help");  // (the help opens on request, not over the view)
   ImGui::End();
 }
 
@@ -345,6 +358,10 @@ void Viewer::draw_help(const render::PanelLayout& panel) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(panel.view.w) * 0.35f, 12), ImGuiCond_Always);
   ImGui::Begin("Help (h)", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
   for (const auto& line : viewer_help_lines()) ImGui::TextUnformatted(line.c_str());
+  ImGui::Separator();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32);
+  ImGui::TextWrapped("Preset %s: %s", preset_.c_str(), live_preset_description(preset_).c_str());
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 
@@ -400,6 +417,7 @@ void Viewer::toggle_recording() {
 void Viewer::write_layout() {
   layout_["frame"] = frame_;
   layout_["window"] = {g_.width, g_.height};
+  layout_["readouts"] = live_readouts(live_);
   write_file_atomic(args_.layout_file, layout_.dump() + "\n");
 }
 

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -79,6 +80,8 @@ class Viewer {
   std::vector<ScriptAction> script_;
   std::size_t next_action_ = 0;
   LiveSimulation live_;
+  std::ofstream readouts_log_;
+  std::string preset_ = "default";  // the last preset applied (its paragraph is in the help)
   Graphics g_;
   Mouse mouse_;
   render::PanelHistory history_;
@@ -86,7 +89,7 @@ class Viewer {
   render::Image image_;
   nlohmann::json layout_;  // the controls' rectangles (--layout-file)
   std::uint64_t frame_ = 0;
-  bool paused_ = false, step_once_ = false, quit_ = false, help_ = true, log_histogram_ = false;
+  bool paused_ = false, step_once_ = false, quit_ = false, help_ = false, log_histogram_ = false;
   double tau_per_second_ = 50;  // simulation speed
   // Top of the whole-column view: at once above a rising piston, slowly (6% a second of
   // running) down to a falling one, so a piston that sinks is seen sinking.

@@ -101,7 +101,10 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     ImGui::Text("L* %s   sigma*_Z %s", number(s.L / s.unit_length, "%.4f").c_str(),
                 number(s.sigma / s.unit_length, "%.4f").c_str());
     ImGui::Text("<ell^3> %s   <ell^4> %s", number(s.ell3, "%.3f").c_str(), number(s.ell4, "%.3f").c_str());
-    ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
+    if (std::isfinite(s.T_ratio_error))
+      ImGui::Text("T_P/T_L %s +- %s", number(s.T_P / s.T_L, "%.3f").c_str(), number(s.T_ratio_error, "%.3f").c_str());
+    else
+      ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
   }
   ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
 

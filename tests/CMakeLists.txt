@@ -56,6 +56,8 @@ if(VIBROPISTON_HAVE_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_test.sh $<TARGET_FILE:vibropiston>
                    $<TARGET_FILE:vibropiston_image_check>)
   set_tests_properties(viewer_gui PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME viewer_presets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_presets_test.sh $<TARGET_FILE:vibropiston>)
+  set_tests_properties(viewer_presets PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # MPI sweeps (label mpi): run when the MPI build is on, reported as skipped otherwise.

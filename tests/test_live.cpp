@@ -106,3 +106,25 @@ TEST_CASE("the speed colours' unit is the scene's own: v_W or sqrt(T_w/m)", "[li
   CHECK(snap.speed_unit == Approx(std::sqrt(live.scene().wall_temperature / live.scene().mass)));
   CHECK(snap.speed_unit_name == "sqrt(T_w/m)");
 }
+
+TEST_CASE("equilibrium preset: T_P/T_L within 3 SE of 1 once its readouts are shown", "[live][physics]") {
+  SceneParams base;
+  base.seed = 7;
+  LiveSimulation live(live_preset("equilibrium", base));
+  CHECK(std::isnan(live.temperature_ratio().value));  // settling: nothing to show
+  int frames = 0;
+  while (live.settling()) {
+    live.advance(200.0 / 60);
+    ++frames;
+  }
+  CHECK(frames < 120);  // the transient runs fast: under 2 s of frames
+  live.advance(200.0 / 60);
+  CHECK(std::isnan(live.temperature_ratio().error));  // fewer than kMinBlocks blocks yet
+  for (int k = 0; k < 450; ++k) live.advance(200.0 / 60);
+  const auto r = live.temperature_ratio();
+  INFO("T_P/T_L = " << r.value << " +- " << r.error);
+  REQUIRE(std::isfinite(r.error));
+  CHECK(r.error < 0.3);
+  CHECK(std::abs(r.value - 1) < 3 * r.error);
+  CHECK(live.snapshot().T_ratio_error == r.error);
+}

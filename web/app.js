@@ -338,7 +338,7 @@ function showReadouts(r) {
       ['σ*_Z', fixed(r.sigma_star, 4)],
       ['⟨ℓ³⟩', fixed(r.ell3, 3)],
       ['⟨ℓ⁴⟩', fixed(r.ell4, 3)],
-      ['T_P/T_L', fixed(r.tp_over_tl, 3)],
+      ['T_P/T_L', r.tp_over_tl_error === null ? fixed(r.tp_over_tl, 3) : `${fixed(r.tp_over_tl, 3)} ± ${fixed(r.tp_over_tl_error, 3)}`],
     );
   rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
   $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');

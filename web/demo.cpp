@@ -15,6 +15,7 @@
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
 #include "core/measure/live.hpp"
+#include "core/measure/live_readouts.hpp"
 #include "core/measure/run_output.hpp"
 #include "core/measure/state_file.hpp"
 #include "render/column_view.hpp"
@@ -108,35 +109,8 @@ class Demo {
     return "";
   }
 
-  // The readouts as the movie's overlay has them, the histogram of ell, the speed unit.
-  std::string readouts() const {
-    const Snapshot s = live_.snapshot();
-    nlohmann::json j;
-    j["tau"] = s.tau;
-    j["z_star"] = finite_or_null(s.piston_z / s.unit_length);
-    j["settling"] = s.settling;
-    j["settling_left"] = s.settling_left;
-    j["L_star"] = finite_or_null(s.L / s.unit_length);
-    j["sigma_star"] = finite_or_null(s.sigma / s.unit_length);
-    j["ell3"] = finite_or_null(s.ell3);
-    j["ell4"] = finite_or_null(s.ell4);
-    j["tp_over_tl"] = finite_or_null(s.T_P / s.T_L);
-    j["restart_tau"] = live_.restart_tau();
-    j["hist_range"] = s.hist_range;
-    j["hist_ell"] = s.hist_ell;
-    j["speed_unit_name"] = s.speed_unit_name;
-    const SceneParams& p = live_.scene();
-    j["scene"] = {{"n", p.n},
-                  {"width", p.width},
-                  {"alpha", p.alpha},
-                  {"alpha_p", p.alpha_p},
-                  {"mass_ratio", p.mass_ratio},
-                  {"v_wall", p.v_wall},
-                  {"gravity", p.gravity},
-                  {"seed", static_cast<double>(p.seed)},
-                  {"wall", wall_name(p.wall)}};
-    return j.dump();
-  }
+  // The readouts as the movie's overlay has them (core/measure/live_readouts.hpp).
+  std::string readouts() const { return live_readouts(live_).dump(); }
   // Where the last frame put things (pixels, origin top left), for the page's own tests.
   std::string layout() const {
     const Snapshot& s = last_snapshot_;

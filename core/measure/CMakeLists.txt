@@ -11,6 +11,7 @@ add_library(vibropiston_measure STATIC
   run_output.cpp
   frame.cpp
   live.cpp
+  live_readouts.cpp
   checkpoint.cpp
   atomic_file.cpp
   state_file.cpp

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ struct Snapshot {
   double packing_fraction = 0;     // N pi d^2/4 over the area W Z under the piston
   // running statistics of the measurement (NaN until there is any)
   double L = 0, sigma = 0, ell3 = 0, ell4 = 0, T_P = 0, T_L = 0;
+  double T_ratio_error = std::numeric_limits<double>::quiet_NaN();  // of T_P/T_L (live: jackknife over blocks)
   // time-weighted histogram of ell over [-hist_range, hist_range], with the running L, sigma
   double hist_range = 5;
   std::vector<double> hist_ell;  // densities

@@ -146,6 +146,51 @@ void LiveSimulation::restart_statistics() {
   engine_->start_measuring(z_ref_, &dwell_);
   restart_tau_ = tau();
   measured_time_ = 0;
+  blocks_.clear();
+  block_start_ = Tally{};
+  block_start_tau_ = restart_tau_;
+}
+
+void LiveSimulation::close_block() {
+  Tally block = engine_->tally();
+  block -= block_start_;
+  blocks_.push_back(block);
+  block_start_ = engine_->tally();
+  block_start_tau_ = tau();
+}
+
+LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
+  const double nan = std::nan("");
+  if (settling()) return {nan, nan};
+  const auto ratio = [&](const Tally& x) {
+    return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, scene_.piston_mass()) / layer_temperature(x) : nan;
+  };
+  Ratio r{ratio(const_cast<Engine&>(*engine_).tally()), nan};
+  // Blocks merged 1, 2, 4, ... at a time while at least kMinBlocks remain, and the largest
+  // of their jackknife errors (Flyvbjerg and Petersen's blocking): the piston's slow
+  // oscillations make short blocks understate it. Equilibrium preset, 16 seeds, 1500
+  // collisions per particle each: scatter 0.135 (+-0.025); stated 0.090 with fixed blocks of
+  // 50, 0.103 merging while 10 blocks remain, 0.114 while 6 do.
+  for (std::size_t merge = 1; blocks_.size() / merge >= static_cast<std::size_t>(kMinBlocks); merge *= 2) {
+    std::vector<Tally> merged(blocks_.size() / merge);
+    for (std::size_t b = 0; b < merged.size() * merge; ++b) merged[b / merge] += blocks_[b];
+    Tally all;
+    for (const Tally& b : merged) all += b;
+    const std::size_t k = merged.size();
+    std::vector<double> leave_one_out(k);
+    double mean = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      Tally rest = all;
+      rest -= merged[i];
+      leave_one_out[i] = ratio(rest);
+      mean += leave_one_out[i] / static_cast<double>(k);
+    }
+    double sum2 = 0;
+    for (double v : leave_one_out) sum2 += (v - mean) * (v - mean);
+    const double error = std::sqrt((k - 1.0) / static_cast<double>(k) * sum2);
+    if (!(error <= r.error)) r.error = error;  // (the first, or a larger one)
+  }
+  return r;
 }
 
 LiveSegment LiveSimulation::current() const {
@@ -188,6 +233,7 @@ void LiveSimulation::advance(double tau) {
   t.samples += 1;
   measured_time_ += frame_abs_ - before_abs;
   ++frame_;
+  if (this->tau() - block_start_tau_ >= kBlockTau) close_block();  // (`tau` here is the step)
   // keep the conversion honest as the gas heats or cools
   const double dtau = e.tau() - before_tau;
   if (dtau > 0) time_per_tau_ = 0.9 * time_per_tau_ + 0.1 * (frame_abs_ - before_abs) / dtau;
@@ -200,6 +246,7 @@ Snapshot LiveSimulation::snapshot() const {
   snap.tau = tau();
   snap.settling = settling();
   snap.settling_left = settling_left();
+  snap.T_ratio_error = temperature_ratio().error;
   return snap;
 }
 

@@ -65,6 +65,15 @@ class LiveSimulation {
   // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
   // until there is one): the fluctuation-dissipation estimate so far.
   double effective_temperature() const;
+  // T_P/T_L so far with its standard error: the delete-one jackknife over blocks of
+  // kBlockTau collisions per particle, merged in pairs while kMinBlocks remain, the largest
+  // (NaN error until there are kMinBlocks blocks).
+  struct Ratio {
+    double value = 0, error = 0;
+  };
+  Ratio temperature_ratio() const;
+  static constexpr double kBlockTau = 25;
+  static constexpr int kMinBlocks = 6;
   std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:
@@ -72,6 +81,7 @@ class LiveSimulation {
   void begin_settling();
   void settle_step();
   void restart_statistics();
+  void close_block();
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
   std::uint64_t rebuilds_ = 0;
@@ -85,6 +95,9 @@ class LiveSimulation {
   double tau_base_ = 0;  // collisions per particle of the engines before this one
   std::uint64_t frame_ = 0;
   std::vector<LiveSegment> segments_;
+  std::vector<Tally> blocks_;  // the tally of each finished block since the restart
+  Tally block_start_;          // the running tally when the current block began
+  double block_start_tau_ = 0;
 };
 
 }  // namespace vp

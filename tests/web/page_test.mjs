@@ -169,6 +169,23 @@ try {
     await page.close();
   }
   {
+    // the equilibrium preset from the menu: T_P/T_L within 3 SE of 1 once the readouts are shown
+    const { page } = await open('?speed=200');
+    await page.select('#preset', 'equilibrium');
+    const start = await readouts(page);
+    check('equilibrium: settling at first', start.settling && start.scene.wall === 'thermal', start.scene.wall);
+    await page.waitForFunction(() => {
+      const r = JSON.parse(vibropiston.demo.readouts());
+      return r.tp_over_tl_error !== null && r.tau - r.restart_tau >= 1500;
+    }, { timeout: 120000, polling: 200 });
+    const r = await readouts(page);
+    const text = await page.$eval('#readouts', (e) => e.textContent);
+    check('equilibrium: T_P/T_L within 3 SE of 1', Math.abs(r.tp_over_tl - 1) < 3 * r.tp_over_tl_error,
+      `${r.tp_over_tl.toFixed(3)} +- ${r.tp_over_tl_error.toFixed(3)} after ${(r.tau - r.restart_tau).toFixed(0)} collisions per particle`);
+    check('equilibrium: the readout shows its error', text.includes('±'));
+    await page.close();
+  }
+  {
     const { page } = await open('?mass_ratio=-5&colour=3&speed=1e9');
     const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
     const r = await readouts(page);

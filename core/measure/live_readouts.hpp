@@ -1,0 +1,19 @@
+// The live simulation's readouts as JSON, one definition for every front end: the page reads
+// them to fill its table and charts, and `view --layout-file` writes them for its tests. The
+// numbers are those of the movie's overlay (null where there is none yet, e.g. while settling).
+//
+//   {"tau", "z_star", "settling", "settling_left", "L_star", "sigma_star", "ell3", "ell4",
+//    "tp_over_tl", "tp_over_tl_error", "restart_tau", "hist_range", "hist_ell": [...],
+//    "speed_unit_name", "scene": {"n", "width", "alpha", "alpha_p", "mass_ratio", "v_wall",
+//    "gravity", "seed", "wall"}}
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "core/measure/live.hpp"
+
+namespace vp {
+
+nlohmann::json live_readouts(const LiveSimulation& live);
+
+}  // namespace vp

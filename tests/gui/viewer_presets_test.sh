@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# `vibropiston view --script` under its own Xvfb, read through --readouts-log: after the heavy
+# preset no readout appears before its transient has passed; after the equilibrium preset
+# T_P/T_L is within 3 standard errors of 1 once the readouts are shown.
+# Usage: viewer_presets_test.sh VIBROPISTON. Exit 77 (skipped) without Xvfb or python3.
+set -euo pipefail
+bin=$1
+for tool in Xvfb python3; do
+  command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
+done
+tmp=$(mktemp -d)
+display=":$(( 500 + $$ % 300 ))"
+Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill "$xvfb" 2>/dev/null || true; rm -rf "$tmp"' EXIT
+export DISPLAY=$display
+for _ in $(seq 1 100); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+
+cat > "$tmp/script.txt" <<SCRIPT
+at 5 preset heavy
+at 200 preset equilibrium
+at 700 quit
+SCRIPT
+"$bin" view --size 960x540 --tau-per-second 200 --script "$tmp/script.txt" --readouts-log "$tmp/readouts.jsonl" \
+  --exit-after-frames 2000 >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
+python3 - "$tmp/readouts.jsonl" <<'PY'
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+heavy = [l for l in lines if 5 <= l["frame"] < 200]
+equilibrium = [l for l in lines if l["frame"] >= 200]
+assert heavy[0]["scene"]["mass_ratio"] == 150 and heavy[0]["settling"], "heavy: not settling after the preset"
+end = heavy[0]["tau"] + heavy[0]["settling_left"]
+early = [l for l in heavy if l["L_star"] is not None and (l["settling"] or l["tau"] < end)]
+shown = [l for l in heavy if l["L_star"] is not None]
+print(f"heavy: transient to tau {end:.0f}; readouts from tau {shown[0]['tau']:.0f}; {len(early)} shown early")
+assert not early and shown, "heavy: readouts shown before the transient had passed"
+last = equilibrium[-1]
+assert last["scene"]["wall"] == "thermal", "equilibrium: not the thermal wall"
+r, e = last["tp_over_tl"], last["tp_over_tl_error"]
+assert r is not None and e is not None, "equilibrium: no T_P/T_L with an error by the end"
+print(f"equilibrium: T_P/T_L = {r:.3f} +- {e:.3f} at tau {last['tau']:.0f} ({(r - 1) / e:+.1f} SE)")
+assert abs(r - 1) < 3 * e, "equilibrium: T_P/T_L not within 3 SE of 1"
+PY
