@@ -304,6 +304,7 @@ SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const 
                                 int fw, int fh) {
   SceneLayout layout;
   layout.speed_top = o.speed_top > 0 ? o.speed_top : (s.speed_unit > 0 ? 2.5 * s.speed_unit : 3.0);
+  glViewport(0, 0, fw, fh);  // (WebGL keeps the viewport of the canvas's first size)
   glEnable(GL_SCISSOR_TEST);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -82,6 +82,12 @@ set_tests_properties(layer_check_refuses_upward_include PROPERTIES WILL_FAIL TRU
 # software WebGL, from a server on 127.0.0.1 the test starts and stops; skipped without them.
 add_executable(vibropiston_state_tool web/state_tool.cpp)
 target_link_libraries(vibropiston_state_tool PRIVATE vibropiston_measure)
+set(render_state_tool "")
+if(VIBROPISTON_HAVE_RENDER)
+  add_executable(vibropiston_render_state web/render_state.cpp)
+  target_link_libraries(vibropiston_render_state PRIVATE vibropiston_render)
+  set(render_state_tool $<TARGET_FILE:vibropiston_render_state>)
+endif()
 add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh ${VIBROPISTON_WEB_SITE}
-                               $<TARGET_FILE:vibropiston_state_tool>)
+                               $<TARGET_FILE:vibropiston_state_tool> ${render_state_tool})
 set_tests_properties(web_page PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 600)

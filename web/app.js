@@ -240,7 +240,9 @@ function step() {
 
 function reset() {
   page.demo.reset();
+  if (page.failed) page.paused = false;  // (the failure paused it: reset is the way back)
   page.failed = false;
+  page.dirty = true;
   clearMessages();
   page.trace.clear();
   syncControls();
@@ -386,7 +388,7 @@ function tick(now) {
   if (failure) {
     page.failed = true;
     page.paused = true;
-    showMessages([`${failure} (press reset or r)`]);
+    showMessages([`${failure} (gentler sliders, then reset or r)`]);
     syncControls();
     return;
   }

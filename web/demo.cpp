@@ -14,6 +14,7 @@
 #include "bench/engine_rate.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
+#include "core/measure/frame.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_readouts.hpp"
 #include "core/measure/run_output.hpp"
@@ -147,6 +148,20 @@ class Demo {
     });
     return failure.empty() ? hash : "error: " + failure;
   }
+  // Draws the loaded engine's bodies as a still (no statistics), as render_state does
+  // natively, into the canvas at width x height; "" or why not.
+  std::string draw_state(int width, int height, const std::string& mode) {
+    if (!state_engine_ || !renderer_) return "no state loaded, or no canvas";
+    return guarded([&] {
+      resize(width, height);
+      render::ViewOptions options;
+      options.mode = render::view_mode_named(mode, "mode");
+      const Snapshot still = still_snapshot(*state_engine_);
+      render::ColumnTop top;
+      layout_ = renderer_->draw(still, {0, 0, width_, height_}, options, top.update(still, false), width_, height_);
+    });
+  }
+
   // Engine speed without drawing, as bench/engine_rate.hpp measures it natively.
   double engine_rate(double events) { return bench::default_scene_collision_rate(static_cast<std::uint64_t>(events)); }
 
@@ -197,6 +212,7 @@ EMSCRIPTEN_BINDINGS(vibropiston) {
       .function("layout", &Demo::layout)
       .function("load_state", &Demo::load_state)
       .function("advance_state", &Demo::advance_state)
+      .function("draw_state", &Demo::draw_state)
       .function("engine_rate", &Demo::engine_rate);
   emscripten::function("slider_keys", emscripten::optional_override([] {
                          std::string keys;

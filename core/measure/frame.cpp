@@ -83,4 +83,10 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
   return snap;
 }
 
+Snapshot still_snapshot(const Engine& engine) {
+  const Tally none;
+  const DwellHistogram no_dwell;
+  return make_snapshot(FrameView{engine, engine.now(), 0, false, none, no_dwell, 0}, 0);
+}
+
 }  // namespace vp

@@ -56,5 +56,7 @@ struct Snapshot {
 };
 
 Snapshot make_snapshot(const FrameView& view, double measured_time);
+// The bodies at the engine's now(), without statistics (a still of a given state).
+Snapshot still_snapshot(const Engine& engine);
 
 }  // namespace vp

@@ -25,7 +25,7 @@ export function serve(folder, extra = {}) {
   const server = createServer(async (req, res) => {
     const name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
     if (extra[name] !== undefined) {
-      res.writeHead(200, { 'content-type': 'application/json' });
+      res.writeHead(200, { 'content-type': types[path.extname(name)] || 'application/octet-stream' });
       res.end(extra[name]);
       return;
     }

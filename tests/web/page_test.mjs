@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { launch, serve } from './harness.mjs';
 
-const [site, stateTool] = process.argv.slice(2);
+const [site, stateTool, renderTool] = process.argv.slice(2);  // (renderTool: only with the native renderer)
 if (!site || !stateTool) {
   console.error('usage: node page_test.mjs SITE_DIR STATE_TOOL');
   process.exit(2);
@@ -20,7 +20,19 @@ const EVENTS = 100000;
 execFileSync(stateTool, ['write', stateFile, '50000']);
 const nativeHash = execFileSync(stateTool, ['hash', stateFile, String(EVENTS)]).toString().trim();
 
-const { server, url } = await serve(site, { '/test-state.json': readFileSync(stateFile, 'utf8') });
+// the same state drawn natively by the movie's renderer, as the page must draw it
+const STILL = { width: 640, height: 360, events: 2000 };
+const stills = {};
+const extra = { '/test-state.json': readFileSync(stateFile, 'utf8') };
+if (renderTool) {
+  for (const mode of ['stretched', 'both']) {
+    const png = path.join(scratch, `${mode}.png`);
+    execFileSync(renderTool, [stateFile, String(STILL.events), String(STILL.width), String(STILL.height), mode, png]);
+    extra[`/still-${mode}.png`] = readFileSync(png);
+    stills[mode] = `still-${mode}.png`;
+  }
+}
+const { server, url } = await serve(site, extra);
 const browser = await launch();
 let failures = 0;
 function check(what, ok, detail = '') {
@@ -195,6 +207,43 @@ try {
     await page.close();
   }
 
+  {
+    // a browser without WebGL2: a clear message instead of a blank page
+    const page = await browser.newPage();
+    await page.evaluateOnNewDocument(() => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
+      };
+    });
+    await page.goto(url);
+    await page.waitForFunction(() => window.vibropiston && window.vibropiston.fatal, { timeout: 30000 });
+    const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
+    check('no WebGL2: a visible message says so', /needs WebGL2/.test(text), text.slice(0, 60));
+    await page.close();
+  }
+
+  {
+    // extreme sliders: an inelastic collapse stops the run with its message; reset recovers
+    const { page, errors } = await open('?alpha=0.5&mass_ratio=1000&v_wall=1&speed=2000');
+    await page.waitForFunction(() => vibropiston.failed, { timeout: 120000, polling: 200 });
+    const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
+    check('an engine failure stops the run with its message', /engine stopped: .*collapse/.test(text), text.slice(0, 90));
+    // the way the message suggests: a gentler alpha, then reset
+    await page.evaluate(() => {
+      const s = document.getElementById('slider-alpha');
+      s.value = String((0.95 - 0.5) / 0.5);
+      s.dispatchEvent(new Event('change'));
+    });
+    await page.click('#reset');
+    const frames = await page.evaluate(() => vibropiston.frames);
+    await sleep(1500);
+    const after = await page.evaluate(() => ({ failed: vibropiston.failed, frames: vibropiston.frames, shown: !document.getElementById('message').hidden }));
+    check('reset recovers: the run goes on, the message is gone', !after.failed && after.frames > frames && !after.shown, JSON.stringify(after));
+    check('the failure is not a console error', errors.length === 0, errors.join(' | '));
+    await page.close();
+  }
+
   // ---- the same physics, bit for bit ---------------------------------------------------------
   {
     const { page } = await open();
@@ -204,6 +253,39 @@ try {
       return error ? `error: ${error}` : vibropiston.demo.advance_state(events);
     }, EVENTS);
     check(`a native state advanced ${EVENTS} events in the page reaches the native hash`, hash === nativeHash, `page ${hash}, native ${nativeHash}`);
+    // the canvas shows what a movie frame shows for the same state (the golden image's tolerance:
+    // every channel within 8 at all but 0.5% of the pixels)
+    for (const [mode, still] of Object.entries(stills)) {
+      const result = await page.evaluate(async (still, mode, s) => {
+        vibropiston.failed = true;  // (the page's own loop stops drawing)
+        const d = vibropiston.demo;
+        let error = d.load_state(await (await fetch('test-state.json')).text());
+        if (!error) d.advance_state(s.events);
+        if (!error) error = d.draw_state(s.width, s.height, mode);
+        if (error) return { error };
+        const read = (source) => {
+          const c = document.createElement('canvas');
+          c.width = s.width;
+          c.height = s.height;
+          const g = c.getContext('2d');
+          g.drawImage(source, 0, 0);
+          return g.getImageData(0, 0, s.width, s.height).data;
+        };
+        const image = new Image();
+        image.src = still;
+        await image.decode();
+        const a = read(document.getElementById('scene')), b = read(image);
+        let off = 0, worst = 0;
+        for (let k = 0; k < a.length; k += 4) {
+          const diff = Math.max(Math.abs(a[k] - b[k]), Math.abs(a[k + 1] - b[k + 1]), Math.abs(a[k + 2] - b[k + 2]));
+          worst = Math.max(worst, diff);
+          if (diff > 8) ++off;
+        }
+        return { off, worst, total: a.length / 4 };
+      }, still, mode, STILL);
+      check(`the canvas shows the movie's frame of the same state (${mode})`, !result.error && result.off <= result.total / 200,
+        result.error || `${result.off} of ${result.total} pixels off by more than 8, worst ${result.worst}`);
+    }
     await page.close();
   }
 } catch (e) {

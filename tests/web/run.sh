@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # ctest's entry for the page's test: skips (77) when the page, Chromium or the npm driver is absent.
 set -euo pipefail
-site="${1:-}" tool="$2"
+site="${1:-}" tool="$2" render_tool="${3:-}"
 here="$(cd "$(dirname "$0")" && pwd)"
 if [ -z "$site" ] || [ ! -f "$site/vibropiston.wasm" ]; then echo "SKIP: the page is not built (needs emscripten: web/build.sh)"; exit 77; fi
 command -v chromium >/dev/null || { echo "SKIP: no chromium"; exit 77; }
 [ -d "$here/../../web/node_modules/puppeteer-core" ] || { echo "SKIP: web/node_modules lacks puppeteer-core (.ci/install-deps)"; exit 77; }
-exec node "$here/page_test.mjs" "$site" "$tool"
+exec node "$here/page_test.mjs" "$site" "$tool" $render_tool
