@@ -6,6 +6,7 @@
 
 #include "core/engine/format.hpp"
 #include "core/measure/observables.hpp"
+#include "core/measure/statistics.hpp"
 
 namespace vp {
 
@@ -174,21 +175,8 @@ LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
   for (std::size_t merge = 1; blocks_.size() / merge >= static_cast<std::size_t>(kMinBlocks); merge *= 2) {
     std::vector<Tally> merged(blocks_.size() / merge);
     for (std::size_t b = 0; b < merged.size() * merge; ++b) merged[b / merge] += blocks_[b];
-    Tally all;
-    for (const Tally& b : merged) all += b;
-    const std::size_t k = merged.size();
-    std::vector<double> leave_one_out(k);
-    double mean = 0;
-    for (std::size_t i = 0; i < k; ++i) {
-      Tally rest = all;
-      rest -= merged[i];
-      leave_one_out[i] = ratio(rest);
-      mean += leave_one_out[i] / static_cast<double>(k);
-    }
-    double sum2 = 0;
-    for (double v : leave_one_out) sum2 += (v - mean) * (v - mean);
-    const double error = std::sqrt((k - 1.0) / static_cast<double>(k) * sum2);
-    if (!(error <= r.error)) r.error = error;  // (the first, or a larger one)
+    const double error = estimate(merged, {}, ratio).error;  // (statistics.hpp: the run's own jackknife)
+    if (!(error <= r.error)) r.error = error;                // (the first, or a larger one)
   }
   return r;
 }
