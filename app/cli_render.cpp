@@ -100,6 +100,8 @@ int do_render(const RenderArgs& args) {
     base = resolve_scene(args.scene_file, args.sets, base);
     if (!base.has_piston())
       throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
+    if (!base.dump.empty())
+      throw InputError("key 'dump': render draws frames; trajectory files are written by run and sweep");
     if (args.panels.empty()) {
       scenes.push_back(base);
       panel_names.push_back("");

@@ -15,6 +15,7 @@
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/checkpoint.hpp"
 #include "core/measure/run.hpp"
+#include "core/measure/xyz_dump.hpp"
 
 namespace vp::cli {
 
@@ -30,6 +31,10 @@ void add_run(CLI::App& app, RunArgs& args) {
   run->add_flag("--quiet", args.quiet, "No progress line on stderr");
   run->add_option("--resume", args.resume_dir, "Continue the run whose checkpoint is in this directory");
   run->add_flag("--force", args.force, "Overwrite results or an unfinished run already in --out");
+  run->add_option("--dump", args.dump,
+                  "Trajectory file (extended XYZ) of trajectory 0's measurement; same as --set dump=FILE");
+  run->add_option("--dump-every", args.dump_every,
+                  "Collisions per particle between its frames (default: 100 frames); same as --set dump_every=TAU");
   run->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints (with --out)")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
@@ -37,17 +42,12 @@ void add_run(CLI::App& app, RunArgs& args) {
 
 namespace {
 
-bool complete_summary(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir / "summary.json", ec)) return false;
-  std::ifstream in(dir / "summary.json");
-  try {
-    nlohmann::json j;
-    in >> j;
-    return j.value("complete", true);
-  } catch (const nlohmann::json::exception&) {
-    return false;
-  }
+// --dump and --dump-every are the scene keys dump and dump_every, applied after --set.
+std::vector<std::string> scene_sets(const RunArgs& args) {
+  std::vector<std::string> sets = args.sets;
+  if (!args.dump.empty()) sets.push_back("dump=" + args.dump);
+  if (!args.dump_every.empty()) sets.push_back("dump_every=" + args.dump_every);
+  return sets;
 }
 
 }  // namespace
@@ -62,20 +62,27 @@ int do_run(const RunArgs& args) {
         throw InputError("--resume DIR continues in DIR: drop --out or give the same directory");
       out_dir = args.resume_dir;
       checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
-      if (complete_summary(out_dir)) throw InputError("--resume '" + out_dir + "': the run there is already complete");
+      if (holds_complete_summary(out_dir)) throw InputError("--resume '" + out_dir + "': the run there is already complete");
       if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
       const SceneParams saved = checkpoint_scene(checkpoint);
       // --scene/--set may restate the scene; they must agree with the checkpoint
-      scene = args.scene_file.empty() && args.sets.empty() ? saved
-                                                           : resolve_scene(args.scene_file, args.sets, SceneParams{});
+      const auto sets = scene_sets(args);
+      scene = args.scene_file.empty() && sets.empty() ? saved : resolve_scene(args.scene_file, sets, SceneParams{});
+      if (scene.dump.empty()) {  // a restated scene keeps the checkpoint's trajectory file
+        scene.dump = saved.dump;
+        scene.dump_every = saved.dump_every;
+      }
       require_same_scene(saved, scene, checkpoint);
     } else {
-      scene = resolve_scene(args.scene_file, args.sets, SceneParams{});
+      scene = resolve_scene(args.scene_file, scene_sets(args), SceneParams{});
+      check_dump_target(scene, "", args.force);
+      const std::string size = dump_size_warning(scene);
+      if (!size.empty()) std::fprintf(stderr, "vibropiston: %s\n", size.c_str());
     }
     if (!out_dir.empty()) {
       check_output_dir(out_dir);
       if (args.resume_dir.empty()) {
-        const bool results = complete_summary(out_dir);
+        const bool results = holds_complete_summary(out_dir);
         const bool unfinished = fs::exists(fs::path(out_dir) / "checkpoint.bin");
         if ((results || unfinished) && !args.force)
           throw OutputError("--out '" + out_dir + "' already holds " +
@@ -126,13 +133,7 @@ int do_run(const RunArgs& args) {
     if (out_dir.empty()) {
       std::fprintf(stderr, "%svibropiston: interrupted by %s: no --out, nothing saved\n", nl, name);
     } else {
-      nlohmann::json j;
-      j["complete"] = false;
-      j["interrupted_by"] = name;
-      j["progress"] = e.fraction;
-      j["params"] = params_json(scene);
-      j["checkpoint"] = "checkpoint.bin";
-      j["resume"] = "vibropiston run --resume " + out_dir;
+      const nlohmann::json j = interrupted_summary_json(scene, name, e.fraction, out_dir);
       try {
         write_file_atomic(out_dir + "/summary.json", j.dump(2) + "\n");
       } catch (const OutputError&) {

@@ -30,6 +30,7 @@ add_executable(vibropiston_tests
   test_frame.cpp
   test_live.cpp
   test_state_file.cpp
+  test_xyz_dump.cpp
   test_checkpoint.cpp
   test_sweep.cpp
 )

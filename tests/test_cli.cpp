@@ -55,6 +55,8 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
       {"run --scene " + dir.string() + ".toml", "line 1"},
       {"run --scene /no/such/scene.toml", "/no/such/scene.toml"},
       {"run --threads -1", "threads"},
+      {"run --dump-every 5", "dump_every"},
+      {"run --dump x.xyz --dump-every -5", "dump_every"},
       {"run --bogus-flag", "bogus"},
       {"sweep /no/such/plan.toml", "/no/such/plan.toml"},
       {"sweep " + dir.string() + ".toml", "line 1"},
@@ -73,6 +75,10 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
     CHECK(!fs::exists(dir));
   }
   fs::remove(dir.string() + ".toml");
+  const Result render = vibropiston("render --frames " + dir.string() + " --set dump=x.xyz");
+  CHECK(render.code == 2);
+  CHECK_THAT(render.err, Contains("key 'dump'"));
+  CHECK(!fs::exists(dir));
 }
 
 TEST_CASE("sweep and analyze from the command line: smoke plan, report with its figure", "[cli]") {
@@ -163,6 +169,7 @@ nlohmann::json summary_without_perf(const fs::path& dir) {
   nlohmann::json j;
   in >> j;
   j.erase("perf");
+  j["params"].erase("dump");  // each run's own trajectory file
   return j;
 }
 
@@ -196,7 +203,7 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
   const fs::path dir = fs::temp_directory_path() / "vibropiston_kill";
   fs::remove_all(ref);
   fs::remove_all(dir);
-  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string(), "--dump", (ref / "t.xyz").string()}, kLongRun))) == 0);
   // Each kill comes a random 0-200 ms after the process has written a new checkpoint: a
   // random moment that is never before the first checkpoint, and each life makes little
   // progress, so the run cannot finish before the third kill however fast the machine.
@@ -211,7 +218,7 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
     }
   };
   auto since = fs::file_time_type::clock::now();
-  pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
+  pid_t pid = spawn(with({"run", "--out", dir.string(), "--dump", (dir / "t.xyz").string()}, kLongRun));
   int kills = 0;
   for (int k = 0; k < 3; ++k) {
     after_next_checkpoint(since);
@@ -229,10 +236,12 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
   REQUIRE(wait_exit(pid) == 0);
   CHECK(summary_without_perf(dir) == summary_without_perf(ref));
   CHECK(!fs::exists(dir / "checkpoint.bin"));  // removed once complete
-  for (const char* f : {"timeseries.csv", "hist_ell.csv", "hist_zv.csv", "profiles.csv"}) {
+  for (const char* f : {"timeseries.csv", "hist_ell.csv", "hist_zv.csv", "profiles.csv", "t.xyz"}) {
     std::ifstream a(dir / f), b(ref / f);
     CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
   }
+  CHECK(fs::file_size(dir / "t.xyz") > 0);
+  CHECK(!fs::exists(dir / "t.xyz.part"));
 }
 
 TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming finishes identically",
@@ -241,7 +250,7 @@ TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming fi
   const fs::path dir = fs::temp_directory_path() / "vibropiston_int";
   fs::remove_all(ref);
   fs::remove_all(dir);
-  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string()}, kLongRun))) == 0);
+  REQUIRE(wait_exit(spawn(with({"run", "--out", ref.string(), "--dump", (ref / "t.xyz").string()}, kLongRun))) == 0);
   const pid_t pid = spawn(with({"run", "--out", dir.string()}, kLongRun));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(pid, SIGINT);

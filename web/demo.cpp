@@ -28,12 +28,6 @@ namespace {
 
 const char* kCanvas = "#scene";
 
-std::string hex64(std::uint64_t v) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
 // The pixel rectangle of a view, for the page's tests: where the renderer put it.
 nlohmann::json placement_json(const render::ViewPlacement& v) {
   return {
@@ -144,7 +138,7 @@ class Demo {
     std::string hash;
     const std::string failure = guarded([&] {
       state_engine_->advance_events(static_cast<std::uint64_t>(events));
-      hash = hex64(state_engine_->state_hash());
+      hash = state_hash_text(state_engine_->state_hash());
     });
     return failure.empty() ? hash : "error: " + failure;
   }

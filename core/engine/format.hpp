@@ -10,4 +10,7 @@ namespace vp {
 // default of 17 round-trips every double exactly.
 std::string format_number(double v, int significant_digits = 17);
 
+// A state hash (Engine::state_hash) as 16 hexadecimal digits, as every output writes it.
+std::string state_hash_text(unsigned long long hash);
+
 }  // namespace vp

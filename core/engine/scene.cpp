@@ -57,7 +57,8 @@ const std::vector<std::string>& scene_keys() {
   static const std::vector<std::string> keys = {
       "n",       "width",      "diameter",  "mass",     "gravity",          "alpha",
       "alpha_p", "mass_ratio", "wall",      "v_wall",   "wall_temperature", "height",
-      "tc",      "seed",       "transient", "duration", "trajectories",     "layer"};
+      "tc",      "seed",       "transient", "duration", "trajectories",     "layer",
+      "dump",    "dump_every"};
   return keys;
 }
 
@@ -105,6 +106,11 @@ void set_scene_key(SceneParams& s, const std::string& key, const std::string& va
     s.trajectories = static_cast<int>(parse_integer(key, value, 1, 100000));
   else if (key == "layer")
     s.layer = parse_double(key, value);
+  else if (key == "dump") {
+    if (value.find_first_of("\n\r") != std::string::npos) throw InputError("key 'dump': a path on one line");
+    s.dump = value;
+  } else if (key == "dump_every")
+    s.dump_every = parse_double(key, value);
   else {
     std::string known;
     for (const auto& k : scene_keys()) known += (known.empty() ? "" : ", ") + k;
@@ -126,6 +132,13 @@ void validate_scene(const SceneParams& s) {
   require(s.transient + s.duration <= 1e12, "duration", "transient + duration <= 1e12 collisions per particle",
           s.duration);
   require(s.layer > 0, "layer", "> 0 (a length below the piston face)", s.layer);
+  require(s.dump_every >= 0, "dump_every", ">= 0 collisions per particle (0: 100 frames over the measurement)",
+          s.dump_every);
+  if (s.dump.empty() && s.dump_every > 0)
+    throw InputError("key 'dump_every': set 'dump' (the trajectory file) too, or leave dump_every at 0");
+  if (s.dump_every > 0 && s.duration / s.dump_every > 1e9)
+    throw InputError("key 'dump_every' = " + format_number(s.dump_every) +
+                     ": more than 1e9 frames; allowed: >= duration / 1e9 = " + format_number(s.duration / 1e9));
   const double disk_area = s.n * kPi * s.diameter * s.diameter / 4;
   if (s.wall == WallKind::periodic) {
     require(s.height >= 3 * s.diameter, "height", ">= 3 diameters for the periodic box", s.height);
@@ -160,7 +173,9 @@ std::map<std::string, std::string> scene_as_text(const SceneParams& s) {
           {"transient", format_number(s.transient)},
           {"duration", format_number(s.duration)},
           {"trajectories", std::to_string(s.trajectories)},
-          {"layer", format_number(s.layer)}};
+          {"layer", format_number(s.layer)},
+          {"dump", s.dump},
+          {"dump_every", format_number(s.dump_every)}};
 }
 
 }  // namespace vp

@@ -32,6 +32,10 @@ struct SceneParams {
   double duration = 50000.0;      // collisions per particle measured
   int trajectories = 4;           // independent trajectories
   double layer = 5.0;             // T_L: disks whose centres lie within this length below the piston face
+  // Trajectory file (extended XYZ, core/measure/xyz_dump.hpp) of trajectory 0's measurement:
+  // its path ("" for none) and the collisions per particle between frames (0: 100 intervals).
+  std::string dump;
+  double dump_every = 0.0;
 
   bool has_piston() const { return wall != WallKind::periodic; }
   double piston_mass() const { return mass_ratio * mass; }

@@ -15,6 +15,7 @@ add_library(vibropiston_measure STATIC
   checkpoint.cpp
   atomic_file.cpp
   state_file.cpp
+  xyz_dump.cpp
 )
 target_link_libraries(vibropiston_measure
   PUBLIC vibropiston_engine nlohmann_json::nlohmann_json Threads::Threads

@@ -18,7 +18,8 @@
 
 namespace vp {
 
-constexpr std::uint32_t kCheckpointVersion = 3;  // 2: balance-ratio sums in the tally; 3: event queue as times
+// 2: balance-ratio sums in the tally; 3: event queue as times; 4: the final state hash
+constexpr std::uint32_t kCheckpointVersion = 4;
 
 struct RunState {
   SceneParams scene;

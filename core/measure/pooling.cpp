@@ -284,6 +284,10 @@ RunEstimates pool_estimates(const SceneParams& scene, const std::vector<Trajecto
     out.joint_zv = joint_height_velocity(results, out.piston.L.value, out.piston.sigma.value);
   }
   out.counts = total_counts(results);
+  for (const auto& r : results) {
+    out.final_events.push_back(r.counters.events);
+    out.final_state_hash.push_back(r.state_hash);
+  }
   return out;
 }
 

@@ -86,6 +86,9 @@ struct RunEstimates {
   std::vector<EllBin> hist_ell;
   JointZV joint_zv;
   Counters counts;  // the whole run, transients included
+  // Each trajectory's state at the end of its measurement: events so far and Engine::state_hash
+  // (a Simulation stepped as many events from the same seed and stream reaches the same hash).
+  std::vector<std::uint64_t> final_events, final_state_hash;
 };
 
 // Every estimate of a run from its trajectories' results, in trajectory order (deterministic).

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -16,8 +17,11 @@
 #include "core/measure/parallel.hpp"
 #include "core/measure/pooling.hpp"
 #include "core/measure/trajectory.hpp"
+#include "core/measure/xyz_dump.hpp"
 
 namespace vp {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -92,7 +96,13 @@ class TrajectoryRunner {
     run_phase(Trajectory::Phase::done, [&](Trajectory& t) { t.run_measurement(slice_events_, &pairs_done_); });
     for (auto& t : state_.trajectories) out.results.push_back(t->take_result());
     state_.trajectories.clear();
+    if (dump_) dump_->finish();
     return out;
+  }
+
+  // A run that stops without a checkpoint to resume from leaves no partial trajectory file.
+  ~TrajectoryRunner() {
+    if (dump_ && options_.checkpoint_path.empty()) dump_->discard();
   }
 
  private:
@@ -104,8 +114,12 @@ class TrajectoryRunner {
       pairs_done_ = state_.pairs_done;
       clock_.wall_before = state_.wall_seconds;
       clock_.cpu_before = state_.cpu_seconds;
+      const bool measuring = state_.stage == 1 && !state_.trajectories.empty();
+      open_dump(measuring ? state_.trajectories[0]->frames_done() : 0);
+      if (measuring && frame_hook_) state_.trajectories[0]->set_frame_hook(frame_hook_);
       return;
     }
+    open_dump(0);
     auto& trajectories = state_.trajectories;
     trajectories.resize(scene_.trajectories);
     parallel_for(
@@ -114,13 +128,27 @@ class TrajectoryRunner {
         [&] { report_progress(); });
   }
 
+  // A trajectory file of the scene (its frames through the frame hook of trajectory 0).
+  void open_dump(std::uint64_t frames_done) {
+    frame_hook_ = options_.on_frame;
+    frames_ = options_.frames;
+    frame_tau_ = options_.frame_tau;
+    if (scene_.dump.empty()) return;
+    if (options_.on_frame) throw InputError("key 'dump': a run that draws frames cannot write a trajectory file too");
+    const fs::path path = fs::path(options_.dump_dir) / scene_.dump;
+    dump_ = std::make_unique<XyzDump>(path.string(), frames_done, scene_.n + (scene_.has_piston() ? 1 : 0));
+    frame_hook_ = [dump = dump_.get()](const FrameView& v) { dump->write(v); };
+    frames_ = dump_frame_count(scene_);
+    frame_tau_ = dump_interval_tau(scene_);
+  }
+
   void start_measurements(const MeasureConfig& cfg) {
     for (std::size_t k = 0; k < state_.trajectories.size(); ++k) {
       MeasureConfig c = cfg;
-      if (k == 0 && options_.on_frame) {  // the renderer watches trajectory 0
-        c.on_frame = options_.on_frame;
-        c.frames = options_.frames;
-        c.frame_dt = options_.frame_tau * cfg.sample_dt;  // sample_dt: the time per collision per particle
+      if (k == 0 && frame_hook_) {  // a renderer or the trajectory file watches trajectory 0
+        c.on_frame = frame_hook_;
+        c.frames = frames_;
+        c.frame_dt = frame_tau_ * cfg.sample_dt;  // sample_dt: the time per collision per particle
       }
       state_.trajectories[k]->start_measurement(c);
     }
@@ -153,6 +181,7 @@ class TrajectoryRunner {
     const bool due = !options_.checkpoint_path.empty() &&
                      std::chrono::duration<double>(now - last_checkpoint_).count() >= options_.checkpoint_every;
     if ((stopping || due) && !options_.checkpoint_path.empty()) {
+      if (dump_) dump_->flush();  // the checkpoint's frame count must be in the file
       state_.pairs_done = pairs_done_.load();
       state_.wall_seconds = clock_.wall_seconds();
       state_.cpu_seconds = clock_.cpu_total();
@@ -181,6 +210,10 @@ class TrajectoryRunner {
   RunState state_;
   std::atomic<std::uint64_t> pairs_done_{0};
   std::uint64_t slice_ = 0;
+  std::unique_ptr<XyzDump> dump_;
+  FrameHook frame_hook_;
+  std::uint64_t frames_ = 0;
+  double frame_tau_ = 0;
   std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
 };

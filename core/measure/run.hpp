@@ -26,6 +26,8 @@ struct RunOptions {
   FrameHook on_frame;
   double frame_tau = 0;
   std::uint64_t frames = 0;
+  // Directory that a relative `dump` path of the scene is taken in ("": the working directory).
+  std::string dump_dir;
   // Checkpoints: the whole state written to checkpoint_path every checkpoint_every seconds
   // (between slices of events; "" for none), and resume_path to continue from one.
   std::string checkpoint_path;

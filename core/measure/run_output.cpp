@@ -1,6 +1,8 @@
 #include "core/measure/run_output.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -25,7 +27,7 @@ nlohmann::json finite_or_null(double x) {
 nlohmann::json params_json(const SceneParams& scene) {
   nlohmann::json p;
   for (const auto& [key, text] : scene_as_text(scene)) {
-    if (key == "wall")
+    if (key == "wall" || key == "dump")
       p[key] = text;
     else if (key == "n" || key == "trajectories")
       p[key] = std::stoll(text);
@@ -87,6 +89,10 @@ nlohmann::json summary_json(const SceneParams& scene, const RunEstimates& est, c
   j["counts"]["cell_crossings"] = c.crossings;
   j["counts"]["events"] = c.events;
   j["counts"]["collisions_per_particle"] = 2.0 * static_cast<double>(c.pair) / (scene.n * scene.trajectories);
+  j["final"]["events"] = est.final_events;
+  nlohmann::json hashes = nlohmann::json::array();
+  for (const std::uint64_t h : est.final_state_hash) hashes.push_back(state_hash_text(h));
+  j["final"]["state_hash"] = hashes;
   const Blocking& b = est.blocking;
   j["errors"]["method"] = "jackknife over blocks of all trajectories";
   j["errors"]["bins"] = b.bins;
@@ -186,6 +192,32 @@ std::string profiles_csv(const ProfileTable& profiles) {
     csv << r.z << ',' << r.number_density << ',' << r.packing_fraction << ',' << r.temperature << ',' << r.temperature_x
         << ',' << r.temperature_z << '\n';
   return csv.str();
+}
+
+nlohmann::json interrupted_summary_json(const SceneParams& scene, const std::string& signal_name, double fraction,
+                                        const std::string& out_dir) {
+  nlohmann::json j;
+  j["complete"] = false;
+  j["interrupted_by"] = signal_name;
+  j["progress"] = fraction;
+  j["params"] = params_json(scene);
+  j["checkpoint"] = "checkpoint.bin";
+  j["resume"] = "vibropiston run --resume " + out_dir;
+  return j;
+}
+
+bool holds_complete_summary(const std::string& dir) {
+  const std::filesystem::path path = std::filesystem::path(dir) / "summary.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return false;
+  std::ifstream in(path);
+  try {
+    nlohmann::json j;
+    in >> j;
+    return j.value("complete", true);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 }  // namespace vp

@@ -23,6 +23,11 @@ std::string timeseries_csv(const std::vector<TrajectoryResult>& results);
 std::string hist_ell_csv(const std::vector<EllBin>& bins);
 std::string hist_zv_csv(const JointZV& joint);
 std::string profiles_csv(const ProfileTable& profiles);
+// summary.json of a run a signal stopped (complete: false, how to resume it from out_dir).
+nlohmann::json interrupted_summary_json(const SceneParams& scene, const std::string& signal_name, double fraction,
+                                        const std::string& out_dir);
+// Whether dir holds the summary.json of a complete run.
+bool holds_complete_summary(const std::string& dir);
 
 // A number as JSON, null where it is not finite (an error that cannot be estimated is null,
 // never 0: summary.json and analysis.json alike).

@@ -199,6 +199,7 @@ void Trajectory::run_measurement(std::uint64_t max_events, std::atomic<std::uint
     completed_ += e.tally();
     e.tally() = Tally{};
     out_.counters = e.counters();
+    out_.state_hash = e.state_hash();
     phase_ = Phase::framing;
   }
   if (phase_ == Phase::framing) {
@@ -240,6 +241,7 @@ void Trajectory::serialize_state(Archive& a) {
   a.io(out_.series);
   a.io(out_.zv_samples);
   a.io(out_.counters);
+  a.io(out_.state_hash);
   a.io(end_);
   a.io(epoch_);
   a.io(frame_);

@@ -68,6 +68,7 @@ struct TrajectoryResult {
   std::vector<std::array<double, 4>> series;      // tau, t (absolute), Z, V
   std::vector<std::array<double, 2>> zv_samples;  // (Z, V) at the uniform-in-time samples
   Counters counters;                              // whole trajectory, transient included
+  std::uint64_t state_hash = 0;                   // Engine::state_hash at the end of the measurement
 };
 
 class Trajectory {
@@ -89,6 +90,7 @@ class Trajectory {
   TrajectoryResult take_result();
 
   void set_frame_hook(FrameHook hook) { cfg_.on_frame = std::move(hook); }
+  std::uint64_t frames_done() const { return frame_; }
   void write(ArchiveWriter& a) const;
   // Reads a trajectory of `scene` back (throws CheckpointError).
   static std::unique_ptr<Trajectory> read(const SceneParams& scene, ArchiveReader& a);

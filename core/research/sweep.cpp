@@ -36,7 +36,9 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
   const auto expected = scene_as_text(point.scene);
   if (!j.contains("params")) return false;
   const bool complete = j.value("complete", true);
+  const auto defaults = scene_as_text(SceneParams{});
   for (const auto& [key, text] : expected) {
+    if (!j["params"].contains(key) && defaults.at(key) == text) continue;  // a key added since, at its default
     if (!j["params"].contains(key))
       throw OutputError("'" + summary.string() + "' has no parameter '" + key + "': not a result of this version");
     const auto& v = j["params"][key];
@@ -90,6 +92,7 @@ void run_point(const PlanPoint& point, const SweepOptions& options, const std::f
   const std::string dir = point_dir(options.out_dir, point);
   make_output_dir(dir);
   ro.checkpoint_path = dir + "/checkpoint.bin";
+  ro.dump_dir = dir;  // a plan's trajectory file goes into each point's directory
   ro.checkpoint_every = options.checkpoint_every;
   ro.stop = options.stop;
   std::error_code ec;
