@@ -29,7 +29,7 @@ struct RunArgs {
   std::string resume_dir;
   bool force = false;
   double checkpoint_every = 300;
-  std::string dump;         // trajectory file (scene key dump)
+  std::string dump;        // trajectory file (scene key dump)
   std::string dump_every;  // collisions per particle between its frames (scene key dump_every)
 };
 

@@ -62,7 +62,8 @@ int do_run(const RunArgs& args) {
         throw InputError("--resume DIR continues in DIR: drop --out or give the same directory");
       out_dir = args.resume_dir;
       checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
-      if (holds_complete_summary(out_dir)) throw InputError("--resume '" + out_dir + "': the run there is already complete");
+      if (holds_complete_summary(out_dir))
+        throw InputError("--resume '" + out_dir + "': the run there is already complete");
       if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
       const SceneParams saved = checkpoint_scene(checkpoint);
       // --scene/--set may restate the scene; they must agree with the checkpoint

@@ -198,7 +198,7 @@ TEST_CASE("the trajectory file of a stopped and resumed run equals an uninterrup
     CHECK(fs::exists(dir / "cut.xyz.part"));
     return o.checkpoint_path;
   };
-  const std::string first = stopped_run("", 3);                // in the transients
+  const std::string first = stopped_run("", 3);                   // in the transients
   const std::string second = stopped_run(first, slices * 2 / 3);  // in the measurement, some frames written
   REQUIRE(slurp(dir / "cut.xyz.part").size() > 0);
   REQUIRE(slurp(dir / "cut.xyz.part").size() < whole.size());

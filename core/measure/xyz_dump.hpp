@@ -42,8 +42,8 @@ class XyzDump {
   XyzDump& operator=(const XyzDump&) = delete;
 
   void write(const FrameView& view);
-  void flush();   // before a checkpoint: every frame so far is in FILE.part
-  void finish();  // closes and renames FILE.part to FILE
+  void flush();    // before a checkpoint: every frame so far is in FILE.part
+  void finish();   // closes and renames FILE.part to FILE
   void discard();  // closes and removes FILE.part (a run that cannot be resumed)
   const std::string& part_path() const { return part_; }
 
