@@ -124,6 +124,7 @@ class Engine {
   // While measuring, piston flights are integrated exactly into tally() (heights from z_ref)
   // and, if given, into the dwell histogram of Z.
   void start_measuring(double z_ref, DwellHistogram* dwell);
+  double z_ref() const { return z_ref_; }
   void stop_measuring();
   void flush();  // integrate the piston's flight up to now()
   Tally& tally() { return tally_; }

@@ -12,6 +12,8 @@ namespace vp {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'I', 'B', 'R', 'O', 'C', 'K', 'P'};
+constexpr char kEngineMagic[8] = {'V', 'I', 'B', 'R', 'O', 'S', 'I', 'M'};
+constexpr std::size_t kHeaderBytes = 8 + 4 + 8 + 8;
 constexpr std::uint64_t kMaxTrajectories = 1u << 20;
 
 std::uint64_t fnv1a(const char* p, std::size_t n) {
@@ -46,6 +48,49 @@ SceneParams parse_scene_text(const std::string& text, const std::string& path) {
   return s;
 }
 
+// magic | version | payload bytes | FNV-1a of the payload | payload
+std::string framed(const char (&magic)[8], const std::string& payload) {
+  std::string file(magic, sizeof magic);
+  ArchiveWriter head;
+  head.io(kCheckpointVersion);
+  head.io(static_cast<std::uint64_t>(payload.size()));
+  head.io(fnv1a(payload.data(), payload.size()));
+  file += head.bytes();
+  file += payload;
+  return file;
+}
+
+// The payload of a framed file, after checking magic, version, length and checksum.
+ArchiveReader unframed(const std::string& file, const char (&magic)[8], const std::string& where) {
+  if (file.size() < kHeaderBytes)
+    throw CheckpointError(where + "truncated (" + std::to_string(file.size()) + " bytes)");
+  if (file.compare(0, sizeof magic, magic, sizeof magic) != 0)
+    throw CheckpointError(where + "not a vibropiston " +
+                          (&magic == &kMagic ? std::string("checkpoint") : std::string("simulation checkpoint")) +
+                          " (bad magic)");
+  ArchiveReader h(file.data() + sizeof magic, 20);
+  std::uint32_t version = 0;
+  std::uint64_t size = 0, checksum = 0;
+  h.io(version);
+  h.io(size);
+  h.io(checksum);
+  if (version != kCheckpointVersion)
+    throw CheckpointError(where + "format version " + std::to_string(version) + ", this program reads version " +
+                          std::to_string(kCheckpointVersion));
+  if (size != file.size() - kHeaderBytes)
+    throw CheckpointError(where + "truncated or padded: header says " + std::to_string(size) +
+                          " bytes of state, file has " + std::to_string(file.size() - kHeaderBytes));
+  if (fnv1a(file.data() + kHeaderBytes, size) != checksum)
+    throw CheckpointError(where + "checksum mismatch (corrupted)");
+  return ArchiveReader(file.data() + kHeaderBytes, size);
+}
+
+std::string read_whole(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(what + " '" + path + "': cannot read the file");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const RunState& state) {
@@ -59,22 +104,11 @@ void write_checkpoint(const std::string& path, const RunState& state) {
   a.io(state.cpu_seconds);
   a.io(static_cast<std::uint32_t>(state.trajectories.size()));
   for (const auto& t : state.trajectories) t->write(a);
-  const std::string& payload = a.bytes();
-  std::string file(kMagic, sizeof kMagic);
-  ArchiveWriter head;
-  head.io(kCheckpointVersion);
-  head.io(static_cast<std::uint64_t>(payload.size()));
-  head.io(fnv1a(payload.data(), payload.size()));
-  file += head.bytes();
-  file += payload;
-  write_file_atomic(path, file);
+  write_file_atomic(path, framed(kMagic, a.bytes()));
 }
 
 RunState read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError("checkpoint '" + path + "': cannot read the file");
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_checkpoint(file, path);
+  return parse_checkpoint(read_whole(path, "checkpoint"), path);
 }
 
 std::string checkpoint_checksum_fixed(std::string file) {
@@ -89,26 +123,9 @@ std::string checkpoint_checksum_fixed(std::string file) {
 
 RunState parse_checkpoint(const std::string& file, const std::string& path) {
   const std::string where = "checkpoint '" + path + "': ";
-  const std::size_t header = sizeof kMagic + 4 + 8 + 8;
-  if (file.size() < header) throw CheckpointError(where + "truncated (" + std::to_string(file.size()) + " bytes)");
-  if (file.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
-    throw CheckpointError(where + "not a vibropiston checkpoint (bad magic)");
-  ArchiveReader h(file.data() + sizeof kMagic, 20);
-  std::uint32_t version = 0;
-  std::uint64_t size = 0, checksum = 0;
-  h.io(version);
-  h.io(size);
-  h.io(checksum);
-  if (version != kCheckpointVersion)
-    throw CheckpointError(where + "format version " + std::to_string(version) + ", this program reads version " +
-                          std::to_string(kCheckpointVersion));
-  if (size != file.size() - header)
-    throw CheckpointError(where + "truncated or padded: header says " + std::to_string(size) +
-                          " bytes of state, file has " + std::to_string(file.size() - header));
-  if (fnv1a(file.data() + header, size) != checksum) throw CheckpointError(where + "checksum mismatch (corrupted)");
+  ArchiveReader a = unframed(file, kMagic, where);
   RunState st;
   try {
-    ArchiveReader a(file.data() + header, size);
     std::string text;
     a.io(text);
     st.scene = parse_scene_text(text, path);
@@ -131,6 +148,31 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
     throw CheckpointError(where + what);
   }
   return st;
+}
+
+void write_engine_checkpoint(const std::string& path, Engine& engine) {
+  ArchiveWriter a;
+  a.io(scene_text(engine.scene()));
+  engine.serialize(a);
+  write_file_atomic(path, framed(kEngineMagic, a.bytes()));
+}
+
+std::unique_ptr<Engine> read_engine_checkpoint(const std::string& path) {
+  const std::string where = "simulation checkpoint '" + path + "': ";
+  const std::string file = read_whole(path, "simulation checkpoint");
+  ArchiveReader a = unframed(file, kEngineMagic, where);
+  try {
+    std::string text;
+    a.io(text);
+    const SceneParams scene = parse_scene_text(text, path);
+    std::unique_ptr<Engine> engine = Engine::restore(scene, a);
+    if (!a.done()) throw CheckpointError("trailing bytes after the state");
+    return engine;
+  } catch (const CheckpointError& e) {
+    const std::string what = e.what();
+    if (what.rfind("checkpoint '", 0) == 0) throw;
+    throw CheckpointError(where + what);
+  }
 }
 
 SceneParams checkpoint_scene(const std::string& path) {

@@ -39,6 +39,11 @@ RunState parse_checkpoint(const std::string& bytes, const std::string& path);
 // behind the checksum).
 std::string checkpoint_checksum_fixed(std::string bytes);
 
+// One engine with its scene (vibropiston.Simulation.checkpoint), framed as above with the
+// magic "VIBROSIM": the engine continues bit-identically after reading.
+void write_engine_checkpoint(const std::string& path, Engine& engine);
+std::unique_ptr<Engine> read_engine_checkpoint(const std::string& path);
+
 // The scene a checkpoint belongs to (reads and checks the whole file).
 SceneParams checkpoint_scene(const std::string& path);
 

@@ -1,0 +1,40 @@
+#!/usr/bin/env python3
+"""The piston's temperature against the gas's just below it, T_P/T_L, as the piston's mass
+grows (the research's figure 8): equipartition (T_P/T_L = 1) fails in a driven granular gas.
+
+    PYTHONPATH=build/python python3 examples/temperature_ratio.py [--quick] [--out FILE.png]
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import vibropiston as vp  # noqa: E402
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--quick", action="store_true", help="short runs (seconds, rough error bars)")
+parser.add_argument("--out", default="temperature_ratio.png", help="the figure (PNG)")
+parser.add_argument("--threads", type=int, default=None, help="worker threads (default: all cores)")
+args = parser.parse_args()
+
+lengths = dict(transient=300, duration=3000, trajectories=2) if args.quick else dict(duration=50000)
+mass_ratios = (15, 30, 60, 120) if args.quick else (10, 15, 20, 30, 45, 60, 90, 120, 150)
+ratios, errors = [], []
+for mass_ratio in mass_ratios:
+    gas = vp.run(vp.scene(mass_ratio=mass_ratio, **lengths), threads=args.threads, progress=not args.quick)["gas"]
+    ratios.append(gas["T_P_over_T_L"]["value"])
+    errors.append(gas["T_P_over_T_L"]["error"] or 0.0)
+    print("M/m = %g: T_P/T_L = %.3f +- %.3f" % (mass_ratio, ratios[-1], errors[-1]))
+
+fig, ax = plt.subplots(figsize=(6, 4.2))
+ax.errorbar(mass_ratios, ratios, yerr=errors, fmt="o-", capsize=3, label="vibropiston")
+ax.axhline(1, color="k", lw=0.8, ls="--", label="equipartition")
+ax.set_xscale("log")
+ax.set_xlabel("M/m")
+ax.set_ylabel(r"$T_P/T_L$")
+ax.legend(frameon=False)
+fig.tight_layout()
+fig.savefig(args.out, dpi=120)
+print("wrote", args.out)

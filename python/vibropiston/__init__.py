@@ -1,0 +1,168 @@
+"""Vibropiston from Python: the event-driven simulator of a vibrated granular gas under a piston.
+
+The same engine, scene keys and statistics as the ``vibropiston`` command line::
+
+    import vibropiston as vp
+    scene = vp.scene(mass_ratio=150, duration=5000)
+    result = vp.run(scene, threads=2)
+    print(result["piston"]["L"])            # summary.json's fields
+    result.hist_ell["ell"], result.hist_ell["density"]   # numpy arrays
+
+``Simulation`` steps one trajectory from Python (state as numpy copies, a running tally,
+checkpoints); ``sweep`` and ``analyze`` reproduce the research's figures as the command line
+does. Bad keys or values raise ``ValueError`` with the command line's one-line message.
+"""
+
+import io
+import json
+
+import numpy as np
+
+from . import _vibropiston as _native
+
+__all__ = ["Scene", "Result", "Simulation", "scene", "scene_from_file", "scene_keys", "run", "sweep", "analyze"]
+
+Scene = _native.Scene
+Scene.__doc__ = """A scene: every key of a scene file or ``--set``, resolved and checked (immutable).
+
+``scene[key]`` reads a key, ``to_dict()`` gives all of them, ``replace(**keys)`` a changed copy."""
+
+
+def scene_keys():
+    """The scene keys, in the command line's order (as ``--set KEY=VALUE`` takes them)."""
+    return list(_native.scene_keys())
+
+
+def scene(**keys):
+    """The default scene with ``keys`` applied, as ``vibropiston run --set KEY=VALUE ...``.
+
+    Raises ValueError naming the key and its allowed range for an unknown key or a bad value.
+    """
+    return _native.scene(**keys)
+
+
+def scene_from_file(path, **keys):
+    """The scene of a flat TOML scene file (``assets/scenes/*.toml``), then ``keys`` on top.
+
+    Raises ValueError naming the file and line for malformed TOML, or the key for a bad value.
+    """
+    return _native.scene_from_file(str(path), **keys)
+
+
+def _csv_table(text):
+    """A CSV text (header line, numbers) as a dict of numpy float arrays by column name."""
+    lines = text.splitlines()
+    if not lines:
+        return {}
+    names = lines[0].split(",")
+    if len(lines) == 1:
+        return {name: np.empty(0) for name in names}
+    data = np.loadtxt(io.StringIO("\n".join(lines[1:])), delimiter=",", ndmin=2)
+    return {name: data[:, k].copy() for k, name in enumerate(names)}
+
+
+class Result:
+    """A finished run: ``summary`` (summary.json as a dict; also ``result[key]``), ``table``
+    (the printed table), and the CSV files as dicts of numpy arrays by column name:
+    ``timeseries``, ``hist_ell``, ``profiles``, ``hist_zv`` (formats in docs/OUTPUT.md)."""
+
+    def __init__(self, texts):
+        self.summary = json.loads(texts["summary"])
+        self.table = texts["table"]
+        self.csv = {name: texts[name] for name in ("timeseries", "hist_ell", "profiles", "hist_zv")}
+        self.timeseries = _csv_table(texts["timeseries"])
+        self.hist_ell = _csv_table(texts["hist_ell"])
+        self.profiles = _csv_table(texts["profiles"])
+        self.hist_zv = _csv_table(texts["hist_zv"])
+
+    def __getitem__(self, key):
+        return self.summary[key]
+
+    def __contains__(self, key):
+        return key in self.summary
+
+    def __repr__(self):
+        return "<vibropiston.Result of %s>" % self.summary.get("params", {})
+
+
+def run(scene, threads=None, out=None, progress=True, force=False):
+    """The whole statistics run of ``scene``, bit-identical to ``vibropiston run`` with the same keys.
+
+    threads: worker threads (None: all cores). out: a directory for the files of
+    ``vibropiston run --out`` and a checkpoint while running; an unfinished run there (stopped
+    by Ctrl-C) is resumed, results there are kept unless ``force=True``. progress: a progress
+    line on stderr. The GIL is released while the engine runs; Ctrl-C raises
+    KeyboardInterrupt within a second, after writing the checkpoint when ``out`` is given.
+    Returns a Result.
+    """
+    if not isinstance(scene, Scene):
+        raise TypeError("run: scene must be a vibropiston.Scene (vibropiston.scene(...)), not %s"
+                        % type(scene).__name__)
+    texts = _native.run(scene, threads=threads, out=None if out is None else str(out),
+                        progress=bool(progress), force=bool(force))
+    return Result(texts)
+
+
+class Simulation(_native.Simulation):
+    """One trajectory stepped from Python: stream ``stream`` (trajectory k of ``run``) of
+    ``seed`` (default: the scene's), started as ``vibropiston run`` starts it.
+
+    advance(tau=X) runs X more collisions per particle, advance(events=K) K more valid events,
+    advance(until=T) to the simulated time T (the GIL released). state() gives every body at
+    ``time`` as numpy copies (x, z, vx, vz, piston_z, piston_v, time); tally() the piston's statistics since the tally
+    started (L, sigma, ell3, ell4, T_P, time); snapshot() what the renderer draws;
+    validate() checks every engine invariant (RuntimeError on a violation); state_hash() the
+    engine's hash as 16 hex digits (``summary["final"]["state_hash"]``); checkpoint(path) and
+    Simulation.load(path) save and restore it bit for bit.
+    """
+
+    def __init__(self, scene, seed=None, stream=0):
+        if not isinstance(scene, Scene):
+            raise TypeError("Simulation: scene must be a vibropiston.Scene, not %s" % type(scene).__name__)
+        if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool)
+                                 or not 0 <= int(seed) <= 2**53):
+            raise ValueError("Simulation: seed = %r is out of range: allowed an integer in [0, 2^53]" % (seed,))
+        if not isinstance(stream, (int, np.integer)) or isinstance(stream, bool) or not 0 <= int(stream) < 2**32:
+            raise ValueError("Simulation: stream = %r is out of range: allowed an integer in [0, 2^32)" % (stream,))
+        super().__init__(scene, None if seed is None else int(seed), int(stream))
+
+    def advance(self, tau=None, events=None, until=None):
+        """Runs on by ``tau`` collisions per particle, ``events`` valid events, or to the
+        simulated time ``until`` (then state() reads every body at exactly that time): one of them."""
+        if events is not None and (isinstance(events, bool) or not isinstance(events, (int, np.integer))
+                                   or not 0 <= int(events) <= 2**62):
+            raise ValueError("advance: events = %r is out of range: allowed an integer in [0, 2^62]" % (events,))
+        super().advance(tau=None if tau is None else float(tau), events=None if events is None else int(events),
+                        until=None if until is None else float(until))
+        return self
+
+    @staticmethod
+    def load(path):
+        """A Simulation from ``checkpoint(path)``; ValueError naming the file if it is damaged."""
+        sim = Simulation.__new__(Simulation)
+        _native.Simulation.__init__(sim, str(path))
+        return sim
+
+    def checkpoint(self, path):
+        """Writes the whole state (atomically) for Simulation.load."""
+        super().checkpoint(str(path))
+
+
+def sweep(plan, profile="quick", out=None, threads=None):
+    """Runs a sweep plan (``assets/plans/*.toml``) as ``vibropiston sweep PLAN --profile P --out DIR``.
+
+    Points already finished in ``out`` are skipped, an interrupted one resumes. Returns a dict
+    with ``points``, ``ran`` and ``skipped``.
+    """
+    if out is None:
+        raise ValueError("sweep: out (the sweep's directory) is required")
+    return dict(_native.sweep(str(plan), str(profile), str(out), 0 if threads is None else int(threads)))
+
+
+def analyze(dirs):
+    """The analysis of finished sweeps (``vibropiston analyze DIR...``) as a dict: analysis.json's
+    contents (each figure's numbers by its id, with its plan, profile and warnings). The report,
+    CSV files and plots are the command line's: ``vibropiston analyze DIR... --out OUT``."""
+    if isinstance(dirs, (str, bytes)) or hasattr(dirs, "__fspath__"):
+        dirs = [dirs]
+    return json.loads(_native.analyze([str(d) for d in dirs]))
