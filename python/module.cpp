@@ -34,10 +34,6 @@ namespace vp::python {
 
 namespace {
 
-// Events per trajectory between two looks at the stop flag: short enough that Ctrl-C is
-// answered well within a second (slicing changes nothing in the results).
-constexpr std::uint64_t kSliceEvents = 1u << 16;
-
 // A Python value as the text a scene file or --set would give for it.
 std::string key_text(const std::string& key, const py::handle& handle) {
   const auto value = py::reinterpret_borrow<py::object>(handle);
@@ -96,8 +92,8 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
   RunOptions options;
   options.threads = threads.value_or(0);
   if (options.threads < 0 || options.threads > 4096)
-    throw InputError("threads = " + std::to_string(options.threads) + " is out of range: allowed 0 (all cores) to 4096");
-  options.slice_events = kSliceEvents;
+    throw InputError("threads = " + std::to_string(options.threads) +
+                     " is out of range: allowed 0 (all cores) to 4096");
   const std::string dir = out.value_or("");
   if (!dir.empty()) {
     check_output_dir(dir);
@@ -221,8 +217,8 @@ class Simulation {
     if (tau && !(*tau >= 0 && *tau <= 1e12))
       throw InputError("advance: tau = " + format_number(*tau) + " is out of range: allowed [0, 1e12]");
     if (until && !(*until >= time() && *until <= 1e300))
-      throw InputError("advance: until = " + format_number(*until) + " is out of range: allowed [time = " +
-                       format_number(time()) + ", 1e300]");
+      throw InputError("advance: until = " + format_number(*until) +
+                       " is out of range: allowed [time = " + format_number(time()) + ", 1e300]");
     py::gil_scoped_release release;
     Engine& e = *engine_;
     if (tau) e.advance_collisions_per_particle(e.tau() + *tau);

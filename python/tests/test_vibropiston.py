@@ -251,7 +251,9 @@ def test_ctrl_c_raises_keyboard_interrupt_within_a_second_and_the_run_resumes(tm
     line = child.stdout.readline().strip()
     assert child.wait(timeout=30) == 42, line
     assert line.startswith("interrupted")
-    assert float(line.split()[1]) - sent < 1.0
+    latency = float(line.split()[1]) - sent
+    print("KeyboardInterrupt %.3f s after SIGINT" % latency)
+    assert latency < 1.0
     with open(out / "summary.json") as f:
         assert json.load(f)["complete"] is False
     assert (tmp_path / "cut.xyz.part").exists() and not (tmp_path / "cut.xyz").exists()
