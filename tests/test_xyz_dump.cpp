@@ -46,6 +46,17 @@ int slices_of(const SceneParams& s) {
   return slices;
 }
 
+// Runs `s` until a stop flag raised after `stop_at` slices of kSliceEvents stops it.
+void run_until_stopped(const SceneParams& s, RunOptions o, int stop_at) {
+  std::atomic<int> stop{0};
+  o.stop = &stop;
+  o.slice_events = kSliceEvents;
+  o.on_slice = [&](std::uint64_t k) {
+    if (static_cast<int>(k) + 1 == stop_at) stop = 2;
+  };
+  CHECK_THROWS_AS(run_scene(s, o), Interrupted);
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -183,17 +194,11 @@ TEST_CASE("the trajectory file of a stopped and resumed run equals an uninterrup
 
   const SceneParams s = dump_scene(dir / "cut.xyz");
   auto stopped_run = [&](const std::string& resume, int stop_at) {
-    std::atomic<int> stop{0};
     RunOptions o = plain;
     o.checkpoint_path = (dir / "checkpoint.bin").string();
     o.checkpoint_every = 1e9;
     o.resume_path = resume;
-    o.stop = &stop;
-    o.slice_events = kSliceEvents;
-    o.on_slice = [&](std::uint64_t k) {
-      if (static_cast<int>(k) + 1 == stop_at) stop = 2;
-    };
-    CHECK_THROWS_AS(run_scene(s, o), Interrupted);
+    run_until_stopped(s, o, stop_at);
     CHECK_FALSE(fs::exists(dir / "cut.xyz"));  // whole or absent
     CHECK(fs::exists(dir / "cut.xyz.part"));
     return o.checkpoint_path;
@@ -215,18 +220,11 @@ TEST_CASE("the trajectory file of a stopped and resumed run equals an uninterrup
 TEST_CASE("a resume whose partial trajectory file is gone says so", "[xyz][checkpoint]") {
   const fs::path dir = fresh_dir("vibropiston_xyz_gone");
   const SceneParams s = dump_scene(dir / "t.xyz");
-  std::atomic<int> stop{0};
   RunOptions o;
   o.threads = 2;
   o.checkpoint_path = (dir / "checkpoint.bin").string();
   o.checkpoint_every = 1e9;
-  o.stop = &stop;
-  o.slice_events = kSliceEvents;
-  const int stop_at = slices_of(dump_scene(dir / "whole.xyz")) / 2;
-  o.on_slice = [&](std::uint64_t k) {
-    if (static_cast<int>(k) == stop_at) stop = 2;
-  };
-  CHECK_THROWS_AS(run_scene(s, o), Interrupted);
+  run_until_stopped(s, o, slices_of(dump_scene(dir / "whole.xyz")) / 2);
   fs::remove(dir / "t.xyz.part");
   RunOptions r;
   r.resume_path = o.checkpoint_path;
@@ -236,15 +234,7 @@ TEST_CASE("a resume whose partial trajectory file is gone says so", "[xyz][check
 TEST_CASE("a run stopped without a checkpoint leaves no partial trajectory file", "[xyz]") {
   const fs::path dir = fresh_dir("vibropiston_xyz_nockpt");
   const SceneParams s = dump_scene(dir / "t.xyz");
-  std::atomic<int> stop{0};
-  RunOptions o;
-  o.stop = &stop;
-  o.slice_events = kSliceEvents;
-  const int stop_at = slices_of(dump_scene(dir / "whole.xyz")) / 2;
-  o.on_slice = [&](std::uint64_t k) {
-    if (static_cast<int>(k) == stop_at) stop = 2;
-  };
-  CHECK_THROWS_AS(run_scene(s, o), Interrupted);
+  run_until_stopped(s, RunOptions{}, slices_of(dump_scene(dir / "whole.xyz")) / 2);
   CHECK_FALSE(fs::exists(dir / "t.xyz"));
   CHECK_FALSE(fs::exists(dir / "t.xyz.part"));
 }

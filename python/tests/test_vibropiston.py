@@ -301,3 +301,48 @@ def test_examples_write_their_figures(tmp_path, script):
     assert done.returncode == 0, done.stderr
     assert png.stat().st_size > 10000
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# --- sweep and analyze ----------------------------------------------------------------------
+
+SMALL_PLAN = """
+figure = "5"
+title = "small test plan"
+[base]
+n = 30
+width = 10
+v_wall = 20
+dump = "t.xyz"
+dump_every = 5
+[grid]
+alpha = [0.9, 0.95]
+mass_ratio = [10, 20, 40]
+[profiles.smoke]
+transient = 200
+duration = 10
+trajectories = 2
+[profiles.quick]
+duration = 100
+[profiles.paper]
+duration = 1000
+"""
+
+
+def test_sweep_and_analyze(tmp_path):
+    plan = tmp_path / "small.toml"
+    plan.write_text(SMALL_PLAN)
+    out = tmp_path / "sweep"
+    first = vp.sweep(plan, profile="smoke", out=out, threads=2)
+    assert first == {"points": 6, "ran": 6, "skipped": 0}
+    points = sorted((out / "points").iterdir())
+    assert len(points) == 6
+    for point in points:  # a plan's trajectory file goes into each point's directory
+        assert (point / "summary.json").exists()
+        assert (point / "t.xyz").read_text().count("Lattice=") == 3
+    assert vp.sweep(plan, profile="smoke", out=out, threads=2)["skipped"] == 6
+    analysis = vp.analyze(out)
+    assert analysis["fig5"]["plan"] == "small" and analysis["fig5"]["profile"] == "smoke"
+    with pytest.raises(ValueError, match="profile"):
+        vp.sweep(plan, profile="huge", out=tmp_path / "other")
+    with pytest.raises(ValueError, match="no/such"):
+        vp.analyze("/no/such/sweep")
