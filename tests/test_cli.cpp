@@ -75,10 +75,6 @@ TEST_CASE("bad input: exit 2, one line naming the key, nothing written", "[cli]"
     CHECK(!fs::exists(dir));
   }
   fs::remove(dir.string() + ".toml");
-  const Result render = vibropiston("render --frames " + dir.string() + " --set dump=x.xyz");
-  CHECK(render.code == 2);
-  CHECK_THAT(render.err, Contains("key 'dump'"));
-  CHECK(!fs::exists(dir));
 }
 
 TEST_CASE("sweep and analyze from the command line: smoke plan, report with its figure", "[cli]") {

@@ -238,6 +238,7 @@ TEST_CASE("render: bad input is one line, exit 2, no file left", "[render][cli]"
       {"render --video " + video + " --view sideways", "--view"},
       {"render", "--frames DIR or --video"},
       {"render --video " + video + " --set wall=periodic --set height=20", "render draws a piston"},
+      {"render --video " + video + " --set dump=x.xyz", "key 'dump': render draws frames"},
   };
   for (const auto& [args, needle] : cases) {
     const Result r = vibropiston(args + " --quiet");

@@ -137,6 +137,13 @@ TEST_CASE("frame counts and sizes follow dump_every", "[xyz]") {
   s.dump = "t.xyz";
   set_scene_key(s, "dump_every", "-1");
   CHECK_THROWS_WITH(validate_scene(s), Contains("key 'dump_every' = -1 is out of range"));
+  // The warning before a run that would write more than 1 GB.
+  SceneParams big = dump_scene("big.xyz");
+  CHECK(dump_size_warning(big).empty());
+  big.n = 100000;
+  big.dump_every = 1;
+  CHECK(dump_size_estimate(big) > 1e9);
+  CHECK_THAT(dump_size_warning(big), Contains("'big.xyz' will hold about 11.2 GB (1001 frames of 100001 rows)"));
 }
 
 TEST_CASE("every frame holds every body at its requested time", "[xyz]") {
