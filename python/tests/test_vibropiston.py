@@ -145,6 +145,13 @@ def test_damaged_checkpoints_name_the_file(tmp_path):
             vp.Simulation.load(tmp_path / name)
     with pytest.raises(ValueError, match="missing.ckpt"):
         vp.Simulation.load(tmp_path / "missing.ckpt")
+    # a run's damaged checkpoint in out: named, the directory left as it was
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "checkpoint.bin").write_bytes(b"VIBROCKP" + bytes(12))
+    with pytest.raises(ValueError, match="checkpoint.bin"):
+        vp.run(vp.scene(**SHORT), out=out, progress=False)
+    assert sorted(p.name for p in out.iterdir()) == ["checkpoint.bin"]
     run_checkpoint = tmp_path / "run.bin"
     run_checkpoint.write_bytes(b"VIBROCKP" + bytes(40))
     with pytest.raises(ValueError, match="run.bin"):
