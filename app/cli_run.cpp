@@ -119,8 +119,7 @@ int do_run(const RunArgs& args) {
   if (!args.quiet) {
     options.progress = [&progress_shown](double fraction, double rate, double elapsed) {
       progress_shown = true;
-      const double left = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-      std::fprintf(stderr, "\r  %5.1f%% done, %.3g M collisions/s, %.0f s left   ", 100 * fraction, rate / 1e6, left);
+      std::fputs(progress_line(fraction, rate, elapsed).c_str(), stderr);
       std::fflush(stderr);
     };
   }
@@ -152,9 +151,7 @@ int do_run(const RunArgs& args) {
   std::cout << out.table << std::flush;
   if (!out_dir.empty()) {
     try {
-      write_run_output(out, out_dir);
-      std::error_code ec;
-      fs::remove(fs::path(out_dir) / "checkpoint.bin", ec);  // the run is complete
+      write_run_output(out, out_dir);  // and removes the checkpoint: the run is complete
     } catch (const OutputError& e) {
       std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
       return 2;

@@ -56,18 +56,17 @@ SceneParams with_keys(SceneParams scene, const py::kwargs& keys) {
   return scene;
 }
 
-// A scene value as Python would hold it: int, str or float.
-py::object key_value(const SceneParams& scene, const std::string& key) {
-  const std::string text = scene_as_text(scene).at(key);
-  if (key == "n" || key == "trajectories") return py::int_(std::stoll(text));
-  if (key == "seed") return py::int_(scene.seed);
+// A scene value as Python would hold it (int, str or float), from its text (scene_as_text).
+py::object key_value(const std::string& key, const std::string& text) {
+  if (key == "n" || key == "trajectories" || key == "seed") return py::int_(std::stoull(text));
   if (key == "wall" || key == "dump") return py::str(text);
   return py::float_(std::stod(text));
 }
 
 py::dict scene_dict(const SceneParams& scene) {
+  const auto texts = scene_as_text(scene);
   py::dict d;
-  for (const auto& key : scene_keys()) d[py::str(key)] = key_value(scene, key);
+  for (const auto& key : scene_keys()) d[py::str(key)] = key_value(key, texts.at(key));
   return d;
 }
 
@@ -84,8 +83,26 @@ struct SignalWatch {
   }
 };
 
-// run(): the whole statistics run, and with `out` the files of `vibropiston run --out`
-// (resuming the unfinished run there, if any).
+// The run's output directory: resume the unfinished run there (its checkpoint must be of this
+// scene), or start afresh, keeping finished results unless `force`.
+void prepare_out_dir(const SceneParams& scene, const std::string& dir, bool force, RunOptions& options) {
+  check_output_dir(dir);
+  const std::string checkpoint = (fs::path(dir) / "checkpoint.bin").string();
+  const bool unfinished = fs::exists(checkpoint);
+  if (holds_complete_summary(dir) && !unfinished && !force)
+    throw OutputError("out '" + dir + "' already holds results: pass force=True to overwrite, or another out");
+  if (unfinished && !force) {
+    require_same_scene(checkpoint_scene(checkpoint), scene, checkpoint);
+    options.resume_path = checkpoint;
+  } else {
+    check_dump_target(scene, "", force);
+    fs::remove(checkpoint);
+  }
+  make_output_dir(dir);
+  options.checkpoint_path = checkpoint;
+}
+
+// run(): the whole statistics run, and with `out` the files of `vibropiston run --out`.
 py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional<std::string> out, bool progress,
              bool force) {
   validate_scene(scene);
@@ -95,24 +112,10 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
     throw InputError("threads = " + std::to_string(options.threads) +
                      " is out of range: allowed 0 (all cores) to 4096");
   const std::string dir = out.value_or("");
-  if (!dir.empty()) {
-    check_output_dir(dir);
-    const std::string checkpoint = (fs::path(dir) / "checkpoint.bin").string();
-    const bool unfinished = fs::exists(checkpoint);
-    if (holds_complete_summary(dir) && !unfinished && !force)
-      throw OutputError("out '" + dir + "' already holds results: pass force=True to overwrite, or another out");
-    if (unfinished && !force) {
-      require_same_scene(checkpoint_scene(checkpoint), scene, checkpoint);
-      options.resume_path = checkpoint;
-    } else {
-      check_dump_target(scene, "", force);
-      fs::remove(checkpoint);
-    }
-    make_output_dir(dir);
-    options.checkpoint_path = checkpoint;
-  } else {
+  if (!dir.empty())
+    prepare_out_dir(scene, dir, force, options);
+  else
     check_dump_target(scene, "", force);
-  }
   const std::string size_warning = dump_size_warning(scene);
   if (!size_warning.empty()) py::module_::import("warnings").attr("warn")("vibropiston: " + size_warning);
 
@@ -124,11 +127,7 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
     watch.poll();
     if (!progress) return;
     py::gil_scoped_acquire gil;
-    const double left = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-    char line[96];
-    std::snprintf(line, sizeof line, "\r  %5.1f%% done, %.3g M collisions/s, %.0f s left   ", 100 * fraction,
-                  rate / 1e6, left);
-    stderr_file.attr("write")(line);
+    stderr_file.attr("write")(progress_line(fraction, rate, elapsed));
     shown = true;
   };
   RunOutput result;
@@ -144,11 +143,7 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
     throw;
   }
   if (shown) stderr_file.attr("write")("\r" + std::string(60, ' ') + "\r");
-  if (!dir.empty()) {
-    write_run_output(result, dir);
-    std::error_code ec;
-    fs::remove(fs::path(dir) / "checkpoint.bin", ec);
-  }
+  if (!dir.empty()) write_run_output(result, dir);  // and removes the checkpoint
   py::dict d;
   d["summary"] = result.summary.dump();
   d["table"] = result.table;
@@ -336,10 +331,10 @@ PYBIND11_MODULE(_vibropiston, m) {
       .def(py::init<>())
       .def("__getitem__",
            [](const SceneParams& s, const std::string& key) {
-             const auto& keys = scene_keys();
-             if (std::find(keys.begin(), keys.end(), key) == keys.end())
-               throw py::key_error("unknown scene key '" + key + "'");
-             return key_value(s, key);
+             const auto texts = scene_as_text(s);
+             const auto found = texts.find(key);
+             if (found == texts.end()) throw py::key_error("unknown scene key '" + key + "'");
+             return key_value(key, found->second);
            })
       .def("to_dict", &scene_dict, "Every key with its value (int, float or str), as a dict.")
       .def(
@@ -348,11 +343,9 @@ PYBIND11_MODULE(_vibropiston, m) {
       .def("__eq__", [](const SceneParams& a, const SceneParams& b) { return scene_as_text(a) == scene_as_text(b); })
       .def("__repr__", [](const SceneParams& s) {
         std::string text = "vibropiston.Scene(";
-        bool first = true;
-        for (const auto& key : scene_keys()) {
-          text += (first ? "" : ", ") + key + "=" + py::repr(key_value(s, key)).cast<std::string>();
-          first = false;
-        }
+        for (const auto& [key, value] : scene_dict(s))
+          text += (text.back() == '(' ? "" : ", ") + py::str(key).cast<std::string>() + "=" +
+                  py::repr(value).cast<std::string>();
         return text + ")";
       });
   m.def("scene_keys", &scene_keys, "The scene keys in the command line's order.");

@@ -12,8 +12,19 @@ namespace vp {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'I', 'B', 'R', 'O', 'C', 'K', 'P'};
-constexpr char kEngineMagic[8] = {'V', 'I', 'B', 'R', 'O', 'S', 'I', 'M'};
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8 + 8;
+
+// The two framed files: a run's checkpoint and one engine's (vibropiston.Simulation).
+struct FileKind {
+  const char* magic;  // 8 bytes
+  const char* name;   // in messages: "<name> '<path>': ..."
+};
+constexpr FileKind kRunFile{kMagic, "checkpoint"};
+constexpr FileKind kEngineFile{"VIBROSIM", "simulation checkpoint"};
+
+std::string where(const FileKind& kind, const std::string& path) {
+  return std::string(kind.name) + " '" + path + "': ";
+}
 constexpr std::uint64_t kMaxTrajectories = 1u << 20;
 
 std::uint64_t fnv1a(const char* p, std::size_t n) {
@@ -31,7 +42,7 @@ std::string scene_text(const SceneParams& s) {
   return out;
 }
 
-SceneParams parse_scene_text(const std::string& text, const std::string& path) {
+SceneParams parse_scene_text(const std::string& text) {
   SceneParams s;
   std::istringstream in(text);
   std::string line;
@@ -43,14 +54,14 @@ SceneParams parse_scene_text(const std::string& text, const std::string& path) {
     }
     validate_scene(s);
   } catch (const std::runtime_error& e) {
-    throw CheckpointError("checkpoint '" + path + "': its scene is not valid (" + e.what() + ")");
+    throw CheckpointError(std::string("its scene is not valid (") + e.what() + ")");
   }
   return s;
 }
 
 // magic | version | payload bytes | FNV-1a of the payload | payload
-std::string framed(const char (&magic)[8], const std::string& payload) {
-  std::string file(magic, sizeof magic);
+std::string framed(const FileKind& kind, const std::string& payload) {
+  std::string file(kind.magic, 8);
   ArchiveWriter head;
   head.io(kCheckpointVersion);
   head.io(static_cast<std::uint64_t>(payload.size()));
@@ -61,33 +72,30 @@ std::string framed(const char (&magic)[8], const std::string& payload) {
 }
 
 // The payload of a framed file, after checking magic, version, length and checksum.
-ArchiveReader unframed(const std::string& file, const char (&magic)[8], const std::string& where) {
-  if (file.size() < kHeaderBytes)
-    throw CheckpointError(where + "truncated (" + std::to_string(file.size()) + " bytes)");
-  if (file.compare(0, sizeof magic, magic, sizeof magic) != 0)
-    throw CheckpointError(where + "not a vibropiston " +
-                          (&magic == &kMagic ? std::string("checkpoint") : std::string("simulation checkpoint")) +
-                          " (bad magic)");
-  ArchiveReader h(file.data() + sizeof magic, 20);
+ArchiveReader unframed(const std::string& file, const FileKind& kind, const std::string& path) {
+  const std::string at = where(kind, path);
+  if (file.size() < kHeaderBytes) throw CheckpointError(at + "truncated (" + std::to_string(file.size()) + " bytes)");
+  if (file.compare(0, 8, kind.magic, 8) != 0)
+    throw CheckpointError(at + "not a vibropiston " + kind.name + " (bad magic)");
+  ArchiveReader h(file.data() + 8, 20);
   std::uint32_t version = 0;
   std::uint64_t size = 0, checksum = 0;
   h.io(version);
   h.io(size);
   h.io(checksum);
   if (version != kCheckpointVersion)
-    throw CheckpointError(where + "format version " + std::to_string(version) + ", this program reads version " +
+    throw CheckpointError(at + "format version " + std::to_string(version) + ", this program reads version " +
                           std::to_string(kCheckpointVersion));
   if (size != file.size() - kHeaderBytes)
-    throw CheckpointError(where + "truncated or padded: header says " + std::to_string(size) +
+    throw CheckpointError(at + "truncated or padded: header says " + std::to_string(size) +
                           " bytes of state, file has " + std::to_string(file.size() - kHeaderBytes));
-  if (fnv1a(file.data() + kHeaderBytes, size) != checksum)
-    throw CheckpointError(where + "checksum mismatch (corrupted)");
+  if (fnv1a(file.data() + kHeaderBytes, size) != checksum) throw CheckpointError(at + "checksum mismatch (corrupted)");
   return ArchiveReader(file.data() + kHeaderBytes, size);
 }
 
-std::string read_whole(const std::string& path, const std::string& what) {
+std::string read_whole(const FileKind& kind, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(what + " '" + path + "': cannot read the file");
+  if (!in) throw CheckpointError(where(kind, path) + "cannot read the file");
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
@@ -104,31 +112,29 @@ void write_checkpoint(const std::string& path, const RunState& state) {
   a.io(state.cpu_seconds);
   a.io(static_cast<std::uint32_t>(state.trajectories.size()));
   for (const auto& t : state.trajectories) t->write(a);
-  write_file_atomic(path, framed(kMagic, a.bytes()));
+  write_file_atomic(path, framed(kRunFile, a.bytes()));
 }
 
 RunState read_checkpoint(const std::string& path) {
-  return parse_checkpoint(read_whole(path, "checkpoint"), path);
+  return parse_checkpoint(read_whole(kRunFile, path), path);
 }
 
 std::string checkpoint_checksum_fixed(std::string file) {
-  constexpr std::size_t header = sizeof kMagic + 4 + 8 + 8;
-  if (file.size() < header) return file;
-  const std::uint64_t size = file.size() - header;
-  const std::uint64_t sum = fnv1a(file.data() + header, size);
+  if (file.size() < kHeaderBytes) return file;
+  const std::uint64_t size = file.size() - kHeaderBytes;
+  const std::uint64_t sum = fnv1a(file.data() + kHeaderBytes, size);
   std::memcpy(&file[sizeof kMagic + 4], &size, 8);
   std::memcpy(&file[sizeof kMagic + 12], &sum, 8);
   return file;
 }
 
 RunState parse_checkpoint(const std::string& file, const std::string& path) {
-  const std::string where = "checkpoint '" + path + "': ";
-  ArchiveReader a = unframed(file, kMagic, where);
+  ArchiveReader a = unframed(file, kRunFile, path);
   RunState st;
   try {
     std::string text;
     a.io(text);
-    st.scene = parse_scene_text(text, path);
+    st.scene = parse_scene_text(text);
     a.io(st.stage);
     if (st.stage > 1) throw CheckpointError("unknown stage " + std::to_string(st.stage));
     st.config.serialize(a);
@@ -143,9 +149,7 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
     for (std::uint32_t k = 0; k < count; ++k) st.trajectories.push_back(Trajectory::read(st.scene, a));
     if (!a.done()) throw CheckpointError("trailing bytes after the state");
   } catch (const CheckpointError& e) {
-    const std::string what = e.what();
-    if (what.rfind("checkpoint '", 0) == 0) throw;
-    throw CheckpointError(where + what);
+    throw CheckpointError(where(kRunFile, path) + e.what());
   }
   return st;
 }
@@ -154,24 +158,21 @@ void write_engine_checkpoint(const std::string& path, Engine& engine) {
   ArchiveWriter a;
   a.io(scene_text(engine.scene()));
   engine.serialize(a);
-  write_file_atomic(path, framed(kEngineMagic, a.bytes()));
+  write_file_atomic(path, framed(kEngineFile, a.bytes()));
 }
 
 std::unique_ptr<Engine> read_engine_checkpoint(const std::string& path) {
-  const std::string where = "simulation checkpoint '" + path + "': ";
-  const std::string file = read_whole(path, "simulation checkpoint");
-  ArchiveReader a = unframed(file, kEngineMagic, where);
+  const std::string file = read_whole(kEngineFile, path);
+  ArchiveReader a = unframed(file, kEngineFile, path);
   try {
     std::string text;
     a.io(text);
-    const SceneParams scene = parse_scene_text(text, path);
+    const SceneParams scene = parse_scene_text(text);
     std::unique_ptr<Engine> engine = Engine::restore(scene, a);
     if (!a.done()) throw CheckpointError("trailing bytes after the state");
     return engine;
   } catch (const CheckpointError& e) {
-    const std::string what = e.what();
-    if (what.rfind("checkpoint '", 0) == 0) throw;
-    throw CheckpointError(where + what);
+    throw CheckpointError(where(kEngineFile, path) + e.what());
   }
 }
 

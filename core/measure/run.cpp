@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <limits>
@@ -115,11 +116,11 @@ class TrajectoryRunner {
       clock_.wall_before = state_.wall_seconds;
       clock_.cpu_before = state_.cpu_seconds;
       const bool measuring = state_.stage == 1 && !state_.trajectories.empty();
-      open_dump(measuring ? state_.trajectories[0]->frames_done() : 0);
+      set_up_frames(measuring ? state_.trajectories[0]->frames_done() : 0);
       if (measuring && frame_hook_) state_.trajectories[0]->set_frame_hook(frame_hook_);
       return;
     }
-    open_dump(0);
+    set_up_frames(0);
     auto& trajectories = state_.trajectories;
     trajectories.resize(scene_.trajectories);
     parallel_for(
@@ -128,15 +129,16 @@ class TrajectoryRunner {
         [&] { report_progress(); });
   }
 
-  // A trajectory file of the scene (its frames through the frame hook of trajectory 0).
-  void open_dump(std::uint64_t frames_done) {
+  // Who watches trajectory 0's frames: the renderer (options_.on_frame) or the scene's
+  // trajectory file, opened with the frames a checkpoint had written.
+  void set_up_frames(std::uint64_t frames_done) {
     frame_hook_ = options_.on_frame;
     frames_ = options_.frames;
     frame_tau_ = options_.frame_tau;
     if (scene_.dump.empty()) return;
     if (options_.on_frame) throw InputError("key 'dump': a run that draws frames cannot write a trajectory file too");
     const fs::path path = fs::path(options_.dump_dir) / scene_.dump;
-    dump_ = std::make_unique<XyzDump>(path.string(), frames_done, scene_.n + (scene_.has_piston() ? 1 : 0));
+    dump_ = std::make_unique<XyzDump>(scene_, path.string(), frames_done);
     frame_hook_ = [dump = dump_.get()](const FrameView& v) { dump->write(v); };
     frames_ = dump_frame_count(scene_);
     frame_tau_ = dump_interval_tau(scene_);
@@ -243,6 +245,16 @@ void write_run_output(const RunOutput& output, const std::string& dir) {
   write_file_atomic(dir + "/profiles.csv", output.profiles_csv);
   write_file_atomic(dir + "/hist_zv.csv", output.hist_zv_csv);
   write_file_atomic(dir + "/summary.json", output.summary.dump(2) + "\n");  // last: marks the run complete
+  std::error_code ec;
+  fs::remove(fs::path(dir) / "checkpoint.bin", ec);
+}
+
+std::string progress_line(double fraction, double collisions_per_second, double elapsed_seconds) {
+  const double left = fraction > 0 ? elapsed_seconds * (1 - fraction) / fraction : 0;
+  char line[96];
+  std::snprintf(line, sizeof line, "\r  %5.1f%% done, %.3g M collisions/s, %.0f s left   ", 100 * fraction,
+                collisions_per_second / 1e6, left);
+  return line;
 }
 
 }  // namespace vp

@@ -61,7 +61,10 @@ struct RunOutput {
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
 
 // Writes summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv into dir
-// (each atomically, summary.json last).
+// (each atomically, summary.json last), then removes the finished run's dir/checkpoint.bin.
 void write_run_output(const RunOutput& output, const std::string& dir);
+
+// The progress line of a run on a terminal ("\r  42.0% done, 1.2 M collisions/s, 30 s left").
+std::string progress_line(double fraction, double collisions_per_second, double elapsed_seconds);
 
 }  // namespace vp

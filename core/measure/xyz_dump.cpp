@@ -70,8 +70,12 @@ std::uint64_t dump_frame_count(const SceneParams& s) {
   return static_cast<std::uint64_t>(std::floor(s.duration / dump_interval_tau(s) * (1 + 1e-12))) + 1;
 }
 
+std::uint64_t dump_rows_per_frame(const SceneParams& s) {
+  return static_cast<std::uint64_t>(s.n) + (s.has_piston() ? 1 : 0);
+}
+
 double dump_size_estimate(const SceneParams& s) {
-  const double rows = s.n + (s.has_piston() ? 1 : 0);
+  const double rows = static_cast<double>(dump_rows_per_frame(s));
   return static_cast<double>(dump_frame_count(s)) * (kBytesPerHeader + rows * kBytesPerRow);
 }
 
@@ -79,8 +83,9 @@ std::string dump_size_warning(const SceneParams& s) {
   const double bytes = dump_size_estimate(s);
   if (bytes <= 1e9) return "";
   char text[96];
-  std::snprintf(text, sizeof text, "will hold about %.1f GB (%llu frames of %d rows)", bytes / 1e9,
-                static_cast<unsigned long long>(dump_frame_count(s)), s.n + (s.has_piston() ? 1 : 0));
+  std::snprintf(text, sizeof text, "will hold about %.1f GB (%llu frames of %llu rows)", bytes / 1e9,
+                static_cast<unsigned long long>(dump_frame_count(s)),
+                static_cast<unsigned long long>(dump_rows_per_frame(s)));
   return "the trajectory file '" + s.dump + "' " + text;
 }
 
@@ -101,7 +106,7 @@ std::string xyz_frame(const Engine& e, double time) {
   const double cell_height = piston ? piston_z : s.height;
   std::string out;
   out.reserve(static_cast<std::size_t>(kBytesPerHeader + (s.n + 1) * kBytesPerRow));
-  out += std::to_string(s.n + (piston ? 1 : 0)) + "\n";
+  out += std::to_string(dump_rows_per_frame(s)) + "\n";
   out += "Lattice=\"" + format_number(s.width) + " 0 0 0 " + format_number(cell_height) + " 0 0 0 " +
          format_number(s.diameter) + "\"";
   out += " Properties=species:S:1:id:I:1:pos:R:3:vel:R:3:speed:R:1:radius:R:1";
@@ -119,7 +124,7 @@ std::string xyz_frame(const Engine& e, double time) {
   return out;
 }
 
-XyzDump::XyzDump(std::string path, std::uint64_t frames_done, std::uint64_t rows_per_frame)
+XyzDump::XyzDump(const SceneParams& scene, std::string path, std::uint64_t frames_done)
     : path_(std::move(path)), part_(path_ + ".part") {
   std::error_code ec;
   const fs::path parent = fs::path(path_).parent_path();
@@ -127,7 +132,7 @@ XyzDump::XyzDump(std::string path, std::uint64_t frames_done, std::uint64_t rows
   if (frames_done == 0) {
     file_ = std::fopen(part_.c_str(), "wb");
   } else {
-    const long long keep = offset_after_frames(part_, frames_done, rows_per_frame);
+    const long long keep = offset_after_frames(part_, frames_done, dump_rows_per_frame(scene));
     if (keep < 0)
       throw OutputError("trajectory file '" + part_ + "': missing or shorter than the " + std::to_string(frames_done) +
                         " frames the checkpoint has written; cannot resume it");

@@ -21,6 +21,8 @@ class Engine;
 // measurement, k = 0 .. floor(duration / dump_every) (dump_every 0: duration / 100).
 std::uint64_t dump_frame_count(const SceneParams& scene);
 double dump_interval_tau(const SceneParams& scene);
+// Rows of each frame: the disks and, with a piston, one row for it.
+std::uint64_t dump_rows_per_frame(const SceneParams& scene);
 // Bytes the file will hold, to within a few per cent.
 double dump_size_estimate(const SceneParams& scene);
 // "the trajectory file ... will hold about X GB ..." for a file above 1 GB, else "".
@@ -34,9 +36,9 @@ std::string xyz_frame(const Engine& engine, double time);
 
 class XyzDump {
  public:
-  // Starts FILE.part afresh (frames_done = 0) or keeps its first `frames_done` frames of
-  // `rows_per_frame` rows (resume); throws OutputError naming the file.
-  XyzDump(std::string path, std::uint64_t frames_done, std::uint64_t rows_per_frame);
+  // Starts FILE.part afresh (frames_done = 0) or keeps its first `frames_done` frames
+  // (resume); throws OutputError naming the file.
+  XyzDump(const SceneParams& scene, std::string path, std::uint64_t frames_done);
   ~XyzDump();  // closes; leaves FILE.part for a resume
   XyzDump(const XyzDump&) = delete;
   XyzDump& operator=(const XyzDump&) = delete;

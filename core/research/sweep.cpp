@@ -99,8 +99,7 @@ void run_point(const PlanPoint& point, const SweepOptions& options, const std::f
   if (fs::exists(ro.checkpoint_path, ec)) ro.resume_path = ro.checkpoint_path;  // a point that was in flight
   if (progress) ro.progress = [&](double fraction, double, double) { progress(fraction); };
   const RunOutput out = run_scene(point.scene, ro);
-  write_run_output(out, dir);
-  fs::remove(ro.checkpoint_path, ec);
+  write_run_output(out, dir);  // and removes its checkpoint
 }
 
 SweepResult run_sweep(const Plan& plan, const SweepOptions& options) {

@@ -9,12 +9,10 @@ for tool in Xvfb python3; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
 done
 tmp=$(mktemp -d)
-display=":$(( 500 + $$ % 300 ))"
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill "$xvfb" 2>/dev/null || true; rm -rf "$tmp"' EXIT
-export DISPLAY=$display
-for _ in $(seq 1 100); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+xvfb=""
+trap '[ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/xvfb.sh"
+start_xvfb 500
 
 cat > "$tmp/script.txt" <<SCRIPT
 at 5 preset heavy

@@ -10,18 +10,17 @@ for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
 done
 tmp=$(mktemp -d)
-display=":$(( 200 + $$ % 300 ))"
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
-xvfb=$!
+xvfb=""
 viewer=""
 cleanup() {
   [ -n "$viewer" ] && kill "$viewer" 2>/dev/null || true
-  kill "$xvfb" 2>/dev/null || true
+  [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null || true
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-export DISPLAY=$display
-for _ in $(seq 1 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done
+. "$(dirname "$0")/xvfb.sh"
+start_xvfb 200
+for _ in $(seq 1 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done  # and takes input
 
 cat > "$tmp/script.txt" <<SCRIPT
 # frames: the key press (xdotool) comes right after start; screenshots while paused
