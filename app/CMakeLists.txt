@@ -1,4 +1,4 @@
-add_executable(vibropiston main.cpp failure.cpp cli_args.cpp viewer_actions.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
+add_executable(vibropiston main.cpp failure.cpp cli_args.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
   viewer_script.cpp signals.cpp)
 target_link_libraries(vibropiston PRIVATE vibropiston_research CLI11::CLI11)
 if(VIBROPISTON_HAVE_RENDER)

@@ -1,4 +1,5 @@
 // Arguments the subcommands share: the scene from a file and --set, and a frame size.
+#include <cstdio>
 #include <string>
 
 #include "app/cli.hpp"
@@ -14,6 +15,7 @@ SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::
     set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
   }
   validate_scene(scene);
+  for (const auto& line : scene_warnings(scene)) std::fprintf(stderr, "vibropiston: warning: %s\n", line.c_str());
   return scene;
 }
 

@@ -110,8 +110,7 @@ int do_render(const RenderArgs& args) {
       if (eq == std::string::npos || eq == 0)
         throw InputError("--panels '" + args.panels + "': expected KEY=V1,V2,...");
       const std::string key = args.panels.substr(0, eq);
-      const auto& keys = scene_keys();
-      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      if (!find_scene_key(key))
         throw InputError("--panels: unknown panel key '" + key + "' (a scene key, e.g. mass_ratio)");
       std::string rest = args.panels.substr(eq + 1);
       std::size_t start = 0;

@@ -14,7 +14,9 @@
 #include "core/engine/scene.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/checkpoint.hpp"
+#include "core/measure/output_dir.hpp"
 #include "core/measure/run.hpp"
+#include "core/measure/run_output.hpp"
 #include "core/measure/xyz_dump.hpp"
 
 namespace vp::cli {
@@ -25,7 +27,8 @@ void add_run(CLI::App& app, RunArgs& args) {
   auto* run = app.add_subcommand("run", "Headless statistics run of one scene; prints a table, writes files to --out");
   run->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
   run->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
-  run->add_option("--out", args.out_dir, "Directory for summary.json, timeseries.csv, hist_ell.csv, profiles.csv");
+  run->add_option("--out", args.out_dir,
+                  "Directory for summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv");
   run->add_option("--threads", args.threads, "Worker threads for trajectories (default: all cores)")
       ->check(CLI::Range(0, 4096));
   run->add_flag("--quiet", args.quiet, "No progress line on stderr");
@@ -50,114 +53,89 @@ std::vector<std::string> scene_sets(const RunArgs& args) {
   return sets;
 }
 
+// The scene to run: the checkpoint's when resuming without a restated scene (a restatement
+// must agree with it, and keeps its trajectory file); otherwise --scene and --set.
+SceneParams scene_of(const RunArgs& args) {
+  const auto sets = scene_sets(args);
+  if (args.resume_dir.empty()) return resolve_scene(args.scene_file, sets, SceneParams{});
+  const SceneParams saved = checkpoint_scene(resumable_checkpoint(args.resume_dir, cli_output_words()));
+  if (args.scene_file.empty() && sets.empty()) return saved;
+  SceneParams scene = resolve_scene(args.scene_file, sets, SceneParams{});
+  if (scene.dump.empty()) {
+    scene.dump = saved.dump;
+    scene.dump_every = saved.dump_every;
+  }
+  return scene;
+}
+
+// A run stopped by a signal: its summary says how to continue (with --out), and so does stderr.
+int report_interrupted(const Interrupted& e, const SceneParams& scene, const std::string& out_dir,
+                       bool progress_shown) {
+  const char* nl = progress_shown ? "\n" : "";
+  const char* name = e.signal == SIGTERM ? "SIGTERM" : "SIGINT";
+  if (out_dir.empty()) {
+    std::fprintf(stderr, "%svibropiston: interrupted by %s: no --out, nothing saved\n", nl, name);
+  } else {
+    const std::string resume = cli_output_words().resume_call(out_dir);
+    try {
+      write_file_atomic(out_dir + "/summary.json",
+                        interrupted_summary_json(scene, name, e.fraction, resume).dump(2) + "\n");
+    } catch (const OutputError&) {  // (the checkpoint is what matters, and it is written)
+    }
+    std::fprintf(stderr, "%svibropiston: interrupted by %s at %.1f%%: checkpoint in %s; continue with: %s\n", nl, name,
+                 100 * e.fraction, out_dir.c_str(), resume.c_str());
+  }
+  return 128 + e.signal;
+}
+
 }  // namespace
 
 int do_run(const RunArgs& args) {
+  bool progress_shown = false;
   SceneParams scene;
   std::string out_dir = args.out_dir;
-  std::string checkpoint;
   try {
     if (!args.resume_dir.empty()) {
       if (!out_dir.empty() && fs::absolute(out_dir) != fs::absolute(args.resume_dir))
         throw InputError("--resume DIR continues in DIR: drop --out or give the same directory");
       out_dir = args.resume_dir;
-      checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
-      if (holds_complete_summary(out_dir))
-        throw InputError("--resume '" + out_dir + "': the run there is already complete");
-      if (!fs::exists(checkpoint)) throw InputError("--resume '" + out_dir + "': no checkpoint.bin there");
-      const SceneParams saved = checkpoint_scene(checkpoint);
-      // --scene/--set may restate the scene; they must agree with the checkpoint
-      const auto sets = scene_sets(args);
-      scene = args.scene_file.empty() && sets.empty() ? saved : resolve_scene(args.scene_file, sets, SceneParams{});
-      if (scene.dump.empty()) {  // a restated scene keeps the checkpoint's trajectory file
-        scene.dump = saved.dump;
-        scene.dump_every = saved.dump_every;
-      }
-      require_same_scene(saved, scene, checkpoint);
+    }
+    scene = scene_of(args);
+    RunOptions options;
+    options.threads = args.threads;
+    options.stop = stop_flag();
+    if (!out_dir.empty()) {
+      const RunDir dir = claim_run_dir(out_dir, scene, !args.resume_dir.empty(), args.force, cli_output_words());
+      make_output_dir(out_dir);
+      options.checkpoint_path = dir.checkpoint;
+      options.checkpoint_every = args.checkpoint_every;
+      if (dir.resuming) options.resume_path = dir.checkpoint;
     } else {
-      scene = resolve_scene(args.scene_file, scene_sets(args), SceneParams{});
       check_dump_target(scene, "", args.force);
+    }
+    if (args.resume_dir.empty()) {
       const std::string size = dump_size_warning(scene);
       if (!size.empty()) std::fprintf(stderr, "vibropiston: %s\n", size.c_str());
     }
-    if (!out_dir.empty()) {
-      check_output_dir(out_dir);
-      if (args.resume_dir.empty()) {
-        const bool results = holds_complete_summary(out_dir);
-        const bool unfinished = fs::exists(fs::path(out_dir) / "checkpoint.bin");
-        if ((results || unfinished) && !args.force)
-          throw OutputError("--out '" + out_dir + "' already holds " +
-                            (results ? std::string("results") : std::string("an unfinished run")) +
-                            ": use --resume to continue it, --force to overwrite, or another --out");
-        if (unfinished) fs::remove(fs::path(out_dir) / "checkpoint.bin");
-        checkpoint = (fs::path(out_dir) / "checkpoint.bin").string();
-      }
+    install_stop_handlers();
+    if (!args.quiet) {
+      options.progress = [&progress_shown](double fraction, double rate, double elapsed) {
+        progress_shown = true;
+        std::fputs(progress_line(fraction, rate, elapsed).c_str(), stderr);
+        std::fflush(stderr);
+      };
     }
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {  // InputError or OutputError: the user's to fix
-    std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-    return 2;
-  }
-  RunOptions options;
-  options.threads = args.threads;
-  options.stop = stop_flag();
-  if (!out_dir.empty()) {
-    try {
-      make_output_dir(out_dir);
-    } catch (const OutputError& e) {
-      std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-      return 2;
-    }
-    options.checkpoint_path = checkpoint;
-    options.checkpoint_every = args.checkpoint_every;
-  }
-  if (!args.resume_dir.empty()) options.resume_path = checkpoint;
-  install_stop_handlers();
-  bool progress_shown = false;
-  if (!args.quiet) {
-    options.progress = [&progress_shown](double fraction, double rate, double elapsed) {
-      progress_shown = true;
-      std::fputs(progress_line(fraction, rate, elapsed).c_str(), stderr);
-      std::fflush(stderr);
-    };
-  }
-  const char* nl = "";
-  RunOutput out;
-  try {
-    out = run_scene(scene, options);
+    const RunOutput out = run_scene(scene, options);
+    if (!args.quiet) std::fprintf(stderr, "\r%60s\r", "");
+    progress_shown = false;
+    std::cout << out.table << std::flush;
+    if (!out_dir.empty()) write_run_output(out, out_dir);  // and removes the checkpoint: the run is complete
+    return 0;
   } catch (const Interrupted& e) {
-    nl = progress_shown ? "\n" : "";
-    const char* name = e.signal == SIGTERM ? "SIGTERM" : "SIGINT";
-    if (out_dir.empty()) {
-      std::fprintf(stderr, "%svibropiston: interrupted by %s: no --out, nothing saved\n", nl, name);
-    } else {
-      const nlohmann::json j = interrupted_summary_json(scene, name, e.fraction, out_dir);
-      try {
-        write_file_atomic(out_dir + "/summary.json", j.dump(2) + "\n");
-      } catch (const OutputError&) {
-      }
-      std::fprintf(
-          stderr,
-          "%svibropiston: interrupted by %s at %.1f%%: checkpoint in %s; continue with: vibropiston run --resume %s\n",
-          nl, name, 100 * e.fraction, out_dir.c_str(), out_dir.c_str());
-    }
-    return 128 + e.signal;
+    return report_interrupted(e, scene, out_dir, progress_shown);
   } catch (...) {
     return report_failure(progress_shown);
   }
-  if (!args.quiet) std::fprintf(stderr, "\r%60s\r", "");
-  std::cout << out.table << std::flush;
-  if (!out_dir.empty()) {
-    try {
-      write_run_output(out, out_dir);  // and removes the checkpoint: the run is complete
-    } catch (const OutputError& e) {
-      std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
-      return 2;
-    }
-  }
-  return 0;
 }
 
 }  // namespace vp::cli

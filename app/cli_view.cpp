@@ -53,7 +53,7 @@ int do_view(const ViewArgs& args) {
     if (!scene.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
     size = parse_size(args.size, {320, 240}, 8192);
     if (!args.script.empty())
-      script = load_script(args.script, viewer_key_names(), live_preset_names(), viewer_settable_keys());
+      script = load_script(args.script, live_key_names(), live_preset_names(), viewer_settable_keys());
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
     return 2;

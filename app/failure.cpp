@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "core/engine/archive.hpp"
 #include "core/engine/engine.hpp"
@@ -28,6 +29,8 @@ int report_failure(bool progress_shown) {
   } catch (const InputError& e) {
     return say(progress_shown, "error", e, 2);
   } catch (const OutputError& e) {
+    return say(progress_shown, "error", e, 2);
+  } catch (const std::filesystem::filesystem_error& e) {  // (a directory that cannot be read or made)
     return say(progress_shown, "error", e, 2);
   } catch (const EngineError& e) {
     return say(progress_shown, "engine error", e, 3);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/measure/atomic_file.hpp"
+#include "core/measure/live_controls.hpp"
 #include "core/measure/live_readouts.hpp"
 
 namespace vp::cli {
@@ -20,7 +21,7 @@ constexpr double kFramesPerSecond = 60;  // frames shown per second at most; als
 constexpr int kMinInfoWidth = 300;       // pixels of the controls and readouts column
 constexpr int kMaxControlsHeight = 330;
 
-// The name of a key in the action table (app/viewer_actions.hpp), or "".
+// The name of a key in the action table (core/measure/live_controls.hpp), or "".
 std::string key_name(SDL_Keycode k) {
   if (k == SDLK_SPACE) return "space";
   if (k == SDLK_ESCAPE) return "escape";
@@ -33,7 +34,8 @@ std::string key_name(SDL_Keycode k) {
 }  // namespace
 
 std::vector<std::string> viewer_settable_keys() {
-  auto keys = LiveSimulation::slider_keys();
+  std::vector<std::string> keys;
+  for (const auto& slider : live_sliders()) keys.push_back(slider.key);
   keys.push_back("tau_per_second");
   return keys;
 }
@@ -155,51 +157,51 @@ void Viewer::on_mouse_motion(const SDL_MouseMotionEvent& motion) {
 }
 
 void Viewer::on_key(SDL_Keycode key) {
-  if (const ViewerAction* action = viewer_action(key_name(key))) perform(action->command);
+  if (const LiveAction* action = live_action(key_name(key))) perform(action->command);
 }
 
-void Viewer::perform(ViewerCommand command) {
+void Viewer::perform(LiveCommand command) {
   switch (command) {
-    case ViewerCommand::toggle_pause:
+    case LiveCommand::toggle_pause:
       paused_ = !paused_;
       break;
-    case ViewerCommand::step:
+    case LiveCommand::step:
       paused_ = true;
       step_once_ = true;
       break;
-    case ViewerCommand::reset:
+    case LiveCommand::reset:
       live_.reset();
       history_ = {};
       break;
-    case ViewerCommand::reseed:
+    case LiveCommand::reseed:
       live_.reseed(live_.scene().seed + 1);
       history_ = {};
       break;
-    case ViewerCommand::cycle_view:
+    case LiveCommand::cycle_view:
       view_.mode = render::next_view_mode(view_.mode);
       break;
-    case ViewerCommand::toggle_log_histogram:
+    case LiveCommand::toggle_log_histogram:
       log_histogram_ = !log_histogram_;
       break;
-    case ViewerCommand::toggle_help:
+    case LiveCommand::toggle_help:
       help_ = !help_;
       break;
-    case ViewerCommand::screenshot: {
+    case LiveCommand::screenshot: {
       char name[64];
       std::snprintf(name, sizeof name, "vibropiston_%03d.png", ++screenshots_);
       save_screenshot(name);
       break;
     }
-    case ViewerCommand::toggle_recording:
+    case LiveCommand::toggle_recording:
       toggle_recording();
       break;
-    case ViewerCommand::faster:
-      tau_per_second_ *= 1.5;
+    case LiveCommand::faster:
+      tau_per_second_ = kLivePace.clamp(tau_per_second_ * kLivePace.step);
       break;
-    case ViewerCommand::slower:
-      tau_per_second_ /= 1.5;
+    case LiveCommand::slower:
+      tau_per_second_ = kLivePace.clamp(tau_per_second_ / kLivePace.step);
       break;
-    case ViewerCommand::quit:
+    case LiveCommand::quit:
       quit_ = true;
       break;
   }
@@ -210,7 +212,7 @@ void Viewer::run_script() {
   for (; next_action_ < script_.size() && script_[next_action_].frame <= frame_; ++next_action_) {
     const ScriptAction& a = script_[next_action_];
     if (a.action == "key")
-      perform(viewer_action(a.args[0])->command);
+      perform(live_action(a.args[0])->command);
     else if (a.action == "set")
       set_value(a.args[0], std::stod(a.args[1]));
     else if (a.action == "preset")
@@ -220,7 +222,7 @@ void Viewer::run_script() {
     else if (a.action == "resume")
       paused_ = false;
     else if (a.action == "step")
-      perform(ViewerCommand::step);
+      perform(LiveCommand::step);
     else if (a.action == "screenshot")
       save_screenshot(a.args[0]);
     else if (a.action == "quit")
@@ -288,8 +290,8 @@ void Viewer::remember(const std::string& name) {
 }
 
 // A button of the action table; clicking it performs the action.
-void Viewer::button(const ViewerAction& action, bool on) {
-  if (ImGui::Button(viewer_button_label(action, on).c_str())) perform(action.command);
+void Viewer::button(const LiveAction& action, bool on) {
+  if (ImGui::Button(live_button_label(action, on).c_str())) perform(action.command);
   remember(action.layout_name);
 }
 
@@ -305,28 +307,26 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
   for (const char* key : {"space", "s", "r", "n"}) {
     if (!first) ImGui::SameLine();
     first = false;
-    button(*viewer_action(key), paused_);
+    button(*live_action(key), paused_);
   }
   if (paused_) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "PAUSED");
   }
   float speed = static_cast<float>(tau_per_second_);
-  if (ImGui::SliderFloat("tau per second", &speed, 1, 2000, "%.3g", ImGuiSliderFlags_Logarithmic))
+  if (ImGui::SliderFloat("tau per second", &speed, static_cast<float>(kLivePace.min), static_cast<float>(kLivePace.max),
+                         "%.3g", ImGuiSliderFlags_Logarithmic))
     tau_per_second_ = speed;
   remember("speed");
   const SceneParams& sp = live_.scene();
-  auto slider = [&](const char* label, const char* key, double value, float lo, float hi, bool logarithmic) {
-    float v = static_cast<float>(value);
-    ImGui::SliderFloat(label, &v, lo, hi, "%.4g", logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
-    remember(key);
-    if (ImGui::IsItemDeactivatedAfterEdit()) set_value(key, v);
-  };
-  slider("alpha", "alpha", sp.alpha, 0.5f, 1.0f, false);
-  slider("alpha_P", "alpha_p", sp.alpha_p, 0.5f, 1.0f, false);
-  slider("M/m", "mass_ratio", sp.mass_ratio, 1.0f, 1000.0f, true);
-  if (sp.wall == WallKind::sawtooth) slider("v_W", "v_wall", sp.v_wall, 1.0f, 200.0f, true);
-  slider("gravity", "gravity", sp.gravity, 0.1f, 10.0f, true);
+  for (const LiveSlider& s : live_sliders()) {
+    if (!slider_applies(s, sp)) continue;
+    float v = static_cast<float>(scene_number(sp, *find_scene_key(s.key)));
+    ImGui::SliderFloat(s.label, &v, static_cast<float>(s.min), static_cast<float>(s.max), "%.4g",
+                       s.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+    remember(s.key);
+    if (ImGui::IsItemDeactivatedAfterEdit()) set_value(s.key, v);
+  }
   ImGui::Text("preset:");
   for (const auto& name : live_preset_names()) {
     ImGui::SameLine();
@@ -342,9 +342,9 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
   ImGui::SameLine();
   ImGui::Checkbox("log P (l)", &log_histogram_);
   remember("log");
-  button(*viewer_action("m"), recording_ != nullptr);
+  button(*live_action("m"), recording_ != nullptr);
   ImGui::SameLine();
-  button(*viewer_action("p"), false);
+  button(*live_action("p"), false);
   const LiveSegment seg = live_.current();
   const double teff = live_.effective_temperature();
   ImGui::Text("T_P %.4g  T_L %.4g  T_eff so far %s", seg.T_P, seg.T_L,
@@ -357,7 +357,7 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
 void Viewer::draw_help(const render::PanelLayout& panel) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(panel.view.w) * 0.35f, 12), ImGuiCond_Always);
   ImGui::Begin("Help (h)", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
-  for (const auto& line : viewer_help_lines()) ImGui::TextUnformatted(line.c_str());
+  for (const auto& line : live_help_lines()) ImGui::TextUnformatted(line.c_str());
   ImGui::Separator();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32);
   ImGui::TextWrapped("Preset %s: %s", preset_.c_str(), live_preset_description(preset_).c_str());

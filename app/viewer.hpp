@@ -1,7 +1,7 @@
 // The interactive viewer's window loop (SDL2 builds only): each frame takes the window's
 // input and the script's actions, advances the live simulation by 1/60 s of its pace, draws
 // the frame offscreen (scene, overlay, controls) and shows it. Every key, button and help line
-// comes from the action table of app/viewer_actions.hpp.
+// comes from the action table of core/measure/live_controls.hpp.
 #pragma once
 
 #include <SDL.h>
@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "app/viewer_actions.hpp"
 #include "app/viewer_script.hpp"
 #include "core/measure/live.hpp"
+#include "core/measure/live_controls.hpp"
 #include "render/column_view.hpp"
 #include "render/gl_context.hpp"
 #include "render/overlay.hpp"
@@ -59,7 +59,7 @@ class Viewer {
   void poll_input();
   void on_mouse_motion(const SDL_MouseMotionEvent& motion);
   void on_key(SDL_Keycode key);
-  void perform(ViewerCommand command);
+  void perform(LiveCommand command);
   void run_script();
   void set_value(const std::string& key, double value);
   void apply_preset(const std::string& name);
@@ -67,7 +67,7 @@ class Viewer {
   void draw_frame(const Snapshot& snap);
   void draw_controls(const render::PanelLayout& panel);
   void draw_help(const render::PanelLayout& panel);
-  void button(const ViewerAction& action, bool on);
+  void button(const LiveAction& action, bool on);
   void remember(const std::string& name);
   void show_and_record();
   void save_screenshot(const std::string& path);

@@ -58,7 +58,7 @@ produce "$bin_new" "$tmp/new"
 python3 - "$tmp/base" "$tmp/new" <<'PY'
 import json, os, re, sys
 base, new = sys.argv[1:3]
-timing = re.compile(r"collisions/s|events in .* s \(|cpu_seconds|wall_seconds|elapsed|CPU time")
+timing = re.compile(r"collisions/s|events in .* s \(|cpu_seconds|wall_seconds|elapsed|CPU time|CPU-seconds")
 def strip_perf(x):
     if isinstance(x, dict):
         return {k: strip_perf(v) for k, v in x.items() if k != "perf"}

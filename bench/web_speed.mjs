@@ -1,5 +1,5 @@
 // The page's speed against the native program's, side by side (bench/web_speed.sh):
-//   node bench/web_speed.mjs SITE_DIR NATIVE_RATE_BINARY [ROUNDS]
+//   node bench/web_speed.mjs SITE_DIR NATIVE_RATE_BINARY [ROUNDS]   (SITE_DIR: the test build, site-test)
 // Engine: the default scene's collisions/s, native and in headless Chromium, alternately;
 // page: frames/s of the running page (1280x720 canvas, software WebGL), after the transient.
 import { execFileSync } from 'node:child_process';
@@ -20,7 +20,7 @@ await page.waitForFunction(() => window.vibropiston && window.vibropiston.ready,
 const native = [], web = [];
 for (let r = 0; r < rounds; ++r) {
   native.push(Number(execFileSync(nativeRate, ['2e6']).toString()));
-  web.push(await page.evaluate(() => vibropiston.demo.engine_rate(2e6)));
+  web.push(await page.evaluate(() => new vibropiston.module.TestHooks(vibropiston.demo).engine_rate(2e6)));
   console.log(`round ${r + 1}: native ${native[r].toFixed(0)}, browser ${web[r].toFixed(0)} collisions/s`);
 }
 await page.waitForFunction(() => vibropiston.last && !vibropiston.last.settling, { timeout: 120000 });

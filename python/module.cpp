@@ -14,11 +14,13 @@
 
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
+#include "core/engine/periodic.hpp"
 #include "core/engine/scene.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/checkpoint.hpp"
 #include "core/measure/frame.hpp"
 #include "core/measure/observables.hpp"
+#include "core/measure/output_dir.hpp"
 #include "core/measure/run.hpp"
 #include "core/measure/scene_file.hpp"
 #include "core/measure/xyz_dump.hpp"
@@ -53,20 +55,28 @@ SceneParams with_keys(SceneParams scene, const py::kwargs& keys) {
     set_scene_key(scene, key, key_text(key, value));
   }
   validate_scene(scene);
+  for (const auto& line : scene_warnings(scene)) py::module_::import("warnings").attr("warn")("vibropiston: " + line);
   return scene;
 }
 
-// A scene value as Python would hold it (int, str or float), from its text (scene_as_text).
-py::object key_value(const std::string& key, const std::string& text) {
-  if (key == "n" || key == "trajectories" || key == "seed") return py::int_(std::stoull(text));
-  if (key == "wall" || key == "dump") return py::str(text);
-  return py::float_(std::stod(text));
+// A scene value as Python would hold it (int, float or str: the key's type in the table).
+py::object key_value(const SceneParams& scene, const SceneKey& key) {
+  const std::string text = scene_value_text(scene, key);
+  switch (key_type(key)) {
+    case KeyType::integer:
+      return py::int_(std::stoull(text));
+    case KeyType::real:
+      return py::float_(std::stod(text));
+    case KeyType::wall:
+    case KeyType::path:
+      return py::str(text);
+  }
+  return py::none();
 }
 
 py::dict scene_dict(const SceneParams& scene) {
-  const auto texts = scene_as_text(scene);
   py::dict d;
-  for (const auto& key : scene_keys()) d[py::str(key)] = key_value(key, texts.at(key));
+  for (const SceneKey& key : scene_key_table()) d[py::str(key.name)] = key_value(scene, key);
   return d;
 }
 
@@ -83,28 +93,9 @@ struct SignalWatch {
   }
 };
 
-// The run's output directory: resume the unfinished run there (its checkpoint must be of this
-// scene), or start afresh, keeping finished results unless `force`.
-void prepare_out_dir(const SceneParams& scene, const std::string& dir, bool force, RunOptions& options) {
-  check_output_dir(dir);
-  const std::string checkpoint = (fs::path(dir) / "checkpoint.bin").string();
-  const bool unfinished = fs::exists(checkpoint);
-  if (holds_complete_summary(dir) && !unfinished && !force)
-    throw OutputError("out '" + dir + "' already holds results: pass force=True to overwrite, or another out");
-  if (unfinished && !force) {
-    require_same_scene(checkpoint_scene(checkpoint), scene, checkpoint);
-    options.resume_path = checkpoint;
-  } else {
-    check_dump_target(scene, "", force);
-    fs::remove(checkpoint);
-  }
-  make_output_dir(dir);
-  options.checkpoint_path = checkpoint;
-}
-
 // run(): the whole statistics run, and with `out` the files of `vibropiston run --out`.
 py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional<std::string> out, bool progress,
-             bool force) {
+             bool force, bool resume) {
   validate_scene(scene);
   RunOptions options;
   options.threads = threads.value_or(0);
@@ -112,10 +103,15 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
     throw InputError("threads = " + std::to_string(options.threads) +
                      " is out of range: allowed 0 (all cores) to 4096");
   const std::string dir = out.value_or("");
-  if (!dir.empty())
-    prepare_out_dir(scene, dir, force, options);
-  else
+  if (resume && dir.empty()) throw InputError("run: resume=True continues the run in out: give out");
+  if (!dir.empty()) {  // (the command line's meaning of --out, core/measure/output_dir.hpp)
+    const RunDir claimed = claim_run_dir(dir, scene, resume, force, python_output_words());
+    make_output_dir(dir);
+    options.checkpoint_path = claimed.checkpoint;
+    if (claimed.resuming) options.resume_path = claimed.checkpoint;
+  } else {
     check_dump_target(scene, "", force);
+  }
   const std::string size_warning = dump_size_warning(scene);
   if (!size_warning.empty()) py::module_::import("warnings").attr("warn")("vibropiston: " + size_warning);
 
@@ -136,8 +132,9 @@ py::dict run(const SceneParams& scene, std::optional<int> threads, std::optional
     result = run_scene(scene, options);
   } catch (const Interrupted& e) {
     if (!dir.empty())
-      write_file_atomic((fs::path(dir) / "summary.json").string(),
-                        interrupted_summary_json(scene, "SIGINT", e.fraction, dir).dump(2) + "\n");
+      write_file_atomic(
+          (fs::path(dir) / "summary.json").string(),
+          interrupted_summary_json(scene, "SIGINT", e.fraction, python_output_words().resume_call(dir)).dump(2) + "\n");
     if (shown) stderr_file.attr("write")("\n");
     if (watch.error) throw *watch.error;
     throw;
@@ -195,9 +192,9 @@ std::string analyze(const std::vector<std::string>& dirs) {
 // One engine stepped from Python: trajectory `stream` of the scene's seed, as `run` starts it.
 class Simulation {
  public:
-  Simulation(const SceneParams& scene, std::optional<std::uint64_t> seed, std::uint64_t stream) {
+  Simulation(const SceneParams& scene, const py::object& seed, std::uint64_t stream) {
     SceneParams s = scene;
-    if (seed) s.seed = *seed;
+    if (!seed.is_none()) set_scene_key(s, "seed", key_text("seed", seed));
     validate_scene(s);
     engine_ = std::make_unique<Engine>(s, stream);
     start_tally();
@@ -239,7 +236,7 @@ class Simulation {
     const double width = e.scene().width;
     for (int i = 0; i < n; ++i) {
       e.disk_at(i, t, px(i), pz(i), pvx(i), pvz(i));
-      px(i) -= width * std::floor(px(i) / width);  // the engine lets x run past W until a crossing
+      px(i) = wrap_periodic(px(i), width);  // the engine lets x run past W until a crossing
     }
     py::dict d;
     d["x"] = x;
@@ -262,12 +259,13 @@ class Simulation {
     d["time"] = t.time;
     d["pair_collisions"] = t.pair;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const bool any = t.time > 0 && e.scene().has_piston();
-    d["L"] = any ? piston_mean_height(t, e.z_ref()) : nan;
-    d["sigma"] = any ? piston_height_sigma(t) : nan;
-    d["ell3"] = any ? ell_third_moment(t) : nan;
-    d["ell4"] = any ? ell_fourth_moment(t) : nan;
-    d["T_P"] = any ? piston_temperature(t, e.scene().piston_mass()) : nan;
+    PistonReadouts r{nan, nan, nan, nan, nan, nan};
+    if (e.scene().has_piston()) r = piston_readouts(t, e.z_ref(), e.scene().piston_mass());
+    d["L"] = r.L;
+    d["sigma"] = r.sigma;
+    d["ell3"] = r.ell3;
+    d["ell4"] = r.ell4;
+    d["T_P"] = r.T_P;
     return d;
   }
 
@@ -331,10 +329,9 @@ PYBIND11_MODULE(_vibropiston, m) {
       .def(py::init<>())
       .def("__getitem__",
            [](const SceneParams& s, const std::string& key) {
-             const auto texts = scene_as_text(s);
-             const auto found = texts.find(key);
-             if (found == texts.end()) throw py::key_error("unknown scene key '" + key + "'");
-             return key_value(key, found->second);
+             const SceneKey* found = find_scene_key(key);
+             if (!found) throw py::key_error("unknown scene key '" + key + "'");
+             return key_value(s, *found);
            })
       .def("to_dict", &scene_dict, "Every key with its value (int, float or str), as a dict.")
       .def(
@@ -358,10 +355,10 @@ PYBIND11_MODULE(_vibropiston, m) {
   m.def("sweep", &sweep, py::arg("plan"), py::arg("profile"), py::arg("out"), py::arg("threads"));
   m.def("analyze", &analyze, py::arg("dirs"));
   m.def("run", &run, py::arg("scene"), py::arg("threads") = py::none(), py::arg("out") = py::none(),
-        py::arg("progress") = true, py::arg("force") = false);
+        py::arg("progress") = true, py::arg("force") = false, py::arg("resume") = false);
 
   py::class_<Simulation>(m, "Simulation")
-      .def(py::init<const SceneParams&, std::optional<std::uint64_t>, std::uint64_t>(), py::arg("scene"),
+      .def(py::init<const SceneParams&, const py::object&, std::uint64_t>(), py::arg("scene"),
            py::arg("seed") = py::none(), py::arg("stream") = 0)
       .def(py::init([](const std::string& path) { return Simulation(read_engine_checkpoint(path)); }),
            py::arg("checkpoint"))

@@ -45,6 +45,7 @@ add_library(vibropiston_render_scene STATIC
   ${embedded_cpp}
   shader.cpp
   scene_renderer.cpp
+  scene_layout.cpp
   column_view.cpp
   panel_layout.cpp
 )

@@ -20,10 +20,7 @@ ImU32 colour_at(double t) {
 }
 
 std::string number(double v, const char* format = "%.4g") {
-  if (!std::isfinite(v)) return "--";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+  return readout_text(v, format);
 }
 
 // A "nice" length (1, 2 or 5 times a power of ten) close to `target`.
@@ -91,20 +88,20 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
   ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
   ImGui::Separator();
-  ImGui::Text("tau %s   Z* %s", number(s.tau, "%.1f").c_str(), number(s.piston_z / s.unit_length, "%.4f").c_str());
+  const Readouts r = readouts_of(s);
+  ImGui::Text("tau %s   Z* %s", number(r.tau, "%.1f").c_str(), number(r.z_star, "%.4f").c_str());
   if (s.settling) {
     // statistics of the transient after a change would mislead: say so instead
     ImGui::Text("settling: %s collisions per particle to go", number(s.settling_left, "%.0f").c_str());
     ImGui::Text("(statistics start after the scene's transient)");
     ImGui::Text(" ");
   } else {
-    ImGui::Text("L* %s   sigma*_Z %s", number(s.L / s.unit_length, "%.4f").c_str(),
-                number(s.sigma / s.unit_length, "%.4f").c_str());
-    ImGui::Text("<ell^3> %s   <ell^4> %s", number(s.ell3, "%.3f").c_str(), number(s.ell4, "%.3f").c_str());
-    if (std::isfinite(s.T_ratio_error))
-      ImGui::Text("T_P/T_L %s +- %s", number(s.T_P / s.T_L, "%.3f").c_str(), number(s.T_ratio_error, "%.3f").c_str());
+    ImGui::Text("L* %s   sigma*_Z %s", number(r.L_star, "%.4f").c_str(), number(r.sigma_star, "%.4f").c_str());
+    ImGui::Text("<ell^3> %s   <ell^4> %s", number(r.ell3, "%.3f").c_str(), number(r.ell4, "%.3f").c_str());
+    if (std::isfinite(r.tp_over_tl_error))
+      ImGui::Text("T_P/T_L %s +- %s", number(r.tp_over_tl, "%.3f").c_str(), number(r.tp_over_tl_error, "%.3f").c_str());
     else
-      ImGui::Text("T_P/T_L %s", number(s.T_P / s.T_L, "%.3f").c_str());
+      ImGui::Text("T_P/T_L %s", number(r.tp_over_tl, "%.3f").c_str());
   }
   ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
 

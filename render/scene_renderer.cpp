@@ -21,8 +21,6 @@ constexpr float kSigmaBand[4] = {1.0f, 0.70f, 0.28f, 0.16f};  // L +- sigma_Z in
 constexpr float kMeanLine[4] = {1.0f, 0.70f, 0.28f, 0.9f};    // L
 constexpr int kPistonPixels = 6;                              // the piston bar is at least this thick
 constexpr double kDotPixels = 2.2;                            // radius of a disk's dot in the stretched view
-constexpr int kFloorPixels = 6;
-constexpr int kProfilePixels = 36;  // width of the density-profile strip beside the whole column
 
 // World -> NDC for a placement, in a frame of fw x fh pixels.
 void world_transform(const ViewPlacement& v, int fw, int fh, float scale[2], float offset[2]) {
@@ -40,35 +38,6 @@ void scissor(const PixelRect& r, int fh) {
 }
 
 }  // namespace
-
-ViewMode view_mode_named(const std::string& name, const std::string& key) {
-  for (ViewMode m : kViewModes)
-    if (name == view_mode_name(m)) return m;
-  throw InputError(key + " '" + name + "' is not one of auto, stretched, column, closeup, both");
-}
-
-const char* view_mode_name(ViewMode mode) {
-  switch (mode) {
-    case ViewMode::automatic:
-      return "auto";
-    case ViewMode::stretched:
-      return "stretched";
-    case ViewMode::column:
-      return "column";
-    case ViewMode::closeup:
-      return "closeup";
-    case ViewMode::both:
-      return "both";
-  }
-  return "both";
-}
-
-ViewMode next_view_mode(ViewMode mode) {
-  const std::size_t count = sizeof kViewModes / sizeof kViewModes[0];
-  for (std::size_t k = 0; k < count; ++k)
-    if (kViewModes[k] == mode) return kViewModes[(k + 1) % count];
-  return kViewModes[0];
-}
 
 const std::vector<float>& speed_colour_map() {
   static const std::vector<float> map = [] {
@@ -128,6 +97,33 @@ void SceneRenderer::rect(double x0, double z0, double x1, double z1, const float
   solids_batch_.insert(solids_batch_.end(), v, v + 6);
 }
 
+// The vibrating wall: a band below z = 0 of teeth `tooth` wide, across the period.
+void SceneRenderer::add_floor(double width, double floor_height, double tooth) {
+  const float c[4] = {kFloor[0], kFloor[1], kFloor[2], 1};
+  for (double x = 0; x < width; x += tooth) {
+    const Vertex tri[3] = {{static_cast<float>(x), static_cast<float>(-floor_height), c[0], c[1], c[2], c[3]},
+                           {static_cast<float>(x + tooth), static_cast<float>(-floor_height), c[0], c[1], c[2], c[3]},
+                           {static_cast<float>(x + tooth), 0.0f, c[0], c[1], c[2], c[3]}};
+    solids_batch_.insert(solids_batch_.end(), tri, tri + 3);
+  }
+  rect(0, -floor_height * 0.35, width, 0, kFloor);
+}
+
+// The gas's height profile at this instant: the disks counted in `bands` bands over [z0, z1),
+// each a bar from x0 as long as its count relative to the fullest band's.
+void SceneRenderer::add_profile(const Snapshot& s, double x0, double x1, double z0, double z1, int bands,
+                                const float rgba[4]) {
+  const double band = (z1 - z0) / bands;
+  std::vector<int> count(static_cast<std::size_t>(bands), 0);
+  for (float z : s.z) {
+    const int b = static_cast<int>((z - z0) / band);
+    if (b >= 0 && b < bands) ++count[static_cast<std::size_t>(b)];
+  }
+  const int fullest = std::max(1, *std::max_element(count.begin(), count.end()));
+  for (int b = 0; b < bands; ++b)
+    if (count[b] > 0) rect(x0, z0 + b * band, x0 + (x1 - x0) * count[b] / fullest, z0 + (b + 1) * band, rgba);
+}
+
 void SceneRenderer::add_disk_quad(float x, float z, float speed) {
   // the triangles a strip of corners (-1,-1) (1,-1) (-1,1) (1,1) makes
   static constexpr float kCorners[6][2] = {{-1, -1}, {1, -1}, {-1, 1}, {-1, 1}, {1, -1}, {1, 1}};
@@ -164,29 +160,9 @@ void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, do
   scissor(v.rect, fh);
   const double zpx = (v.z1 - v.z0) / v.rect.h;  // world z per pixel
   rect(0, 0, s.width, s.piston_z, kColumn);
-  // the density profile at this instant: bands 12 pixels high, bars as long as their counts
-  // relative to the fullest band, under the dots
-  const int bins = std::max(1, static_cast<int>(s.piston_z / zpx / 12));
-  const double bin = s.piston_z / bins;
-  std::vector<int> count(static_cast<std::size_t>(bins), 0);
-  for (float z : s.z) {
-    const int b = static_cast<int>(z / bin);
-    if (b >= 0 && b < bins) ++count[static_cast<std::size_t>(b)];
-  }
-  const int fullest = std::max(1, *std::max_element(count.begin(), count.end()));
-  for (int b = 0; b < bins; ++b)
-    if (count[b] > 0) rect(0, b * bin, s.width * count[b] / fullest, (b + 1) * bin, kProfileShade);
-  // the floor's teeth
-  const double floor_h = kFloorPixels * zpx, tooth = s.width / 40;
-  for (int k = 0; k < 40; ++k) {
-    const float x0 = static_cast<float>(k * tooth), x1 = static_cast<float>((k + 1) * tooth);
-    const float c[4] = {kFloor[0], kFloor[1], kFloor[2], 1};
-    const Vertex tri[3] = {{x0, static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
-                           {x1, static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
-                           {x1, 0.0f, c[0], c[1], c[2], c[3]}};
-    solids_batch_.insert(solids_batch_.end(), tri, tri + 3);
-  }
-  rect(0, -floor_h * 0.35, s.width, 0, kFloor);
+  // the density profile at this instant in bands 12 pixels high, under the dots
+  add_profile(s, 0, s.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
+  add_floor(s.width, kFloorPixels * zpx, s.width / 40);
   // the piston's running mean L and its band L +- sigma_Z (once there are statistics)
   if (std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0) {
     rect(0, s.L - s.sigma, s.width, s.L + s.sigma, kSigmaBand);
@@ -240,17 +216,8 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
   const double px = 1 / v.pixels_per_unit;  // world units per pixel
   // column interior
   rect(0, 0, s.width, s.piston_z, kColumn);
-  // floor: a sawtooth band below z = 0 marks the vibrating wall
   const double floor_h = kFloorPixels * px;
-  const double tooth = std::max(floor_h, s.width / 40);
-  for (double x = 0; x < s.width; x += tooth) {
-    const float c[4] = {kFloor[0], kFloor[1], kFloor[2], 1};
-    const Vertex tri[3] = {{static_cast<float>(x), static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
-                           {static_cast<float>(x + tooth), static_cast<float>(-floor_h), c[0], c[1], c[2], c[3]},
-                           {static_cast<float>(x + tooth), 0.0f, c[0], c[1], c[2], c[3]}};
-    solids_batch_.insert(solids_batch_.end(), tri, tri + 3);
-  }
-  rect(0, -floor_h * 0.35, s.width, 0, kFloor);
+  add_floor(s.width, floor_h, std::max(floor_h, s.width / 40));
   flush_solids(v, fw, fh);
 
   // Each disk a quad of two triangles (corner, centre, speed per vertex), and its periodic
@@ -280,20 +247,8 @@ void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int 
   // they are too small to see.
   scissor(v.rect, fh);
   rect(v.x0, v.z0, v.x1, v.z1, kColumn);
-  if (s.n > 0) {
-    const int bins = std::max(1, v.rect.h / 4);
-    const double bin = (v.z1 - v.z0) / bins;
-    std::vector<int> count(static_cast<std::size_t>(bins), 0);
-    for (float z : s.z) {
-      const int b = static_cast<int>((z - v.z0) / bin);
-      if (b >= 0 && b < bins) ++count[static_cast<std::size_t>(b)];
-    }
-    // bars as long as the number of disks in each band, relative to the fullest band
-    const int fullest = *std::max_element(count.begin(), count.end());
-    const float c[4] = {0.45f, 0.62f, 0.90f, 0.9f};
-    for (int b = 0; b < bins; ++b)
-      if (count[b] > 0) rect(v.x0, v.z0 + b * bin, v.x0 + (v.x1 - v.x0) * count[b] / fullest, v.z0 + (b + 1) * bin, c);
-  }
+  const float bars[4] = {0.45f, 0.62f, 0.90f, 0.9f};
+  add_profile(s, v.x0, v.x1, v.z0, v.z1, std::max(1, v.rect.h / 4), bars);
   const double px = 1 / v.pixels_per_unit;
   rect(v.x0, s.piston_z, v.x1, s.piston_z + 2 * px, kPiston);
   rect(v.x0, -kFloorPixels * px, v.x1, 0, kFloor);
@@ -302,8 +257,6 @@ void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int 
 
 SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const ViewOptions& o, double column_top,
                                 int fw, int fh) {
-  SceneLayout layout;
-  layout.speed_top = o.speed_top > 0 ? o.speed_top : (s.speed_unit > 0 ? 2.5 * s.speed_unit : 3.0);
   glViewport(0, 0, fw, fh);  // (WebGL keeps the viewport of the canvas's first size)
   glEnable(GL_SCISSOR_TEST);
   glEnable(GL_BLEND);
@@ -312,68 +265,11 @@ SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const 
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
   glClear(GL_COLOR_BUFFER_BIT);
 
-  const int margin = 8;
-  const int floor_room = kFloorPixels + 4;
-  PixelRect column_rect, closeup_rect;
-  const double top = std::max(column_top, s.piston_z * 1.05 + s.diameter);
-  ViewMode mode = o.mode;
-  if (mode == ViewMode::automatic) mode = top > kStretchAspect * s.width ? ViewMode::stretched : ViewMode::both;
-  layout.mode = mode;
-  if (mode == ViewMode::stretched) {
-    ViewPlacement& v = layout.stretched;
-    v.shown = true;
-    v.rect = {area.x + margin, area.y + margin, area.w - 2 * margin, area.h - 2 * margin};
-    const double zpx = top / std::max(1, v.rect.h - floor_room);  // world z per pixel
-    v.pixels_per_unit = 1 / zpx;                                  // (in z)
-    v.x0 = 0;
-    v.x1 = s.width;
-    v.z0 = -floor_room * zpx;
-    v.z1 = v.z0 + v.rect.h * zpx;
-    draw_stretched(s, v, layout.speed_top, fw, fh);
+  SceneLayout layout = scene_layout(s, area, o, column_top);
+  if (layout.stretched.shown) {
+    draw_stretched(s, layout.stretched, layout.speed_top, fw, fh);
     glDisable(GL_SCISSOR_TEST);
     return layout;
-  }
-  if (mode != ViewMode::closeup) {
-    // Honest aspect, one scale in x and z: the whole height `top` fits, and the column is as
-    // wide as that makes it (a tall dilute column is a few pixels wide; the profile strip
-    // beside it shows where the gas is).
-    const int h = area.h - 2 * margin;
-    const int max_w = mode == ViewMode::column ? area.w - 2 * margin - kProfilePixels - margin
-                                               : std::max(4, area.w / 4 - kProfilePixels - margin);
-    const double ppu = std::min((h - floor_room) / top, max_w / s.width);
-    const int w = std::max(3, static_cast<int>(std::lround(s.width * ppu)));
-    ViewPlacement& c = layout.column;
-    c.shown = true;
-    c.rect = {area.x + margin, area.y + margin, w, h};
-    c.pixels_per_unit = ppu;
-    c.x0 = 0;
-    c.x1 = w / ppu;
-    c.z0 = -floor_room / ppu;
-    c.z1 = c.z0 + h / ppu;
-    ViewPlacement& p = layout.profile;
-    p = c;
-    p.rect.x = c.rect.x + w + margin / 2;
-    p.rect.w = kProfilePixels;
-    p.x0 = 0;
-    p.x1 = s.width;  // stretched in x: a profile, not a picture
-    column_rect = c.rect;
-    column_rect.w = w + margin / 2 + kProfilePixels;
-  }
-  if (mode != ViewMode::column) {
-    const int x = mode == ViewMode::both ? column_rect.x + column_rect.w + 3 * margin : area.x + margin;
-    closeup_rect = {x, area.y + margin, area.x + area.w - margin - x, area.h - 2 * margin};
-    ViewPlacement& c = layout.closeup;
-    c.shown = true;
-    c.rect = closeup_rect;
-    const double world_w = s.width / std::max(o.closeup_zoom, 1e-3);
-    c.pixels_per_unit = closeup_rect.w / world_w;
-    const double world_h = closeup_rect.h / c.pixels_per_unit;
-    // follow the piston: its face at 80% of the window's height (but never below the floor)
-    // (the viewer's pan moves the window off that, in world units)
-    c.z0 = std::max(-kFloorPixels * 2 / c.pixels_per_unit, s.piston_z - 0.8 * world_h + o.pan_z);
-    c.z1 = c.z0 + world_h;
-    c.x0 = 0.5 * (s.width - world_w) + o.pan_x;
-    c.x1 = c.x0 + world_w;
   }
   if (layout.column.shown) {
     draw_view(s, layout.column, layout.speed_top, fw, fh);

@@ -33,10 +33,14 @@ add_executable(vibropiston_tests
   test_xyz_dump.cpp
   test_checkpoint.cpp
   test_sweep.cpp
+  test_live_controls.cpp
+  test_live_readouts.cpp
+  test_output_dir.cpp
+  test_gnuplot.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)
-  target_sources(vibropiston_tests PRIVATE test_render.cpp test_panel_layout.cpp)
+  target_sources(vibropiston_tests PRIVATE test_render.cpp test_panel_layout.cpp test_scene_layout.cpp)
   target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
 endif()
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"

@@ -2,8 +2,11 @@
 // statistics restart at each change, and T_eff so far comes from two masses.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "core/measure/live.hpp"
+#include "core/measure/live_controls.hpp"
+#include "exact.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
@@ -44,25 +47,40 @@ TEST_CASE("moving every slider through its range keeps validate() true", "[live]
   CHECK_THROWS_WITH(live.set("alpha", 1.5), Contains("alpha"));
 }
 
-TEST_CASE("T_eff so far: two masses give dL/dM", "[live]") {
-  SceneParams s;
-  s.n = 60;
-  s.width = 20;
-  s.wall = WallKind::thermal;
-  s.wall_temperature = 100;
-  s.alpha = s.alpha_p = 1;
-  s.mass_ratio = 10;
-  s.transient = 50;
-  LiveSimulation live(s);
-  CHECK(std::isnan(live.effective_temperature()));
-  for (int f = 0; f < 400; ++f) live.advance(1);
-  live.set("mass_ratio", 20);
-  for (int f = 0; f < 400; ++f) live.advance(1);
-  REQUIRE(live.segments().size() == 1);
-  const double teff = live.effective_temperature();
-  // a rough estimate (a finite difference of two short runs): the right sign and size
-  CHECK(teff > 30);
-  CHECK(teff < 300);
+TEST_CASE("T_eff so far: two masses give dL/dM, as the exact equilibrium law predicts", "[live][physics]") {
+  // An elastic gas on a thermal wall, dilute: the live estimate -g0 sigma_Z^2(M2) / (secant
+  // dL/dM from M1 to M2) has the exact value of the point-particle Beta law (tests/exact.hpp;
+  // the disks' size shifts L alike at both masses and cancels). Over 8 seeds, within 3 SE.
+  constexpr int kN = 60, kSeeds = 8;
+  constexpr double kTw = 100, kM1 = 10, kM2 = 20;
+  const auto l1 = exact::equilibrium_points(kN, kM1, kTw, 1, 1), l2 = exact::equilibrium_points(kN, kM2, kTw, 1, 1);
+  const double expected = l2.sigma * l2.sigma * (kM2 - kM1) / (l1.L - l2.L);
+  std::vector<double> estimates;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SceneParams s;
+    s.n = kN;
+    s.width = 20;
+    s.wall = WallKind::thermal;
+    s.wall_temperature = kTw;
+    s.alpha = s.alpha_p = 1;
+    s.mass_ratio = kM1;
+    s.transient = 50;
+    s.seed = static_cast<std::uint64_t>(seed);
+    LiveSimulation live(s);
+    CHECK(std::isnan(live.effective_temperature()));
+    for (int f = 0; f < 1500; ++f) live.advance(1);
+    live.set("mass_ratio", kM2);
+    for (int f = 0; f < 1500; ++f) live.advance(1);
+    REQUIRE(live.segments().size() == 1);
+    estimates.push_back(live.effective_temperature());
+  }
+  double mean = 0, var = 0;
+  for (double t : estimates) mean += t / kSeeds;
+  for (double t : estimates) var += (t - mean) * (t - mean) / (kSeeds - 1);
+  const double se = std::sqrt(var / kSeeds);
+  INFO("T_eff so far " << mean << " +- " << se << " over " << kSeeds << " seeds; exact " << expected);
+  CHECK(std::abs(mean - expected) < 3 * se);
+  CHECK(se < 0.2 * expected);  // (an estimate, not noise)
 }
 
 TEST_CASE("after a change the statistics wait for the transient, which runs fast, then restart", "[live]") {

@@ -8,24 +8,35 @@ if(NOT EXISTS ${uplot}/uPlot.esm.js)
   message(FATAL_ERROR "web/node_modules lacks uPlot: run .ci/install-deps (npm ci in web/)")
 endif()
 
+# The page's module from product code only; its test build (site-test/: the same page, the
+# module with tests/web/demo_test_hooks.cpp beside it) is what the page's test serves.
+set(site_test ${CMAKE_BINARY_DIR}/site-test)
 add_executable(vibropiston_web demo.cpp)
 set_target_properties(vibropiston_web PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${site})
-target_link_libraries(vibropiston_web PRIVATE vibropiston_render_scene)
+add_executable(vibropiston_web_test demo.cpp ${PROJECT_SOURCE_DIR}/tests/web/demo_test_hooks.cpp)
+set_target_properties(vibropiston_web_test PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY ${site_test})
 # Exceptions as WebAssembly's own (the engine reports bad input and broken invariants by
 # throwing); an ES module the page imports; WebGL2 only; memory that grows with N; function
 # names kept in the .wasm (readable stack traces in a bug report, no cost in speed).
 set(web_flags -fwasm-exceptions -msimd128)
-target_compile_options(vibropiston_web PRIVATE ${web_flags})
+foreach(module vibropiston_web vibropiston_web_test)
+  target_link_libraries(${module} PRIVATE vibropiston_render_scene)
+  target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${module} PRIVATE ${web_flags})
+  target_link_options(${module} PRIVATE ${web_flags} --bind -sENVIRONMENT=web -sMODULARIZE=1 -sEXPORT_ES6=1
+    -sEXPORT_NAME=createVibropiston -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
+    -sFILESYSTEM=0 --profiling-funcs)
+endforeach()
 foreach(lib vibropiston_engine vibropiston_measure vibropiston_render_scene)
   target_compile_options(${lib} PRIVATE ${web_flags})
 endforeach()
-target_link_options(vibropiston_web PRIVATE ${web_flags} --bind -sENVIRONMENT=web -sMODULARIZE=1 -sEXPORT_ES6=1
-  -sEXPORT_NAME=createVibropiston -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
-  -sFILESYSTEM=0 --profiling-funcs)
 
 set(page_files index.html app.js charts.js url_state.js style.css)
-foreach(f ${page_files})
-  configure_file(${f} ${site}/${f} COPYONLY)
+foreach(dir ${site} ${site_test})
+  foreach(f ${page_files})
+    configure_file(${f} ${dir}/${f} COPYONLY)
+  endforeach()
+  configure_file(${uplot}/uPlot.esm.js ${dir}/uPlot.esm.js COPYONLY)
+  configure_file(${uplot}/uPlot.min.css ${dir}/uPlot.min.css COPYONLY)
 endforeach()
-configure_file(${uplot}/uPlot.esm.js ${site}/uPlot.esm.js COPYONLY)
-configure_file(${uplot}/uPlot.min.css ${site}/uPlot.min.css COPYONLY)

@@ -4,33 +4,20 @@
 // the movie's own renderer. The readouts and charts come from the shared live simulation.
 import createVibropiston from './vibropiston.js';
 import { HistogramChart, TraceChart } from './charts.js';
-import { PAGE_KEYS, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
+import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
 const FRAMES_PER_SECOND = 60;  // the pace's unit, as in `view`
 const $ = (id) => document.getElementById(id);
 
-// Sliders: the live parameters, with the viewer's ranges.
-const SLIDERS = [
-  { key: 'alpha', label: 'alpha', min: 0.5, max: 1, log: false },
-  { key: 'alpha_p', label: 'alpha_P', min: 0.5, max: 1, log: false },
-  { key: 'mass_ratio', label: 'M/m', min: 1, max: 1000, log: true },
-  { key: 'v_wall', label: 'v_W', min: 1, max: 200, log: true },
-  { key: 'gravity', label: 'gravity', min: 0.1, max: 10, log: true },
-];
-
-const VIEWS = ['auto', 'stretched', 'both', 'column', 'closeup'];  // as `v` goes through them in `view`
-
-const KEYS = [
-  ['space', 'pause / resume'], ['s', 'single step'], ['r', 'reset'], ['n', 'reseed'], ['+', 'faster'],
-  ['-', 'slower'], ['v', 'cycle views'], ['l', 'log-scale histogram'], ['p', 'screenshot (PNG)'],
-  ['m', 'start / stop recording (WebM)'], ['h', 'this help'],
-];
+// The sliders, views, pace, presets and keys are the module's tables (`controls()`, the
+// same as `vibropiston view` reads): page.controls, set when the module has loaded.
 
 const page = {
   demo: null,
   paused: false,
   failed: false,
-  speed: 50,  // tau per second
+  speed: 50,  // tau per second (the pace's initial value once the controls are read)
+  controls: null,  // the module's controls table
   view: 'auto',
   log: false,
   preset: 'default',
@@ -72,8 +59,11 @@ function updateUrl() {
 }
 
 function applyQuery() {
-  const sliderKeys = SLIDERS.map((s) => s.key);
-  const known = ['preset', 'seed', ...sliderKeys, ...Object.keys(PAGE_KEYS)];
+  const sliderKeys = page.controls.sliders.map((s) => s.key);
+  // every other scene key (n, width, wall, ...) starts the demo from a scene with it
+  const sceneKeys = page.controls.scene_keys.map((k) => k.name).filter((k) => k !== 'seed' && !sliderKeys.includes(k));
+  const rules = pageKeys(page.controls);
+  const known = ['preset', 'seed', ...sceneKeys, ...sliderKeys, ...Object.keys(rules)];
   const { entries, messages } = readQuery(location.search, known);
   const get = (key) => entries.filter(([k]) => k === key).map(([, v]) => v).pop();
   const preset = get('preset');
@@ -84,6 +74,13 @@ function applyQuery() {
       page.preset = preset;
       page.url.preset = preset;
     }
+  }
+  for (const key of sceneKeys) {
+    const text = get(key);
+    if (text === undefined) continue;
+    const error = page.demo.set_scene(key, text);
+    if (error) messages.push(`URL: ${error}; default kept`);
+    else page.url[key] = text;
   }
   const seed = get('seed');
   if (seed !== undefined) {
@@ -100,10 +97,10 @@ function applyQuery() {
     if (error) messages.push(n.message ? error : `URL: ${error}; default kept`);
     else page.url[key] = n.value;
   }
-  for (const key of Object.keys(PAGE_KEYS)) {
+  for (const key of Object.keys(rules)) {
     const text = get(key);
     if (text === undefined) continue;
-    const v = pageValue(key, text);
+    const v = pageValue(rules[key], key, text);
     if (v.message) {
       messages.push(v.message);
       continue;
@@ -119,8 +116,9 @@ function applyQuery() {
 
 // ---- controls -------------------------------------------------------------------------
 
-const speedToSlider = (v) => Math.log(v) / Math.log(2000);
-const sliderToSpeed = (s) => Math.exp(s * Math.log(2000));
+const paceSlider = () => ({ min: page.controls.pace.min, max: page.controls.pace.max, log: true });
+const speedToSlider = (v) => toSlider(paceSlider(), v);
+const sliderToSpeed = (s) => fromSlider(paceSlider(), s);
 
 function toSlider(spec, value) {
   return spec.log ? Math.log(value / spec.min) / Math.log(spec.max / spec.min) : (value - spec.min) / (spec.max - spec.min);
@@ -132,7 +130,7 @@ const shown = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Number(v.toPrecision(4
 
 function buildControls() {
   const box = $('sliders');
-  for (const spec of SLIDERS) {
+  for (const spec of page.controls.sliders) {
     const label = document.createElement('label');
     label.className = 'slider';
     label.innerHTML = `${spec.label} <input type="range" min="0" max="1" step="0.001" id="slider-${spec.key}"><output id="value-${spec.key}"></output>`;
@@ -144,11 +142,15 @@ function buildControls() {
     // the engine is rebuilt once, when the slider is let go (statistics restart after the transient)
     input.addEventListener('change', () => setParameter(spec.key, Number(shown(fromSlider(spec, Number(input.value))))));
   }
-  const presets = page.module.preset_names().split(',');
-  for (const name of presets) {
+  for (const { name } of page.controls.presets) {
     const option = document.createElement('option');
     option.value = option.textContent = name;
     $('preset').appendChild(option);
+  }
+  for (const name of page.controls.views) {
+    const option = document.createElement('option');
+    option.value = option.textContent = name;
+    $('view').appendChild(option);
   }
   $('preset').addEventListener('change', () => applyPreset($('preset').value));
   $('view').addEventListener('change', () => {
@@ -175,23 +177,24 @@ function buildControls() {
   $('record').addEventListener('click', toggleRecording);
   $('copy-link').addEventListener('click', () => navigator.clipboard?.writeText(location.href));
   const help = $('help-keys');
-  for (const [key, what] of KEYS) help.insertAdjacentHTML('beforeend', `<tr><td>${key}</td><td>${what}</td></tr>`);
+  $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
+  for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
   document.addEventListener('keydown', onKey);
 }
 
 // Puts every control at the engine's current value.
 function syncControls() {
   const r = JSON.parse(page.demo.readouts());
-  for (const spec of SLIDERS) {
+  for (const spec of page.controls.sliders) {
     const v = r.scene[spec.key];
     $(`slider-${spec.key}`).value = toSlider(spec, Math.min(Math.max(v, spec.min), spec.max));
     $(`value-${spec.key}`).textContent = shown(v);
-    $(`slider-${spec.key}`).disabled = spec.key === 'v_wall' && r.scene.wall !== 'sawtooth';
+    $(`slider-${spec.key}`).disabled = !spec.walls.includes(r.scene.wall);  // (v_W: the sawtooth wall's)
   }
   $('speed').value = speedToSlider(page.speed);
   $('speed-value').textContent = shown(page.speed);
   $('preset').value = page.preset;
-  $('preset-text').textContent = page.module.preset_description(page.preset);
+  $('preset-text').textContent = page.controls.presets.find((p) => p.name === page.preset).description;
   $('view').value = page.view;
   $('log').checked = page.log;
   $('pause').textContent = page.paused ? 'Resume' : 'Pause';
@@ -215,7 +218,9 @@ function applyPreset(name) {
     return;
   }
   page.preset = name;
-  page.url = { preset: name === 'default' ? undefined : name, speed: page.url.speed, view: page.url.view, log: page.url.log };
+  const sliders = page.controls.sliders.map((s) => s.key);
+  const kept = Object.entries(page.url).filter(([k]) => !sliders.includes(k) && page.controls.scene_keys.some((s) => s.name === k));
+  page.url = { preset: name === 'default' ? undefined : name, speed: page.url.speed, view: page.url.view, log: page.url.log, ...Object.fromEntries(kept) };
   page.trace.clear();
   syncControls();
   updateUrl();
@@ -259,29 +264,39 @@ function reseed() {
 
 function onKey(event) {
   if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
-  const actions = {
-    ' ': togglePause, s: step, r: reset, n: reseed, v: () => {
-      const views = VIEWS;
-      setView(views[(views.indexOf(page.view) + 1) % views.length]);
-      syncControls();
-    },
-    l: () => {
-      page.log = !page.log;
-      syncControls();
-    },
-    p: screenshot, m: toggleRecording, h: () => {
-      $('help').hidden = !$('help').hidden;
-    },
-    '+': () => faster(1.25), '=': () => faster(1.25), '-': () => faster(0.8),
-  };
-  const action = actions[event.key];
+  const action = page.controls.actions.find((a) => a.typed.includes(event.key));
   if (!action) return;
   event.preventDefault();
-  action();
+  COMMANDS[action.command]();
 }
 
+// What each command of the actions table does on the page.
+const COMMANDS = {
+  toggle_pause: () => togglePause(),
+  step: () => step(),
+  reset: () => reset(),
+  reseed: () => reseed(),
+  cycle_view: () => {
+    const views = page.controls.views;
+    setView(views[(views.indexOf(page.view) + 1) % views.length]);
+    syncControls();
+  },
+  toggle_log_histogram: () => {
+    page.log = !page.log;
+    syncControls();
+  },
+  screenshot: () => screenshot(),
+  toggle_recording: () => toggleRecording(),
+  toggle_help: () => {
+    $('help').hidden = !$('help').hidden;
+  },
+  faster: () => faster(page.controls.pace.step),
+  slower: () => faster(1 / page.controls.pace.step),
+};
+
 function faster(factor) {
-  page.speed = Math.min(2000, Math.max(1, page.speed * factor));
+  const { min, max } = page.controls.pace;
+  page.speed = Math.min(max, Math.max(min, page.speed * factor));
   syncControls();
 }
 
@@ -326,7 +341,7 @@ function toggleRecording() {
 
 // ---- readouts -------------------------------------------------------------------------
 
-const fixed = (v, digits) => (v === null || v === undefined ? '—' : v.toFixed(digits));
+const fixed = (v, digits) => (v === null || v === undefined ? 'n/a' : v.toFixed(digits));  // (null: none can be estimated)
 
 function showReadouts(r) {
   const rows = [
@@ -424,6 +439,8 @@ async function main() {
     return;
   }
   page.module = module;
+  page.controls = JSON.parse(module.controls());
+  page.speed = page.controls.pace.initial;
   page.demo = new module.Demo();
   applyQuery();
   const [width, height] = page.size || [1280, 720];

@@ -2,13 +2,16 @@
 // This module only reads and writes the text; the engine checks the physical values (the same
 // ranges and one-line messages as `--set` on the command line).
 
-// Keys the page itself checks, with their ranges; the slider keys are the engine's.
-export const PAGE_KEYS = {
-  speed: { min: 1, max: 2000, what: 'collisions per particle per second' },
-  view: { values: ['auto', 'stretched', 'both', 'column', 'closeup'] },
-  log: { values: ['0', '1'] },
-  size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
-};
+// Keys the page itself checks, with their ranges, from the module's controls table (its pace
+// and views); the slider keys are the engine's.
+export function pageKeys(controls) {
+  return {
+    speed: { min: controls.pace.min, max: controls.pace.max, what: 'collisions per particle per second' },
+    view: { values: controls.views },
+    log: { values: ['0', '1'] },
+    size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
+  };
+}
 
 // The query as [key, value] pairs in order, and messages for keys the page does not know.
 export function readQuery(search, knownKeys) {
@@ -32,9 +35,8 @@ export function urlNumber(key, text) {
   return { value };
 }
 
-// A page key's value checked against PAGE_KEYS, or a message naming the key and its range.
-export function pageValue(key, text) {
-  const rule = PAGE_KEYS[key];
+// A page key's value checked against its rule (pageKeys), or a message naming the key and its range.
+export function pageValue(rule, key, text) {
   if (rule.values) {
     if (!rule.values.includes(text)) return { message: `URL key '${key}' = '${text}' is not one of ${rule.values.join(', ')}; default kept` };
     return { value: text };

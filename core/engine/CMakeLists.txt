@@ -8,6 +8,7 @@ add_library(vibropiston_engine STATIC
   grid.cpp
   pair_scan.cpp
   engine.cpp
+  engine_validate.cpp
   engine_layout.cpp
   engine_predict.cpp
   tally.cpp

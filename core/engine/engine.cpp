@@ -1,5 +1,6 @@
-// The engine's construction, reads and checks, its events and the clock. Predictions are in
-// engine_predict.cpp, the start and the cell grid's layout in engine_layout.cpp.
+// The engine's construction and reads, its events and the clock. Predictions are in
+// engine_predict.cpp, the start and the cell grid's layout in engine_layout.cpp, the checks
+// (validate) in engine_validate.cpp.
 #include "core/engine/engine.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "core/engine/collide.hpp"
 #include "core/engine/contact.hpp"
 #include "core/engine/format.hpp"
+#include "core/engine/periodic.hpp"
 
 namespace vp {
 
@@ -29,12 +31,6 @@ constexpr std::uint32_t kMaxRapidCollisions = 20000;
 // Events without a single disk-disk collision beyond this (plus a per-disk allowance) mean a
 // gas too dilute to ever reach a duration counted in collisions per particle.
 constexpr std::uint64_t kMaxEventsWithoutCollision = 20000000;
-
-// Beyond 1e-9 d, validate() allows the coordinates' own round-off: a position of size z holds
-// only ~ulp(z) (6.8e7 d up, in a sawtooth-heated elastic gas, that is 1.5e-8 d).
-double position_roundoff(double size) {
-  return 8 * std::numeric_limits<double>::epsilon() * size;
-}
 
 }  // namespace
 
@@ -122,107 +118,6 @@ std::size_t Engine::memory_bytes() const {
                       events_.capacity() * sizeof(Event) + best_pair_.capacity() * sizeof(Event);
   bytes += grid_.memory_bytes() + queue_.memory_bytes();
   return bytes;
-}
-
-std::string Engine::describe(int i) const {
-  double x, z, vx, vz;
-  disk_at(i, now_, x, z, vx, vz);
-  return "disk " + std::to_string(i) + " at (" + format_number(x) + ", " + format_number(z) + ") v (" +
-         format_number(vx) + ", " + format_number(vz) + ") cell " + std::to_string(grid_.cell_of(i));
-}
-
-void Engine::validate() const {
-  const double d = scene_.diameter;
-  const double tol = 1e-9 * d;
-  const GridShape& gs = grid_.shape();
-  const double zp = scene_.has_piston() ? piston_height_at(now_) : 0;
-  const std::string when = " at t = " + format_number(now_) + " after " + std::to_string(counters_.events) + " events";
-  std::vector<double> xs(scene_.n), zs(scene_.n);
-  for (int i = 0; i < scene_.n; ++i) {
-    double vx, vz;
-    disk_at(i, now_, xs[i], zs[i], vx, vz);
-    if (!std::isfinite(xs[i]) || !std::isfinite(zs[i]) || !std::isfinite(vx) || !std::isfinite(vz))
-      throw EngineError("validate: non-finite state of " + describe(i) + when);
-    if (scene_.has_piston()) {
-      if (zs[i] < radius_ - tol) throw EngineError("validate: " + describe(i) + " is below the wall" + when);
-      if (zs[i] > zp - radius_ + tol + position_roundoff(std::max(std::fabs(zs[i]), std::fabs(zp))))
-        throw EngineError("validate: " + describe(i) + " is above the piston face Z = " + format_number(zp) + when);
-    }
-    // The disk must be in (or on the boundary of) the cell it is registered in, and its cell's
-    // mirror of its state (for the vectorised filters) must be exact.
-    const int c = grid_.cell_of(i);
-    if (grid_.mirrored()) {
-      const PartnerStates m = grid_.states(c);
-      const int k = grid_.slot_of(i);
-      const DiskState& st = disk_[i];
-      if (m.x[k] != st.x || m.z[k] != st.z || m.vx[k] != st.vx || m.vz[k] != st.vz || m.t[k] != st.t)
-        throw EngineError("validate: the cell's copy of the state of " + describe(i) + " is out of date" + when);
-    }
-    const int col = grid_.column(c), row = grid_.row(c);
-    const double slack = 1e-7 * std::max(gs.cell_width, gs.row_height) + 1e-9 * scene_.width;
-    if ((gs.nx > 1 && (xs[i] < grid_.x_lo(col) - slack || xs[i] > grid_.x_hi(col) + slack)) ||
-        (row > 0 && zs[i] < grid_.z_lo(row) - slack) ||
-        (std::isfinite(grid_.z_hi(row)) && zs[i] > grid_.z_hi(row) + slack))
-      throw EngineError("validate: " + describe(i) + " is outside its cell" + when);
-  }
-  // Overlaps, from the positions copied in cell order (each cell's members side by side): the
-  // neighbouring cells are then read from contiguous memory, where in index order each partner
-  // had been a cache miss in a large system.
-  CellOrdered cells;
-  cells.start.reserve(static_cast<std::size_t>(grid_.cells()) + 1);
-  for (int c = 0; c < grid_.cells(); ++c) {
-    cells.start.push_back(static_cast<int>(cells.id.size()));
-    for (int i : grid_.members(c)) {
-      cells.id.push_back(i);
-      cells.x.push_back(xs[i]);
-      cells.z.push_back(zs[i]);
-    }
-  }
-  cells.start.push_back(static_cast<int>(cells.id.size()));
-  for (int c = 0; c < grid_.cells(); ++c) check_overlaps(c, cells, when);
-  if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
-}
-
-// Overlaps of the disks of cell c with the disks of higher index in its neighbourhood, beyond
-// 1e-9 d and the coordinates' own round-off.
-void Engine::check_overlaps(int c, const CellOrdered& cells, const std::string& when) const {
-  const double d = scene_.diameter;
-  const double tol = 1e-9 * d;
-  const double w = scene_.width;
-  const GridShape& gs = grid_.shape();
-  if (cells.start[c] == cells.start[c + 1]) return;
-  // The neighbourhood, each cell once (with fewer than 3 columns or rows they repeat).
-  const int col = grid_.column(c), row = grid_.row(c);
-  int neighbours[9], count = 0;
-  for (int oz = -1; oz <= 1; ++oz) {
-    int r = row + oz;
-    if (gs.periodic_z) r = r < 0 ? r + gs.nz : (r >= gs.nz ? r - gs.nz : r);
-    if (r < 0 || r >= gs.nz) continue;
-    for (int ox = -1; ox <= 1; ++ox) {
-      const int k = col + ox, other = grid_.cell(k < 0 ? k + gs.nx : (k >= gs.nx ? k - gs.nx : k), r);
-      if (std::find(neighbours, neighbours + count, other) == neighbours + count) neighbours[count++] = other;
-    }
-  }
-  for (int a = cells.start[c]; a < cells.start[c + 1]; ++a) {
-    const int i = cells.id[a];
-    const double xi = cells.x[a], zi = cells.z[a];
-    for (int n = 0; n < count; ++n) {
-      for (int b = cells.start[neighbours[n]]; b < cells.start[neighbours[n] + 1]; ++b) {
-        const int j = cells.id[b];
-        if (j <= i) continue;
-        double dx = cells.x[b] - xi, dz = cells.z[b] - zi;
-        // the nearest image (std::round only where it is not this one: the same values)
-        if (std::fabs(dx) >= 0.5 * w) dx -= w * std::round(dx / w);
-        if (gs.periodic_z && std::fabs(dz) >= 0.5 * gs.period_z) dz -= gs.period_z * std::round(dz / gs.period_z);
-        if (dx * dx + dz * dz >= d * d) continue;  // a diameter apart: no overlap whatever the allowance
-        const double limit =
-            std::max(0.0, d - tol - position_roundoff(std::max({std::fabs(zi), std::fabs(cells.z[b]), w})));
-        if (dx * dx + dz * dz < limit * limit)
-          throw EngineError("validate: overlap of " + describe(i) + " and " + describe(j) + ", distance " +
-                            format_number(std::sqrt(dx * dx + dz * dz)) + when);
-      }
-    }
-  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -319,6 +214,22 @@ bool Engine::step() {
   const int slot = queue_.top();
   const double t = queue_.top_time();
   if (!(t < kNever)) return false;
+  watch_clock(slot, t);
+  now_ = t;
+  const Event e = events_[slot];
+  handle(slot, e);
+  watch_dilution();
+  last_event_ = e;
+  last_event_body_ = slot;
+  ++counters_.events;
+  if (measuring_) ++tally_.events;
+  if (rebase_due()) rebase();
+  return true;
+}
+
+// Watchdog: the clock never runs back, and zero-time events in a row stay few (more mean a
+// deadlock, e.g. an inelastic collapse).
+void Engine::watch_clock(int slot, double t) {
   if (t < now_)
     throw EngineError("event of body " + std::to_string(slot) + " at t = " + format_number(t) +
                       " before now = " + format_number(now_));
@@ -330,8 +241,28 @@ bool Engine::step() {
   } else {
     events_at_same_time_ = 0;
   }
-  now_ = t;
-  const Event e = events_[slot];
+}
+
+// Watchdog: a gas too dilute to collide never reaches a duration counted in collisions.
+void Engine::watch_dilution() {
+  if (++events_without_collision_ > no_collision_limit_)
+    throw EngineError("no disk-disk collision in " + std::to_string(events_without_collision_) +
+                      " events (t = " + format_number(time_offset_ + now_) +
+                      "): the gas is too dilute to collide, and durations count disk-disk collisions; "
+                      "lower v_wall or raise n / width");
+}
+
+// The rebase rule: every rebase_every_ events, and sooner once the clock has passed the
+// horizon where positions lose precision (set_rebase_horizon), after at least N events.
+bool Engine::rebase_due() {
+  ++events_since_rebase_;
+  return (events_since_rebase_ >= rebase_every_ ||
+          (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n))) &&
+         !tuning_.never_rebase;
+}
+
+// The one switch over the event kinds.
+void Engine::handle(int slot, const Event& e) {
   switch (e.kind) {
     case EventKind::disk_disk:
       do_pair(slot, e.partner);
@@ -350,22 +281,8 @@ bool Engine::step() {
       break;  // the piston's slot, N
     case EventKind::none:
       throw EngineError("a slot without an event popped at a finite time, body " + std::to_string(slot) +
-                        " at t = " + format_number(t));
+                        " at t = " + format_number(now_));
   }
-  if (++events_without_collision_ > no_collision_limit_)
-    throw EngineError("no disk-disk collision in " + std::to_string(events_without_collision_) +
-                      " events (t = " + format_number(time_offset_ + now_) +
-                      "): the gas is too dilute to collide, and durations count disk-disk collisions; "
-                      "lower v_wall or raise n / width");
-  last_event_ = e;
-  last_event_body_ = slot;
-  ++counters_.events;
-  if (measuring_) ++tally_.events;
-  if ((++events_since_rebase_ >= rebase_every_ ||
-       (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n))) &&
-      !tuning_.never_rebase)
-    rebase();
-  return true;
 }
 
 void Engine::do_pair(int i, int j) {
@@ -373,36 +290,13 @@ void Engine::do_pair(int i, int j) {
   advance_disk(j, now_);
   DiskState& a = disk_[i];
   DiskState& b = disk_[j];
-  double dx = a.x - b.x, dz = a.z - b.z;
-  // The nearest image; std::round (a libm call) only when it is not this one, the usual case
-  // (round of less than a half is a zero: the same values).
-  const double qx = dx / scene_.width;
-  if (std::fabs(qx) >= 0.5) dx -= scene_.width * std::round(qx);
-  if (grid_.shape().periodic_z) {
-    const double qz = dz / scene_.height;
-    if (std::fabs(qz) >= 0.5) dz -= scene_.height * std::round(qz);
-  }
+  const double dx = nearest_image(a.x - b.x, scene_.width);
+  const double dz = grid_.shape().periodic_z ? nearest_image(a.z - b.z, scene_.height) : a.z - b.z;
   const double dist = std::sqrt(dx * dx + dz * dz);
   const double sx = dx / dist, sz = dz / dist;
   if (sx * (a.vx - b.vx) + sz * (a.vz - b.vz) < 0) {
-    double alpha = scene_.alpha;
-    if (scene_.tc > 0 && alpha < 1 &&
-        (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
-      alpha = 1;
-      ++counters_.tc_elastic;
-      if (measuring_) ++tally_.tc_elastic;
-    }
-    const double approach = std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz));
-    const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
-    for (int k : {i, j}) {
-      rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
-      if (rapid_[k] > kMaxRapidCollisions)
-        throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
-                          " disk-disk collisions in a row within " + format_number(rapid_gap) +
-                          " of each other, the last with disk " + std::to_string(k == i ? j : i) +
-                          ", at t = " + format_number(time_offset_ + now_) +
-                          "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
-    }
+    const double alpha = pair_restitution(i, j);
+    watch_collapse(i, j, std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz)));
     events_without_collision_ = 0;
     const PairCollision pc = collide_disks(a.vx, a.vz, b.vx, b.vz, sx, sz, alpha, scene_.mass);
     ++counters_.pair;
@@ -419,6 +313,32 @@ void Engine::do_pair(int i, int j) {
   sync(j);
   predict(i);
   predict(j);
+}
+
+// The TC model: a collision within tc of either disk's previous one is elastic.
+double Engine::pair_restitution(int i, int j) {
+  if (scene_.tc > 0 && scene_.alpha < 1 &&
+      (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
+    ++counters_.tc_elastic;
+    if (measuring_) ++tally_.tc_elastic;
+    return 1;
+  }
+  return scene_.alpha;
+}
+
+// Watchdog of inelastic collapse: each disk's run of collisions within kRapidGap d / |s . v_ij|
+// of its previous one (`approach`: the pair's approach speed).
+void Engine::watch_collapse(int i, int j, double approach) {
+  const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
+  for (int k : {i, j}) {
+    rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
+    if (rapid_[k] > kMaxRapidCollisions)
+      throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
+                        " disk-disk collisions in a row within " + format_number(rapid_gap) +
+                        " of each other, the last with disk " + std::to_string(k == i ? j : i) +
+                        ", at t = " + format_number(time_offset_ + now_) +
+                        "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
+  }
 }
 
 void Engine::do_wall(int i) {
@@ -474,9 +394,8 @@ void Engine::do_piston(int i) {
   // now on it is higher at every time than on the path those predictions assumed, so no disk
   // can reach it earlier than predicted. A disk whose event is a contact with the piston pops
   // it out of date (its piston count) and is predicted again then, like a disk whose partner
-  // has collided; every other disk's events come before its piston contact already. (Every
-  // disk of the rows in reach had been predicted again at each piston collision: at
-  // N = 42000, W = 7000 d, 500 disks, 5 per disk-disk collision.)
+  // has collided; every other disk's events come before its piston contact already, so none
+  // of the rows in reach is predicted again (docs/PERFORMANCE.md: what that had cost).
 }
 
 void Engine::do_crossing(int i, int side) {
@@ -577,8 +496,7 @@ void Engine::rebase() {
   }
   // Otherwise every prediction still holds (the bodies only moved on to the new origin, the
   // cells are the same): the times move with the clock. The subtraction is exact for every
-  // event before 2 * shift (Sterbenz), and it spares a prediction of every body, which cost
-  // ~6% of a run at a rebase every ~7000 events of the default scene.
+  // event before 2 * shift (Sterbenz), and it spares a prediction of every body.
   for (Event& e : events_) e.time -= shift;
   for (Event& e : best_pair_) e.time -= shift;
   queue_.shift(shift);

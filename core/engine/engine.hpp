@@ -128,6 +128,7 @@ class Engine {
   void stop_measuring();
   void flush();  // integrate the piston's flight up to now()
   Tally& tally() { return tally_; }
+  const Tally& tally() const { return tally_; }
 
   // Predicts every body again from now() (after a rebase; the hook for live parameter
   // changes, which the viewer will need).
@@ -169,6 +170,12 @@ class Engine {
   void sync(int i);  // copy the disk's state to its cell's mirror (after every change)
   void sync_all();
   void advance_piston(double time);
+  void handle(int slot, const Event& e);               // the switch over event kinds
+  void watch_clock(int slot, double t);                // watchdogs: a clock run back or stuck,
+  void watch_dilution();                               // a gas that never collides,
+  void watch_collapse(int i, int j, double approach);  // an inelastic collapse
+  bool rebase_due();
+  double pair_restitution(int i, int j);  // alpha, or 1 under the TC model
   void do_pair(int i, int j);
   void do_wall(int i);
   void do_piston(int i);

@@ -6,6 +6,7 @@
 
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
+#include "core/engine/periodic.hpp"
 
 namespace vp {
 
@@ -61,9 +62,8 @@ void Engine::place_random(Rng& rng) {
         const int ix = (((cx + ox) % gx) + gx) % gx;
         const int j = occupant[static_cast<std::size_t>(iz) * gx + ix];
         if (j < 0) continue;
-        double dx = disk_[j].x - x, dz = disk_[j].z - z;
-        dx -= w * std::round(dx / w);
-        if (periodic_z) dz -= scene_.height * std::round(dz / scene_.height);
+        const double dx = nearest_image(disk_[j].x - x, w);
+        const double dz = periodic_z ? nearest_image(disk_[j].z - z, scene_.height) : disk_[j].z - z;
         if (dx * dx + dz * dz < contact2) return true;
       }
     }
@@ -169,10 +169,10 @@ void Engine::build_grid() {
   grid_.build(shape, scene_.n);
   for (int i = 0; i < scene_.n; ++i) {
     DiskState& s = disk_[i];
-    s.x -= w * std::floor(s.x / w);
+    s.x = wrap_periodic(s.x, w);
     if (s.x >= w) s.x = 0;
     if (shape.periodic_z) {
-      s.z -= scene_.height * std::floor(s.z / scene_.height);
+      s.z = wrap_periodic(s.z, scene_.height);
       if (s.z >= scene_.height) s.z = 0;
     }
     grid_.insert(i, grid_.cell(grid_.column_of(s.x), grid_.row_of(s.z)));

@@ -172,10 +172,10 @@ template <bool all_images_x>
 }
 
 // Used for 2D cells of many disks under a piston (wide columns): filtered straight from each
-// cell's mirrored states, one shift per cell. At N = 42000 a gather of disks scattered through
-// memory had made an event cost 2.5 times one at N = 4200. The cells' states are asked for all
-// at once first, so that their cache misses overlap instead of stalling one filter call after
-// another (the first load of each call had taken 46% of the filter's time).
+// cell's mirrored states, one shift per cell: a gather of disks scattered through memory
+// would pay a cache miss per partner in a wide column. The cells' states are asked for all at
+// once first, so that their cache misses overlap instead of stalling one filter call after
+// another.
 [[gnu::always_inline]] inline void Engine::scan_mirrored_cells(int i, const CellRef* cells, int cell_count,
                                                                const Kinematics& k, Event& best) const {
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, scene_.diameter, scene_.width};
@@ -264,8 +264,8 @@ template <bool all_images_x>
 // (disk_disk_time_periodic_x), filtered straight from the rows' mirrored states. The usual
 // case puts the rows' survivors side by side in one mask, visited in row and member order (a
 // loop per row mispredicted its exit once per row); rows of more disks go in chunks of 64.
-// Apart from the 2D scans because their bookkeeping (cell references, wraps, shifts) had cost
-// ~5% of the default scene.
+// Apart from the 2D scans, whose bookkeeping (cell references, wraps, shifts) this scene
+// does not need.
 [[gnu::always_inline]] inline void Engine::scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const {
   const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, scene_.diameter, scene_.width};
   PartnerStates rows[3];

@@ -7,8 +7,7 @@
 // slots, so moving a slot costs O(1)); events beyond the ring's span in an overflow list;
 // events that never happen in a list of their own. When the near heap empties, the next
 // bucket is poured into it. rebuild() chooses the width from the events at hand so a bucket
-// holds about two: the heap stays a few entries deep instead of log4(N) levels, which had cost
-// a quarter of all instructions for 10^4 disks.
+// holds about two: the heap stays a few entries deep instead of log4(N) levels.
 //
 // The order is earlier time first, ties to the lower slot, whatever the width and the layout,
 // so the structure never changes a trajectory (and a checkpoint needs only the times).
@@ -108,8 +107,8 @@ class EventQueue {
   // An index of the overflow list: a min-heap by bucket, so that the events coming within the
   // ring's span are found without walking the whole list. Entries go stale when their slot
   // leaves the overflow or is placed again; they are skipped when popped and dropped when they
-  // outnumber the live ones. (The list had been walked whole each time its earliest event came
-  // within the ring: 37 entries per event, each a cache miss, in a box of 10^6 disks.)
+  // outnumber the live ones. (Walking the whole list instead costs a cache miss per entry in a
+  // large box.)
   struct OverflowEntry {
     std::int64_t bucket;
     std::int32_t slot;

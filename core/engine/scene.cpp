@@ -1,8 +1,10 @@
 #include "core/engine/scene.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <type_traits>
 
 #include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
@@ -13,6 +15,134 @@ namespace {
 
 // Random sequential placement stalls well before its jamming limit (0.547 in 2D).
 constexpr double kMaxInitialPacking = 0.45;
+// The cell grids (and the start's scratch grid, two cells per d^2) are indexed by int and
+// allocated whole: a period past this many diameters, or a box of more than this area in d^2,
+// would overflow them or exhaust memory before the first event.
+constexpr double kMaxSpanDiameters = 1e7;
+constexpr double kMaxBoxAreaDiameters = 1e8;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+const std::vector<SceneKey>& table() {
+  static const std::vector<SceneKey> keys = {
+      {"n", &SceneParams::n, {2, 1e7}, "", "number of disks `N`", kEveryWall},
+      {"width",
+       &SceneParams::width,
+       {-kInfinity, kInfinity, false, false, ">= 3 d, <= 1e7 d"},
+       "length",
+       "period `W` in `x`",
+       kEveryWall},
+      {"diameter", &SceneParams::diameter, {0, kInfinity, true}, "length", "disk diameter `d`", kEveryWall},
+      {"mass", &SceneParams::mass, {0, kInfinity, true}, "mass", "disk mass `m`", kEveryWall},
+      {"gravity",
+       &SceneParams::gravity,
+       {0, kInfinity, true, false, "the piston needs gravity"},
+       "length/time^2",
+       "`g0`; the periodic box has none",
+       kPistonWalls},
+      {"alpha", &SceneParams::alpha, {0, 1, true}, "", "disk-disk restitution", kEveryWall},
+      {"alpha_p", &SceneParams::alpha_p, {0, 1, true}, "", "disk-piston restitution", kPistonWalls},
+      {"mass_ratio", &SceneParams::mass_ratio, {0, 1e12, true}, "", "`M/m`", kPistonWalls},
+      {"wall",
+       &SceneParams::wall,
+       {-kInfinity, kInfinity, false, false, "sawtooth, thermal or periodic"},
+       "",
+       "`sawtooth` (the research), `thermal` (validation), `periodic` (bulk box, no piston)",
+       kEveryWall},
+      {"v_wall",
+       &SceneParams::v_wall,
+       {0, 1e9, false, false, "0 only with alpha = alpha_p = 1"},
+       "length/time",
+       "sawtooth wall velocity `v_W`",
+       kSawtoothWall},
+      {"wall_temperature",
+       &SceneParams::wall_temperature,
+       {0, 1e18, true},
+       "energy",
+       "thermal wall temperature `T_w`",
+       kThermalWall},
+      {"height",
+       &SceneParams::height,
+       {-kInfinity, kInfinity, false, false, ">= 3 d, <= 1e7 d"},
+       "length",
+       "period in `z` of the periodic box (required there)",
+       kPeriodicBox},
+      {"tc",
+       &SceneParams::tc,
+       {0, kInfinity, false, false, "0 turns the TC model off"},
+       "time",
+       "TC model: a disk-disk collision within `tc` of either disk's previous one is elastic (counted in "
+       "`counts.tc_elastic`)",
+       kEveryWall},
+      {"seed",
+       &SceneParams::seed,
+       {0, 9007199254740992.0},
+       "",
+       "base seed; trajectory `k` uses its own stream of (`seed`, `k`)",
+       kEveryWall},
+      {"transient",
+       &SceneParams::transient,
+       {0, kInfinity},
+       "collisions per particle",
+       "discarded before measuring",
+       kEveryWall},
+      {"duration",
+       &SceneParams::duration,
+       {0, kInfinity, true, false, "transient + duration <= 1e12"},
+       "collisions per particle",
+       "measured",
+       kEveryWall},
+      {"trajectories", &SceneParams::trajectories, {1, 100000}, "", "independent trajectories", kEveryWall},
+      {"layer",
+       &SceneParams::layer,
+       {0, kInfinity, true},
+       "length",
+       "`T_L` layer: disks whose centres lie within this length below the piston face",
+       kPistonWalls},
+      {"dump",
+       &SceneParams::dump,
+       {-kInfinity, kInfinity, false, false, "a path on one line"},
+       "",
+       "trajectory file (extended XYZ) of trajectory 0's measurement; \"\" for none; in a plan, taken in each "
+       "point's directory",
+       kEveryWall},
+      {"dump_every",
+       &SceneParams::dump_every,
+       {0, kInfinity, false, false, "0: 100 frames over the measurement"},
+       "collisions per particle",
+       "between the trajectory file's frames",
+       kEveryWall},
+  };
+  return keys;
+}
+
+unsigned wall_bit(WallKind w) {
+  switch (w) {
+    case WallKind::sawtooth:
+      return kSawtoothWall;
+    case WallKind::thermal:
+      return kThermalWall;
+    case WallKind::periodic:
+      return kPeriodicBox;
+  }
+  return 0;
+}
+
+// A range's bound as the table would write it: 1e9 rather than 1000000000.
+std::string bound_text(double v) {
+  const double exponent = std::round(std::log10(std::fabs(v)));
+  if (std::fabs(v) >= 1e6 && v == std::copysign(std::pow(10.0, exponent), v))
+    return std::string(v < 0 ? "-" : "") + "1e" + std::to_string(static_cast<int>(exponent));
+  return format_number(v);
+}
+
+bool has_bounds(const KeyRange& r) {
+  return std::isfinite(r.lo) || std::isfinite(r.hi);
+}
+
+bool in_range(const KeyRange& r, double v) {
+  return (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
+}
 
 double parse_double(const std::string& key, const std::string& text) {
   const char* begin = text.c_str();
@@ -24,19 +154,69 @@ double parse_double(const std::string& key, const std::string& text) {
   return v;
 }
 
-long long parse_integer(const std::string& key, const std::string& text, long long lo, long long hi) {
+long long parse_integer(const SceneKey& key, const std::string& text) {
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
   long long v = std::strtoll(begin, &end, 10);
-  if (end == begin || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-    throw InputError("key '" + key + "': '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+  if (end == begin || *end != '\0' || errno == ERANGE || !in_range(key.range, static_cast<double>(v)))
+    throw InputError("key '" + std::string(key.name) + "': '" + text + "' is not an integer in " + range_text(key));
   return v;
 }
 
+WallKind parse_wall(const std::string& text) {
+  for (WallKind w : {WallKind::sawtooth, WallKind::thermal, WallKind::periodic})
+    if (text == wall_name(w)) return w;
+  throw InputError("key 'wall': '" + text + "' is not one of sawtooth, thermal, periodic");
+}
+
+}  // namespace
+
+double scene_number(const SceneParams& s, const SceneKey& key) {
+  return std::visit(
+      [&](auto member) -> double {
+        using T = std::decay_t<decltype(s.*member)>;
+        if constexpr (std::is_arithmetic_v<T>)
+          return static_cast<double>(s.*member);
+        else
+          return std::nan("");
+      },
+      key.field);
+}
+
+namespace {
+
 void require(bool ok, const std::string& key, const std::string& range, double value) {
   if (!ok) throw InputError("key '" + key + "' = " + format_number(value) + " is out of range: allowed " + range);
+}
+
+// The checks that relate keys to one another, after each key's own range.
+void validate_relations(const SceneParams& s) {
+  require(s.width >= 3 * s.diameter, "width", ">= 3 diameters (the cell grid needs three columns)", s.width);
+  require(s.width <= kMaxSpanDiameters * s.diameter, "width", "<= 1e7 diameters (the cell grid's size)", s.width);
+  require(s.transient + s.duration <= 1e12, "duration", "transient + duration <= 1e12 collisions per particle",
+          s.duration);
+  if (s.dump.empty() && s.dump_every > 0)
+    throw InputError("key 'dump_every': set 'dump' (the trajectory file) too, or leave dump_every at 0");
+  if (s.dump_every > 0 && s.duration / s.dump_every > 1e9)
+    throw InputError("key 'dump_every' = " + format_number(s.dump_every) +
+                     ": more than 1e9 frames; allowed: >= duration / 1e9 = " + format_number(s.duration / 1e9));
+  if (s.wall == WallKind::sawtooth && s.v_wall == 0 && (s.alpha < 1 || s.alpha_p < 1))
+    throw InputError(
+        "key 'v_wall' = 0: a floor at rest gives an inelastic gas no energy, so it collapses; allowed: "
+        "v_wall > 0, or 0 with alpha = alpha_p = 1 (a closed elastic box)");
+  if (s.wall == WallKind::periodic) {
+    require(s.height >= 3 * s.diameter, "height", ">= 3 diameters for the periodic box", s.height);
+    require(s.height <= kMaxSpanDiameters * s.diameter, "height", "<= 1e7 diameters (the cell grid's size)", s.height);
+    const double area = s.width * s.height / (s.diameter * s.diameter);
+    if (area > kMaxBoxAreaDiameters)
+      throw InputError("keys 'width', 'height': the box's area " + format_number(area, 3) +
+                       " d^2 is above the allowed 1e8 d^2 (the cell grid's size)");
+    const double phi = s.n * kPi * s.diameter * s.diameter / 4 / (s.width * s.height);
+    if (phi > kMaxInitialPacking)
+      throw InputError("keys 'n', 'width', 'height': the disks cannot fit: packing fraction " + format_number(phi) +
+                       " is above the allowed " + format_number(kMaxInitialPacking));
+  }
 }
 
 }  // namespace
@@ -53,129 +233,162 @@ const char* wall_name(WallKind w) {
   return "?";
 }
 
-const std::vector<std::string>& scene_keys() {
-  static const std::vector<std::string> keys = {
-      "n",       "width",      "diameter",  "mass",     "gravity",          "alpha",
-      "alpha_p", "mass_ratio", "wall",      "v_wall",   "wall_temperature", "height",
-      "tc",      "seed",       "transient", "duration", "trajectories",     "layer",
-      "dump",    "dump_every"};
-  return keys;
+const std::vector<SceneKey>& scene_key_table() {
+  return table();
 }
 
-void set_scene_key(SceneParams& s, const std::string& key, const std::string& value) {
-  if (key == "n")
-    s.n = static_cast<int>(parse_integer(key, value, 2, 10000000));
-  else if (key == "width")
-    s.width = parse_double(key, value);
-  else if (key == "diameter")
-    s.diameter = parse_double(key, value);
-  else if (key == "mass")
-    s.mass = parse_double(key, value);
-  else if (key == "gravity")
-    s.gravity = parse_double(key, value);
-  else if (key == "alpha")
-    s.alpha = parse_double(key, value);
-  else if (key == "alpha_p")
-    s.alpha_p = parse_double(key, value);
-  else if (key == "mass_ratio")
-    s.mass_ratio = parse_double(key, value);
-  else if (key == "wall") {
-    if (value == "sawtooth")
-      s.wall = WallKind::sawtooth;
-    else if (value == "thermal")
-      s.wall = WallKind::thermal;
-    else if (value == "periodic")
-      s.wall = WallKind::periodic;
-    else
-      throw InputError("key 'wall': '" + value + "' is not one of sawtooth, thermal, periodic");
-  } else if (key == "v_wall")
-    s.v_wall = parse_double(key, value);
-  else if (key == "wall_temperature")
-    s.wall_temperature = parse_double(key, value);
-  else if (key == "height")
-    s.height = parse_double(key, value);
-  else if (key == "tc")
-    s.tc = parse_double(key, value);
-  else if (key == "seed")
-    s.seed = static_cast<std::uint64_t>(parse_integer(key, value, 0, 9007199254740992LL));
-  else if (key == "transient")
-    s.transient = parse_double(key, value);
-  else if (key == "duration")
-    s.duration = parse_double(key, value);
-  else if (key == "trajectories")
-    s.trajectories = static_cast<int>(parse_integer(key, value, 1, 100000));
-  else if (key == "layer")
-    s.layer = parse_double(key, value);
-  else if (key == "dump") {
-    if (value.find_first_of("\n\r") != std::string::npos) throw InputError("key 'dump': a path on one line");
-    s.dump = value;
-  } else if (key == "dump_every")
-    s.dump_every = parse_double(key, value);
-  else {
+const SceneKey* find_scene_key(const std::string& name) {
+  const auto& keys = table();
+  const auto it = std::find_if(keys.begin(), keys.end(), [&](const SceneKey& k) { return name == k.name; });
+  return it == keys.end() ? nullptr : &*it;
+}
+
+KeyType key_type(const SceneKey& key) {
+  return std::visit(
+      [](auto member) {
+        using T = std::decay_t<decltype(SceneParams{}.*member)>;
+        if constexpr (std::is_same_v<T, double>)
+          return KeyType::real;
+        else if constexpr (std::is_same_v<T, WallKind>)
+          return KeyType::wall;
+        else if constexpr (std::is_same_v<T, std::string>)
+          return KeyType::path;
+        else
+          return KeyType::integer;
+      },
+      key.field);
+}
+
+bool scene_key_used(const SceneKey& key, WallKind wall) {
+  return (key.walls & wall_bit(wall)) != 0;
+}
+
+std::string range_text(const SceneKey& key) {
+  const KeyRange& r = key.range;
+  std::string bounds;
+  if (std::isfinite(r.lo) && std::isfinite(r.hi))
+    bounds = std::string(r.lo_open ? "(" : "[") + bound_text(r.lo) + ", " + bound_text(r.hi) + (r.hi_open ? ")" : "]");
+  else if (std::isfinite(r.lo))
+    bounds = std::string(r.lo_open ? "> " : ">= ") + bound_text(r.lo);
+  else if (std::isfinite(r.hi))
+    bounds = std::string(r.hi_open ? "< " : "<= ") + bound_text(r.hi);
+  if (!*r.note) return bounds;
+  return bounds.empty() ? r.note : bounds + " (" + r.note + ")";
+}
+
+std::string walls_text(unsigned walls) {
+  if (walls == kEveryWall) return "all";
+  if (walls == kPistonWalls) return "sawtooth, thermal";
+  std::string text;
+  for (WallKind w : {WallKind::sawtooth, WallKind::thermal, WallKind::periodic})
+    if (walls & wall_bit(w)) text += (text.empty() ? "" : ", ") + std::string(wall_name(w));
+  return text;
+}
+
+const std::vector<std::string>& scene_keys() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& k : table()) n.push_back(k.name);
+    return n;
+  }();
+  return names;
+}
+
+void set_scene_key(SceneParams& s, const std::string& name, const std::string& value) {
+  const SceneKey* key = find_scene_key(name);
+  if (!key) {
     std::string known;
     for (const auto& k : scene_keys()) known += (known.empty() ? "" : ", ") + k;
-    throw InputError("unknown key '" + key + "' (known keys: " + known + ")");
+    throw InputError("unknown key '" + name + "' (known keys: " + known + ")");
   }
+  std::visit(
+      [&](auto member) {
+        using T = std::decay_t<decltype(s.*member)>;
+        if constexpr (std::is_same_v<T, double>) {
+          s.*member = parse_double(name, value);
+        } else if constexpr (std::is_same_v<T, WallKind>) {
+          s.*member = parse_wall(value);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          if (value.find_first_of("\n\r") != std::string::npos)
+            throw InputError("key '" + name + "': a path on one line");
+          s.*member = value;
+        } else {
+          s.*member = static_cast<T>(parse_integer(*key, value));
+        }
+      },
+      key->field);
 }
 
 void validate_scene(const SceneParams& s) {
-  require(s.n >= 2, "n", "integer >= 2 (durations count disk-disk collisions)", s.n);
-  require(s.diameter > 0, "diameter", "> 0", s.diameter);
-  require(s.width >= 3 * s.diameter, "width", ">= 3 diameters (the cell grid needs three columns)", s.width);
-  require(s.mass > 0, "mass", "> 0", s.mass);
-  require(s.alpha > 0 && s.alpha <= 1, "alpha", "(0, 1]", s.alpha);
-  require(s.alpha_p > 0 && s.alpha_p <= 1, "alpha_p", "(0, 1]", s.alpha_p);
-  require(s.mass_ratio > 0 && s.mass_ratio <= 1e12, "mass_ratio", "(0, 1e12]", s.mass_ratio);
-  require(s.tc >= 0, "tc", ">= 0 (0 turns the TC model off)", s.tc);
-  require(s.transient >= 0, "transient", ">= 0 collisions per particle", s.transient);
-  require(s.duration > 0, "duration", "> 0 collisions per particle", s.duration);
-  require(s.transient + s.duration <= 1e12, "duration", "transient + duration <= 1e12 collisions per particle",
-          s.duration);
-  require(s.layer > 0, "layer", "> 0 (a length below the piston face)", s.layer);
-  require(s.dump_every >= 0, "dump_every", ">= 0 collisions per particle (0: 100 frames over the measurement)",
-          s.dump_every);
-  if (s.dump.empty() && s.dump_every > 0)
-    throw InputError("key 'dump_every': set 'dump' (the trajectory file) too, or leave dump_every at 0");
-  if (s.dump_every > 0 && s.duration / s.dump_every > 1e9)
-    throw InputError("key 'dump_every' = " + format_number(s.dump_every) +
-                     ": more than 1e9 frames; allowed: >= duration / 1e9 = " + format_number(s.duration / 1e9));
-  const double disk_area = s.n * kPi * s.diameter * s.diameter / 4;
-  if (s.wall == WallKind::periodic) {
-    require(s.height >= 3 * s.diameter, "height", ">= 3 diameters for the periodic box", s.height);
-    const double phi = disk_area / (s.width * s.height);
-    if (phi > kMaxInitialPacking)
-      throw InputError("keys 'n', 'width', 'height': the disks cannot fit: packing fraction " + format_number(phi) +
-                       " is above the allowed " + format_number(kMaxInitialPacking));
-  } else {
-    require(s.gravity > 0, "gravity", "> 0 (the piston needs gravity)", s.gravity);
-    if (s.wall == WallKind::sawtooth) require(s.v_wall >= 0 && s.v_wall <= 1e9, "v_wall", "[0, 1e9]", s.v_wall);
-    if (s.wall == WallKind::thermal)
-      require(s.wall_temperature > 0 && s.wall_temperature <= 1e18, "wall_temperature", "(0, 1e18]",
-              s.wall_temperature);
+  for (const SceneKey& key : table()) {
+    if (!scene_key_used(key, s.wall) || !has_bounds(key.range)) continue;
+    const double v = scene_number(s, key);
+    require(in_range(key.range, v), key.name, range_text(key), v);
   }
+  validate_relations(s);
+}
+
+std::vector<std::string> scene_warnings(const SceneParams& s) {
+  std::vector<std::string> lines;
+  const auto defaults = scene_as_text(SceneParams{});
+  for (const SceneKey& key : table()) {
+    if (scene_key_used(key, s.wall)) continue;
+    const std::string text = scene_value_text(s, key);
+    if (text == defaults.at(key.name)) continue;
+    lines.push_back("key '" + std::string(key.name) + "' = " + text + " is ignored with wall = " + wall_name(s.wall) +
+                    " (used only by " + walls_text(key.walls) + ")");
+  }
+  return lines;
+}
+
+std::string scene_value_text(const SceneParams& s, const SceneKey& key) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = std::decay_t<decltype(s.*member)>;
+        if constexpr (std::is_same_v<T, double>)
+          return format_number(s.*member);
+        else if constexpr (std::is_same_v<T, WallKind>)
+          return wall_name(s.*member);
+        else if constexpr (std::is_same_v<T, std::string>)
+          return s.*member;
+        else
+          return std::to_string(s.*member);
+      },
+      key.field);
 }
 
 std::map<std::string, std::string> scene_as_text(const SceneParams& s) {
-  return {{"n", std::to_string(s.n)},
-          {"width", format_number(s.width)},
-          {"diameter", format_number(s.diameter)},
-          {"mass", format_number(s.mass)},
-          {"gravity", format_number(s.gravity)},
-          {"alpha", format_number(s.alpha)},
-          {"alpha_p", format_number(s.alpha_p)},
-          {"mass_ratio", format_number(s.mass_ratio)},
-          {"wall", wall_name(s.wall)},
-          {"v_wall", format_number(s.v_wall)},
-          {"wall_temperature", format_number(s.wall_temperature)},
-          {"height", format_number(s.height)},
-          {"tc", format_number(s.tc)},
-          {"seed", std::to_string(s.seed)},
-          {"transient", format_number(s.transient)},
-          {"duration", format_number(s.duration)},
-          {"trajectories", std::to_string(s.trajectories)},
-          {"layer", format_number(s.layer)},
-          {"dump", s.dump},
-          {"dump_every", format_number(s.dump_every)}};
+  std::map<std::string, std::string> texts;
+  for (const SceneKey& key : table()) texts[key.name] = scene_value_text(s, key);
+  return texts;
+}
+
+namespace {
+
+// The shortest text that reads back as `v` (0.95, where summaries keep all 17 digits).
+std::string shortest_number(double v) {
+  for (int digits = 6; digits < 17; ++digits) {  // (%g's 6 digits write 70 as 70, not 7e+01)
+    const std::string text = format_number(v, digits);
+    if (std::strtod(text.c_str(), nullptr) == v) return text;
+  }
+  return format_number(v);
+}
+
+}  // namespace
+
+std::string scene_keys_markdown() {
+  const SceneParams defaults;
+  std::string md = "| key | default | unit | allowed | walls | meaning |\n|---|---|---|---|---|---|\n";
+  for (const SceneKey& key : table()) {
+    const KeyType type = key_type(key);
+    std::string value = "`" + scene_value_text(defaults, key) + "`";
+    if (type == KeyType::real) value = shortest_number(scene_number(defaults, key));
+    if (type == KeyType::integer) value = scene_value_text(defaults, key);
+    if (type == KeyType::path) value = "`\"" + scene_value_text(defaults, key) + "\"`";
+    md += "| `" + std::string(key.name) + "` | " + value + " | " + key.unit + " | " + range_text(key) + " | " +
+          walls_text(key.walls) + " | " + key.meaning + " |\n";
+  }
+  return md;
 }
 
 }  // namespace vp

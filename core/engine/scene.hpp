@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace vp {
@@ -48,6 +50,58 @@ struct InputError : std::runtime_error {
 };
 
 const char* wall_name(WallKind w);
+
+// ---- the scene keys: one table ------------------------------------------------------------
+// Every front end (scene files, --set, summaries, checkpoints, the Python module's keyword
+// types, the page's URL and sliders, the README's key table) reads this table; adding a key
+// is one entry here plus its use in the engine.
+
+// The walls that use a key (a key moved off its default under another wall is ignored, and
+// scene_warnings says so).
+enum WallSet : unsigned {
+  kSawtoothWall = 1u,
+  kThermalWall = 2u,
+  kPeriodicBox = 4u,
+  kPistonWalls = kSawtoothWall | kThermalWall,
+  kEveryWall = kPistonWalls | kPeriodicBox,
+};
+
+// How a key's text is read: integer (checked against the range as it is parsed), real
+// (finite; the range checked by validate_scene, where the scene's wall uses the key), one of
+// the wall names, or a path on one line.
+enum class KeyType { integer, real, wall, path };
+
+struct KeyRange {
+  double lo = -std::numeric_limits<double>::infinity();  // bounds (infinite: none)
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;  // whether a bound itself is excluded
+  const char* note = "";                  // why, or a rule between keys (shown in parentheses)
+};
+
+using SceneField = std::variant<int SceneParams::*, std::uint64_t SceneParams::*, double SceneParams::*,
+                                WallKind SceneParams::*, std::string SceneParams::*>;
+
+struct SceneKey {
+  const char* name;     // as in scene files and --set
+  SceneField field;     // the SceneParams member it sets
+  KeyRange range;       // allowed values
+  const char* unit;     // "" for a pure number
+  const char* meaning;  // one line, for the README's table and the docs
+  unsigned walls;       // WallSet: the walls that use it
+};
+
+// The table, in the command line's order.
+const std::vector<SceneKey>& scene_key_table();
+// The key named `name`, or nullptr.
+const SceneKey* find_scene_key(const std::string& name);
+KeyType key_type(const SceneKey& key);
+// Whether a scene with this wall uses the key.
+bool scene_key_used(const SceneKey& key, WallKind wall);
+// The allowed values as the errors and the README write them, e.g. "(0, 1]".
+std::string range_text(const SceneKey& key);
+// The walls that use a key, as text ("all", "sawtooth", "piston walls", ...).
+std::string walls_text(unsigned walls);
+// Every key name, in the table's order.
 const std::vector<std::string>& scene_keys();
 
 // Applies KEY=VALUE (VALUE as text) to the scene; throws InputError naming the key.
@@ -56,7 +110,17 @@ void set_scene_key(SceneParams& scene, const std::string& key, const std::string
 // Checks ranges and mutual consistency; throws InputError naming the key and the range.
 void validate_scene(const SceneParams& scene);
 
+// One line per key moved off its default that the scene's wall does not use (it is ignored).
+std::vector<std::string> scene_warnings(const SceneParams& scene);
+
 // Every key with its resolved value, as text (for summaries and logs).
 std::map<std::string, std::string> scene_as_text(const SceneParams& scene);
+// A numeric key's value (NaN for the wall and paths).
+double scene_number(const SceneParams& scene, const SceneKey& key);
+// One key's value as text.
+std::string scene_value_text(const SceneParams& scene, const SceneKey& key);
+
+// The README's key table (markdown), made from the table; a test compares the two.
+std::string scene_keys_markdown();
 
 }  // namespace vp

@@ -12,6 +12,8 @@ add_library(vibropiston_measure STATIC
   frame.cpp
   live.cpp
   live_readouts.cpp
+  live_controls.cpp
+  output_dir.cpp
   checkpoint.cpp
   atomic_file.cpp
   state_file.cpp

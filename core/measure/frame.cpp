@@ -1,9 +1,12 @@
 #include "core/measure/frame.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
+#include "core/engine/periodic.hpp"
 #include "core/measure/observables.hpp"
 
 namespace vp {
@@ -41,25 +44,20 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
   for (int i = 0; i < s.n; ++i) {
     double x, z, vx, vz;
     e.disk_at(i, view.time, x, z, vx, vz);
-    x -= s.width * std::floor(x / s.width);
+    x = wrap_periodic(x, s.width);
     snap.x[i] = static_cast<float>(x);
     snap.z[i] = static_cast<float>(z);
     snap.speed[i] = static_cast<float>(std::sqrt(vx * vx + vz * vz));
   }
   snap.packing_fraction = snap.piston_z > 0 ? s.n * kPi * s.diameter * s.diameter / 4 / (s.width * snap.piston_z) : 0;
 
-  const Tally& t = view.statistics;
-  if (t.time > 0) {
-    const bool spread = piston_height_variance(t) > 0;  // the moments of ell need a spread
-    snap.L = piston_mean_height(t, view.z_ref);
-    snap.sigma = piston_height_sigma(t);
-    snap.ell3 = spread ? ell_third_moment(t) : 0;
-    snap.ell4 = spread ? ell_fourth_moment(t) : 0;
-    snap.T_P = piston_temperature(t, s.piston_mass());
-  } else {
-    snap.L = snap.sigma = snap.ell3 = snap.ell4 = snap.T_P = std::nan("");
-  }
-  snap.T_L = t.layer_count > 0 ? layer_temperature(t) : std::nan("");
+  const PistonReadouts r = piston_readouts(view.statistics, view.z_ref, s.piston_mass());
+  snap.L = r.L;
+  snap.sigma = r.sigma;
+  snap.ell3 = r.ell3;
+  snap.ell4 = r.ell4;
+  snap.T_P = r.T_P;
+  snap.T_L = r.T_L;
 
   snap.hist_ell.assign(kHistBins, 0.0);
   const double total = view.dwell.total();
@@ -81,6 +79,28 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
     for (auto& p : snap.hist_ell) p /= total * bw;
   }
   return snap;
+}
+
+std::string readout_text(double value, const char* format) {
+  if (!std::isfinite(value)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, value);
+  return buf;
+}
+
+Readouts readouts_of(const Snapshot& s) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto shown = [&](double v) { return s.settling ? nan : v; };  // nothing from before the transient
+  Readouts r;
+  r.tau = s.tau;
+  r.z_star = s.piston_z / s.unit_length;
+  r.L_star = shown(s.L / s.unit_length);
+  r.sigma_star = shown(s.sigma / s.unit_length);
+  r.ell3 = shown(s.ell3);
+  r.ell4 = shown(s.ell4);
+  r.tp_over_tl = shown(s.T_P / s.T_L);
+  r.tp_over_tl_error = shown(s.T_ratio_error);
+  return r;
 }
 
 Snapshot still_snapshot(const Engine& engine) {

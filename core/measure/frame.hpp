@@ -47,7 +47,7 @@ struct Snapshot {
   double piston_z = 0, piston_v = 0;
   std::vector<float> x, z, speed;  // disk centres and speeds
   double packing_fraction = 0;     // N pi d^2/4 over the area W Z under the piston
-  // running statistics of the measurement (NaN until there is any)
+  // running statistics of the measurement (NaN where none can be estimated: piston_readouts)
   double L = 0, sigma = 0, ell3 = 0, ell4 = 0, T_P = 0, T_L = 0;
   double T_ratio_error = std::numeric_limits<double>::quiet_NaN();  // of T_P/T_L (live: jackknife over blocks)
   // time-weighted histogram of ell over [-hist_range, hist_range], with the running L, sigma
@@ -56,6 +56,16 @@ struct Snapshot {
 };
 
 Snapshot make_snapshot(const FrameView& view, double measured_time);
+
+// What every front end shows of a snapshot (the overlay, the viewer, the page, the readouts
+// log), in the scene's scaled units: NaN where nothing can be estimated yet (no time
+// measured, no spread, no layer sample, or settling after a change); screens print "n/a".
+struct Readouts {
+  double tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl, tp_over_tl_error;
+};
+Readouts readouts_of(const Snapshot& snapshot);
+// A readout as a screen shows it: printf `format`, or "n/a" where it is NaN.
+std::string readout_text(double value, const char* format);
 // The bodies at the engine's now(), without statistics (a still of a given state).
 Snapshot still_snapshot(const Engine& engine);
 

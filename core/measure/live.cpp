@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/engine/format.hpp"
+#include "core/measure/live_controls.hpp"
 #include "core/measure/observables.hpp"
 #include "core/measure/statistics.hpp"
 
@@ -12,81 +13,20 @@ namespace vp {
 
 namespace {
 constexpr double kMinSegmentTau = 20;  // shorter segments are too noisy to keep
-}
 
-const std::vector<std::string>& live_preset_names() {
-  static const std::vector<std::string> names = {"default", "light", "heavy", "dense", "equilibrium"};
-  return names;
+// A scene the live simulation can show: valid, and with a piston.
+void check_live_scene(const SceneParams& scene) {
+  validate_scene(scene);
+  if (!scene.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
 }
-
-SceneParams live_preset(const std::string& name, const SceneParams& base) {
-  const auto& names = live_preset_names();
-  if (std::find(names.begin(), names.end(), name) == names.end())
-    throw InputError("preset '" + name + "' is not one of default, light, heavy, dense, equilibrium");
-  SceneParams s = base;
-  const SceneParams d;
-  s.alpha = d.alpha;
-  s.alpha_p = d.alpha_p;
-  s.mass_ratio = d.mass_ratio;
-  s.wall = d.wall;
-  s.v_wall = d.v_wall;
-  s.gravity = d.gravity;
-  if (name == "light")
-    s.mass_ratio = 30;  // the research's first figure: M/m 30, 75, 150
-  else if (name == "heavy")
-    s.mass_ratio = 150;
-  else if (name == "dense")
-    s.v_wall = 4;                    // reads well at full view
-  else if (name == "equilibrium") {  // thermal wall, elastic: equipartition restored
-    s.wall = WallKind::thermal;
-    s.wall_temperature = 30;
-    s.alpha = s.alpha_p = 1;
-  }
-  return s;
-}
-
-const std::string& live_preset_description(const std::string& name) {
-  static const std::map<std::string, std::string> descriptions = {
-      {"default",
-       "The research's column: 420 inelastic disks (alpha 0.95) on a sawtooth floor moving at v_W, under a "
-       "piston 60 times a disk's mass. The piston floats where the gas's pressure holds it; the histogram of "
-       "ell = (Z - L)/sigma_Z is near the unit Gaussian, and <ell^3>, <ell^4> say how far (0 and 3 for a "
-       "Gaussian)."},
-      {"light",
-       "A light piston (M/m 30, the research's first figure): it rides higher and its excursions are larger. "
-       "Compare T_P/T_L with the equilibrium preset's: in a driven, inelastic gas the piston and the gas just "
-       "below it need not share a temperature."},
-      {"heavy",
-       "A heavy piston (M/m 150): it sinks and compresses the gas below it. The readouts say 'settling' while "
-       "it falls to its new height and start only after the scene's transient, so the fall is not counted. "
-       "Its excursions relative to its height, sigma_Z/L, are smaller."},
-      {"dense",
-       "A slower floor (v_W 4): the same piston on a colder, denser gas, short enough to see every disk at true "
-       "aspect, and its clusters."},
-      {"equilibrium",
-       "An elastic gas (alpha = alpha_P = 1) on a thermal floor at T_w: nothing is lost, so this is thermal "
-       "equilibrium. The piston's temperature equals the gas's (T_P/T_L near 1): the reference against which "
-       "the driven presets are read."},
-  };
-  const auto it = descriptions.find(name);
-  if (it == descriptions.end())
-    throw InputError("preset '" + name + "' is not one of default, light, heavy, dense, equilibrium");
-  return it->second;
-}
-
-const std::vector<std::string>& LiveSimulation::slider_keys() {
-  static const std::vector<std::string> keys = {"alpha", "alpha_p", "mass_ratio", "v_wall", "gravity"};
-  return keys;
-}
+}  // namespace
 
 LiveSimulation::LiveSimulation(const SceneParams& scene) : scene_(scene) {
-  validate_scene(scene_);
-  if (!scene_.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
   rebuild(scene_, false);
 }
 
 void LiveSimulation::rebuild(const SceneParams& scene, bool keep_state) {
-  validate_scene(scene);
+  check_live_scene(scene);
   if (keep_state && engine_) {
     Engine& old = *engine_;
     const double t = old.now();
@@ -166,12 +106,11 @@ LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
   const auto ratio = [&](const Tally& x) {
     return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, scene_.piston_mass()) / layer_temperature(x) : nan;
   };
-  Ratio r{ratio(const_cast<Engine&>(*engine_).tally()), nan};
+  Ratio r{ratio(engine_->tally()), nan};
   // Blocks merged 1, 2, 4, ... at a time while at least kMinBlocks remain, and the largest
   // of their jackknife errors (Flyvbjerg and Petersen's blocking): the piston's slow
-  // oscillations make short blocks understate it. Equilibrium preset, 16 seeds, 1500
-  // collisions per particle each: scatter 0.135 (+-0.025); stated 0.090 with fixed blocks of
-  // 50, 0.103 merging while 10 blocks remain, 0.114 while 6 do.
+  // oscillations make short blocks understate it (docs/PERFORMANCE.md: the check against the
+  // scatter of 16 seeds).
   for (std::size_t merge = 1; blocks_.size() / merge >= static_cast<std::size_t>(kMinBlocks); merge *= 2) {
     std::vector<Tally> merged(blocks_.size() / merge);
     for (std::size_t b = 0; b < merged.size() * merge; ++b) merged[b / merge] += blocks_[b];
@@ -189,13 +128,11 @@ LiveSegment LiveSimulation::current() const {
     return s;
   }
   s.tau = tau() - restart_tau_;
-  const Tally& t = const_cast<Engine&>(*engine_).tally();
-  if (t.time > 0) {
-    s.L = piston_mean_height(t, z_ref_);
-    s.sigma = piston_height_sigma(t);
-    s.T_P = piston_temperature(t, scene_.piston_mass());
-  }
-  s.T_L = t.layer_count > 0 ? layer_temperature(t) : std::nan("");
+  const PistonReadouts r = piston_readouts(engine_->tally(), z_ref_, scene_.piston_mass());
+  s.L = r.L;
+  s.sigma = r.sigma;
+  s.T_P = r.T_P;
+  s.T_L = r.T_L;
   return s;
 }
 
@@ -228,7 +165,7 @@ void LiveSimulation::advance(double tau) {
 }
 
 Snapshot LiveSimulation::snapshot() const {
-  Engine& e = const_cast<Engine&>(*engine_);
+  const Engine& e = *engine_;
   const double local = frame_abs_ - e.time_offset();
   Snapshot snap = make_snapshot(FrameView{e, local, frame_, true, e.tally(), dwell_, z_ref_}, measured_time_);
   snap.tau = tau();
@@ -239,9 +176,11 @@ Snapshot LiveSimulation::snapshot() const {
 }
 
 void LiveSimulation::set(const std::string& key, double value) {
-  const auto& keys = slider_keys();
-  if (std::find(keys.begin(), keys.end(), key) == keys.end())
-    throw InputError("'" + key + "' is not a live parameter (allowed: alpha, alpha_p, mass_ratio, v_wall, gravity)");
+  if (!find_live_slider(key)) {
+    std::string keys;
+    for (const auto& slider : live_sliders()) keys += (keys.empty() ? "" : ", ") + std::string(slider.key);
+    throw InputError("'" + key + "' is not a live parameter (allowed: " + keys + ")");
+  }
   SceneParams s = scene_;
   set_scene_key(s, key, format_number(value));
   const LiveSegment seg = current();
@@ -250,8 +189,9 @@ void LiveSimulation::set(const std::string& key, double value) {
 }
 
 void LiveSimulation::apply(const SceneParams& scene) {
-  // a preset is a new scene: a fresh start, so it shows its own steady state at once
-  scene_ = scene;
+  // a preset is a new scene: a fresh start, so it shows its own steady state at once (a bad
+  // scene is refused by rebuild before anything changes)
+  check_live_scene(scene);
   segments_.clear();
   rebuild(scene, false);
 }

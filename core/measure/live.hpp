@@ -27,14 +27,6 @@ struct LiveSegment {
   double L = 0, sigma = 0, T_P = 0, T_L = 0;
 };
 
-// Demo presets, shared by every front end: the preset's parameters on top of `base` (its
-// size, seed and run lengths are kept). Names: default, light (M/m 30), heavy (M/m 150),
-// dense (v_W 4), equilibrium (thermal wall, elastic). InputError on another name.
-const std::vector<std::string>& live_preset_names();
-SceneParams live_preset(const std::string& name, const SceneParams& base);
-// One paragraph on what a preset shows and what to watch (for the front ends' help).
-const std::string& live_preset_description(const std::string& name);
-
 class LiveSimulation {
  public:
   explicit LiveSimulation(const SceneParams& scene);
@@ -47,8 +39,7 @@ class LiveSimulation {
   void advance(double tau);
   Snapshot snapshot() const;  // at the frame time, with the running statistics
 
-  // Slider keys: alpha, alpha_p, mass_ratio, v_wall, gravity (InputError on others or bad values).
-  static const std::vector<std::string>& slider_keys();
+  // A slider's key (live_controls.hpp) to `value`; InputError on others or bad values.
   void set(const std::string& key, double value);
   void apply(const SceneParams& scene);  // a preset: a fresh start of another scene
   void reset();                          // a fresh random start, same parameters and seed

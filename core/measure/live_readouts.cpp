@@ -4,35 +4,37 @@
 
 namespace vp {
 
+nlohmann::json scene_values_json(const SceneParams& scene) {
+  nlohmann::json j;
+  for (const SceneKey& key : scene_key_table()) {
+    const KeyType type = key_type(key);
+    if (type == KeyType::integer || type == KeyType::real)
+      j[key.name] = scene_number(scene, key);
+    else
+      j[key.name] = scene_value_text(scene, key);
+  }
+  return j;
+}
+
 nlohmann::json live_readouts(const LiveSimulation& live) {
   const Snapshot s = live.snapshot();
-  const bool shown = !s.settling;  // no number from before the transient has passed
-  const auto value = [&](double v) { return shown ? finite_or_null(v) : nlohmann::json(nullptr); };
+  const Readouts r = readouts_of(s);
   nlohmann::json j;
-  j["tau"] = s.tau;
-  j["z_star"] = finite_or_null(s.piston_z / s.unit_length);
+  j["tau"] = r.tau;
+  j["z_star"] = finite_or_null(r.z_star);
   j["settling"] = s.settling;
   j["settling_left"] = s.settling_left;
-  j["L_star"] = value(s.L / s.unit_length);
-  j["sigma_star"] = value(s.sigma / s.unit_length);
-  j["ell3"] = value(s.ell3);
-  j["ell4"] = value(s.ell4);
-  j["tp_over_tl"] = value(s.T_P / s.T_L);
-  j["tp_over_tl_error"] = value(s.T_ratio_error);
+  j["L_star"] = finite_or_null(r.L_star);
+  j["sigma_star"] = finite_or_null(r.sigma_star);
+  j["ell3"] = finite_or_null(r.ell3);
+  j["ell4"] = finite_or_null(r.ell4);
+  j["tp_over_tl"] = finite_or_null(r.tp_over_tl);
+  j["tp_over_tl_error"] = finite_or_null(r.tp_over_tl_error);
   j["restart_tau"] = live.restart_tau();
   j["hist_range"] = s.hist_range;
-  j["hist_ell"] = shown ? s.hist_ell : std::vector<double>{};
+  j["hist_ell"] = s.settling ? std::vector<double>{} : s.hist_ell;
   j["speed_unit_name"] = s.speed_unit_name;
-  const SceneParams& p = live.scene();
-  j["scene"] = {{"n", p.n},
-                {"width", p.width},
-                {"alpha", p.alpha},
-                {"alpha_p", p.alpha_p},
-                {"mass_ratio", p.mass_ratio},
-                {"v_wall", p.v_wall},
-                {"gravity", p.gravity},
-                {"seed", static_cast<double>(p.seed)},
-                {"wall", wall_name(p.wall)}};
+  j["scene"] = scene_values_json(live.scene());
   return j;
 }
 

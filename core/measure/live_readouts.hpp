@@ -4,8 +4,7 @@
 //
 //   {"tau", "z_star", "settling", "settling_left", "L_star", "sigma_star", "ell3", "ell4",
 //    "tp_over_tl", "tp_over_tl_error", "restart_tau", "hist_range", "hist_ell": [...],
-//    "speed_unit_name", "scene": {"n", "width", "alpha", "alpha_p", "mass_ratio", "v_wall",
-//    "gravity", "seed", "wall"}}
+//    "speed_unit_name", "scene": {every scene key: numbers as numbers, the others as text}}
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,5 +14,7 @@
 namespace vp {
 
 nlohmann::json live_readouts(const LiveSimulation& live);
+// Every scene key with its value, typed as the scene table has it.
+nlohmann::json scene_values_json(const SceneParams& scene);
 
 }  // namespace vp

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "core/engine/scene.hpp"
 #include "core/engine/tally.hpp"
@@ -56,6 +57,27 @@ inline double piston_temperature(const Tally& t, double piston_mass) {
 // T_L = <m (vx^2 + vz^2) / 2> over the disks of the layer below the piston, per sample.
 inline double layer_temperature(const Tally& t) {
   return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count;
+}
+
+// The piston's and the layer's statistics of a tally, with one rule for what cannot be
+// estimated: NaN (no time measured: all; no spread of Z: the moments of ell; no layer sample:
+// T_L). Snapshots, the live simulation and Python read them from here.
+struct PistonReadouts {
+  double L, sigma, ell3, ell4, T_P, T_L;
+};
+inline PistonReadouts piston_readouts(const Tally& t, double z_ref, double piston_mass) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  PistonReadouts r{nan, nan, nan, nan, nan, nan};
+  if (t.time > 0) {
+    const bool spread = piston_height_variance(t) > 0;  // the moments of ell need a spread
+    r.L = piston_mean_height(t, z_ref);
+    r.sigma = piston_height_sigma(t);
+    r.ell3 = spread ? ell_third_moment(t) : nan;
+    r.ell4 = spread ? ell_fourth_moment(t) : nan;
+    r.T_P = piston_temperature(t, piston_mass);
+  }
+  if (t.layer_count > 0) r.T_L = layer_temperature(t);
+  return r;
 }
 
 // One disk of a uniform-in-time sample: counted into the T_L layer if its centre lies within

@@ -195,14 +195,14 @@ std::string profiles_csv(const ProfileTable& profiles) {
 }
 
 nlohmann::json interrupted_summary_json(const SceneParams& scene, const std::string& signal_name, double fraction,
-                                        const std::string& out_dir) {
+                                        const std::string& resume_call) {
   nlohmann::json j;
   j["complete"] = false;
   j["interrupted_by"] = signal_name;
   j["progress"] = fraction;
   j["params"] = params_json(scene);
   j["checkpoint"] = "checkpoint.bin";
-  j["resume"] = "vibropiston run --resume " + out_dir;
+  j["resume"] = resume_call;
   return j;
 }
 

@@ -23,9 +23,10 @@ std::string timeseries_csv(const std::vector<TrajectoryResult>& results);
 std::string hist_ell_csv(const std::vector<EllBin>& bins);
 std::string hist_zv_csv(const JointZV& joint);
 std::string profiles_csv(const ProfileTable& profiles);
-// summary.json of a run a signal stopped (complete: false, how to resume it from out_dir).
+// summary.json of a run a signal stopped (complete: false; `resume_call`: how to continue it,
+// in the words of the front end that ran it, OutputWords::resume_call).
 nlohmann::json interrupted_summary_json(const SceneParams& scene, const std::string& signal_name, double fraction,
-                                        const std::string& out_dir);
+                                        const std::string& resume_call);
 // Whether dir holds the summary.json of a complete run.
 bool holds_complete_summary(const std::string& dir);
 

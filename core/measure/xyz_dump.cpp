@@ -6,6 +6,7 @@
 
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
+#include "core/engine/periodic.hpp"
 #include "core/measure/atomic_file.hpp"
 
 namespace vp {
@@ -116,7 +117,7 @@ std::string xyz_frame(const Engine& e, double time) {
   for (int i = 0; i < s.n; ++i) {
     double x, z, vx, vz;
     e.disk_at(i, time, x, z, vx, vz);
-    x -= s.width * std::floor(x / s.width);  // a disk past x = W before its crossing event
+    x = wrap_periodic(x, s.width);  // a disk past x = W before its crossing event
     if (!piston) z -= s.height * std::floor(z / s.height);
     append_row(out, kDiskSpecies, i, x, z, vx, vz, 0.5 * s.diameter);
   }

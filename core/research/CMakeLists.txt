@@ -9,6 +9,7 @@ add_library(vibropiston_research STATIC
   gnuplot.cpp
   derived.cpp
   analysis.cpp
+  analysis_teff.cpp
 )
 target_link_libraries(vibropiston_research
   PUBLIC vibropiston_measure nlohmann_json::nlohmann_json

@@ -25,6 +25,10 @@ Value ratio(Value a, Value b);  // a / b, relative errors in quadrature
 // Where dL*/dmu comes from.
 enum class SlopeMethod { fit, model_free };
 constexpr SlopeMethod kSlopeMethods[] = {SlopeMethod::fit, SlopeMethod::model_free};
+// The method's place in arrays indexed by method (fit first, as kSlopeMethods has them).
+constexpr int method_index(SlopeMethod m) {
+  return m == SlopeMethod::fit ? 0 : 1;
+}
 const char* slope_method_key(SlopeMethod m);    // "fit", "model_free" (JSON keys, CSV suffixes)
 const char* slope_method_label(SlopeMethod m);  // "fit", "model-free" (legends, reports)
 

@@ -4,12 +4,19 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vp {
 
 // One figure's gnuplot script: data blocks inline, so the script alone redraws the PNG.
 struct Plot {
+  Plot() = default;
+  Plot(std::string png_file, std::string title_text, std::string x_label, std::string y_label)
+      : png(std::move(png_file)),
+        title(std::move(title_text)),
+        xlabel(std::move(x_label)),
+        ylabel(std::move(y_label)) {}
   std::string png, title, xlabel, ylabel;
   bool logx = false, logy = false;
   std::string extra;  // additional gnuplot lines (functions, ranges)

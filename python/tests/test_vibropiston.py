@@ -1,6 +1,7 @@
 """The Python module against the command line: same summaries, files and hashes; clear errors;
 Ctrl-C that loses nothing; trajectory files that ASE reads back at the engine's positions."""
 import json
+import math
 import os
 import signal
 import subprocess
@@ -149,8 +150,10 @@ def test_damaged_checkpoints_name_the_file(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
     (out / "checkpoint.bin").write_bytes(b"VIBROCKP" + bytes(12))
-    with pytest.raises(ValueError, match="checkpoint.bin"):
+    with pytest.raises(OSError, match=r"already holds an unfinished run: use resume=True to continue it, force=True"):
         vp.run(vp.scene(**SHORT), out=out, progress=False)
+    with pytest.raises(ValueError, match="checkpoint.bin"):
+        vp.run(vp.scene(**SHORT), out=out, progress=False, resume=True)
     assert sorted(p.name for p in out.iterdir()) == ["checkpoint.bin"]
     run_checkpoint = tmp_path / "run.bin"
     run_checkpoint.write_bytes(b"VIBROCKP" + bytes(40))
@@ -213,17 +216,37 @@ def test_advance_until_reads_every_body_at_that_time():
     assert np.all(s["x"] >= -1e-9) and np.all(s["z"] > 0) and np.all(s["z"] < s["piston_z"])
 
 
-def test_tally_and_snapshot():
-    sim = vp.Simulation(vp.scene(mass_ratio=60))
-    sim.advance(tau=200)
-    sim.reset_tally()
-    sim.advance(tau=500)
-    t = sim.tally()
-    assert t["time"] > 0 and t["pair_collisions"] > 0
-    assert t["sigma"] > 0 and t["T_P"] > 0
-    assert 0.2 * t["L"] < sim.state()["piston_z"] < 5 * t["L"]
+def _digamma(x):
+    """psi(x) for x > 0: shifted up by the recurrence, then the asymptotic series."""
+    shift = 0.0
+    while x < 20:
+        shift -= 1 / x
+        x += 1
+    return shift + math.log(x) - 1 / (2 * x) - 1 / (12 * x**2) + 1 / (120 * x**4) - 1 / (252 * x**6)
+
+
+def test_tally_reads_the_exact_equilibrium_in_standard_errors():
+    # A dilute elastic gas on a thermal wall: T_P = T_w exactly, and L is the point-particle
+    # Beta law's plus the disks' first-order size correction d + N (pi d^2/2) / W.
+    n, width, tw, mu = 60, 20, 100.0, 10
+    scene = vp.scene(wall="thermal", alpha=1, alpha_p=1, n=n, width=width, wall_temperature=tw, mass_ratio=mu)
+    exact_L = tw * (_digamma(n + 1 + mu) - _digamma(mu)) + 1 + n * math.pi / 2 / width
+    L, TP = [], []
+    for stream in range(6):
+        sim = vp.Simulation(scene, stream=stream)
+        sim.advance(tau=200)
+        sim.reset_tally()
+        sim.advance(tau=3000)
+        t = sim.tally()
+        assert t["time"] > 0 and t["pair_collisions"] > 0 and t["sigma"] > 0
+        L.append(t["L"])
+        TP.append(t["T_P"])
+    for values, exact in ((L, exact_L), (TP, tw)):
+        mean, se = np.mean(values), np.std(values, ddof=1) / math.sqrt(len(values))
+        print("tally %.4g +- %.2g, exact %.4g" % (mean, se, exact))
+        assert abs(mean - exact) < 3 * se
     snap = sim.snapshot()
-    assert snap["x"].shape == (420,) and snap["speed_unit_name"] == "v_W"
+    assert snap["x"].shape == (n,) and snap["speed_unit_name"] == "sqrt(T_w/m)"
 
 
 # --- Ctrl-C -----------------------------------------------------------------------------
@@ -262,10 +285,15 @@ def test_ctrl_c_raises_keyboard_interrupt_within_a_second_and_the_run_resumes(tm
     print("KeyboardInterrupt %.3f s after SIGINT" % latency)
     assert latency < 1.0
     with open(out / "summary.json") as f:
-        assert json.load(f)["complete"] is False
+        interrupted = json.load(f)
+    assert interrupted["complete"] is False
+    assert interrupted["resume"] == "vibropiston.run(scene, out='%s', resume=True)" % out
     assert (tmp_path / "cut.xyz.part").exists() and not (tmp_path / "cut.xyz").exists()
 
-    resumed = vp.run(vp.scene(dump=str(tmp_path / "cut.xyz"), **keys), threads=2, out=out, progress=False)
+    scene = vp.scene(dump=str(tmp_path / "cut.xyz"), **keys)
+    with pytest.raises(OSError, match="unfinished run: use resume=True"):  # as the command line refuses
+        vp.run(scene, threads=2, out=out, progress=False)
+    resumed = vp.run(scene, threads=2, out=out, progress=False, resume=True)
     assert resumed["perf"]["resumed"] is True
     whole = vp.run(vp.scene(dump=str(tmp_path / "whole.xyz"), **keys), threads=2, progress=False)
     assert without_perf(resumed.summary) == without_perf(whole.summary)

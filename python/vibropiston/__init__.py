@@ -6,7 +6,7 @@ The same engine, scene keys and statistics as the ``vibropiston`` command line::
     scene = vp.scene(mass_ratio=150, duration=5000)
     result = vp.run(scene, threads=2)
     print(result["piston"]["L"])            # summary.json's fields
-    result.hist_ell["ell"], result.hist_ell["density"]   # numpy arrays
+    result.hist_ell["ell"], result.hist_ell["p"]   # numpy arrays
 
 ``Simulation`` steps one trajectory from Python (state as numpy copies, a running tally,
 checkpoints); ``sweep`` and ``analyze`` reproduce the research's figures as the command line
@@ -85,21 +85,22 @@ class Result:
         return "<vibropiston.Result of %s>" % self.summary.get("params", {})
 
 
-def run(scene, threads=None, out=None, progress=True, force=False):
+def run(scene, threads=None, out=None, progress=True, force=False, resume=False):
     """The whole statistics run of ``scene``, bit-identical to ``vibropiston run`` with the same keys.
 
     threads: worker threads (None: all cores). out: a directory for the files of
-    ``vibropiston run --out`` and a checkpoint while running; an unfinished run there (stopped
-    by Ctrl-C) is resumed, results there are kept unless ``force=True``. progress: a progress
-    line on stderr. The GIL is released while the engine runs; Ctrl-C raises
-    KeyboardInterrupt within a second, after writing the checkpoint when ``out`` is given.
-    Returns a Result.
+    ``vibropiston run --out`` and a checkpoint while running, with the command line's meaning:
+    results or an unfinished run there (stopped by Ctrl-C) are refused unless ``resume=True``
+    (continue the unfinished run; its scene must be ``scene``) or ``force=True`` (start
+    afresh over them). progress: a progress line on stderr. The GIL is released while the
+    engine runs; Ctrl-C raises KeyboardInterrupt within a second, after writing the checkpoint
+    when ``out`` is given. Returns a Result.
     """
     if not isinstance(scene, Scene):
         raise TypeError("run: scene must be a vibropiston.Scene (vibropiston.scene(...)), not %s"
                         % type(scene).__name__)
     texts = _native.run(scene, threads=threads, out=None if out is None else str(out),
-                        progress=bool(progress), force=bool(force))
+                        progress=bool(progress), force=bool(force), resume=bool(resume))
     return Result(texts)
 
 
@@ -119,12 +120,9 @@ class Simulation(_native.Simulation):
     def __init__(self, scene, seed=None, stream=0):
         if not isinstance(scene, Scene):
             raise TypeError("Simulation: scene must be a vibropiston.Scene, not %s" % type(scene).__name__)
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool)
-                                 or not 0 <= int(seed) <= 2**53):
-            raise ValueError("Simulation: seed = %r is out of range: allowed an integer in [0, 2^53]" % (seed,))
         if not isinstance(stream, (int, np.integer)) or isinstance(stream, bool) or not 0 <= int(stream) < 2**32:
             raise ValueError("Simulation: stream = %r is out of range: allowed an integer in [0, 2^32)" % (stream,))
-        super().__init__(scene, None if seed is None else int(seed), int(stream))
+        super().__init__(scene, seed, int(stream))
 
     def advance(self, tau=None, events=None, until=None):
         """Runs on by ``tau`` collisions per particle, ``events`` valid events, or to the

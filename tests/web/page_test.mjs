@@ -206,6 +206,15 @@ try {
     check("a page key's range is named", /'speed' = 1e9 is out of range: 1 to 2000/.test(text));
     await page.close();
   }
+  {
+    // every scene key of the table is a URL key (n here), checked by the table's ranges (width)
+    const { page } = await open('?n=200&width=1');
+    const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
+    const r = await readouts(page);
+    check('a scene key in the URL starts the demo from it', r.scene.n === 200, `n = ${r.scene.n}`);
+    check("a scene key's bad value is named with its range", /'width' = 1 is out of range: allowed >= 3 diameters/.test(text) && r.scene.width === 70, text);
+    await page.close();
+  }
 
   {
     // a browser without WebGL2: a clear message instead of a blank page
@@ -249,8 +258,9 @@ try {
     const { page } = await open();
     const hash = await page.evaluate(async (events) => {
       const text = await (await fetch('test-state.json')).text();
-      const error = vibropiston.demo.load_state(text);
-      return error ? `error: ${error}` : vibropiston.demo.advance_state(events);
+      const hooks = new vibropiston.module.TestHooks(vibropiston.demo);  // (the test build's)
+      const error = hooks.load_state(text);
+      return error ? `error: ${error}` : hooks.advance_state(events);
     }, EVENTS);
     check(`a native state advanced ${EVENTS} events in the page reaches the native hash`, hash === nativeHash, `page ${hash}, native ${nativeHash}`);
     // the canvas shows what a movie frame shows for the same state (the golden image's tolerance:
@@ -258,7 +268,7 @@ try {
     for (const [mode, still] of Object.entries(stills)) {
       const result = await page.evaluate(async (still, mode, s) => {
         vibropiston.failed = true;  // (the page's own loop stops drawing)
-        const d = vibropiston.demo;
+        const d = new vibropiston.module.TestHooks(vibropiston.demo);
         let error = d.load_state(await (await fetch('test-state.json')).text());
         if (!error) d.advance_state(s.events);
         if (!error) error = d.draw_state(s.width, s.height, mode);
