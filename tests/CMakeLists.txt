@@ -37,10 +37,12 @@ add_executable(vibropiston_tests
   test_live_readouts.cpp
   test_output_dir.cpp
   test_gnuplot.cpp
+  test_run_output.cpp
+  test_sweep_data.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)
-  target_sources(vibropiston_tests PRIVATE test_render.cpp test_panel_layout.cpp test_scene_layout.cpp)
+  target_sources(vibropiston_tests PRIVATE test_render.cpp test_panel_layout.cpp test_scene_layout.cpp test_column_view.cpp)
   target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
 endif()
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"

@@ -26,15 +26,19 @@ nlohmann::json finite_or_null(double x) {
 
 nlohmann::json params_json(const SceneParams& scene) {
   nlohmann::json p;
-  for (const auto& [key, text] : scene_as_text(scene)) {
-    if (key == "wall" || key == "dump")
-      p[key] = text;
-    else if (key == "n" || key == "trajectories")
-      p[key] = std::stoll(text);
-    else if (key == "seed")
-      p[key] = scene.seed;
-    else
-      p[key] = std::stod(text);
+  for (const SceneKey& key : scene_key_table()) {
+    switch (key_type(key)) {
+      case KeyType::integer:
+        p[key.name] = std::stoull(scene_value_text(scene, key));
+        break;
+      case KeyType::real:
+        p[key.name] = scene_number(scene, key);
+        break;
+      case KeyType::wall:
+      case KeyType::path:
+        p[key.name] = scene_value_text(scene, key);
+        break;
+    }
   }
   return p;
 }
