@@ -14,7 +14,7 @@ TEST_CASE("the column's top zooms out at once and comes down 0.1% a frame when f
   ColumnTop top;
   CHECK(top.update(s, false) == Approx(125));
   s.L = 90;
-  s.sigma = 5;  // with statistics: the mean plus six sigma, or just above the piston
+  s.sigma = 5;                                 // with statistics: the mean plus six sigma, or just above the piston
   CHECK(top.update(s, false) == Approx(125));  // never down in a movie
   s.piston_z = 200;
   CHECK(top.update(s, false) == Approx(210));  // out at once: 1.05 Z beyond L + 6 sigma

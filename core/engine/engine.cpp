@@ -209,52 +209,41 @@ double Engine::next_event_time() {
   return queue_.top_time();
 }
 
-bool Engine::step() {
-  settle();
-  const int slot = queue_.top();
-  const double t = queue_.top_time();
-  if (!(t < kNever)) return false;
-  watch_clock(slot, t);
-  now_ = t;
-  const Event e = events_[slot];
-  handle(slot, e);
-  watch_dilution();
-  last_event_ = e;
-  last_event_body_ = slot;
-  ++counters_.events;
-  if (measuring_) ++tally_.events;
-  if (rebase_due()) rebase();
-  return true;
+// Watchdog: the clock never runs back, and zero-time events in a row stay few (more mean a
+// deadlock, e.g. an inelastic collapse). The watchdogs and the switch are inlined into step();
+// their failures (building a message) are out of line, off the event loop's path.
+[[gnu::always_inline]] inline void Engine::watch_clock(int slot, double t) {
+  if (t > now_) {
+    events_at_same_time_ = 0;
+    return;
+  }
+  if (t < now_ || ++events_at_same_time_ > kMaxEventsAtOneTime) clock_failure(slot, t);
 }
 
-// Watchdog: the clock never runs back, and zero-time events in a row stay few (more mean a
-// deadlock, e.g. an inelastic collapse).
-void Engine::watch_clock(int slot, double t) {
+void Engine::clock_failure(int slot, double t) const {
   if (t < now_)
     throw EngineError("event of body " + std::to_string(slot) + " at t = " + format_number(t) +
                       " before now = " + format_number(now_));
-  if (t == now_) {
-    if (++events_at_same_time_ > kMaxEventsAtOneTime)
-      throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) +
-                        " events at t = " + format_number(now_) + ", last at " +
-                        describe(std::min(slot, scene_.n - 1)) + " (inelastic collapse? try the TC model, key tc)");
-  } else {
-    events_at_same_time_ = 0;
-  }
+  throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) +
+                    " events at t = " + format_number(now_) + ", last at " + describe(std::min(slot, scene_.n - 1)) +
+                    " (inelastic collapse? try the TC model, key tc)");
 }
 
 // Watchdog: a gas too dilute to collide never reaches a duration counted in collisions.
-void Engine::watch_dilution() {
-  if (++events_without_collision_ > no_collision_limit_)
-    throw EngineError("no disk-disk collision in " + std::to_string(events_without_collision_) +
-                      " events (t = " + format_number(time_offset_ + now_) +
-                      "): the gas is too dilute to collide, and durations count disk-disk collisions; "
-                      "lower v_wall or raise n / width");
+[[gnu::always_inline]] inline void Engine::watch_dilution() {
+  if (++events_without_collision_ > no_collision_limit_) dilution_failure();
+}
+
+void Engine::dilution_failure() const {
+  throw EngineError("no disk-disk collision in " + std::to_string(events_without_collision_) +
+                    " events (t = " + format_number(time_offset_ + now_) +
+                    "): the gas is too dilute to collide, and durations count disk-disk collisions; "
+                    "lower v_wall or raise n / width");
 }
 
 // The rebase rule: every rebase_every_ events, and sooner once the clock has passed the
 // horizon where positions lose precision (set_rebase_horizon), after at least N events.
-bool Engine::rebase_due() {
+[[gnu::always_inline]] inline bool Engine::rebase_due() {
   ++events_since_rebase_;
   return (events_since_rebase_ >= rebase_every_ ||
           (now_ > rebase_horizon_ && events_since_rebase_ >= static_cast<std::uint64_t>(scene_.n))) &&
@@ -262,7 +251,7 @@ bool Engine::rebase_due() {
 }
 
 // The one switch over the event kinds.
-void Engine::handle(int slot, const Event& e) {
+[[gnu::always_inline]] inline void Engine::handle(int slot, const Event& e) {
   switch (e.kind) {
     case EventKind::disk_disk:
       do_pair(slot, e.partner);
@@ -283,6 +272,53 @@ void Engine::handle(int slot, const Event& e) {
       throw EngineError("a slot without an event popped at a finite time, body " + std::to_string(slot) +
                         " at t = " + format_number(now_));
   }
+}
+
+bool Engine::step() {
+  settle();
+  const int slot = queue_.top();
+  const double t = queue_.top_time();
+  if (!(t < kNever)) return false;
+  watch_clock(slot, t);
+  now_ = t;
+  const Event e = events_[slot];
+  handle(slot, e);
+  watch_dilution();
+  last_event_ = e;
+  last_event_body_ = slot;
+  ++counters_.events;
+  if (measuring_) ++tally_.events;
+  if (rebase_due()) rebase();
+  return true;
+}
+
+// The TC model: a collision within tc of either disk's previous one is elastic.
+[[gnu::always_inline]] inline double Engine::pair_restitution(int i, int j) {
+  if (scene_.tc > 0 && scene_.alpha < 1 &&
+      (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
+    ++counters_.tc_elastic;
+    if (measuring_) ++tally_.tc_elastic;
+    return 1;
+  }
+  return scene_.alpha;
+}
+
+// Watchdog of inelastic collapse: each disk's run of collisions within kRapidGap d / |s . v_ij|
+// of its previous one (`approach`: the pair's approach speed).
+[[gnu::always_inline]] inline void Engine::watch_collapse(int i, int j, double approach) {
+  const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
+  for (int k : {i, j}) {
+    rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
+    if (rapid_[k] > kMaxRapidCollisions) collapse_failure(k, k == i ? j : i, rapid_gap);
+  }
+}
+
+void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
+  throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
+                    " disk-disk collisions in a row within " + format_number(rapid_gap) +
+                    " of each other, the last with disk " + std::to_string(partner) +
+                    ", at t = " + format_number(time_offset_ + now_) +
+                    "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
 }
 
 void Engine::do_pair(int i, int j) {
@@ -313,32 +349,6 @@ void Engine::do_pair(int i, int j) {
   sync(j);
   predict(i);
   predict(j);
-}
-
-// The TC model: a collision within tc of either disk's previous one is elastic.
-double Engine::pair_restitution(int i, int j) {
-  if (scene_.tc > 0 && scene_.alpha < 1 &&
-      (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
-    ++counters_.tc_elastic;
-    if (measuring_) ++tally_.tc_elastic;
-    return 1;
-  }
-  return scene_.alpha;
-}
-
-// Watchdog of inelastic collapse: each disk's run of collisions within kRapidGap d / |s . v_ij|
-// of its previous one (`approach`: the pair's approach speed).
-void Engine::watch_collapse(int i, int j, double approach) {
-  const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
-  for (int k : {i, j}) {
-    rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
-    if (rapid_[k] > kMaxRapidCollisions)
-      throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
-                        " disk-disk collisions in a row within " + format_number(rapid_gap) +
-                        " of each other, the last with disk " + std::to_string(k == i ? j : i) +
-                        ", at t = " + format_number(time_offset_ + now_) +
-                        "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
-  }
 }
 
 void Engine::do_wall(int i) {

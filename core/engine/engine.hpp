@@ -175,6 +175,10 @@ class Engine {
   void watch_dilution();                               // a gas that never collides,
   void watch_collapse(int i, int j, double approach);  // an inelastic collapse
   bool rebase_due();
+  // the watchdogs' failures: the message, out of the event loop ([[noreturn]]: they throw)
+  [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t) const;
+  [[noreturn, gnu::cold, gnu::noinline]] void dilution_failure() const;
+  [[noreturn, gnu::cold, gnu::noinline]] void collapse_failure(int k, int partner, double rapid_gap) const;
   double pair_restitution(int i, int j);  // alpha, or 1 under the TC model
   void do_pair(int i, int j);
   void do_wall(int i);
