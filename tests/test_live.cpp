@@ -111,7 +111,39 @@ TEST_CASE("after a change the statistics wait for the transient, which runs fast
   const Snapshot snap = live.snapshot();
   CHECK_FALSE(snap.settling);
   CHECK(std::isfinite(snap.L));
-  CHECK(snap.T_P / snap.T_L < 5);  // the settled heavy piston: no fall counted
+}
+
+TEST_CASE("after M/m is raised to 150, T_P/T_L is a fresh heavy start's: the fall is not counted", "[live][physics]") {
+  // The slider keeps the bodies, so the piston falls from its M/m = 60 height; counted, the
+  // fall had read T_P/T_L = 72. Six seeds each way, the same measured length after a transient
+  // of 1000 collisions per particle; the means agree within 3 combined SE. (After 200, a fresh
+  // start from the random placement is not yet steady: 1.51 against 0.84 after the slider.)
+  constexpr int kSeeds = 6;
+  const auto ratio_after = [](std::uint64_t seed, bool switched) {
+    SceneParams s;
+    s.transient = 1000;
+    s.seed = seed;
+    LiveSimulation live(switched ? s : live_preset("heavy", s));
+    if (switched) {
+      while (live.settling()) live.advance(1);
+      for (int f = 0; f < 30; ++f) live.advance(1);
+      live.set("mass_ratio", 150);
+    }
+    while (live.settling()) live.advance(1);
+    for (int f = 0; f < 200; ++f) live.advance(1);
+    return live.temperature_ratio().value;
+  };
+  double mean[2] = {0, 0}, var[2] = {0, 0};
+  std::vector<double> r[2];
+  for (int way = 0; way < 2; ++way) {
+    for (int k = 1; k <= kSeeds; ++k) r[way].push_back(ratio_after(static_cast<std::uint64_t>(k), way == 1));
+    for (double v : r[way]) mean[way] += v / kSeeds;
+    for (double v : r[way]) var[way] += (v - mean[way]) * (v - mean[way]) / (kSeeds - 1) / kSeeds;
+  }
+  const double se = std::sqrt(var[0] + var[1]);
+  INFO("T_P/T_L fresh heavy " << mean[0] << ", after the slider " << mean[1] << ", combined SE " << se);
+  CHECK(std::abs(mean[1] - mean[0]) < 3 * se);
+  CHECK(se < 0.3 * mean[0]);  // (a comparison, not noise)
 }
 
 TEST_CASE("the speed colours' unit is the scene's own: v_W or sqrt(T_w/m)", "[live]") {
