@@ -39,6 +39,7 @@ add_executable(vibropiston_tests
   test_gnuplot.cpp
   test_run_output.cpp
   test_sweep_data.cpp
+  test_pooling.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)
