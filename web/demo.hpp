@@ -14,14 +14,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
 #include "core/measure/frame.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/live_readouts.hpp"
 #include "core/measure/run_output.hpp"
-#include "core/measure/state_file.hpp"
 #include "render/column_view.hpp"
 #include "render/scene_renderer.hpp"
 

@@ -5,6 +5,7 @@
 #include <emscripten/bind.h>
 
 #include "bench/engine_rate.hpp"
+#include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
 #include "core/measure/state_file.hpp"
 #include "web/demo.hpp"
