@@ -145,6 +145,44 @@ TEST_CASE("engine predicts the same next collision as a brute-force oracle, rows
   compare_with_oracle(EngineTuning{});
 }
 
+TEST_CASE("never_rebase keeps one clock: no rebase, the same collisions to round-off", "[engine][rebase]") {
+  // The energy-drift benchmark compares the two clocks; here: the switch does what it says,
+  // and a rebase moves only the clock's origin: the same collisions at the same times, to
+  // round-off, for the collisions after it (15 here: after that chaos amplifies the round-off
+  // about tenfold per collision; 1e-15 after 15 on this scene).
+  EngineTuning rebased;
+  rebased.rebase_every = 997;
+  EngineTuning one_clock = rebased;  // the same rule, switched off
+  one_clock.never_rebase = true;
+  Engine a(small_piston_scene(0.9, 5), 0, one_clock), b(small_piston_scene(0.9, 5), 0, rebased);
+  const auto next_collision = [](Engine& e) {
+    do REQUIRE(e.step());
+    while (!is_collision(e.last_event().kind));
+  };
+  const auto bodies = [](const Engine& e) {  // a pair as (lower, higher): either disk may report it
+    const int body = e.last_event_body(), partner = e.last_event().partner;
+    const bool pair = e.last_event().kind == EventKind::disk_disk;
+    return pair ? std::pair(std::min(body, partner), std::max(body, partner)) : std::pair(body, partner);
+  };
+  int after_rebase = 0;
+  for (int k = 0; after_rebase < 15; ++k) {
+    next_collision(a);
+    next_collision(b);
+    INFO("collision " << k << " at " << a.now());
+    REQUIRE(a.last_event().kind == b.last_event().kind);
+    REQUIRE(bodies(a) == bodies(b));
+    if (b.counters().rebases == 0) {
+      REQUIRE(a.now() == b.now());  // the same arithmetic until then
+    } else {
+      ++after_rebase;
+      REQUIRE(std::fabs(a.now() - (b.now() + b.time_offset())) <= 1e-12 * a.now());
+    }
+  }
+  CHECK(a.counters().rebases == 0);
+  CHECK(a.time_offset() == 0);
+  CHECK(b.time_offset() > 0);
+}
+
 TEST_CASE("engine predicts the same next collision as a brute-force oracle, two columns", "[engine][oracle]") {
   EngineTuning tuning;
   tuning.column_target = 5.0;  // nx = 2

@@ -19,12 +19,14 @@ struct Partner {
   double x, z, vx, vz, t;
 };
 
-// A cell's structure-of-arrays, padded to whole vectors with zeros (as the grid keeps them).
+// A cell's structure-of-arrays, padded to whole vectors (with zeros, as the grid keeps them,
+// or with a given partner: one the filters keep, so that a padding lane leaking into the mask
+// shows).
 struct Cell {
   std::vector<double> x, z, vx, vz, t;
-  explicit Cell(const std::vector<Partner>& ps) {
+  explicit Cell(const std::vector<Partner>& ps, Partner pad = {0, 0, 0, 0, 0}) {
     const std::size_t n = static_cast<std::size_t>(PartnerStates::padded(static_cast<int>(ps.size())));
-    for (auto* a : {&x, &z, &vx, &vz, &t}) a->assign(n, 0.0);
+    x.assign(n, pad.x), z.assign(n, pad.z), vx.assign(n, pad.vx), vz.assign(n, pad.vz), t.assign(n, pad.t);
     for (std::size_t k = 0; k < ps.size(); ++k)
       x[k] = ps[k].x, z[k] = ps[k].z, vx[k] = ps[k].vx, vz[k] = ps[k].vz, t[k] = ps[k].t;
   }
@@ -71,6 +73,17 @@ double scalar_time(const ScanOrigin& o, const Partner& p, double sx, double sz, 
   return disk_disk_time(x + sx - o.x, z + sz - o.z, p.vx - o.vx, vz - o.vz, o.diameter);
 }
 
+// A partner overlapping the origin disk (seen through the shift) and approaching it: every
+// filter keeps it (the periodic one too: no vertical relative motion, so not steep).
+Partner approaching_partner(const ScanOrigin& o, double sx, double sz) {
+  return {o.x + 0.5 * o.diameter - sx, o.z - sz, o.vx - 1, o.vz, o.now};
+}
+
+// Bits 0 .. count-1.
+std::uint64_t first_bits(int count) {
+  return count < 64 ? (std::uint64_t{1} << count) - 1 : ~std::uint64_t{0};
+}
+
 }  // namespace
 
 TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_scan]") {
@@ -92,7 +105,7 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
     const double sz = kind > 0.6 ? (rng.uniform() < 0.5 ? -40.0 : 40.0) : 0;
     std::vector<Partner> ps(1 + static_cast<int>(rng.uniform() * 63));
     for (auto& p : ps) p = random_partner(rng, o, width, sx, sz);
-    const Cell cell(ps);
+    const Cell cell(ps, approaching_partner(o, sx, sz));
     const PartnerStates states = cell.states(static_cast<int>(ps.size()));
     const std::vector<double> shift_x(cell.x.size(), sx), shift_z(cell.x.size(), sz);
     for (bool periodic_x : {false, true}) {
@@ -101,11 +114,10 @@ TEST_CASE("batch filters never drop a partner the scalar solver hits", "[pair_sc
         pair_scan_force_build(build);
         masks[build] =
             periodic_x ? periodic_x_candidates(o, states) : pair_candidates(o, states, shift_x.data(), shift_z.data());
-        if (states.count < 64) masks[build] &= (std::uint64_t{1} << states.count) - 1;
-        REQUIRE(masks[build] == masks[0]);  // every build agrees with the generic one
-        if (!periodic_x) {                  // one shift for the whole cell: the same decisions as per-partner shifts
-          std::uint64_t shifted = pair_candidates_shifted(o, states, sx, sz);
-          if (states.count < 64) shifted &= (std::uint64_t{1} << states.count) - 1;
+        REQUIRE((masks[build] & ~first_bits(states.count)) == 0);  // the padding lanes do not leak
+        REQUIRE(masks[build] == masks[0]);                         // every build agrees with the generic one
+        if (!periodic_x) {  // one shift for the whole cell: the same decisions as per-partner shifts
+          const std::uint64_t shifted = pair_candidates_shifted(o, states, sx, sz);
           REQUIRE(shifted == masks[build]);
         }
       }
@@ -151,7 +163,7 @@ TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by 
       const int count = 1 + static_cast<int>(rng.uniform() * std::min(left, 30));
       std::vector<Partner> ps(count);
       for (auto& p : ps) p = random_partner(rng, o, width, 0, 0);
-      cells.emplace_back(ps);
+      cells.emplace_back(ps, approaching_partner(o, 0, 0));
       counts.push_back(count);
       total += count;
     }
@@ -161,8 +173,8 @@ TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by 
       pair_scan_force_build(build);
       std::uint64_t expected = 0;
       for (int r = 0, base = 0; r < rows_n; ++r) {
-        std::uint64_t m = periodic_x_candidates(o, rows[r]);
-        if (counts[r] < 64) m &= (std::uint64_t{1} << counts[r]) - 1;
+        const std::uint64_t m = periodic_x_candidates(o, rows[r]);
+        REQUIRE((m & ~first_bits(counts[r])) == 0);
         expected |= m << base;
         base += counts[r];
       }
@@ -170,6 +182,7 @@ TEST_CASE("three rows' periodic filter in one call: the rows' own masks side by 
       const std::uint64_t got = periodic_x_candidates_rows(o, rows.data(), rows_n, first);
       INFO("round " << round << " build " << build);
       REQUIRE(got == expected);
+      REQUIRE((got & ~first_bits(total)) == 0);
       REQUIRE(first[0] == 0);
       for (int r = 1; r < rows_n; ++r) REQUIRE(first[r] == first[r - 1] + counts[r - 1]);
       set_bits += __builtin_popcountll(got);

@@ -60,7 +60,7 @@ struct EngineTuning {
   double column_target = 0;        // wanted column width (0: automatic)
   double row_target = 0;           // wanted row height (0: automatic)
   std::uint64_t rebase_every = 0;  // valid events between clock rebases (0: automatic)
-  bool never_rebase = false;       // keep one clock for the whole run (for measuring what rebasing buys)
+  bool never_rebase = false;       // one clock for the whole run: bench/energy_drift measures what rebasing buys
 };
 
 class Engine {

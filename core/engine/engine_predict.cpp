@@ -187,7 +187,6 @@ template <bool all_images_x>
     for (int start = 0; start < all.count; start += kFilterChunk) {
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
-      if (part.count < kFilterChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
       for (; survivors; survivors &= survivors - 1)
         try_partner<false>(i, members[start + __builtin_ctzll(survivors)], ref.shift_x, ref.shift_z, k, best);
     }
@@ -218,7 +217,6 @@ template <bool all_images_x>
     const int end = b.count;
     for (double* a : {b.x, b.z, b.vx, b.vz, b.t, b.sx, b.sz}) a[end] = a[end + 1] = a[end + 2] = a[0];
     std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
-    if (b.count < kFilterChunk) survivors &= (std::uint64_t{1} << b.count) - 1;
     for (; survivors; survivors &= survivors - 1) {
       const int n = __builtin_ctzll(survivors);
       try_partner<false>(i, b.id[n], b.sx[n], b.sz[n], k, best);
@@ -283,7 +281,6 @@ template <bool all_images_x>
     std::uint64_t survivors = 0;
     if (n == 1) {
       survivors = periodic_x_candidates(o, rows[0]);
-      if (rows[0].count < kFilterChunk) survivors &= (std::uint64_t{1} << rows[0].count) - 1;
     } else {
       survivors = periodic_x_candidates_rows(o, rows, n, first);
     }
@@ -300,7 +297,6 @@ template <bool all_images_x>
     for (int start = 0; start < all.count; start += kFilterChunk) {
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = periodic_x_candidates(o, part);
-      if (part.count < kFilterChunk) survivors &= (std::uint64_t{1} << part.count) - 1;
       for (; survivors; survivors &= survivors - 1)
         try_partner<true>(i, members[start + __builtin_ctzll(survivors)], 0, 0, k, best);
     }

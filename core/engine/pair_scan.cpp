@@ -9,15 +9,20 @@ namespace vp {
 namespace {
 
 // kBit[k] = 1 << k: a table, so the mask is an OR of loaded values, which vectorises (a shift
-// by the lane index does not).
-struct BitTable {
+// by the lane index does not). kFirst[c] = bits 0 .. c-1 (c <= 64): the filters work in whole
+// vectors, and the lanes past the count (padding) must not reach a caller.
+struct BitTables {
   std::uint64_t bit[64];
-  constexpr BitTable() : bit() {
+  std::uint64_t first[65];
+  constexpr BitTables() : bit(), first() {
     for (int k = 0; k < 64; ++k) bit[k] = std::uint64_t{1} << k;
+    for (int c = 0; c < 64; ++c) first[c] = bit[c] - 1;
+    first[64] = ~std::uint64_t{0};
   }
 };
-constexpr BitTable kBits;
+constexpr BitTables kBits;
 constexpr const std::uint64_t* kBit = kBits.bit;
+constexpr const std::uint64_t* kFirst = kBits.first;
 
 // Partner k moved to `now` (Engine::disk_at's arithmetic). Without gravity (the bulk box)
 // the fall terms are zeros and are left out: the same values, a sixth fewer operations.
@@ -62,7 +67,7 @@ template <bool kFall, class Shift>
     const bool may_hit = (ahead < 0) & ((excess <= 0) | (disc > 0));  // bitwise: no masked loads
     mask |= kBit[k] & (0 - static_cast<std::uint64_t>(may_hit));
   }
-  return mask;
+  return mask & kFirst[p.count];
 }
 
 // The first step of disk_disk_time_periodic_x, the one that rejects nearly every partner:
@@ -92,7 +97,7 @@ template <bool kFall, class Shift>
     const bool miss = (speed2 == 0) | (steep & (!near | (cross * cross >= d2v2) | (ahead >= 0)));
     mask |= kBit[k] & (0 - static_cast<std::uint64_t>(!miss));  // a plain load and an AND, not a masked load
   }
-  return mask;
+  return mask & kFirst[p.count];
 }
 
 // periodic_body over up to three rows, their masks side by side.
@@ -100,10 +105,8 @@ template <bool kFall, class Shift>
                                                       int* first) {
   std::uint64_t survivors = 0;
   for (int r = 0, base = 0; r < row_count; ++r) {
-    std::uint64_t mask = periodic_body(o, rows[r]);
-    if (rows[r].count < 64) mask &= (std::uint64_t{1} << rows[r].count) - 1;
     first[r] = base;
-    if (base < 64) survivors |= mask << base;
+    if (base < 64) survivors |= periodic_body(o, rows[r]) << base;
     base += rows[r].count;
   }
   return survivors;

@@ -44,15 +44,15 @@ struct ScanOrigin {
 
 // Bit k (count <= 64) clear where disk_disk_time(partner k at `now`, shifted by (shift_x[k],
 // shift_z[k])) is certainly kNever (receding, or passing more than d away), set where the
-// scalar solver must decide. Bits past the count are garbage: mask them.
+// scalar solver must decide; bits past the count are clear.
 std::uint64_t pair_candidates(const ScanOrigin& o, const PartnerStates& p, const double* shift_x,
                               const double* shift_z);
 // pair_candidates with one shift for every partner (the members of one cell).
 std::uint64_t pair_candidates_shifted(const ScanOrigin& o, const PartnerStates& p, double shift_x, double shift_z);
 // Bit k clear where disk_disk_time_periodic_x(partner k at `now`, ...) is certainly kNever
 // (nearly every partner: steep relative motion whose nearest image is missed or behind), set
-// where the scalar solver must decide; never clear for a partner the solver would hit.
-// (Full-width rows only: no z shift.)
+// where the scalar solver must decide; never clear for a partner the solver would hit; bits
+// past the count are clear. (Full-width rows only: no z shift.)
 std::uint64_t periodic_x_candidates(const ScanOrigin& o, const PartnerStates& p);
 
 // periodic_x_candidates of up to three rows at once, their bits side by side:
