@@ -38,15 +38,20 @@ finished in its output directory are not run again). The figures and data are
 \`docs/reproduction/*\`, copied from the report. How the numbers are made (fits, the two
 derivatives dL/dM, effective temperatures, errors) is in [\`OUTPUT.md\`](OUTPUT.md). Every point
 keeps the column dilute by choosing its own \`v_W\` (README, "Dilution"); results are in the
-scaled units \`L* = L g0/v_W^2\`, temperatures in \`m v_W^2\`. Error bars are one standard error.
+scaled units \`L* = L g0/v_W^2\`, temperatures in \`m v_W^2\`. Errors are one standard error;
+every number derived from \`dL/dM\` also carries a systematic error (\`v ± stat ± sys\`), and
+each verdict (holds, does not hold, undecided at this precision) rests on the total error
+(OUTPUT.md, "Systematic errors" and "Verdicts").
 
 ## The research's conclusions, tested
 
 Each with the research's fitted law \`L* = A ln(1 + B m/M)\` ("fit") and with the model-free
-derivative ("model-free"); the numbers are in the sections below.
+derivative ("model-free"), each judged on its total error; the numbers are in the sections
+below.
 
 EOF
-  grep '^\*\*The research.s conclusion' "$report/report.md" | sed 's/^/- /' || echo "- (no conclusion lines in this report)"
+  grep -E '^(\*\*The research.s conclusion|Fluctuation-dissipation check)' "$report/report.md" | sed 's/^/- /' ||
+    echo "- (no conclusion lines in this report)"
   echo
   # The report's sections, with their files under reproduction/.
   sed -n '/^## /,$p' "$report/report.md" |

@@ -88,20 +88,17 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
   ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
   ImGui::Separator();
-  const Readouts r = readouts_of(s);
-  ImGui::Text("tau %s   Z* %s", number(r.tau, "%.1f").c_str(), number(r.z_star, "%.4f").c_str());
+  const ReadoutTexts r = readout_texts(readouts_of(s), " +- ");  // (the overlay's font is ASCII)
+  ImGui::Text("tau %s   Z* %s", r.tau.c_str(), r.z_star.c_str());
   if (s.settling) {
     // statistics of the transient after a change would mislead: say so instead
     ImGui::Text("settling: %s collisions per particle to go", number(s.settling_left, "%.0f").c_str());
     ImGui::Text("(statistics start after the scene's transient)");
     ImGui::Text(" ");
   } else {
-    ImGui::Text("L* %s   sigma*_Z %s", number(r.L_star, "%.4f").c_str(), number(r.sigma_star, "%.4f").c_str());
-    ImGui::Text("<ell^3> %s   <ell^4> %s", number(r.ell3, "%.3f").c_str(), number(r.ell4, "%.3f").c_str());
-    if (std::isfinite(r.tp_over_tl_error))
-      ImGui::Text("T_P/T_L %s +- %s", number(r.tp_over_tl, "%.3f").c_str(), number(r.tp_over_tl_error, "%.3f").c_str());
-    else
-      ImGui::Text("T_P/T_L %s", number(r.tp_over_tl, "%.3f").c_str());
+    ImGui::Text("L* %s   sigma*_Z %s", r.L_star.c_str(), r.sigma_star.c_str());
+    ImGui::Text("<ell^3> %s   <ell^4> %s", r.ell3.c_str(), r.ell4.c_str());
+    ImGui::Text("T_P/T_L %s", r.tp_over_tl.c_str());
   }
   ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
 

@@ -40,6 +40,9 @@ add_executable(vibropiston_tests
   test_run_output.cpp
   test_sweep_data.cpp
   test_pooling.cpp
+  test_format.cpp
+  test_verdict.cpp
+  test_stationarity.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)

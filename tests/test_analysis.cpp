@@ -221,9 +221,10 @@ TEST_CASE("fig8: T_eff/T_P and T_eff/T_L by both methods in analysis.json and th
   }
   const auto rows = csv_rows(file_of(f, "fig8.csv"));
   REQUIRE(rows.size() == 7);
-  CHECK(rows[0].size() == 21);
+  CHECK(rows[0].size() == 29);
   CHECK(rows[0][19] == "Teff_over_TP_model_free");
-  CHECK(rows[1].size() == 21);
+  CHECK(rows[0][28] == "Teff_over_TP_model_free_systematic");
+  CHECK(rows[1].size() == 29);
   CHECK(f.warnings.empty());
 }
 
@@ -265,6 +266,111 @@ TEST_CASE("fig10: kappa and its log-log slope by both methods, exact for the log
   CHECK(value(slope.at("fit")) < -0.6);
   CHECK_THAT(value(slope.at("model_free")), WithinRel(value(slope.at("fit")), 0.01));
   CHECK(error(slope.at("model_free")) > 0);
+}
+
+namespace {
+
+// L* = A ln(1 + B/mu) (1 + c/mu): the research's law times a correction it cannot absorb
+// (tests/test_derivative.cpp), with the quick profile's errors drawn as noise: L* 0.3%,
+// sigma* 1%, T_P 1%; T_eff* = teff exactly and T_P* = teff / b (T_eff/T_P flat).
+double corrected_law(double A, double B, double c, double mu) {
+  return A * std::log1p(B / mu) * (1 + c / mu);
+}
+double corrected_law_slope(double A, double B, double c, double mu) {
+  return -A * B / (mu * (mu + B)) * (1 + c / mu) - A * std::log1p(B / mu) * c / (mu * mu);
+}
+
+void add_corrected_law_group(Synthetic& s, double c, double teff, double b, const std::vector<double>& masses,
+                             std::mt19937_64& rng) {
+  std::normal_distribution<double> unit_normal(0, 1);
+  for (double mu : masses) {
+    PointData& p = s.add(0.95, 0.99, mu);
+    const double L_star = corrected_law(3.7, 154, c, mu), slope = corrected_law_slope(3.7, 154, c, mu);
+    const double sigma_star = std::sqrt(teff * -slope), TP = teff / b;
+    set(p, "piston", "L", L_star * kUnit * (1 + 0.003 * unit_normal(rng)), 0.003 * L_star * kUnit);
+    set(p, "piston", "sigma", sigma_star * kUnit * (1 + 0.01 * unit_normal(rng)), 0.01 * sigma_star * kUnit);
+    set(p, "piston", "T_P", TP * kUnit * (1 + 0.01 * unit_normal(rng)), 0.01 * TP * kUnit);
+    set(p, "gas", "T_L", TP * kUnit, 0.01 * TP * kUnit);
+  }
+}
+
+double total(const nlohmann::json& j) {
+  return j.at("total").get<double>();
+}
+
+}  // namespace
+
+TEST_CASE("systematic errors: on a law the fit misses, the total error covers the truth, no verdict contradicts it",
+          "[analysis][systematic]") {
+  const std::vector<double> grid = {10, 15, 24, 36, 60, 90, 150, 240};  // fig10's
+  const double teff = 0.4, b = 0.9;
+  // the true log-log slope of kappa = -slope / L* over the grid (least squares in logs)
+  const auto true_kappa_slope = [&](double c) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (double mu : grid) {
+      const double x = std::log(mu),
+                   y = std::log(-corrected_law_slope(3.7, 154, c, mu) / corrected_law(3.7, 154, c, mu));
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double n = static_cast<double>(grid.size());
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  };
+  int points = 0, beyond_stat_alone = 0, decided = 0;
+  for (double c : {5.0, 10.0})
+    for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+      std::mt19937_64 rng(seed);
+      Synthetic s10("10", "sys10");
+      add_corrected_law_group(s10, c, teff, b, grid, rng);
+      const FigureOutput f10 = analyze_sweep(s10.data);
+      std::mt19937_64 rng8(seed);
+      Synthetic s8("8", "sys8");
+      s8.data.plan["analysis"] = {{"plateau_mass_ratio", 60}};
+      add_corrected_law_group(s8, c, teff, b, grid, rng8);
+      const FigureOutput f8 = analyze_sweep(s8.data);
+      for (const char* method : {"fit", "model_free"}) {
+        INFO("c " << c << " seed " << seed << " " << method);
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+          const double mu = grid[i];
+          const double kappa_true = -corrected_law_slope(3.7, 154, c, mu) / corrected_law(3.7, 154, c, mu);
+          const auto& k = f10.numbers.at(s10.data.points[i].name).at("kappa").at(method);
+          const auto& t = f8.numbers.at(s8.data.points[i].name).at("Teff_star").at(method);
+          INFO("M/m " << mu << ": kappa " << k << " (true " << kappa_true << "), T_eff* " << t);
+          CHECK(std::abs(value(k) - kappa_true) <= 3 * total(k));
+          CHECK(std::abs(value(t) - teff) <= 3 * total(t));
+          beyond_stat_alone += std::abs(value(k) - kappa_true) > 3 * error(k);
+          ++points;
+        }
+        // verdicts: never against the truth (kappa's slope is far from -3/4 +- 0.1 or inside it;
+        // T_eff/T_P is exactly flat)
+        const double truth = true_kappa_slope(c);
+        const auto& kv = f10.numbers.at("kappa_slopes")[0].at("verdict").at(method);
+        const std::string kappa_verdict = kv.at("verdict").get<std::string>();
+        INFO("kappa slope " << kv << ", true " << truth);
+        CHECK(kappa_verdict != (std::abs(truth + 0.75) < 0.1 ? "does_not_hold" : "holds"));
+        const auto& tv = f8.numbers.at("trends")[0].at("verdict").at(method);
+        INFO("T_eff/T_P trend " << tv);
+        CHECK(tv.at("verdict") != "does_not_hold");
+        decided += kappa_verdict != "undecided";
+      }
+    }
+  CHECK(points == 160);
+  CHECK(beyond_stat_alone > 0);  // not vacuous: the statistical error alone misses the truth somewhere
+  INFO("kappa verdicts decided: " << decided << " of 20");
+  CHECK(decided > 0);
+}
+
+TEST_CASE("analyze warns of a point that was not stationary, naming the quantity", "[analysis]") {
+  Synthetic s("5", "stationarity");
+  for (double mu : {24.0, 60.0}) {
+    PointData& p = s.add(0.95, 0.99, mu);
+    set(p, "piston", "sigma_over_L", 0.1, 0.001);
+    p.summary["stationarity"] = {{"limit_se", 3}, {"stationary", mu < 30}, {"tested", true}};
+    p.summary["stationarity"]["quantities"]["piston.L"] = {{"drift_se", 3.5}};  // judged at today's limit, 4
+    p.summary["stationarity"]["quantities"]["piston.T_P"] = {{"drift_se", mu < 30 ? 1.0 : -8.3}};
+  }
+  const FigureOutput f = analyze_sweep(s.data);
+  REQUIRE(f.warnings.size() == 1);
+  CHECK_THAT(f.warnings[0], Contains(s.data.points[1].name) && Contains("piston.T_P drifts by -8.3 SE"));
 }
 
 TEST_CASE("fig11: the Z-V correlations passed through, the joint histogram as its grid", "[analysis]") {

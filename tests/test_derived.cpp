@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/engine/format.hpp"
 #include "core/research/derived.hpp"
 
 using namespace vp;
@@ -152,5 +153,5 @@ TEST_CASE("derived: points without an error are left out with a warning, never s
   CHECK(g.points.size() == 4);
   CHECK(any_contains(g.warnings, "point " + s.points[2].name + " left out"));
   CHECK(ve({1.0, std::nan("")}).at("error").is_null());
-  CHECK(pm(1.5, std::nan("")) == "1.5 ± n/a");
+  CHECK(format_value_error(1.5, std::nan("")) == "1.5 ± n/a");
 }

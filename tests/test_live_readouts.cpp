@@ -59,6 +59,26 @@ TEST_CASE("readouts_of scales, and says nothing while settling", "[readouts]") {
   CHECK(readout_text(0.5, "%.3f") == "0.500");
 }
 
+TEST_CASE("readout_texts: estimates to their error's precision, n/a where none", "[readouts]") {
+  const double nan = std::nan("");
+  Readouts r{1234.56, 5.123456, 4.98765, 0.51234, 0.0123456, 3.00049, 0.8423, 0.1234};
+  ReadoutTexts t = readout_texts(r, " +- ");
+  CHECK(t.tau == "1234.6");
+  CHECK(t.z_star == "5.123");
+  CHECK(t.L_star == "4.988");
+  CHECK(t.sigma_star == "0.5123");
+  CHECK(t.ell3 == "0.01235");
+  CHECK(t.ell4 == "3");
+  CHECK(t.tp_over_tl == "0.84 +- 0.12");
+  r.tp_over_tl_error = nan;
+  CHECK(readout_texts(r, " +- ").tp_over_tl == "0.8423");
+  r.L_star = nan;
+  r.tp_over_tl = nan;
+  t = readout_texts(r, " +- ");
+  CHECK(t.L_star == "n/a");
+  CHECK(t.tp_over_tl == "n/a");
+}
+
 TEST_CASE("live_readouts: null while settling, the scene typed by the table", "[readouts]") {
   SceneParams scene;
   scene.n = 60;

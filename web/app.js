@@ -344,18 +344,19 @@ function toggleRecording() {
 const fixed = (v, digits) => (v === null || v === undefined ? 'n/a' : v.toFixed(digits));  // (null: none can be estimated)
 
 function showReadouts(r) {
+  const t = r.text;  // the module's texts: each estimate to its error's precision, n/a where none
   const rows = [
-    ['τ (collisions per particle)', fixed(r.tau, 1)],
-    ['Z*', fixed(r.z_star, 4)],
+    ['τ (collisions per particle)', t.tau],
+    ['Z*', t.z_star],
   ];
   if (r.settling) rows.push(['settling', `${fixed(r.settling_left, 0)} collisions per particle to go`]);
   else
     rows.push(
-      ['L*', fixed(r.L_star, 4)],
-      ['σ*_Z', fixed(r.sigma_star, 4)],
-      ['⟨ℓ³⟩', fixed(r.ell3, 3)],
-      ['⟨ℓ⁴⟩', fixed(r.ell4, 3)],
-      ['T_P/T_L', r.tp_over_tl_error === null ? fixed(r.tp_over_tl, 3) : `${fixed(r.tp_over_tl, 3)} ± ${fixed(r.tp_over_tl_error, 3)}`],
+      ['L*', t.L_star],
+      ['σ*_Z', t.sigma_star],
+      ['⟨ℓ³⟩', t.ell3],
+      ['⟨ℓ⁴⟩', t.ell4],
+      ['T_P/T_L', t.tp_over_tl],
     );
   rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
   $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');

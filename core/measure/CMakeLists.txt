@@ -8,6 +8,7 @@ add_library(vibropiston_measure STATIC
   parallel.cpp
   run.cpp
   pooling.cpp
+  stationarity.cpp
   run_output.cpp
   frame.cpp
   live.cpp

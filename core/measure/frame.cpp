@@ -6,6 +6,7 @@
 
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
+#include "core/engine/format.hpp"
 #include "core/engine/periodic.hpp"
 #include "core/measure/observables.hpp"
 
@@ -101,6 +102,20 @@ Readouts readouts_of(const Snapshot& s) {
   r.tp_over_tl = shown(s.T_P / s.T_L);
   r.tp_over_tl_error = shown(s.T_ratio_error);
   return r;
+}
+
+ReadoutTexts readout_texts(const Readouts& r, const char* separator) {
+  const auto alone = [](double v) { return value_error_text(v, std::numeric_limits<double>::quiet_NaN()).value; };
+  ReadoutTexts t;
+  t.tau = readout_text(r.tau, "%.1f");  // a count of collisions, not an estimate
+  t.z_star = alone(r.z_star);
+  t.L_star = alone(r.L_star);
+  t.sigma_star = alone(r.sigma_star);
+  t.ell3 = alone(r.ell3);
+  t.ell4 = alone(r.ell4);
+  t.tp_over_tl = std::isfinite(r.tp_over_tl_error) ? format_value_error(r.tp_over_tl, r.tp_over_tl_error, separator)
+                                                   : alone(r.tp_over_tl);
+  return t;
 }
 
 Snapshot still_snapshot(const Engine& engine) {

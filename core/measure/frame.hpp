@@ -66,6 +66,13 @@ struct Readouts {
 Readouts readouts_of(const Snapshot& snapshot);
 // A readout as a screen shows it: printf `format`, or "n/a" where it is NaN.
 std::string readout_text(double value, const char* format);
+// The readouts as every screen writes them (format.hpp's rule): tau to a tenth, estimates
+// without an error to four significant digits, T_P/T_L to its error's precision ("0.84 +-
+// 0.12" with `separator` " +- "), "n/a" where nothing can be estimated.
+struct ReadoutTexts {
+  std::string tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl;
+};
+ReadoutTexts readout_texts(const Readouts& r, const char* separator);
 // The bodies at the engine's now(), without statistics (a still of a given state).
 Snapshot still_snapshot(const Engine& engine);
 

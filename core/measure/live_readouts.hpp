@@ -4,7 +4,9 @@
 //
 //   {"tau", "z_star", "settling", "settling_left", "L_star", "sigma_star", "ell3", "ell4",
 //    "tp_over_tl", "tp_over_tl_error", "restart_tau", "hist_range", "hist_ell": [...],
-//    "speed_unit_name", "scene": {every scene key: numbers as numbers, the others as text}}
+//    "speed_unit_name", "scene": {every scene key: numbers as numbers, the others as text},
+//    "text": {"tau", "z_star", "L_star", "sigma_star", "ell3", "ell4", "tp_over_tl": as
+//    screens write them (readout_texts: to the error's precision, "n/a" where none)}}
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -59,6 +59,16 @@ inline double layer_temperature(const Tally& t) {
   return 0.5 * (t.layer_kx + t.layer_kz) / t.layer_count;
 }
 
+// The periodic box's compressibility factor Z = P A / (N T). P A = K + (1/2t) sum d |delta p|
+// (2D virial, K the kinetic energy), and with the total momentum fixed at zero the kinetic
+// temperature has 2(N - 1) degrees of freedom: T = K / (N - 1), so
+// Z = (N - 1)/N (1 + sum d|dp| / (2 t K)).
+inline double compressibility_factor(const Tally& t, int n) {
+  const double dof_factor = n > 1 ? (n - 1.0) / n : 1.0;
+  const double kinetic = t.kinetic_samples / t.samples;
+  return dof_factor * (1 + t.virial / (2 * t.time * kinetic));
+}
+
 // The piston's and the layer's statistics of a tally, with one rule for what cannot be
 // estimated: NaN (no time measured: all; no spread of Z: the moments of ell; no layer sample:
 // T_L). Snapshots, the live simulation and Python read them from here.

@@ -138,15 +138,11 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   }
 }
 
-// The periodic box's compressibility factor. P A = K + (1/2t) sum d |delta p| (2D virial, K
-// the kinetic energy), and with the total momentum fixed at zero the kinetic temperature has
-// 2(N - 1) degrees of freedom: T = K / (N - 1), so Z = P A / (N T) = (N - 1)/N (1 + sum d|dp| / (2 t K)).
+// The periodic box's compressibility factor, and Henderson's equation of state to compare.
 void bulk_estimates(const SceneParams& scene, const Blocked& blocked, RunEstimates& out) {
-  const double dof_factor = scene.n > 1 ? (scene.n - 1.0) / scene.n : 1.0;
-  out.bulk.compressibility_factor = estimate(blocked.blocks, blocked.per_trajectory, [dof_factor](const Tally& t) {
-    const double kinetic = t.kinetic_samples / t.samples;
-    return dof_factor * (1 + t.virial / (2 * t.time * kinetic));
-  });
+  const int n = scene.n;
+  out.bulk.compressibility_factor =
+      estimate(blocked.blocks, blocked.per_trajectory, [n](const Tally& t) { return compressibility_factor(t, n); });
   const double phi = scene.n * kPi * scene.diameter * scene.diameter / 4 / (scene.width * scene.height);
   out.bulk.packing_fraction = phi;
   out.bulk.henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
@@ -283,6 +279,7 @@ RunEstimates pool_estimates(const SceneParams& scene, const std::vector<Trajecto
     out.hist_ell = ell_histogram(results, config, out.piston.L.value, out.piston.sigma.value);
     out.joint_zv = joint_height_velocity(results, out.piston.L.value, out.piston.sigma.value);
   }
+  out.stationarity = test_stationarity(scene, results, out.blocking.block_length, config.z_ref);
   out.counts = total_counts(results);
   for (const auto& r : results) {
     out.final_events.push_back(r.counters.events);

@@ -9,6 +9,7 @@
 
 #include "core/engine/engine.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/stationarity.hpp"
 #include "core/measure/statistics.hpp"
 #include "core/measure/trajectory.hpp"
 
@@ -85,7 +86,8 @@ struct RunEstimates {
   ProfileTable profiles;
   std::vector<EllBin> hist_ell;
   JointZV joint_zv;
-  Counters counts;  // the whole run, transients included
+  Stationarity stationarity;  // the headline estimates' first and last thirds
+  Counters counts;            // the whole run, transients included
   // Each trajectory's state at the end of its measurement: events so far and Engine::state_hash
   // (a Simulation stepped as many events from the same seed and stream reaches the same hash).
   std::vector<std::uint64_t> final_events, final_state_hash;

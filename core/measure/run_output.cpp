@@ -85,6 +85,7 @@ nlohmann::json summary_json(const SceneParams& scene, const RunEstimates& est, c
     j["zv"]["samples"] = est.joint_zv.samples;
     j["zv"]["joint_product_distance"] = est.joint_zv.joint_product_distance;
   }
+  j["stationarity"] = stationarity_json(est.stationarity);
   const Counters& c = est.counts;
   j["counts"]["pair_collisions"] = c.pair;
   j["counts"]["wall_collisions"] = c.wall;
@@ -118,9 +119,9 @@ std::string results_table(const SceneParams& scene, const RunEstimates& est, con
   table << "vibropiston run: " << wall_name(scene.wall) << " wall, N = " << scene.n << ", W = " << scene.width << ", "
         << scene.trajectories << " trajectories x " << scene.duration << " collisions per particle\n";
   auto row = [&table](const std::string& name, const Estimate& e) {
-    table << "  " << std::left << std::setw(28) << name << std::right << std::setw(14) << format_number(e.value, 7)
-          << " +- " << std::left << std::setw(11) << (std::isfinite(e.error) ? format_number(e.error, 2) : "n/a")
-          << "\n";
+    const ValueErrorText t = value_error_text(e.value, e.error);
+    table << "  " << std::left << std::setw(28) << name << std::right << std::setw(14) << t.value << " +- " << std::left
+          << std::setw(11) << t.error << "\n";
   };
   if (scene.has_piston()) {
     const PistonEstimates& p = est.piston;
@@ -156,6 +157,11 @@ std::string results_table(const SceneParams& scene, const RunEstimates& est, con
   if (est.blocking.blocks < 20)
     table << "  warning: only " << est.blocking.blocks
           << " blocks long against the correlation time: error bars are rough; run longer\n";
+  if (!est.stationarity.tested)
+    table << "  stationarity not tested: too few bins in a third of the measurement; run longer\n";
+  for (const std::string& drift : est.stationarity.drift_messages())
+    table << "  warning: not stationary: " << drift << (est.stationarity.rough ? " (rough: a short run)" : "")
+          << "; lengthen the transient\n";
   const Counters& c = est.counts;
   table << "  " << c.pair << " collisions, " << c.events << " events in " << format_number(timing.wall_seconds, 3)
         << " s (" << format_number(c.pair / timing.wall_seconds / 1e6, 3) << " M collisions/s)\n";

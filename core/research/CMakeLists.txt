@@ -8,6 +8,8 @@ add_library(vibropiston_research STATIC
   sweep_data.cpp
   gnuplot.cpp
   derived.cpp
+  verdict.cpp
+  systematic.cpp
   analysis.cpp
   analysis_teff.cpp
 )

@@ -14,6 +14,7 @@
 #include "core/engine/format.hpp"
 #include "core/engine/scene.hpp"
 #include "core/measure/run_output.hpp"
+#include "core/measure/stationarity.hpp"
 #include "core/research/derived.hpp"
 #include "core/research/figures.hpp"
 #include "core/research/fit.hpp"
@@ -40,6 +41,25 @@ std::string csv_line(const std::vector<double>& v) {
 
 namespace {
 
+// A point's run found not stationary (summary.json's "stationarity"), quantity by quantity:
+// its recorded drifts against this program's limit (a summary from a build with another limit
+// is judged as today's runs are).
+std::vector<std::string> stationarity_warnings(const PointData& p) {
+  const nlohmann::json s = p.summary.value("stationarity", nlohmann::json::object());
+  if (!s.contains("stationary")) return {};  // (a run from before the test was made)
+  if (s["stationary"].is_null()) return {"stationarity not tested (too few bins in a third; run it longer)"};
+  std::vector<std::string> out;
+  const double limit = kStationarityLimitSe;
+  const nlohmann::json quantities = s.value("quantities", nlohmann::json::object());
+  for (const auto& [key, q] : quantities.items()) {
+    const double drift = q["drift_se"].is_number() ? q["drift_se"].get<double>() : 0.0;
+    if (std::abs(drift) > limit)
+      out.push_back("not stationary: " + key + " drifts by " + format_number(drift, 2) +
+                    " SE between the measurement's first and last thirds (lengthen the transient)");
+  }
+  return out;
+}
+
 // A plot of one summary scalar against M/m, one series per group.
 void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std::string>& keys,
                     const std::string& group, const std::string& key, const std::string& ylabel, bool logx,
@@ -61,7 +81,7 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
       s.points.push_back({p->param("mass_ratio"), p->value(group, key), p->error(group, key)});
       csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), p->param("v_wall"),
                        p->value(group, key), p->error(group, key), p->value("gas", "max_packing_fraction")});
-      md << "| " << p->name << " | " << pm(p->value(group, key), p->error(group, key)) << " |\n";
+      md << "| " << p->name << " | " << format_value_error(p->value(group, key), p->error(group, key)) << " |\n";
       out.numbers[p->name][key] = ve({p->value(group, key), p->error(group, key)});
     }
     plot.series.push_back(s);
@@ -91,7 +111,8 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
     plot.series.push_back(s);
     const Value L{p.value("piston", "L") / u.length, p.error("piston", "L") / u.length};
     const Value sigma{p.value("piston", "sigma") / u.length, p.error("piston", "sigma") / u.length};
-    out.markdown += "- " + p.name + ": L* = " + pm(L.v, L.e) + ", σ*_Z = " + pm(sigma.v, sigma.e) + "\n";
+    out.markdown += "- " + p.name + ": L* = " + format_value_error(L.v, L.e) +
+                    ", σ*_Z = " + format_value_error(sigma.v, sigma.e) + "\n";
     out.numbers[p.name] = {{"L_star", ve(L)}, {"sigma_star", ve(sigma)}};
   }
   add_plot_files(out, csv.str(), {plot});
@@ -121,7 +142,8 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
     log.series.push_back(s);
     const Value ell3{p.value("piston", "ell3"), p.error("piston", "ell3")};
     const Value ell4{p.value("piston", "ell4"), p.error("piston", "ell4")};
-    out.markdown += "- " + p.name + ": <ℓ³> = " + pm(ell3.v, ell3.e) + ", <ℓ⁴> = " + pm(ell4.v, ell4.e) + "\n";
+    out.markdown += "- " + p.name + ": <ℓ³> = " + format_value_error(ell3.v, ell3.e) +
+                    ", <ℓ⁴> = " + format_value_error(ell4.v, ell4.e) + "\n";
     out.numbers[p.name] = {{"ell3", ve(ell3)}, {"ell4", ve(ell4)}};
   }
   add_plot_files(out, csv.str(), {lin, log});
@@ -144,7 +166,7 @@ void table_moments(const SweepData& d, FigureOutput& out) {
       const double e4 = p->value("piston", "ell4"), e4e = p->error("piston", "ell4");
       csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), e3, e3e, e4, e4e});
       md << "| " << p->param_text("alpha") << " | " << p->param_text("alpha_p") << " | " << p->param_text("mass_ratio")
-         << " | " << pm(e3, e3e) << " | " << pm(e4, e4e) << " |\n";
+         << " | " << format_value_error(e3, e3e) << " | " << format_value_error(e4, e4e) << " |\n";
       s3.points.push_back({p->param("mass_ratio"), e3, e3e});
       s4.points.push_back({p->param("mass_ratio"), e4, e4e});
       out.numbers[p->name] = {{"ell3", ve({e3, e3e})}, {"ell4", ve({e4, e4e})}};
@@ -191,9 +213,10 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
     const auto ms = weighted_mean(ys, es), ml = weighted_mean(yl, el);
     const int dof = static_cast<int>(ys.size()) - 1;
     out.markdown += "v_W independence over the " + std::to_string(ys.size()) +
-                    " dilute points: σ*_Z = " + pm(ms[0], ms[1]) + " (chi2/dof about the mean " +
-                    format_number(ms[2], 3) + "/" + std::to_string(dof) + "), L* = " + pm(ml[0], ml[1]) +
-                    " (chi2/dof " + format_number(ml[2], 3) + "/" + std::to_string(dof) + ")\n";
+                    " dilute points: σ*_Z = " + format_value_error(ms[0], ms[1]) + " (chi2/dof about the mean " +
+                    format_number(ms[2], 3) + "/" + std::to_string(dof) +
+                    "), L* = " + format_value_error(ml[0], ml[1]) + " (chi2/dof " + format_number(ml[2], 3) + "/" +
+                    std::to_string(dof) + ")\n";
     out.numbers["sigma_star_mean"] = {{"value", ms[0]}, {"error", ms[1]}, {"chi2", ms[2]}, {"dof", dof}};
     out.numbers["L_star_mean"] = {{"value", ml[0]}, {"error", ml[1]}, {"chi2", ml[2]}, {"dof", dof}};
   }
@@ -232,8 +255,8 @@ void figure_joint(const SweepData& d, FigureOutput& out) {
     const Value cv{p.value("zv", "corr_z_v"), p.error("zv", "corr_z_v")};
     const Value cv2{p.value("zv", "corr_z_v2"), p.error("zv", "corr_z_v2")};
     const double dist = p.summary["zv"].value("joint_product_distance", std::nan(""));
-    out.markdown += "- " + p.name + ": corr(Z, V) = " + pm(cv.v, cv.e) +
-                    " (zero in any steady state), corr(Z, V²) = " + pm(cv2.v, cv2.e) +
+    out.markdown += "- " + p.name + ": corr(Z, V) = " + format_value_error(cv.v, cv.e) +
+                    " (zero in any steady state), corr(Z, V²) = " + format_value_error(cv2.v, cv2.e) +
                     ", total-variation distance joint vs product = " + format_number(dist, 3) + "\n";
     out.numbers[p.name] = {{"corr_z_v", ve(cv)}, {"corr_z_v2", ve(cv2)}, {"joint_product_distance", dist}};
   }
@@ -283,6 +306,8 @@ FigureOutput analyze_sweep(const SweepData& d) {
     if (phi > limit)
       out.warnings.push_back(out.id + ": point " + p.name + " is not dilute: max packing fraction " +
                              format_number(phi, 3) + " > " + format_number(limit, 3) + " (the plan's threshold)");
+    for (const std::string& w : stationarity_warnings(p))
+      out.warnings.push_back(out.id + ": point " + p.name + ": " + w);
   }
   if (d.points.empty()) {
     out.warnings.push_back(out.id + ": no finished points");

@@ -72,10 +72,6 @@ const char* slope_method_label(SlopeMethod m) {
   return m == SlopeMethod::fit ? "fit" : "model-free";
 }
 
-std::string pm(double v, double e) {
-  return format_number(v, 6) + " ± " + (std::isfinite(e) ? format_number(e, 2) : std::string("n/a"));
-}
-
 Value ratio(Value a, Value b) {
   const double r = a.v / b.v;
   return {r, std::abs(r) * std::hypot(a.e / a.v, b.e / b.v)};
@@ -154,8 +150,9 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
     if (!tg.ok || !tg.local.ok || !std::isfinite(t.fit.teff.v) || !std::isfinite(t.model_free.teff.v)) continue;
     const double apart = std::abs(t.fit.teff.v - t.model_free.teff.v) / std::hypot(t.fit.teff.e, t.model_free.teff.e);
     if (apart > kMethodsApartSe)
-      tg.warnings.push_back(label + ": point " + t.p->name + ": T_eff from the fit (" + pm(t.fit.teff.v, t.fit.teff.e) +
-                            ") and model-free (" + pm(t.model_free.teff.v, t.model_free.teff.e) + ") differ by " +
+      tg.warnings.push_back(label + ": point " + t.p->name + ": T_eff from the fit (" +
+                            format_value_error(t.fit.teff.v, t.fit.teff.e) + ") and model-free (" +
+                            format_value_error(t.model_free.teff.v, t.model_free.teff.e) + ") differ by " +
                             format_number(apart, 3) + " combined SE");
   }
   return tg;
@@ -169,7 +166,7 @@ std::string fit_text(const TeffGroup& g) {
   const auto names = mass_law_params(g.law);
   std::string s = std::string(mass_law_formula(g.law)) + ":";
   for (std::size_t k = 0; k < names.size(); ++k)
-    s += (k ? ", " : " ") + names[k] + " = " + pm(f.params[k], f.error(static_cast<int>(k)));
+    s += (k ? ", " : " ") + names[k] + " = " + format_value_error(f.params[k], f.error(static_cast<int>(k)));
   const double corr = f.covariance[0][1] / (f.error(0) * f.error(1));
   return s + ", corr(A, B) = " + format_number(corr, 3) + ", chi2/dof = " + format_number(f.chi2, 4) + "/" +
          std::to_string(f.dof) + " = " + format_number(f.reduced_chi2(), 3);
@@ -198,8 +195,15 @@ nlohmann::json ve(Value v) {
   return {{"value", finite_or_null(v.v)}, {"error", finite_or_null(v.e)}};
 }
 
+nlohmann::json vst(Value v) {
+  return {{"value", finite_or_null(v.v)},
+          {"error", finite_or_null(v.e)},
+          {"systematic", finite_or_null(v.s)},
+          {"total", finite_or_null(v.total())}};
+}
+
 nlohmann::json both_json(Value fit, Value model_free) {
-  return {{"fit", ve(fit)}, {"model_free", ve(model_free)}};
+  return {{"fit", vst(fit)}, {"model_free", vst(model_free)}};
 }
 
 namespace {
@@ -226,6 +230,21 @@ void teff_over_tp(const TeffGroup& tg, SlopeMethod m, const std::vector<std::siz
 
 }  // namespace
 
+std::vector<std::vector<double>> teff_covariance(const TeffGroup& tg, SlopeMethod m) {
+  const std::size_t n = tg.points.size();
+  std::vector<std::vector<double>> cov(n, std::vector<double>(n, kNaN));
+  if (!tg.has(m)) return cov;
+  const auto& cs = tg.covariance(m);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) {
+      const TeffPoint &ta = tg.points[a], &tb = tg.points[b];
+      double c = cs[a][b] / (ta.by(m).slope.v * tb.by(m).slope.v);
+      if (a == b) c += std::pow(2 * ta.sigma_star.e / ta.sigma_star.v, 2);
+      cov[a][b] = ta.by(m).teff.v * tb.by(m).teff.v * c;
+    }
+  return cov;
+}
+
 Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
   const std::vector<std::size_t> idx = with_temperature(tg, m, from_mass_ratio);
   if (idx.empty()) return {kNaN, kNaN};
@@ -237,8 +256,8 @@ Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
   return {mean[0], mean[1] * scale};
 }
 
-FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m) {
-  const std::vector<std::size_t> idx = with_temperature(tg, m, 0);
+FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio) {
+  const std::vector<std::size_t> idx = with_temperature(tg, m, from_mass_ratio);
   if (idx.size() < 3) return {};
   std::vector<double> x, r;
   std::vector<std::vector<double>> cov;

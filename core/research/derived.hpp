@@ -5,6 +5,8 @@
 // method) and the model-free local slopes (core/research/derivative.hpp).
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -15,9 +17,12 @@
 
 namespace vp {
 
-// A value and its standard error; an error that cannot be estimated is NaN (never zero).
+// A value, its standard error and (derived quantities) its systematic error
+// (core/research/systematic.hpp); an error that cannot be estimated is NaN (never zero).
 struct Value {
   double v = 0, e = 0;
+  double s = std::numeric_limits<double>::quiet_NaN();
+  double total() const { return std::hypot(e, s); }  // NaN where either is
 };
 
 Value ratio(Value a, Value b);  // a / b, relative errors in quadrature
@@ -72,24 +77,27 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
 std::string fit_text(const TeffGroup& g);  // the fit's parameters, correlation and chi2/dof, as a line
 nlohmann::json fit_json(const TeffGroup& g);
 nlohmann::json ve(Value v);  // {"value": ..., "error": ...}; null where not finite
-// {"fit": ve(..), "model_free": ve(..)}
+// A derived quantity: {"value", "error" (statistical), "systematic", "total"}; null where not finite.
+nlohmann::json vst(Value v);
+// {"fit": vst(..), "model_free": vst(..)}
 nlohmann::json both_json(Value fit, Value model_free);
 
 // The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: the generalised least-squares
 // mean over the group's points (their slopes are correlated), its error inflated by
 // sqrt(chi2/dof) when the points scatter more than their errors. NaN if no point qualifies.
 Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
-// T_eff/T_P = a + s ln(M/m) with the points' covariance: the research finds it flat (s = 0).
+// T_eff/T_P = a + s ln(M/m) over M/m >= from_mass_ratio with the points' covariance: the
+// research finds it flat (s = 0) for large M/m.
 // Not converged with fewer than three points. (This and the next: errors scaled by
 // sqrt(chi2/dof) where above 1.)
-FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m);
+FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio = 0);
+// The statistical covariance of the points' T_eff by method m (the slopes' covariance and each
+// point's own sigma*); NaN where the method gives none.
+std::vector<std::vector<double>> teff_covariance(const TeffGroup& tg, SlopeMethod m);
 // The 95% quantile of chi-square with `dof` degrees of freedom (Wilson-Hilferty, within 1%).
 double chi2_quantile_95(int dof);
 // ln kappa = a + s ln(M/m) by generalised least squares (the research: s = -3/4); not
 // converged with fewer than two points.
 FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m);
-
-// "v ± e" with 6 and 2 significant digits; "v ± n/a" where the error cannot be estimated.
-std::string pm(double v, double e);
 
 }  // namespace vp

@@ -68,6 +68,20 @@ void check_inputs(const std::vector<double>& x, const std::vector<double>& y, co
     if (!(e > 0) || !std::isfinite(e)) throw std::invalid_argument("fit: errors must be positive and finite");
 }
 
+// Values and their covariance as Eigen objects ("WHAT: sizes differ" / "... is not square").
+void as_eigen(const std::vector<double>& y, const std::vector<std::vector<double>>& cov, const char* what,
+              Eigen::VectorXd& values, Eigen::MatrixXd& covariance) {
+  const int n = static_cast<int>(y.size());
+  if (cov.size() != y.size()) throw std::invalid_argument(std::string(what) + ": sizes differ");
+  values.resize(n);
+  covariance.resize(n, n);
+  for (int a = 0; a < n; ++a) {
+    if (cov[a].size() != y.size()) throw std::invalid_argument(std::string(what) + ": covariance is not square");
+    for (int b = 0; b < n; ++b) covariance(a, b) = cov[a][b];
+    values[a] = y[a];
+  }
+}
+
 }  // namespace
 
 const char* mass_law_key(MassLaw law) {
@@ -184,17 +198,27 @@ std::array<double, 2> log_law_slope(const FitResult& fit, double mu) {
   return {mass_law_slope(MassLaw::log, fit, mu), std::sqrt(std::max(0.0, var))};
 }
 
-FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err) {
-  check_inputs(x, y, err, 2);
-  Eigen::MatrixXd design(x.size(), 2);
+// y = sum_k c_k x^k, k = 0 .. degree, weights 1/err^2.
+FitResult fit_polynomial(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err,
+                         int degree) {
+  check_inputs(x, y, err, static_cast<std::size_t>(degree + 1));
+  Eigen::MatrixXd design(x.size(), degree + 1);
   Eigen::VectorXd yy(y.size()), ee(err.size());
   for (std::size_t k = 0; k < x.size(); ++k) {
-    design(k, 0) = 1;
-    design(k, 1) = x[k];
+    double power = 1;
+    for (int c = 0; c <= degree; ++c, power *= x[k]) design(k, c) = power;
     yy[k] = y[k];
     ee[k] = err[k];
   }
   return linear_least_squares(design, yy, ee);
+}
+
+FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err) {
+  return fit_polynomial(x, y, err, 1);
+}
+
+FitResult fit_parabola(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err) {
+  return fit_polynomial(x, y, err, 2);
 }
 
 FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<double>& y,
@@ -244,6 +268,25 @@ FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<do
   return f;
 }
 
+std::pair<double, int> chi2_correlated(const std::vector<double>& r, const std::vector<std::vector<double>>& cov) {
+  const int n = static_cast<int>(r.size());
+  Eigen::VectorXd rr;
+  Eigen::MatrixXd C;
+  as_eigen(r, cov, "chi2", rr, C);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(C);
+  const Eigen::VectorXd lambda = eigen.eigenvalues();  // ascending
+  const double cut = lambda.size() ? 1e-12 * std::abs(lambda[lambda.size() - 1]) : 0;
+  const Eigen::VectorXd projected = eigen.eigenvectors().transpose() * rr;
+  double chi2 = 0;
+  int rank = 0;
+  for (int k = 0; k < n; ++k)
+    if (lambda[k] > cut) {
+      chi2 += projected[k] * projected[k] / lambda[k];
+      ++rank;
+    }
+  return {chi2, rank};
+}
+
 FitResult inflated(FitResult f) {
   const double scale = f.dof > 0 ? std::max(1.0, f.reduced_chi2()) : 1.0;
   for (auto& row : f.covariance)
@@ -253,14 +296,10 @@ FitResult inflated(FitResult f) {
 
 std::array<double, 3> correlated_mean(const std::vector<double>& y, const std::vector<std::vector<double>>& cov) {
   const int n = static_cast<int>(y.size());
-  if (n < 1 || cov.size() != y.size()) throw std::invalid_argument("mean: sizes differ");
-  Eigen::MatrixXd C(n, n);
-  Eigen::VectorXd yy(n);
-  for (int a = 0; a < n; ++a) {
-    if (cov[a].size() != y.size()) throw std::invalid_argument("mean: covariance is not square");
-    for (int b = 0; b < n; ++b) C(a, b) = cov[a][b];
-    yy[a] = y[a];
-  }
+  if (n < 1) throw std::invalid_argument("mean: sizes differ");
+  Eigen::VectorXd yy;
+  Eigen::MatrixXd C;
+  as_eigen(y, cov, "mean", yy, C);
   const Eigen::LLT<Eigen::MatrixXd> llt(C);
   if (llt.info() != Eigen::Success) throw std::invalid_argument("mean: covariance is not positive definite");
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vp {
@@ -52,6 +53,9 @@ std::array<double, 2> log_law_slope(const FitResult& fit, double mu);
 // y = a + b x, weights 1/err^2 (params {a, b}).
 FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err);
 
+// y = a + b x + c x^2, weights 1/err^2 (params {a, b, c}).
+FitResult fit_parabola(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err);
+
 // y = a + b x for correlated y (covariance `cov`), params {a, b}: generalised least squares;
 // for a singular covariance, weighted by the variances with the full covariance propagated
 // (chi2 from its pseudo-inverse, dof = its rank - 2).
@@ -61,6 +65,10 @@ FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<do
 // The fit with its covariance scaled by chi2/dof where that exceeds 1 (the PDG convention:
 // points that scatter more than their errors say the line or law is only approximate).
 FitResult inflated(FitResult f);
+
+// r^T C^-1 r for residuals r with covariance C (a pseudo-inverse where C is singular), and
+// the rank of C (the chi-square's degrees of freedom).
+std::pair<double, int> chi2_correlated(const std::vector<double>& r, const std::vector<std::vector<double>>& cov);
 
 // Inverse-variance weighted mean {value, error, chi2 about it}.
 std::array<double, 3> weighted_mean(const std::vector<double>& y, const std::vector<double>& err);

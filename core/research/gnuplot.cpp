@@ -47,11 +47,17 @@ std::string gnuplot(std::vector<Plot> plots) {
     }
     gp << "plot ";
     bool first = true;
+    int line_type = 0;  // each series' own colour; total bars take their series'
     for (std::size_t k = 0; k < p.series.size(); ++k) {
-      const bool bars = !p.series[k].points.empty() && p.series[k].points[0][2] >= 0;
-      gp << (first ? "" : ", \\\n     ") << "$d" << ids[k]
-         << (bars ? " using 1:2:3 with yerrorlines" : " using 1:2 with lines") << " lw 1.5 title "
-         << gp_quote(p.series[k].label);
+      const Plot::Series& s = p.series[k];
+      gp << (first ? "" : ", \\\n     ") << "$d" << ids[k];
+      if (s.total_bars) {
+        gp << " using 1:2:3 with yerrorbars lt " << std::max(1, line_type) << " pt 0 lw 0.8 notitle";
+      } else {
+        const bool bars = s.points[0][2] >= 0;
+        gp << (bars ? " using 1:2:3 with yerrorlines" : " using 1:2 with lines") << " lt " << ++line_type
+           << " lw 1.5 title " << gp_quote(s.label);
+      }
       first = false;
     }
     for (const auto& f : p.functions) {

@@ -23,6 +23,9 @@ struct Plot {
   struct Series {
     std::string label;
     std::vector<std::array<double, 3>> points;  // x, y, y error (error < 0: a line without bars)
+    // Wider bars for the series before this one (its total error beside its statistical one):
+    // thin bars in that series' colour, without a line or a key entry of their own.
+    bool total_bars = false;
   };
   std::vector<Series> series;
   std::vector<std::string> functions;  // "expr title 'label'"

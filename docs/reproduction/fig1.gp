@@ -5965,7 +5965,7 @@ set xlabel "τ (collisions per particle)"
 set ylabel "Z* = Z g_0/v_W^2"
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2 with lines lw 1.5 title "M/m = 30", \
-     $d1 using 1:2 with lines lw 1.5 title "M/m = 75", \
-     $d2 using 1:2 with lines lw 1.5 title "M/m = 150"
+plot $d0 using 1:2 with lines lt 1 lw 1.5 title "M/m = 30", \
+     $d1 using 1:2 with lines lt 2 lw 1.5 title "M/m = 75", \
+     $d2 using 1:2 with lines lt 3 lw 1.5 title "M/m = 150"
 unset output

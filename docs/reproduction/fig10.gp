@@ -13,6 +13,16 @@ $d0 << EOD
 240 0.00336036098548 2.51123805242e-05
 EOD
 $d1 << EOD
+10 0.0343942446086 0.00311873839168
+15 0.0255761789199 0.00234406403782
+24 0.017958813579 0.00126646202878
+36 0.0133575569171 0.000544889887489
+60 0.00927552861959 0.000148598842317
+90 0.00688758788988 0.000261280920017
+150 0.0047614650444 0.000304090905666
+240 0.00336036098548 0.000275702743731
+EOD
+$d2 << EOD
 10 0.0313328967352 0.00108779778415
 15 0.0232453539369 0.000248779243649
 24 0.0166999645395 0.000138654845204
@@ -22,12 +32,22 @@ $d1 << EOD
 150 0.00506514168765 1.5867427506e-05
 240 0.0036357555647 3.30368683726e-05
 EOD
+$d3 << EOD
+10 0.0313328967352 0.00452272315188
+15 0.0232453539369 0.000653800823723
+24 0.0166999645395 0.000432635978638
+36 0.0128217022877 0.000249809388784
+60 0.00938690802136 9.58264128538e-05
+90 0.00714664181535 6.29082522586e-05
+150 0.00506514168765 1.5867427506e-05
+240 0.0036357555647 5.40327681995e-05
+EOD
 reset
 set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
 set grid
 set key below
 set output "fig10_kappa.png"
-set title "κ = -(m/L) dL/dM against M/m (fit and model-free dL/dM)"
+set title "κ = -(m/L) dL/dM against M/m (fit and model-free dL/dM; bars: stat, stat + sys)"
 set xlabel "M/m"
 set ylabel "κ"
 set logscale x
@@ -35,13 +55,15 @@ set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set logscale y
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
-     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)", \
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d1 using 1:2:3 with yerrorbars lt 1 pt 0 lw 0.8 notitle, \
+     $d2 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)", \
+     $d3 using 1:2:3 with yerrorbars lt 2 pt 0 lw 0.8 notitle, \
      0.1913478049*x**(-0.7371772102) with lines dt 3 lc 1 title "power law (fit)", \
      0.1384709028*x**(-0.6602195367) with lines dt 3 lc 2 title "power law (model-free)", \
      0.202365279*x**(-0.75) with lines dt 2 lc rgb 'black' title '(M/m)^{-3/4}'
 unset output
-$d2 << EOD
+$d4 << EOD
 10 0.0379824887075 0.00183099054259
 15 0.0276386526286 0.001524277435
 24 0.020006017349 0.00112037568703
@@ -51,7 +73,7 @@ $d2 << EOD
 150 0.00465182004945 0.000291366771664
 240 0.00318905875463 0.000195867281557
 EOD
-$d3 << EOD
+$d5 << EOD
 10 0.0398854995371 0.00226476511715
 15 0.0290234132659 0.00182221451772
 24 0.0210083652459 0.00133474047996
@@ -74,6 +96,6 @@ set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set logscale y
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
-     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
+plot $d4 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d5 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
 unset output

@@ -294,9 +294,9 @@ set xlabel "ℓ = (Z - L)/σ_Z"
 set ylabel "P(ℓ)"
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 36", \
-     $d1 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 60", \
-     $d2 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 120", \
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "M/m = 36", \
+     $d1 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "M/m = 60", \
+     $d2 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "M/m = 120", \
      exp(-x*x/2)/sqrt(2*pi) with lines dt 2 lc rgb 'black' title 'unit Gaussian'
 unset output
 $d3 << EOD
@@ -593,8 +593,8 @@ set logscale y
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
 set yrange [1e-5:1]
-plot $d3 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 36", \
-     $d4 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 60", \
-     $d5 using 1:2:3 with yerrorlines lw 1.5 title "M/m = 120", \
+plot $d3 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "M/m = 36", \
+     $d4 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "M/m = 60", \
+     $d5 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "M/m = 120", \
      exp(-x*x/2)/sqrt(2*pi) with lines dt 2 lc rgb 'black' title 'unit Gaussian'
 unset output

@@ -23,7 +23,7 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "σ*_Z"
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "σ*_Z"
 unset output
 $d1 << EOD
 10 4.93830828286 0.00824708251594
@@ -46,5 +46,5 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d1 using 1:2:3 with yerrorlines lw 1.5 title "L*"
+plot $d1 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "L*"
 unset output

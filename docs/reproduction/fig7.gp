@@ -46,8 +46,8 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.85, α_P = 0.99", \
-     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99", \
-     $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99", \
-     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.99"
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.85, α_P = 0.99", \
+     $d1 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.9, α_P = 0.99", \
+     $d2 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "α = 0.95, α_P = 0.99", \
+     $d3 using 1:2:3 with yerrorlines lt 4 lw 1.5 title "α = 0.98, α_P = 0.99"
 unset output

@@ -30,8 +30,8 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99", \
-     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99", \
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.9, α_P = 0.99", \
+     $d1 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.95, α_P = 0.99", \
      0.7485324567*log(1+199.3099575/x) with lines dt 2 lc 1 title 'fit', \
      3.765764363*log(1+152.5883804/x) with lines dt 2 lc 2 title 'fit'
 unset output
@@ -44,6 +44,14 @@ $d2 << EOD
 150 1.95664757528 0.114392309839
 EOD
 $d3 << EOD
+24 1.13854661174 0.0576617413633
+36 1.16671488927 0.0541249588861
+60 1.33133872687 0.065041286249
+90 1.63049928429 0.0785349265974
+120 1.84915323449 0.0972640005217
+150 1.95664757528 0.121699531504
+EOD
+$d4 << EOD
 24 1.18686671757 0.0681221483642
 36 1.1870287164 0.0527676175561
 60 1.32953159426 0.0656337734185
@@ -51,7 +59,15 @@ $d3 << EOD
 120 1.81674148103 0.091704765605
 150 1.91181766888 0.115629345931
 EOD
-$d4 << EOD
+$d5 << EOD
+24 1.18686671757 0.0717646714722
+36 1.1870287164 0.0553470153192
+60 1.32953159426 0.0656337734185
+90 1.61239124854 0.0779276570941
+120 1.81674148103 0.0971501671003
+150 1.91181766888 0.122863017456
+EOD
+$d6 << EOD
 24 0.686505903662 0.0359495365401
 36 0.598296491274 0.029009736953
 60 0.547329114609 0.0249970783438
@@ -59,7 +75,15 @@ $d4 << EOD
 120 0.577376455634 0.0296658981656
 150 0.602811146102 0.0318571522131
 EOD
-$d5 << EOD
+$d7 << EOD
+24 0.686505903662 0.116387819194
+36 0.598296491274 0.0513485296726
+60 0.547329114609 0.0249970783438
+90 0.604187523995 0.0344389675639
+120 0.577376455634 0.0394578253227
+150 0.602811146102 0.045969610316
+EOD
+$d8 << EOD
 24 0.801310196532 0.0471024368752
 36 0.640677853001 0.0290282276142
 60 0.547502696569 0.0238791025307
@@ -67,24 +91,36 @@ $d5 << EOD
 120 0.549673049915 0.0280969978955
 150 0.568430099247 0.0305147290631
 EOD
+$d9 << EOD
+24 0.801310196532 0.0471024368752
+36 0.640677853001 0.0290282276142
+60 0.547502696569 0.0238791025307
+90 0.58466030365 0.0283677660814
+120 0.549673049915 0.0281124917179
+150 0.568430099247 0.0305147290631
+EOD
 reset
 set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
 set grid
 set key below
 set output "fig8_Teff_over_TL.png"
-set title "T_{eff}/T_L against M/m (fit and model-free dL/dM)"
+set title "T_{eff}/T_L against M/m (fit and model-free dL/dM; bars: stat, stat + sys)"
 set xlabel "M/m"
 set ylabel "T_{eff}/T_L"
 set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
-     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
-     $d4 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
-     $d5 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
+plot $d2 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
+     $d3 using 1:2:3 with yerrorbars lt 1 pt 0 lw 0.8 notitle, \
+     $d4 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
+     $d5 using 1:2:3 with yerrorbars lt 2 pt 0 lw 0.8 notitle, \
+     $d6 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d7 using 1:2:3 with yerrorbars lt 3 pt 0 lw 0.8 notitle, \
+     $d8 using 1:2:3 with yerrorlines lt 4 lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)", \
+     $d9 using 1:2:3 with yerrorbars lt 4 pt 0 lw 0.8 notitle
 unset output
-$d6 << EOD
+$d10 << EOD
 24 0.858047432447 0.038030053936
 36 0.862654889497 0.0356652890243
 60 0.892874485173 0.043389955903
@@ -92,7 +128,15 @@ $d6 << EOD
 120 0.902903597287 0.0477266957145
 150 0.926285899152 0.0582112378252
 EOD
-$d7 << EOD
+$d11 << EOD
+24 0.858047432447 0.0418201439837
+36 0.862654889497 0.0378244605065
+60 0.892874485173 0.043389955903
+90 0.928252307778 0.0461562342833
+120 0.902903597287 0.0501370809427
+150 0.926285899152 0.061610327263
+EOD
+$d12 << EOD
 24 0.894463106889 0.0496965482404
 36 0.877674687783 0.0365913953044
 60 0.891662515173 0.0437900266814
@@ -100,7 +144,15 @@ $d7 << EOD
 120 0.887077602852 0.0475737825443
 150 0.905063216699 0.0585804254282
 EOD
-$d8 << EOD
+$d13 << EOD
+24 0.894463106889 0.052653455228
+36 0.877674687783 0.038698929982
+60 0.891662515173 0.0437900266814
+90 0.917943302349 0.0457890298254
+120 0.887077602852 0.0499915411565
+150 0.905063216699 0.0619592645183
+EOD
+$d14 << EOD
 24 0.665064420727 0.0345391995462
 36 0.608362262439 0.0281486141765
 60 0.586727687048 0.0275579423127
@@ -108,7 +160,15 @@ $d8 << EOD
 120 0.560637661718 0.0306958126062
 150 0.564897865358 0.0317319708854
 EOD
-$d9 << EOD
+$d15 << EOD
+24 0.665064420727 0.112696299965
+36 0.608362262439 0.0513728656101
+60 0.586727687048 0.0275579423127
+90 0.604812746019 0.0363954345171
+120 0.560637661718 0.0396216860214
+150 0.564897865358 0.0442562213465
+EOD
+$d16 << EOD
 24 0.776283057197 0.0453325675784
 36 0.651456650391 0.0279650683541
 60 0.586913764017 0.026394587265
@@ -116,20 +176,32 @@ $d9 << EOD
 120 0.533737408941 0.0290904521055
 150 0.532679184429 0.030340891995
 EOD
+$d17 << EOD
+24 0.776283057197 0.0453325675784
+36 0.651456650391 0.0279650683541
+60 0.586913764017 0.026394587265
+90 0.585265318623 0.0307005820119
+120 0.533737408941 0.0291132357644
+150 0.532679184429 0.030340891995
+EOD
 reset
 set terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'
 set grid
 set key below
 set output "fig8_Teff_over_TP.png"
-set title "T_{eff}/T_P against M/m (fit and model-free dL/dM)"
+set title "T_{eff}/T_P against M/m (fit and model-free dL/dM; bars: stat, stat + sys)"
 set xlabel "M/m"
 set ylabel "T_{eff}/T_P"
 set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d6 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
-     $d7 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
-     $d8 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
-     $d9 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)"
+plot $d10 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.9, α_P = 0.99 (fit)", \
+     $d11 using 1:2:3 with yerrorbars lt 1 pt 0 lw 0.8 notitle, \
+     $d12 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.9, α_P = 0.99 (model-free)", \
+     $d13 using 1:2:3 with yerrorbars lt 2 pt 0 lw 0.8 notitle, \
+     $d14 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "α = 0.95, α_P = 0.99 (fit)", \
+     $d15 using 1:2:3 with yerrorbars lt 3 pt 0 lw 0.8 notitle, \
+     $d16 using 1:2:3 with yerrorlines lt 4 lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)", \
+     $d17 using 1:2:3 with yerrorbars lt 4 pt 0 lw 0.8 notitle
 unset output

@@ -34,10 +34,10 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d0 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.94, α_P = 0.8", \
-     $d1 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.94, α_P = 0.99", \
-     $d2 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.8", \
-     $d3 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.99", \
+plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.94, α_P = 0.8", \
+     $d1 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.94, α_P = 0.99", \
+     $d2 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "α = 0.98, α_P = 0.8", \
+     $d3 using 1:2:3 with yerrorlines lt 4 lw 1.5 title "α = 0.98, α_P = 0.99", \
      0 with lines dt 2 lc rgb 'black' title 'Gaussian'
 unset output
 $d4 << EOD
@@ -72,9 +72,9 @@ set logscale x
 set xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
 set autoscale xfix
 set offsets graph 0.03, graph 0.03, 0, 0
-plot $d4 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.94, α_P = 0.8", \
-     $d5 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.94, α_P = 0.99", \
-     $d6 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.8", \
-     $d7 using 1:2:3 with yerrorlines lw 1.5 title "α = 0.98, α_P = 0.99", \
+plot $d4 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.94, α_P = 0.8", \
+     $d5 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.94, α_P = 0.99", \
+     $d6 using 1:2:3 with yerrorlines lt 3 lw 1.5 title "α = 0.98, α_P = 0.8", \
+     $d7 using 1:2:3 with yerrorlines lt 4 lw 1.5 title "α = 0.98, α_P = 0.99", \
      3 with lines dt 2 lc rgb 'black' title 'Gaussian'
 unset output

@@ -31,6 +31,9 @@ def test_run_gives_the_command_lines_summary_and_files(cli_short_run):
         reference = json.load(f)
     assert without_perf(result.summary) == without_perf(reference)
     assert result["piston"]["L"]["value"] > 0
+    # printed: the command line's table, each value to its error's precision
+    assert str(result) == result.table
+    assert "piston L" in str(result) and " +- " in str(result)
     for name in ("timeseries", "hist_ell", "profiles", "hist_zv"):
         text = (cli_short_run / (name + ".csv")).read_text()
         assert result.csv[name] == text

@@ -84,6 +84,10 @@ class Result:
     def __repr__(self):
         return "<vibropiston.Result of %s>" % self.summary.get("params", {})
 
+    def __str__(self):
+        """The results table of ``vibropiston run``: each value to its error's precision."""
+        return self.table
+
 
 def run(scene, threads=None, out=None, progress=True, force=False, resume=False):
     """The whole statistics run of ``scene``, bit-identical to ``vibropiston run`` with the same keys.
