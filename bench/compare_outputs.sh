@@ -4,7 +4,10 @@
 # --frames` of 30 frames, and `sweep` + `analyze` of one plan's smoke profile. Only the
 # `perf` fields of JSON files, the stdout lines that report timings and the output folder's
 # name may differ. For a change meant to keep behaviour (a refactoring), every line must read
-# "identical".
+# "identical". For a change meant to add fields or change printed rounding, each DIFFERENT
+# file says what differs: a JSON file its added, removed and changed fields (by path), a CSV
+# its added and removed columns and the common ones whose values differ, a text file how many
+# lines differ and the first of them.
 #
 #   bench/compare_outputs.sh [BASE [NEW]]
 #
@@ -56,7 +59,7 @@ echo "new:  $bin_new" >&2
 produce "$bin_new" "$tmp/new"
 
 python3 - "$tmp/base" "$tmp/new" <<'PY'
-import json, os, re, sys
+import difflib, json, os, re, sys
 base, new = sys.argv[1:3]
 timing = re.compile(r"collisions/s|events in .* s \(|cpu_seconds|wall_seconds|elapsed|CPU time|CPU-seconds")
 def strip_perf(x):
@@ -74,6 +77,45 @@ def content(path, root):
     return data
 def files(root):
     return sorted(os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs)
+def paths(x, prefix=""):
+    if isinstance(x, dict):
+        out = {}
+        for k, v in x.items(): out.update(paths(v, f"{prefix}.{k}" if prefix else k))
+        return out
+    if isinstance(x, list) and x and all(isinstance(v, dict) for v in x):
+        out = {}
+        for i, v in enumerate(x): out.update(paths(v, f"{prefix}[{i}]"))
+        return out
+    return {prefix: x}
+def fields(path_b, path_n):  # what differs between two files, in a few lines
+    if path_b.endswith(".json"):
+        a, b = (paths(strip_perf(json.load(open(p)))) for p in (path_b, path_n))
+        added = sorted(set(b) - set(a)); removed = sorted(set(a) - set(b))
+        changed = sorted(k for k in set(a) & set(b) if a[k] != b[k])
+        def show(names): return ", ".join(names[:6]) + (f" (+{len(names) - 6} more)" if len(names) > 6 else "")
+        out = []
+        if added: out.append(f"added {len(added)}: {show(added)}")
+        if removed: out.append(f"removed {len(removed)}: {show(removed)}")
+        if changed: out.append(f"changed {len(changed)}: {show(changed)}")
+        return out
+    if path_b.endswith(".csv"):
+        ra, rb = ([l.split(",") for l in open(p).read().splitlines()] for p in (path_b, path_n))
+        ha, hb = ra[0], rb[0]
+        out = []
+        if set(hb) - set(ha): out.append("columns added: " + ", ".join(c for c in hb if c not in ha))
+        if set(ha) - set(hb): out.append("columns removed: " + ", ".join(c for c in ha if c not in hb))
+        if len(ra) != len(rb): out.append(f"rows {len(ra) - 1} -> {len(rb) - 1}")
+        else:
+            diff = [c for c in ha if c in hb and any(x[ha.index(c)] != y[hb.index(c)] for x, y in zip(ra[1:], rb[1:]))]
+            if diff: out.append("values differ in: " + ", ".join(diff))
+        return out
+    la, lb = ([l for l in open(p, errors="replace").read().splitlines() if not timing.search(l)] for p in (path_b, path_n))
+    gone = [l for l in difflib.ndiff(la, lb) if l.startswith("- ")]
+    came = [l for l in difflib.ndiff(la, lb) if l.startswith("+ ")]
+    out = [f"{len(gone)} lines only in base, {len(came)} only in new"]
+    if gone: out.append(f"first in base: {gone[0][2:].strip()!r}")
+    if came: out.append(f"first in new:  {came[0][2:].strip()!r}")
+    return out
 fb, fn = files(base), files(new)
 bad = 0
 for f in sorted(set(fb) | set(fn)):
@@ -83,6 +125,11 @@ for f in sorted(set(fb) | set(fn)):
     if not same: bad += 1
     if not same or not f.startswith("frames/"):
         print(f"{f:60s} {'identical' if same else 'DIFFERENT'}")
+    if not same and not f.endswith(".png"):
+        try:
+            for line in fields(os.path.join(base, f), os.path.join(new, f)): print(f"    {line}")
+        except Exception as e:  # (a file that does not parse: say so, do not stop the comparison)
+            print(f"    (cannot compare fields: {e})")
 frames = [f for f in fb if f.startswith("frames/")]
 if frames: print(f"frames/ ({len(frames)} PNGs){'':36s} {'identical' if all(content(os.path.join(base, f), base) == content(os.path.join(new, f), new) for f in frames) else 'DIFFERENT'}")
 print(f"{len(set(fb) | set(fn))} files compared, {bad} different")
