@@ -392,24 +392,35 @@ TEST_CASE("fig11: the Z-V correlations passed through, the joint histogram as it
   CHECK(std::stod(rows[4][4]) == 0.26);
 }
 
+namespace {
+
+// The equilibrium plan's points (thermal wall, N = 420, M/m 20-320) with the exact Beta-law L
+// and sigma_Z (tests/exact.hpp) and errors L 0.1%, sigma 1%, T_P and T_L 1%: drawn as noise
+// from `rng`, or exact where it is null.
+void add_equilibrium_points(Synthetic& s, std::mt19937_64* rng) {
+  std::normal_distribution<double> unit_normal(0, 1);
+  const auto noise = [&](double relative) { return rng ? 1 + relative * unit_normal(*rng) : 1.0; };
+  for (double mu : {20.0, 40.0, 80.0, 160.0, 320.0}) {
+    PointData& p = s.add(1, 1, mu);
+    p.summary["params"]["wall"] = "thermal";
+    p.summary["params"]["wall_temperature"] = 1000.0;
+    const auto m = exact::equilibrium_points(420, mu, 1000, 1, 1);
+    set(p, "piston", "L", m.L * noise(1e-3), 1e-3 * m.L);
+    set(p, "piston", "sigma", m.sigma * noise(1e-2), 1e-2 * m.sigma);
+    set(p, "piston", "T_P", 1000 * noise(0.01), 10);
+    set(p, "gas", "T_L", 1000 * noise(0.01), 10);
+  }
+}
+
+}  // namespace
+
 TEST_CASE("fdt: the equilibrium Beta law gives T_eff = T_w by both methods, within 3 SE", "[analysis]") {
   // Thermal wall, point particles: x = exp(-m g Z / T) is Beta(M/m, N+1) (tests/exact.hpp), so
   // L and sigma_Z are known exactly and -T dL/dM = g sigma_Z^2 holds exactly. Noise: L 0.1%,
   // sigma 1%, fixed seed.
   Synthetic s("fdt", "fdt");
   std::mt19937_64 rng(7);
-  std::normal_distribution<double> unit_normal(0, 1);
-  const int n = 420;
-  for (double mu : {20.0, 40.0, 80.0, 160.0, 320.0}) {
-    PointData& p = s.add(1, 1, mu);
-    p.summary["params"]["wall"] = "thermal";
-    p.summary["params"]["wall_temperature"] = 1000.0;
-    const auto m = exact::equilibrium_points(n, mu, 1000, 1, 1);
-    set(p, "piston", "L", m.L * (1 + 1e-3 * unit_normal(rng)), 1e-3 * m.L);
-    set(p, "piston", "sigma", m.sigma * (1 + 1e-2 * unit_normal(rng)), 1e-2 * m.sigma);
-    set(p, "piston", "T_P", 1000 * (1 + 0.01 * unit_normal(rng)), 10);
-    set(p, "gas", "T_L", 1000 * (1 + 0.01 * unit_normal(rng)), 10);
-  }
+  add_equilibrium_points(s, &rng);
   const FigureOutput f = analyze_sweep(s.data);
   INFO(f.markdown);
   for (const auto& p : s.data.points)
@@ -431,17 +442,7 @@ TEST_CASE("fdt: on the exact equilibrium law without noise, each derivative's bi
   // total error the analysis reports, or the systematic error is not doing its job. (Measured:
   // +1.5% by the fit and +0.4% model-free at M/m = 20, under 0.7% elsewhere.)
   Synthetic s("fdt", "fdt_exact");
-  const int n = 420;
-  for (double mu : {20.0, 40.0, 80.0, 160.0, 320.0}) {
-    PointData& p = s.add(1, 1, mu);
-    p.summary["params"]["wall"] = "thermal";
-    p.summary["params"]["wall_temperature"] = 1000.0;
-    const auto m = exact::equilibrium_points(n, mu, 1000, 1, 1);
-    set(p, "piston", "L", m.L, 1e-3 * m.L);
-    set(p, "piston", "sigma", m.sigma, 1e-2 * m.sigma);
-    set(p, "piston", "T_P", 1000, 10);
-    set(p, "gas", "T_L", 1000, 10);
-  }
+  add_equilibrium_points(s, nullptr);
   const FigureOutput f = analyze_sweep(s.data);
   std::string biases;
   for (const auto& p : s.data.points)
