@@ -305,7 +305,8 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
   csv << "alpha,alpha_p,one_minus_alpha2,b,b_error,b_model_free,b_model_free_error,b_systematic,"
          "b_model_free_systematic\n";
   const std::vector<TeffAnalysis> analyses = analyses_of(d, out);
-  std::map<double, std::vector<TeffAnalysis>> by_alpha_p;  // groups with a plateau, per alpha_P
+  std::map<double, std::vector<TeffAnalysis>> by_alpha_p;            // groups with a plateau, per alpha_P
+  std::map<double, std::vector<std::array<Value, 2>>> b_by_alpha_p;  // and their b, by method
   for (const TeffAnalysis& a : analyses) {
     const TeffGroup& tg = a.main;
     out.numbers["fits"].push_back(fit_json(tg));
@@ -313,6 +314,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     const std::array<Value, 2> b = by_method([&](SlopeMethod m) { return plateau_of(a, m, from); });
     if (!std::isfinite(b[0].v) && !std::isfinite(b[1].v)) continue;
     by_alpha_p[tg.alpha_p].push_back(a);
+    b_by_alpha_p[tg.alpha_p].push_back(b);
     const double x = 1 - tg.alpha * tg.alpha;
     csv << csv_line({tg.alpha, tg.alpha_p, x, b[0].v, b[0].e, b[1].v, b[1].e, b[0].s, b[1].s});
     out.numbers["plateaus"].push_back({{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p}, {"b", both_json(b[0], b[1])}});
@@ -326,11 +328,12 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
   for (SlopeMethod m : kSlopeMethods) {
     for (const auto& [ap, groups] : by_alpha_p) {
       Plot::Series s{method_title("α_P = " + format_number(ap, 6), m), {}}, st{s.label + ", stat + sys", {}, true};
-      for (const TeffAnalysis& a : groups) {
-        const Value b = plateau_of(a, m, from);
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        const Value& b = b_by_alpha_p[ap][g][method_index(m)];
+        const double x = 1 - groups[g].main.alpha * groups[g].main.alpha;
         if (!std::isfinite(b.v)) continue;
-        s.points.push_back({1 - a.main.alpha * a.main.alpha, b.v, b.e});
-        if (std::isfinite(b.total())) st.points.push_back({1 - a.main.alpha * a.main.alpha, b.v, b.total()});
+        s.points.push_back({x, b.v, b.e});
+        if (std::isfinite(b.total())) st.points.push_back({x, b.v, b.total()});
       }
       std::sort(s.points.begin(), s.points.end());
       std::sort(st.points.begin(), st.points.end());
