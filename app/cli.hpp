@@ -29,8 +29,9 @@ struct RunArgs {
   std::string resume_dir;
   bool force = false;
   double checkpoint_every = 300;
-  std::string dump;        // trajectory file (scene key dump)
-  std::string dump_every;  // collisions per particle between its frames (scene key dump_every)
+  std::string dump;                  // trajectory file (scene key dump)
+  std::string dump_every;            // collisions per particle between its frames (scene key dump_every)
+  std::vector<std::string> targets;  // KEY=ERROR each (scene key target, joined by commas)
 };
 
 void add_run(CLI::App& app, RunArgs& args);

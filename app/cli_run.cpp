@@ -38,6 +38,10 @@ void add_run(CLI::App& app, RunArgs& args) {
                   "Trajectory file (extended XYZ) of trajectory 0's measurement; same as --set dump=FILE");
   run->add_option("--dump-every", args.dump_every,
                   "Collisions per particle between its frames (default: 100 frames); same as --set dump_every=TAU");
+  run->add_option("--target", args.targets,
+                  "Run to a precision: KEY=ERROR, an estimate of summary.json and its standard error (or a percentage "
+                  "of its value), e.g. piston.ell3=0.02 or scaled.L_star=0.1% (repeatable; the scene key target)")
+      ->take_all();
   run->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints (with --out)")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
@@ -45,11 +49,17 @@ void add_run(CLI::App& app, RunArgs& args) {
 
 namespace {
 
-// --dump and --dump-every are the scene keys dump and dump_every, applied after --set.
+// --dump, --dump-every and --target are the scene keys dump, dump_every and target, applied
+// after --set.
 std::vector<std::string> scene_sets(const RunArgs& args) {
   std::vector<std::string> sets = args.sets;
   if (!args.dump.empty()) sets.push_back("dump=" + args.dump);
   if (!args.dump_every.empty()) sets.push_back("dump_every=" + args.dump_every);
+  if (!args.targets.empty()) {
+    std::string joined;
+    for (const auto& t : args.targets) joined += (joined.empty() ? "" : ", ") + t;
+    sets.push_back("target=" + joined);
+  }
   return sets;
 }
 

@@ -52,6 +52,48 @@ void parse_shard(const std::string& text, int& index, int& count) {
     throw InputError("--shard '" + text + "': expected I/N with integers 1 <= I <= N");
 }
 
+// Each point's predicted CPU time: from its collisions at the reference rate, or, for a point
+// run to a target, from its pilots (run here: the only way to know how long a target takes).
+int dry_run(const Plan& plan, const SweepArgs& args, const SweepOptions& options,
+            const std::vector<PlanPoint>& points) {
+  std::cout << "plan " << plan.name << " (figure " << plan.figure << "), profile " << args.profile << ", shard "
+            << options.shard_index << "/" << options.shard_count << ": " << points.size() << " points\n";
+  double cpu = 0, pilots_cpu = 0;
+  int problems = 0;
+  for (const auto& p : points) {
+    std::cout << "  " << p.name << "  v_wall=" << p.scene.v_wall << "  ";
+    if (!p.scene.has_target()) {
+      std::cout << p.cost() / 1e6 << " M collisions, about " << duration_text(p.cost() / kCollisionsPerCpuSecond)
+                << " of CPU time\n";
+      cpu += p.cost() / kCollisionsPerCpuSecond;
+      continue;
+    }
+    RunOptions run_options;
+    run_options.threads = args.threads;
+    const TargetForecast f = forecast_targets(p.scene, run_options);
+    pilots_cpu += f.pilot_cpu_seconds;
+    if (!f.problem.empty()) {
+      ++problems;
+      std::cout << "WILL FAIL: " << f.problem << "\n";
+    } else {
+      cpu += f.predicted_cpu_seconds;
+      std::cout << "about " << duration_text(f.predicted_cpu_seconds) << " of CPU time ("
+                << std::llround(f.planned_duration) << " collisions per particle for " << f.binding
+                << ", from pilots of " << duration_text(f.pilot_cpu_seconds) << ")\n";
+    }
+    std::cout.flush();
+  }
+  std::cout << "total about " << duration_text(cpu) << " of CPU time";
+  if (pilots_cpu > 0) std::cout << " (the pilots of this forecast took " << duration_text(pilots_cpu) << ")";
+  std::cout << "\n";
+  if (problems > 0) {
+    std::fprintf(stderr, "vibropiston: error: %d point%s would need more than max_duration (listed above)\n", problems,
+                 problems == 1 ? "" : "s");
+    return 2;
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_sweep(CLI::App& app, SweepArgs& args) {
@@ -89,17 +131,9 @@ int do_sweep(const SweepArgs& args) {
     std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
     return 2;
   }
+  if (args.dry_run) return dry_run(plan, args, options, points);
   double cost = 0;
   for (const auto& p : points) cost += p.cost();
-  if (args.dry_run) {
-    std::cout << "plan " << plan.name << " (figure " << plan.figure << "), profile " << args.profile << ", shard "
-              << options.shard_index << "/" << options.shard_count << ": " << points.size() << " points\n";
-    for (const auto& p : points)
-      std::cout << "  " << p.name << "  v_wall=" << p.scene.v_wall << "  " << p.cost() / 1e6 << " M collisions\n";
-    std::cout << "total " << cost / 1e6 << " M collisions, about " << duration_text(cost / kCollisionsPerCpuSecond)
-              << " of CPU time\n";
-    return 0;
-  }
   if (!args.quiet) {
     std::fprintf(stderr, "plan %s, profile %s: %zu points, about %s of CPU time\n", plan.name.c_str(),
                  args.profile.c_str(), points.size(), duration_text(cost / kCollisionsPerCpuSecond).c_str());

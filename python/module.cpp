@@ -68,7 +68,7 @@ py::object key_value(const SceneParams& scene, const SceneKey& key) {
     case KeyType::real:
       return py::float_(std::stod(text));
     case KeyType::wall:
-    case KeyType::path:
+    case KeyType::text:
       return py::str(text);
   }
   return py::none();

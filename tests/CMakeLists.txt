@@ -43,6 +43,8 @@ add_executable(vibropiston_tests
   test_format.cpp
   test_verdict.cpp
   test_stationarity.cpp
+  test_target.cpp
+  test_target_rule.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)

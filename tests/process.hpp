@@ -18,9 +18,10 @@ struct Result {
   std::string err;  // its stderr
 };
 
-// `vibropiston ARGS` through the shell, stdout discarded.
-inline Result vibropiston(const std::string& args) {
-  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + " 2>&1 >/dev/null";
+// `vibropiston ARGS` through the shell, stdout discarded (kept too, before stderr's lines,
+// with keep_stdout).
+inline Result vibropiston(const std::string& args, bool keep_stdout = false) {
+  const std::string cmd = std::string(VIBROPISTON_BINARY) + " " + args + (keep_stdout ? " 2>&1" : " 2>&1 >/dev/null");
   std::string out;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;

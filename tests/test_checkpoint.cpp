@@ -86,6 +86,29 @@ TEST_CASE("stopped twice and resumed: the same results as an uninterrupted run",
   CHECK(resumed.summary["perf"]["resumed"] == true);
 }
 
+// A run to a target checkpoints its stage (pilot, measurement) and judges the same way after
+// a resume: the same pilots, plan and results as without stopping.
+TEST_CASE("a run to a target, stopped in its pilots and its measurement: the same results", "[checkpoint][target]") {
+  SceneParams s = scene();
+  s.pilot = 300;
+  s.target = "piston.L=0.3%";
+  RunOptions plain;
+  plain.threads = 2;
+  const RunOutput reference = run_scene(s, plain);
+  REQUIRE(reference.summary["target"]["pilots"].size() >= 2);
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_ckpt_target";
+  fs::remove_all(dir);
+  const std::string first = interrupted_run(s, dir, "", 30);       // in the pilots
+  const std::string second = interrupted_run(s, dir, first, 120);  // in the measurement
+  CHECK(read_checkpoint(second).targets.stage == TargetStage::measurement);
+  RunOptions o = plain;
+  o.slice_events = 1u << 14;
+  o.resume_path = second;
+  const RunOutput resumed = run_scene(s, o);
+  CHECK(strip(resumed.summary) == strip(reference.summary));
+  CHECK(resumed.timeseries_csv == reference.timeseries_csv);
+}
+
 TEST_CASE("hostile checkpoints: truncated, bit-flipped, other version, other scene, not one", "[checkpoint]") {
   const SceneParams s = scene();
   const fs::path dir = fs::temp_directory_path() / "vibropiston_ckpt_hostile";

@@ -117,6 +117,36 @@ TEST_CASE("sweep and analyze from the command line: smoke plan, report with its 
   fs::remove_all(dir);
 }
 
+// A plan whose profile asks for targets: --dry-run runs each point's pilots and prints its
+// forecast, or says before any run which point would need more than max_duration.
+TEST_CASE("sweep --dry-run with targets: each point's predicted CPU time, or its problem", "[cli][target]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_dry_run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto plan = [&](const std::string& target) {
+    const fs::path path = dir / "targets.toml";
+    std::ofstream(path) << "figure = \"5\"\n[base]\nn = 60\nwidth = 20\nv_wall = 10\n[grid]\nalpha = [0.9, 0.95]\n"
+                        << "[profiles.smoke]\ntransient = 100\ntrajectories = 2\npilot = 300\nmax_duration = 30000\n"
+                        << "target = \"" << target << "\"\n[profiles.quick]\n[profiles.paper]\n";
+    return path.string();
+  };
+  // (stdout and stderr together)
+  Result r = vibropiston("sweep " + plan("piston.L=1%") + " --profile smoke --dry-run --threads 2", true);
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("alpha=0.9  v_wall=10  about") && Contains("alpha=0.95  v_wall=10  about") &&
+                        Contains("collisions per particle for piston.L, from pilots of"));
+  r = vibropiston("sweep " + plan("piston.L=0.001%") + " --profile smoke --dry-run --threads 2", true);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("WILL FAIL: key 'target': 'piston.L=0.001%' needs about"));
+  CHECK_THAT(r.err, Contains("2 points would need more than max_duration"));
+  r = vibropiston("sweep " + plan("piston.nothing=1") + " --profile smoke --dry-run");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("'piston.nothing' is not an estimate"));
+  CHECK_FALSE(fs::exists(dir / "sweeps"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("unwritable output directory: exit 2 before running", "[cli]") {
   const Result r = vibropiston(std::string("run ") + kFast + " --out /proc/vibropiston_cannot_write");
   INFO(r.err);

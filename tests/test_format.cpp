@@ -49,6 +49,10 @@ TEST_CASE("value and error: a shared exponent outside 1e-6 .. 1e6", "[format]") 
   CHECK(pair_text(123456.7, 12) == "123457 | 12");
   CHECK(pair_text(0.000123, 0.000045) == "0.000123 | 0.000045");
   CHECK(pair_text(0.0000123, 0.0000045) == "1.23e-5 | 0.45e-5");  // a seventh decimal: the exponent
+  // a value near 1 with a tiny error stays fixed (an exponent of 0 or -1 adds nothing)
+  CHECK(pair_text(1.0000034, 0.0000046) == "1.0000034 | 0.0000046");
+  CHECK(pair_text(0.50000012, 0.0000000034) == "0.5000001200 | 0.0000000034");
+  CHECK(pair_text(0.0500001, 0.0000000034) == "5.00001000e-2 | 0.00000034e-2");
   CHECK(format_value_error(1.23456e8, 3.4e5) == "(1.2346 \u00b1 0.0034)e8");
   CHECK(format_value_error(1.23456e8, 3.4e5, " +- ") == "(1.2346 +- 0.0034)e8");
 }

@@ -7,6 +7,7 @@
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
+#include "core/measure/target_rule.hpp"
 #include "exact.hpp"
 
 using namespace vp;
@@ -172,6 +173,43 @@ TEST_CASE("a large bulk box (10^5 disks): compressibility factor on the Henderso
   // The same check at ten times the size, past the cache: as many collisions, a tenth of the
   // collisions per particle.
   check_henderson(100000, 2, 12, 16);
+}
+
+// The run to a target end to end; the rule itself is tests/test_target_rule.cpp.
+TEST_CASE("run to a target: reaches it, records the stages, reports the measured duration", "[run][target]") {
+  SceneParams s;
+  s.n = 60;
+  s.width = 20;
+  s.v_wall = 10;
+  s.transient = 300;
+  s.trajectories = 3;
+  s.pilot = 300;
+  s.target = "piston.L=0.3%, piston.ell3=0.5";
+  const RunOutput out = run(s);
+  const auto& t = out.summary["target"];
+  REQUIRE(t["targets"].size() == 2);
+  const auto& L = t["targets"][0];
+  CHECK(L["key"] == "piston.L");
+  CHECK(L["requested"] == "piston.L=0.3%");
+  CHECK(L["met"] == true);
+  CHECK(L["wanted_error"].get<double>() == Approx(0.003 * out.summary["piston"]["L"]["value"].get<double>()));
+  CHECK(L["error"] == out.summary["piston"]["L"]["error"]);
+  CHECK(L["error"].get<double>() > 0.75 * L["wanted_error"].get<double>());
+  CHECK(t["targets"][1]["met"] == true);  // looser: met on the way
+  CHECK(t["binding"] == "piston.L");
+  const double actual = t["actual_duration"];
+  CHECK(actual == t["planned_duration"].get<double>() + t["extension_duration"].get<double>());
+  CHECK(out.summary["params"]["duration"] == actual);
+  CHECK(out.summary["params"]["target"] == "piston.L=0.3%, piston.ell3=0.5");
+  // the last pilot rests on enough blocks, the earlier ones (if any) did not
+  const auto& pilots = t["pilots"];
+  REQUIRE(pilots.size() >= 1);
+  CHECK(pilots.back()["blocks"].get<std::size_t>() >= kMinPilotBlocks);
+  CHECK(pilots[0]["duration"] == 300.0);
+  CHECK_THAT(out.table, Catch::Matchers::Contains("target piston.L=0.3%: error") &&
+                            Catch::Matchers::Contains("collisions per particle (planned"));
+  // the counts include the pilots: more collisions than the measurement alone
+  CHECK(out.summary["counts"]["collisions_per_particle"].get<double>() > actual + s.transient);
 }
 
 TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)", "[run][determinism]") {

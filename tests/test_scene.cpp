@@ -89,7 +89,7 @@ TEST_CASE("the scene table drives parsing, printing and checking", "[scene]") {
   CHECK(key_type(*find_scene_key("seed")) == KeyType::integer);
   CHECK(key_type(*find_scene_key("alpha")) == KeyType::real);
   CHECK(key_type(*find_scene_key("wall")) == KeyType::wall);
-  CHECK(key_type(*find_scene_key("dump")) == KeyType::path);
+  CHECK(key_type(*find_scene_key("dump")) == KeyType::text);
   CHECK(find_scene_key("nope") == nullptr);
 }
 

@@ -34,7 +34,7 @@ MeasureConfig config_from(const SceneParams& s, const Pilot& p) {
 TrajectoryResult run_whole(const SceneParams& s, std::uint64_t slice_events) {
   Trajectory t(s, 0);
   while (t.phase() != Trajectory::Phase::pilot_done) t.run_transient(slice_events, nullptr);
-  t.start_measurement(config_from(s, t.pilot()));
+  t.start_measurement(config_from(s, t.pilot()), s.duration);
   while (t.phase() != Trajectory::Phase::done) t.run_measurement(slice_events, nullptr);
   return t.take_result();
 }
@@ -66,7 +66,7 @@ TEST_CASE("trajectory: the bins tile the measurement, samples and series keep th
   const MeasureConfig cfg = config_from(s, p);
   const double t_start = t.engine().time_offset() + t.engine().now();
   const std::uint64_t pairs_start = t.engine().counters().pair;
-  t.start_measurement(cfg);
+  t.start_measurement(cfg, s.duration);
   while (t.phase() != Trajectory::Phase::done) t.run_measurement(1ull << 40, nullptr);
   const double t_end = t.engine().time_offset() + t.engine().now();
   const TrajectoryResult r = t.take_result();
@@ -97,4 +97,35 @@ TEST_CASE("trajectory: the bins tile the measurement, samples and series keep th
   for (const auto& b : r.bins) layer += b.layer_count;
   CHECK(layer > 0);
   CHECK(layer < samples * s.n);
+}
+
+// A run to a target extends its measurement once: the extended trajectory must be the one a
+// measurement planned that long gives (same events, series, sums), its short bin apart.
+TEST_CASE("trajectory: an extended measurement is the longer measurement", "[trajectory]") {
+  const SceneParams s = small_scene();
+  const double first = 40, more = 60;  // collisions per particle; s.n / 2 of each is an integer
+  auto measured = [&](bool extend) {
+    Trajectory t(s, 0);
+    while (t.phase() != Trajectory::Phase::pilot_done) t.run_transient(1ull << 40, nullptr);
+    t.start_measurement(config_from(s, t.pilot()), extend ? first : first + more);
+    while (t.phase() != Trajectory::Phase::done) t.run_measurement(1ull << 40, nullptr);
+    if (extend) {
+      t.extend_measurement(more);
+      while (t.phase() != Trajectory::Phase::done) t.run_measurement(1ull << 40, nullptr);
+    }
+    return t.take_result();
+  };
+  const TrajectoryResult once = measured(false), extended = measured(true);
+  Tally a, b;
+  for (const auto& bin : once.bins) a += bin;
+  for (const auto& bin : extended.bins) b += bin;
+  CHECK(extended.counters.events == once.counters.events);
+  CHECK(extended.state_hash == once.state_hash);
+  CHECK(extended.series == once.series);
+  CHECK(extended.zv_samples.size() == once.zv_samples.size());
+  CHECK(b.pair == a.pair);
+  CHECK(b.time == Approx(a.time).epsilon(1e-12));
+  CHECK(b.z2 == Approx(a.z2).epsilon(1e-9));
+  CHECK(b.samples == a.samples);
+  CHECK(extended.bins.size() >= once.bins.size());
 }

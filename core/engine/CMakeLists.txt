@@ -3,6 +3,7 @@
 add_library(vibropiston_engine STATIC
   format.cpp
   scene.cpp
+  target.cpp
   collide.cpp
   event_queue.cpp
   grid.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <vector>
@@ -12,6 +13,14 @@ std::string format_number(double v, int significant_digits) {
   std::ostringstream os;
   os << std::setprecision(significant_digits) << v;
   return os.str();
+}
+
+std::string shortest_number(double v) {
+  for (int digits = 6; digits < 17; ++digits) {  // (%g's 6 digits write 70 as 70, not 7e+01)
+    const std::string text = format_number(v, digits);
+    if (std::strtod(text.c_str(), nullptr) == v) return text;
+  }
+  return format_number(v);
 }
 
 namespace {
@@ -39,7 +48,8 @@ std::vector<std::string> rounded_texts(double value, const std::vector<double>& 
   double largest = std::fabs(value);
   for (double e : errors) largest = std::max(largest, e);
   const int magnitude = static_cast<int>(std::floor(std::log10(largest)));
-  const bool fixed = place >= kFixedSmallest && magnitude < kFixedLargest;
+  // (A value near 1 with a tiny error stays fixed: an exponent of 0 or -1 would only add noise.)
+  const bool fixed = magnitude < kFixedLargest && (place >= kFixedSmallest || magnitude >= -1);
   const double scale = fixed ? 1 : std::pow(10.0, magnitude);
   const int at = fixed ? place : place - magnitude;
   const std::string exponent = fixed ? "" : "e" + std::to_string(magnitude);

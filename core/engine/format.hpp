@@ -11,6 +11,9 @@ namespace vp {
 // `v` with at most `significant_digits` significant digits, as printf's %g writes it; the
 // default of 17 round-trips every double exactly.
 std::string format_number(double v, int significant_digits = 17);
+// The shortest text (at least 6 significant digits' worth) that reads back as `v`: 0.95, where
+// format_number keeps all 17 digits.
+std::string shortest_number(double v);
 
 // A value and its standard error as text, the value rounded where its error's second
 // significant digit falls: "7690.1" and "6.8", "0.040" and "0.028", "0.00002" and "0.00096".

@@ -8,6 +8,7 @@
 
 #include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
+#include "core/engine/target.hpp"
 
 namespace vp {
 
@@ -91,6 +92,25 @@ const std::vector<SceneKey>& table() {
        {0, kInfinity, true, false, "transient + duration <= 1e12"},
        "collisions per particle",
        "measured",
+       kEveryWall},
+      {"target",
+       &SceneParams::target,
+       {-kInfinity, kInfinity, false, false, "KEY=ERROR items separated by commas; ERROR > 0, or a percentage"},
+       "",
+       "run to a precision instead of a duration: the standard error each estimate of `summary.json` (by its path, "
+       "e.g. `piston.ell3=0.02`, `scaled.L_star=0.1%`) must reach (README, \"Runs to a precision\")",
+       kEveryWall},
+      {"pilot",
+       &SceneParams::pilot,
+       {0, 1e11, true},
+       "collisions per particle",
+       "with a `target`: the first pilot measurement, which sizes the run (lengthened while too short)",
+       kEveryWall},
+      {"max_duration",
+       &SceneParams::max_duration,
+       {0, 1e12, true},
+       "collisions per particle",
+       "with a `target`: the longest measurement allowed; a target needing more is an error after the pilot",
        kEveryWall},
       {"trajectories", &SceneParams::trajectories, {1, 100000}, "", "independent trajectories", kEveryWall},
       {"layer",
@@ -196,6 +216,11 @@ void validate_relations(const SceneParams& s) {
   require(s.width <= kMaxSpanDiameters * s.diameter, "width", "<= 1e7 diameters (the cell grid's size)", s.width);
   require(s.transient + s.duration <= 1e12, "duration", "transient + duration <= 1e12 collisions per particle",
           s.duration);
+  parse_targets(s.target);  // throws on bad syntax
+  if (s.has_target() && !s.dump.empty())
+    throw InputError("keys 'target', 'dump': a run to a target cannot write a trajectory file (give a duration)");
+  if (s.has_target())
+    require(s.pilot <= s.max_duration, "pilot", "<= max_duration (the first pilot must fit in it)", s.pilot);
   if (s.dump.empty() && s.dump_every > 0)
     throw InputError("key 'dump_every': set 'dump' (the trajectory file) too, or leave dump_every at 0");
   if (s.dump_every > 0 && s.duration / s.dump_every > 1e9)
@@ -252,7 +277,7 @@ KeyType key_type(const SceneKey& key) {
         else if constexpr (std::is_same_v<T, WallKind>)
           return KeyType::wall;
         else if constexpr (std::is_same_v<T, std::string>)
-          return KeyType::path;
+          return KeyType::text;
         else
           return KeyType::integer;
       },
@@ -310,7 +335,7 @@ void set_scene_key(SceneParams& s, const std::string& name, const std::string& v
           s.*member = parse_wall(value);
         } else if constexpr (std::is_same_v<T, std::string>) {
           if (value.find_first_of("\n\r") != std::string::npos)
-            throw InputError("key '" + name + "': a path on one line");
+            throw InputError("key '" + name + "': text on one line");
           s.*member = value;
         } else {
           s.*member = static_cast<T>(parse_integer(*key, value));
@@ -338,6 +363,15 @@ std::vector<std::string> scene_warnings(const SceneParams& s) {
     lines.push_back("key '" + std::string(key.name) + "' = " + text + " is ignored with wall = " + wall_name(s.wall) +
                     " (used only by " + walls_text(key.walls) + ")");
   }
+  // A run measures either a duration or to a target: the other's keys are ignored.
+  const std::vector<const char*> unused =
+      s.has_target() ? std::vector<const char*>{"duration"} : std::vector<const char*>{"pilot", "max_duration"};
+  for (const char* name : unused) {
+    const std::string text = scene_value_text(s, *find_scene_key(name));
+    if (text == defaults.at(name)) continue;
+    lines.push_back("key '" + std::string(name) + "' = " + text + " is ignored " +
+                    (s.has_target() ? "with a target (the pilot sizes the run)" : "without a target"));
+  }
   return lines;
 }
 
@@ -363,19 +397,6 @@ std::map<std::string, std::string> scene_as_text(const SceneParams& s) {
   return texts;
 }
 
-namespace {
-
-// The shortest text that reads back as `v` (0.95, where summaries keep all 17 digits).
-std::string shortest_number(double v) {
-  for (int digits = 6; digits < 17; ++digits) {  // (%g's 6 digits write 70 as 70, not 7e+01)
-    const std::string text = format_number(v, digits);
-    if (std::strtod(text.c_str(), nullptr) == v) return text;
-  }
-  return format_number(v);
-}
-
-}  // namespace
-
 std::string scene_keys_markdown() {
   const SceneParams defaults;
   std::string md = "| key | default | unit | allowed | walls | meaning |\n|---|---|---|---|---|---|\n";
@@ -384,7 +405,7 @@ std::string scene_keys_markdown() {
     std::string value = "`" + scene_value_text(defaults, key) + "`";
     if (type == KeyType::real) value = shortest_number(scene_number(defaults, key));
     if (type == KeyType::integer) value = scene_value_text(defaults, key);
-    if (type == KeyType::path) value = "`\"" + scene_value_text(defaults, key) + "\"`";
+    if (type == KeyType::text) value = "`\"" + scene_value_text(defaults, key) + "\"`";
     md += "| `" + std::string(key.name) + "` | " + value + " | " + key.unit + " | " + range_text(key) + " | " +
           walls_text(key.walls) + " | " + key.meaning + " |\n";
   }

@@ -31,15 +31,21 @@ struct SceneParams {
   double tc = 0.0;                // TC model: collisions within tc of a disk's previous one are elastic (0 = off)
   std::uint64_t seed = 1;         // base seed; trajectory k uses a stream derived from (seed, k)
   double transient = 2000.0;      // collisions per particle discarded before measuring
-  double duration = 50000.0;      // collisions per particle measured
-  int trajectories = 4;           // independent trajectories
-  double layer = 5.0;             // T_L: disks whose centres lie within this length below the piston face
+  double duration = 50000.0;      // collisions per particle measured (without a target)
+  // A run to a precision (core/engine/target.hpp: "KEY=ERROR, ..."; "" measures `duration`):
+  // pilots of `pilot` collisions per particle, then a measurement of at most `max_duration`.
+  std::string target;
+  double pilot = 2000.0;
+  double max_duration = 1e6;
+  int trajectories = 4;  // independent trajectories
+  double layer = 5.0;    // T_L: disks whose centres lie within this length below the piston face
   // Trajectory file (extended XYZ, core/measure/xyz_dump.hpp) of trajectory 0's measurement:
   // its path ("" for none) and the collisions per particle between frames (0: 100 intervals).
   std::string dump;
   double dump_every = 0.0;
 
   bool has_piston() const { return wall != WallKind::periodic; }
+  bool has_target() const { return target.find_first_not_of(" \t") != std::string::npos; }
   double piston_mass() const { return mass_ratio * mass; }
   double effective_gravity() const { return has_piston() ? gravity : 0.0; }
 };
@@ -68,8 +74,8 @@ enum WallSet : unsigned {
 
 // How a key's text is read: integer (checked against the range as it is parsed), real
 // (finite; the range checked by validate_scene, where the scene's wall uses the key), one of
-// the wall names, or a path on one line.
-enum class KeyType { integer, real, wall, path };
+// the wall names, or text on one line (a path, the targets).
+enum class KeyType { integer, real, wall, text };
 
 struct KeyRange {
   double lo = -std::numeric_limits<double>::infinity();  // bounds (infinite: none)

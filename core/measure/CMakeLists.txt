@@ -9,6 +9,7 @@ add_library(vibropiston_measure STATIC
   run.cpp
   pooling.cpp
   stationarity.cpp
+  target_rule.cpp
   run_output.cpp
   frame.cpp
   live.cpp

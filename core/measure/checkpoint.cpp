@@ -107,6 +107,8 @@ void write_checkpoint(const std::string& path, const RunState& state) {
   a.io(state.stage);
   MeasureConfig cfg = state.config;
   cfg.serialize(a);
+  TargetProgress targets = state.targets;
+  targets.serialize(a);
   a.io(state.pairs_done);
   a.io(state.wall_seconds);
   a.io(state.cpu_seconds);
@@ -138,6 +140,7 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
     a.io(st.stage);
     if (st.stage > 1) throw CheckpointError("unknown stage " + std::to_string(st.stage));
     st.config.serialize(a);
+    st.targets.serialize(a);
     a.io(st.pairs_done);
     a.io(st.wall_seconds);
     a.io(st.cpu_seconds);

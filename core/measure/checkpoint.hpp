@@ -3,7 +3,7 @@
 // checksum, written atomically (temporary file, fsync, rename).
 //
 // File layout: "VIBROCKP" | u32 version | u64 payload bytes | u64 FNV-1a of the payload | payload
-// payload: scene keys as text | u32 stage | measurement settings | u64 collisions done |
+// payload: scene keys as text | u32 stage | measurement settings | target progress | u64 collisions done |
 //          f64 wall and CPU seconds so far | u32 trajectories | each trajectory's state
 #pragma once
 
@@ -14,17 +14,20 @@
 
 #include "core/engine/archive.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/target_rule.hpp"
 #include "core/measure/trajectory.hpp"
 
 namespace vp {
 
-// 2: balance-ratio sums in the tally; 3: event queue as times; 4: the final state hash
-constexpr std::uint32_t kCheckpointVersion = 4;
+// 2: balance-ratio sums in the tally; 3: event queue as times; 4: the final state hash;
+// 5: runs to a target (their stages)
+constexpr std::uint32_t kCheckpointVersion = 5;
 
 struct RunState {
   SceneParams scene;
   std::uint32_t stage = 0;  // 0: transients, 1: measurements
   MeasureConfig config;     // valid in stage 1
+  TargetProgress targets;   // a run to a target: the stage in flight and the pilots so far
   std::uint64_t pairs_done = 0;
   double wall_seconds = 0, cpu_seconds = 0;  // spent before this process (perf only)
   std::vector<std::unique_ptr<Trajectory>> trajectories;

@@ -168,7 +168,7 @@ nlohmann::json live_controls_json() {
   // the scene keys a demo starts from (a path has no use in a page): its URL takes them
   j["scene_keys"] = nlohmann::json::array();
   for (const SceneKey& key : scene_key_table()) {
-    if (key_type(key) == KeyType::path) continue;
+    if (key_type(key) == KeyType::text) continue;
     j["scene_keys"].push_back({{"name", key.name}, {"allowed", range_text(key)}, {"meaning", key.meaning}});
   }
   j["pace"] = {

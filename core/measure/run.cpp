@@ -17,6 +17,7 @@
 #include "core/measure/checkpoint.hpp"
 #include "core/measure/parallel.hpp"
 #include "core/measure/pooling.hpp"
+#include "core/measure/target_rule.hpp"
 #include "core/measure/trajectory.hpp"
 #include "core/measure/xyz_dump.hpp"
 
@@ -45,8 +46,9 @@ struct RunClock {
   double cpu_total() const { return cpu_before + cpu_seconds() - cpu_start; }
 };
 
-// The common measurement settings from all pilots, in trajectory order (deterministic).
-MeasureConfig measurement_config(const SceneParams& scene, const std::vector<Pilot>& pilots) {
+// The common measurement settings for a measurement of `duration` collisions per particle,
+// from all trajectories' transient pilots, in trajectory order (deterministic).
+MeasureConfig measurement_config(const SceneParams& scene, const std::vector<Pilot>& pilots, double duration) {
   const int n_traj = static_cast<int>(pilots.size());
   double L = 0, sigma_min = std::numeric_limits<double>::infinity(), time_per_tau = 0;
   for (const auto& p : pilots) {
@@ -59,42 +61,61 @@ MeasureConfig measurement_config(const SceneParams& scene, const std::vector<Pil
   cfg.z_ref = L;
   cfg.dwell_width = sigma_min / 10;
   cfg.sample_dt = time_per_tau;  // one uniform-in-time sample per collision per particle
-  cfg.series_dt = std::max(time_per_tau * scene.duration / kSeriesPerTrajectory, 1e-300);
+  cfg.series_dt = std::max(time_per_tau * duration / kSeriesPerTrajectory, 1e-300);
   // Profiles in bins of d, coarser in tall columns so they stay a few thousand bins long.
   cfg.profile_bin = std::max(scene.diameter, (scene.has_piston() ? L : scene.height) / 1000);
-  cfg.bin_pairs = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::ceil(scene.duration * scene.n / 2 / kBinsPerTrajectory)));
+  cfg.bin_pairs =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(duration * scene.n / 2 / kBinsPerTrajectory)));
   return cfg;
 }
 
+// What a stage of a run to a target measured, from its trajectories' results (the pooling
+// and the lookup of the targets in its summary, by run_scene).
+using StageEvaluation =
+    std::function<StageOutcome(const std::vector<TrajectoryResult>&, const MeasureConfig&, double duration)>;
+
 // Runs a scene's trajectories from start (or from a checkpoint) to the end of their
-// measurements. Trajectories advance in slices of events; between slices the run reports
-// progress, may write a checkpoint, or stops. Slicing changes nothing in a trajectory: it
-// keeps all its state.
+// measurements: one of the scene's duration, or, with a target, the stages of the two-stage
+// rule (core/measure/target_rule.hpp). Trajectories advance in slices of events; between
+// slices the run reports progress, may write a checkpoint, or stops. Slicing changes nothing
+// in a trajectory: it keeps all its state.
 class TrajectoryRunner {
  public:
   TrajectoryRunner(const SceneParams& scene, const RunOptions& options, RunClock& clock)
       : scene_(scene),
         options_(options),
         clock_(clock),
-        total_pairs_(std::ceil((scene.transient + scene.duration + 4.0) * scene.n / 2) * scene.trajectories),
-        slice_events_(std::max<std::uint64_t>(1, options.slice_events)) {}
+        slice_events_(std::max<std::uint64_t>(1, options.slice_events)) {
+    const double planned = scene.has_target() ? scene.pilot : scene.duration;
+    total_pairs_ = std::ceil((scene.transient + planned + 4.0) * scene.n / 2) * scene.trajectories;
+  }
 
   struct Finished {
     std::vector<TrajectoryResult> results;
     MeasureConfig config;
+    TargetProgress targets;      // with a target
+    StageOutcome final_outcome;  // with a target: the measurement's
   };
 
-  Finished run() {
+  // With plan_only, a run to a target stops once its pilots have planned the measurement.
+  Finished run(const std::vector<Target>& targets, const StageEvaluation& evaluate, bool plan_only = false) {
+    plan_only_ = plan_only;
     start_or_resume();
     if (state_.stage == 0)
       run_phase(Trajectory::Phase::pilot_done, [&](Trajectory& t) { t.run_transient(slice_events_, &pairs_done_); });
-    std::vector<Pilot> pilots;
-    for (const auto& t : state_.trajectories) pilots.push_back(t->pilot());
     Finished out;
-    out.config = measurement_config(scene_, pilots);
-    if (state_.stage == 0) start_measurements(out.config);
-    run_phase(Trajectory::Phase::done, [&](Trajectory& t) { t.run_measurement(slice_events_, &pairs_done_); });
+    if (targets.empty()) {
+      if (state_.stage == 0) start_measurements(scene_.duration);
+      measure();
+    } else {
+      if (state_.stage == 0) {
+        state_.targets = start_targets(scene_);
+        start_measurements(state_.targets.stage_duration);
+      }
+      out.final_outcome = run_to_targets(targets, evaluate);
+      out.targets = state_.targets;
+    }
+    out.config = state_.config;
     for (auto& t : state_.trajectories) out.results.push_back(t->take_result());
     state_.trajectories.clear();
     if (dump_) dump_->finish();
@@ -144,7 +165,40 @@ class TrajectoryRunner {
     frame_tau_ = dump_interval_tau(scene_);
   }
 
-  void start_measurements(const MeasureConfig& cfg) {
+  void measure() {
+    run_phase(Trajectory::Phase::done, [&](Trajectory& t) { t.run_measurement(slice_events_, &pairs_done_); });
+  }
+
+  // The stages of the two-stage rule, each measured then judged, until it is finished; every
+  // step between two judgements is one stage started (or the measurement extended) at once,
+  // so a checkpoint always holds a stage in flight and a resumed run judges the same way.
+  StageOutcome run_to_targets(const std::vector<Target>& targets, const StageEvaluation& evaluate) {
+    for (;;) {
+      measure();
+      std::vector<TrajectoryResult> results;
+      for (const auto& t : state_.trajectories) results.push_back(t->result());
+      const double measured = state_.targets.stage == TargetStage::extension
+                                  ? state_.targets.planned_duration + state_.targets.extension_duration
+                                  : state_.targets.stage_duration;
+      const StageOutcome outcome = evaluate(results, state_.config, measured);
+      advance_targets(scene_, targets, outcome, state_.targets);
+      const TargetProgress& next = state_.targets;
+      if (next.stage == TargetStage::finished || (plan_only_ && next.stage == TargetStage::measurement)) return outcome;
+      total_pairs_ = pairs_done_.load() + std::ceil(next.stage_duration * scene_.n / 2) * scene_.trajectories;
+      if (next.stage == TargetStage::extension) {
+        for (auto& t : state_.trajectories) t->extend_measurement(next.stage_duration);
+      } else {
+        start_measurements(next.stage_duration);  // a longer pilot, or the measurement: fresh sums
+      }
+    }
+  }
+
+  // Every trajectory's measurement of `duration` collisions per particle, with settings from
+  // the transients' pilots.
+  void start_measurements(double duration) {
+    std::vector<Pilot> pilots;
+    for (const auto& t : state_.trajectories) pilots.push_back(t->pilot());
+    const MeasureConfig cfg = measurement_config(scene_, pilots, duration);
     for (std::size_t k = 0; k < state_.trajectories.size(); ++k) {
       MeasureConfig c = cfg;
       if (k == 0 && frame_hook_) {  // a renderer or the trajectory file watches trajectory 0
@@ -152,7 +206,7 @@ class TrajectoryRunner {
         c.frames = frames_;
         c.frame_dt = frame_tau_ * cfg.sample_dt;  // sample_dt: the time per collision per particle
       }
-      state_.trajectories[k]->start_measurement(c);
+      state_.trajectories[k]->start_measurement(c, duration);
     }
     state_.stage = 1;
     state_.config = cfg;
@@ -207,12 +261,13 @@ class TrajectoryRunner {
   const SceneParams& scene_;
   const RunOptions& options_;
   RunClock& clock_;
-  const double total_pairs_;          // disk-disk collisions of the whole run, for progress
+  double total_pairs_ = 0;            // disk-disk collisions of the run as planned so far, for progress
   const std::uint64_t slice_events_;  // events per trajectory between two looks at the flags
   RunState state_;
   std::atomic<std::uint64_t> pairs_done_{0};
   std::uint64_t slice_ = 0;
   std::unique_ptr<XyzDump> dump_;
+  bool plan_only_ = false;
   FrameHook frame_hook_;
   std::uint64_t frames_ = 0;
   double frame_tau_ = 0;
@@ -220,22 +275,79 @@ class TrajectoryRunner {
   std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
 };
 
+// A stage's estimates, as run_scene would report them, and each target looked up in them.
+StageOutcome evaluate_stage(const SceneParams& scene, const std::vector<Target>& targets,
+                            const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
+                            double duration) {
+  const RunEstimates estimates = pool_estimates(scene, results, config);
+  StageOutcome o;
+  o.duration = duration;
+  o.blocks = estimates.blocking.blocks;
+  o.stationary = !estimates.stationarity.tested || estimates.stationarity.stationary();
+  o.checks = check_targets(targets, summary_json(scene, estimates, RunTiming{}));
+  return o;
+}
+
 }  // namespace
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   validate_scene(scene);
+  const std::vector<Target> targets = scene_targets(scene);
+  if (!targets.empty() && (options.on_frame || options.frames > 0))
+    throw InputError("key 'target': a run to a target cannot draw frames (give a duration)");
   RunClock clock;
-  const TrajectoryRunner::Finished runs = TrajectoryRunner(scene, options, clock).run();
-  const RunEstimates estimates = pool_estimates(scene, runs.results, runs.config);
+  const StageEvaluation evaluate = [&](const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
+                                       double duration) {
+    return evaluate_stage(scene, targets, results, config, duration);
+  };
+  const TrajectoryRunner::Finished runs = TrajectoryRunner(scene, options, clock).run(targets, evaluate);
+  // A run to a target reports the duration it measured.
+  SceneParams measured = scene;
+  if (!targets.empty()) measured.duration = runs.targets.planned_duration + runs.targets.extension_duration;
+  const RunEstimates estimates = pool_estimates(measured, runs.results, runs.config);
   const RunTiming timing{clock.wall_seconds(), clock.cpu_total(), !options.resume_path.empty()};
   RunOutput out;
-  out.summary = summary_json(scene, estimates, timing);
-  out.table = results_table(scene, estimates, timing);
+  out.summary = summary_json(measured, estimates, timing);
+  out.table = results_table(measured, estimates, timing);
+  if (!targets.empty()) {
+    out.summary["target"] = targets_json(targets, runs.targets, runs.final_outcome);
+    out.table += targets_table(targets, runs.targets, runs.final_outcome);
+  }
   out.timeseries_csv = timeseries_csv(runs.results);
   out.hist_ell_csv = hist_ell_csv(estimates.hist_ell);
   out.profiles_csv = profiles_csv(estimates.profiles);
   out.hist_zv_csv = hist_zv_csv(estimates.joint_zv);
   return out;
+}
+
+TargetForecast forecast_targets(const SceneParams& scene, const RunOptions& options) {
+  validate_scene(scene);
+  const std::vector<Target> targets = scene_targets(scene);
+  if (targets.empty()) throw InputError("key 'target': the scene gives no target to forecast");
+  RunClock clock;
+  const StageEvaluation evaluate = [&](const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
+                                       double duration) {
+    return evaluate_stage(scene, targets, results, config, duration);
+  };
+  RunOptions quiet = options;
+  quiet.checkpoint_path.clear();
+  quiet.resume_path.clear();
+  TargetForecast f;
+  double pilots = 0;
+  try {
+    const TrajectoryRunner::Finished runs = TrajectoryRunner(scene, quiet, clock).run(targets, evaluate, true);
+    for (const auto& p : runs.targets.pilots) pilots += p.duration;
+    f.planned_duration = runs.targets.planned_duration;
+    f.binding = targets[runs.targets.binding].key;
+  } catch (const InputError& e) {  // a target beyond max_duration: reported, not thrown
+    f.problem = e.what();
+  }
+  f.pilot_cpu_seconds = clock.cpu_total();
+  // CPU time scales with the collisions simulated; the pilots measured the cost of one.
+  const double simulated = scene.transient + pilots;
+  f.predicted_cpu_seconds =
+      f.problem.empty() && simulated > 0 ? f.pilot_cpu_seconds * (simulated + f.planned_duration) / simulated : NAN;
+  return f;
 }
 
 void write_run_output(const RunOutput& output, const std::string& dir) {

@@ -60,6 +60,18 @@ struct RunOutput {
 
 RunOutput run_scene(const SceneParams& scene, const RunOptions& options);
 
+// What the pilots of a run to a target predict (sweep --dry-run): the measurement's planned
+// length and the whole run's CPU time (pilots, transient and measurement; an extension, rare,
+// not counted), or the problem (a target beyond max_duration) in one line.
+struct TargetForecast {
+  double pilot_cpu_seconds = 0;  // spent on the transient and the pilots, to forecast
+  double planned_duration = 0;   // collisions per particle
+  double predicted_cpu_seconds = 0;
+  std::string binding;  // the target that sets the duration
+  std::string problem;  // "" or why the run would stop after its pilots
+};
+TargetForecast forecast_targets(const SceneParams& scene, const RunOptions& options);
+
 // Writes summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv into dir
 // (each atomically, summary.json last), then removes the finished run's dir/checkpoint.bin.
 void write_run_output(const RunOutput& output, const std::string& dir);

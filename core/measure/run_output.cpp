@@ -35,7 +35,7 @@ nlohmann::json params_json(const SceneParams& scene) {
         p[key.name] = scene_number(scene, key);
         break;
       case KeyType::wall:
-      case KeyType::path:
+      case KeyType::text:
         p[key.name] = scene_value_text(scene, key);
         break;
     }

@@ -86,11 +86,13 @@ void Trajectory::run_transient(std::uint64_t max_events, std::atomic<std::uint64
   }
 }
 
-void Trajectory::start_measurement(const MeasureConfig& config) {
+void Trajectory::start_measurement(const MeasureConfig& config, double duration) {
   Engine& e = *engine_;
   const SceneParams& s = e.scene();
   cfg_ = config;
-  end_ = e.counters().pair + pairs_for(s, s.duration);
+  out_ = TrajectoryResult{};
+  completed_ = Tally{};
+  end_ = e.counters().pair + pairs_for(s, duration);
   t_begin_ = e.now();
   next_sample_ = t_begin_ + 0.5 * cfg_.sample_dt;
   next_series_ = t_begin_;
@@ -101,6 +103,17 @@ void Trajectory::start_measurement(const MeasureConfig& config) {
   e.tally() = Tally{};
   out_.dwell.width = cfg_.dwell_width;
   e.start_measuring(cfg_.z_ref, s.has_piston() ? &out_.dwell : nullptr);
+  phase_ = Phase::measuring;
+}
+
+void Trajectory::extend_measurement(double duration) {
+  Engine& e = *engine_;
+  if (phase_ != Phase::done || (cfg_.on_frame && cfg_.frames > 0))
+    throw std::logic_error("extend_measurement: only a finished measurement without frames");
+  // The measurement stopped between two events and nothing has happened since: the sums go on
+  // where they stopped (its last, short bin stays a bin: bins are exact time integrals).
+  end_ = e.counters().pair + pairs_for(e.scene(), duration);
+  e.start_measuring(cfg_.z_ref, e.scene().has_piston() ? &out_.dwell : nullptr);
   phase_ = Phase::measuring;
 }
 

@@ -82,7 +82,12 @@ class Trajectory {
   // Runs the transient for at most `max_events` events; phase() is pilot_done at its end.
   void run_transient(std::uint64_t max_events, std::atomic<std::uint64_t>* pairs_done);
   const Pilot& pilot() const { return pilot_; }
-  void start_measurement(const MeasureConfig& config);
+  // Starts a measurement of `duration` collisions per particle from fresh sums (a run to a
+  // target measures several times: its pilots, then the measurement).
+  void start_measurement(const MeasureConfig& config, double duration);
+  // Continues a finished measurement (phase done, no frames) by `duration` collisions per
+  // particle into the same sums, bins and series, as if it had been planned that long.
+  void extend_measurement(double duration);
   // Runs the measurement (and frames past its end) for at most `max_events` events; phase()
   // is done at its end.
   void run_measurement(std::uint64_t max_events, std::atomic<std::uint64_t>* pairs_done);

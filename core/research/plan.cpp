@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/engine/format.hpp"
+#include "core/measure/target_rule.hpp"
 #include "core/research/fit.hpp"
 
 namespace vp {
@@ -258,6 +259,7 @@ std::vector<PlanPoint> expand_plan(const Plan& plan, const std::string& profile)
     s.seed = s.seed ^ (fnv1a(pt.name) & ((1ull << 53) - 1));
     try {
       validate_scene(s);
+      scene_targets(s);  // each names an estimate of the point's summary
     } catch (const InputError& e) {
       throw InputError("plan '" + plan.path + "' profile '" + profile + "' point " + pt.name + ": " + e.what());
     }

@@ -131,6 +131,34 @@ def test_bad_arguments():
         vp.Simulation(vp.scene(), stream="a")
 
 
+def test_run_to_a_target_is_the_command_lines(tmp_path):
+    keys = {"n": 60, "width": 20, "v_wall": 10, "transient": 300, "trajectories": 3, "pilot": 300}
+    result = vp.run(vp.scene(**keys), threads=2, progress=False, target={"piston.L": "0.5%", "piston.ell3": 0.5})
+    target = result["target"]
+    assert [t["requested"] for t in target["targets"]] == ["piston.L=0.5%", "piston.ell3=0.5"]
+    assert target["all_met"]
+    assert result["params"]["duration"] == target["actual_duration"]
+    cli("run", "--quiet", "--threads", "2", "--out", tmp_path / "cli", *sets(keys),
+        "--target", "piston.L=0.5%", "--target", "piston.ell3=0.5")
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert without_perf(json.load(f)) == without_perf(result.summary)
+
+
+@pytest.mark.parametrize("target, named", [
+    ({}, "run: target = {}"),
+    ({"piston.L": -1}, "key 'target'"),
+    ({"piston.L": True}, "target['piston.L'] = True"),
+    ({"piston.L": "1"}, "target['piston.L'] = '1'"),
+    ({"no.such": 1}, "'no.such' is not an estimate"),
+    ({"piston.L=1": 1}, "target key 'piston.L=1'"),
+])
+def test_bad_targets_name_the_target(target, named):
+    with pytest.raises(ValueError) as e:
+        vp.run(vp.scene(n=20, width=10), progress=False, target=target)
+    assert named in str(e.value)
+    assert "\n" not in str(e.value)
+
+
 def test_damaged_checkpoints_name_the_file(tmp_path):
     sim = vp.Simulation(vp.scene(n=40, width=10))
     sim.advance(events=1000)

@@ -89,8 +89,35 @@ class Result:
         return self.table
 
 
-def run(scene, threads=None, out=None, progress=True, force=False, resume=False):
+def _target_text(target):
+    """The scene key ``target`` from a dict {estimate path: error}: an error is a positive number
+    (a standard error) or a percentage string ("0.1%", relative to the value)."""
+    if not isinstance(target, dict) or not target:
+        raise ValueError("run: target = %r: allowed a non-empty dict {estimate: error}, e.g. "
+                         "{'piston.ell3': 0.02, 'scaled.L_star': '0.1%%'}" % (target,))
+    items = []
+    for key, error in target.items():
+        if not isinstance(key, str) or not key or any(c in key for c in ",=\n"):
+            raise ValueError("run: target key %r: allowed an estimate's path in summary.json, e.g. 'piston.ell3'"
+                             % (key,))
+        if isinstance(error, str) and error.strip().endswith("%"):
+            text = error.strip()
+        elif isinstance(error, (int, float, np.integer, np.floating)) and not isinstance(error, bool):
+            text = repr(float(error))
+        else:
+            raise ValueError("run: target[%r] = %r: allowed a positive number or a percentage string like '0.1%%'"
+                             % (key, error))
+        items.append("%s=%s" % (key, text))
+    return ", ".join(items)
+
+
+def run(scene, threads=None, out=None, progress=True, force=False, resume=False, target=None):
     """The whole statistics run of ``scene``, bit-identical to ``vibropiston run`` with the same keys.
+
+    target: run to a precision instead of the scene's duration, as ``vibropiston run --target``:
+    a dict {estimate: error}, the estimate by its path in summary.json and the error a standard
+    error or a percentage string of the value, e.g. ``{"piston.ell3": 0.02, "scaled.L_star":
+    "0.1%"}`` (the scene key ``target``; the run's ``summary["target"]`` says what was reached).
 
     threads: worker threads (None: all cores). out: a directory for the files of
     ``vibropiston run --out`` and a checkpoint while running, with the command line's meaning:
@@ -103,6 +130,8 @@ def run(scene, threads=None, out=None, progress=True, force=False, resume=False)
     if not isinstance(scene, Scene):
         raise TypeError("run: scene must be a vibropiston.Scene (vibropiston.scene(...)), not %s"
                         % type(scene).__name__)
+    if target is not None:
+        scene = scene.replace(target=_target_text(target))
     texts = _native.run(scene, threads=threads, out=None if out is None else str(out),
                         progress=bool(progress), force=bool(force), resume=bool(resume))
     return Result(texts)
