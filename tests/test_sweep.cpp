@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <thread>
 
@@ -183,6 +184,39 @@ TEST_CASE("a sweep directory of another plan is refused", "[sweep]") {
   o.shard_index = 4;
   o.shard_count = 3;
   CHECK_THROWS_AS(run_sweep(load_plan(plan_file), o), InputError);
+}
+
+// A profile with its own grid and a target: the points it runs, and a rerun that finds them
+// finished (a run to a target records the duration it measured, not the plan's).
+TEST_CASE("a profile with its own mass grid, run to a target, and rerun", "[sweep][target]") {
+  const fs::path p = fs::temp_directory_path() / "vibropiston_sweep_target_plan.toml";
+  std::ifstream in(small_plan());
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text +=
+      "[profiles.settle]\ntransient = 100\ntrajectories = 2\npilot = 200\ntarget = \"piston.L=1%\"\n"
+      "[profiles.settle.grid]\nmass_ratio = [15, 30]\n";
+  std::ofstream(p) << text;
+  const Plan plan = load_plan(p.string());
+  const auto points = expand_plan(plan, "settle");
+  REQUIRE(points.size() == 4);
+  CHECK(points[1].name == "alpha=0.9_mass_ratio=30");
+  CHECK(expand_plan(plan, "quick").size() == 6);  // the other profiles keep the plan's grid
+  const fs::path d = fresh_dir("target");
+  SweepOptions o;
+  o.out_dir = d.string();
+  o.profile = "settle";
+  o.threads = 2;
+  const SweepResult first = run_sweep(plan, o);
+  CHECK(first.ran == 4);
+  const SweepResult again = run_sweep(plan, o);
+  CHECK(again.ran == 0);
+  CHECK(again.skipped == 4);
+  nlohmann::json record;
+  std::ifstream(d / "plan.json") >> record;
+  CHECK(record["grid"]["mass_ratio"] == nlohmann::json({"15", "30"}));
+  // an axis the plan does not have is refused
+  std::ofstream(p) << text << "v_wall = [1, 2]\n";
+  CHECK_THROWS_WITH(load_plan(p.string()), Contains("not an axis of the plan's [grid]"));
 }
 
 TEST_CASE("equilibrium plan: T_eff = T_w within 3 standard errors at every M/m", "[sweep][physics]") {

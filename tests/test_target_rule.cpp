@@ -50,8 +50,7 @@ TEST_CASE("target rule: the keys a target may name are the scene's estimates", "
                                           Contains("known: bulk.compressibility_factor"));
 }
 
-TEST_CASE("target rule: pilots grow until their errors rest on enough blocks, then plan with the margin",
-          "[target]") {
+TEST_CASE("target rule: pilots grow until their errors rest on enough blocks, then plan with the margin", "[target]") {
   const SceneParams s = target_scene("piston.L=0.5");
   const auto targets = scene_targets(s);
   TargetProgress p = start_targets(s);
@@ -176,8 +175,8 @@ Ar1Run run_to_target(const SceneParams& s, std::uint64_t seed, bool sigma) {
     }
     const StageOutcome o = evaluate(chains, measured, targets[0], sigma);
     advance_targets(s, targets, o, p);
-    if (p.stage == TargetStage::finished) return {o.checks[0].value, o.checks[0].error, targets[0].error,
-                                                  p.extension_duration > 0};
+    if (p.stage == TargetStage::finished)
+      return {o.checks[0].value, o.checks[0].error, targets[0].error, p.extension_duration > 0};
   }
 }
 

@@ -41,6 +41,7 @@ std::vector<std::pair<std::string, std::string>> scene_table(const std::string& 
   if (!table) fail(path, node, "'" + table_name + "' must be a table of scene keys");
   for (const auto& [k, v] : *table) {
     const std::string key(k.str());
+    if (key == "grid" && table_name.rfind("profiles.", 0) == 0) continue;  // a profile's own grid
     const std::string text = scalar_text(v);
     if (text.empty()) fail(path, &v, "'" + table_name + "." + key + "' must be a number or a string");
     SceneParams probe;
@@ -52,6 +53,35 @@ std::vector<std::pair<std::string, std::string>> scene_table(const std::string& 
     out.emplace_back(key, text);
   }
   return out;
+}
+
+// A grid table, KEY = [values], sorted by key.
+PlanGrid grid_table(const std::string& path, const toml::node* g, const std::string& table_name) {
+  PlanGrid grid;
+  const auto* table = g->as_table();
+  if (!table) fail(path, g, "'" + table_name + "' must be a table of KEY = [values]");
+  for (const auto& [k, v] : *table) {
+    const std::string key(k.str());
+    const auto* arr = v.as_array();
+    if (!arr || arr->empty()) fail(path, &v, "'" + table_name + "." + key + "' must be a non-empty array of values");
+    std::vector<std::string> values;
+    for (const auto& item : *arr) {
+      const std::string text = scalar_text(item);
+      SceneParams probe;
+      try {
+        if (text.empty()) throw InputError("key '" + key + "': values must be numbers or strings");
+        set_scene_key(probe, key, text);
+      } catch (const InputError& e) {
+        fail(path, &v, "[" + table_name + "] " + e.what());
+      }
+      if (std::find(values.begin(), values.end(), text) != values.end())
+        fail(path, &v, "'" + table_name + "." + key + "' repeats the value " + text);
+      values.push_back(text);
+    }
+    grid.emplace_back(key, values);
+  }
+  std::sort(grid.begin(), grid.end());
+  return grid;
 }
 
 double number_of(const std::string& path, const toml::table& t, const std::string& table_name, const std::string& key,
@@ -126,31 +156,7 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   }
   plan.base = scene_table(path, root.get("base"), "base");
 
-  if (const toml::node* g = root.get("grid")) {
-    const auto* table = g->as_table();
-    if (!table) fail(path, g, "'grid' must be a table of KEY = [values]");
-    for (const auto& [k, v] : *table) {
-      const std::string key(k.str());
-      const auto* arr = v.as_array();
-      if (!arr || arr->empty()) fail(path, &v, "'grid." + key + "' must be a non-empty array of values");
-      std::vector<std::string> values;
-      for (const auto& item : *arr) {
-        const std::string text = scalar_text(item);
-        SceneParams probe;
-        try {
-          if (text.empty()) throw InputError("key '" + key + "': values must be numbers or strings");
-          set_scene_key(probe, key, text);
-        } catch (const InputError& e) {
-          fail(path, &v, std::string("[grid] ") + e.what());
-        }
-        if (std::find(values.begin(), values.end(), text) != values.end())
-          fail(path, &v, "'grid." + key + "' repeats the value " + text);
-        values.push_back(text);
-      }
-      plan.grid.emplace_back(key, values);
-    }
-    std::sort(plan.grid.begin(), plan.grid.end());
-  }
+  if (const toml::node* g = root.get("grid")) plan.grid = grid_table(path, g, "grid");
 
   auto sets_key = [&](const std::string& key) {
     for (const auto& kv : plan.base)
@@ -212,12 +218,36 @@ Plan parse_plan(const std::string& text, const std::string& path) {
   for (const auto& [k, v] : *p->as_table()) {
     const std::string name(k.str());
     plan.profiles[name] = scene_table(path, &v, "profiles." + name);
+    if (const toml::node* g = v.as_table() ? v.as_table()->get("grid") : nullptr) {
+      // A profile's grid replaces some of the plan's axes (a denser or wider mass grid).
+      PlanGrid own = grid_table(path, g, "profiles." + name + ".grid");
+      for (const auto& [key, values] : own) {
+        const bool axis =
+            std::any_of(plan.grid.begin(), plan.grid.end(), [&](const auto& kv) { return kv.first == key; });
+        if (!axis)
+          fail(path, g,
+               "'profiles." + name + ".grid." + key +
+                   "': not an axis of the plan's [grid] (a profile may "
+                   "change an axis's values, not add one)");
+      }
+      plan.profile_grids[name] = own;
+    }
   }
   for (const char* needed : {"smoke", "quick", "paper"})
     if (!plan.profiles.count(needed)) fail(path, p, std::string("profile '") + needed + "' is missing");
   // Every point must be a valid scene: expand each profile once.
   for (const auto& [name, kv] : plan.profiles) expand_plan(plan, name);
   return plan;
+}
+
+PlanGrid plan_grid(const Plan& plan, const std::string& profile) {
+  PlanGrid grid = plan.grid;
+  const auto own = plan.profile_grids.find(profile);
+  if (own == plan.profile_grids.end()) return grid;
+  for (auto& [key, values] : grid)
+    for (const auto& [own_key, own_values] : own->second)
+      if (own_key == key) values = own_values;
+  return grid;
 }
 
 std::vector<PlanPoint> expand_plan(const Plan& plan, const std::string& profile) {
@@ -227,8 +257,9 @@ std::vector<PlanPoint> expand_plan(const Plan& plan, const std::string& profile)
     for (const auto& [n, kv] : plan.profiles) names += (names.empty() ? "" : ", ") + n;
     throw InputError("--profile '" + profile + "': plan '" + plan.name + "' has profiles " + names);
   }
+  const PlanGrid grid = plan_grid(plan, profile);
   std::size_t total = 1;
-  for (const auto& [key, values] : plan.grid) total *= values.size();
+  for (const auto& [key, values] : grid) total *= values.size();
   std::vector<PlanPoint> points;
   for (std::size_t index = 0; index < total; ++index) {
     PlanPoint pt;
@@ -236,9 +267,9 @@ std::vector<PlanPoint> expand_plan(const Plan& plan, const std::string& profile)
     for (const auto& [key, value] : plan.base) set_scene_key(s, key, value);
     std::size_t rest = index;
     // last key varies fastest
-    std::vector<std::pair<std::string, std::string>> values(plan.grid.size());
-    for (std::size_t g = plan.grid.size(); g-- > 0;) {
-      const auto& [key, list] = plan.grid[g];
+    std::vector<std::pair<std::string, std::string>> values(grid.size());
+    for (std::size_t g = grid.size(); g-- > 0;) {
+      const auto& [key, list] = grid[g];
       values[g] = {key, list[rest % list.size()]};
       rest /= list.size();
     }
@@ -278,7 +309,7 @@ nlohmann::json plan_record(const Plan& plan, const std::string& profile, const s
   j["max_packing_fraction"] = plan.dilute.max_packing_fraction;
   j["analysis"] = plan.analysis;
   j["analysis"]["law"] = plan.law;
-  for (const auto& [key, values] : plan.grid) j["grid"][key] = values;
+  for (const auto& [key, values] : plan_grid(plan, profile)) j["grid"][key] = values;
   j["points"] = nlohmann::json::array();
   for (const auto& p : points) {
     nlohmann::json pj;

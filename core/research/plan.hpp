@@ -33,6 +33,8 @@ struct PlanPoint {
   double cost() const;  // disk-disk collisions the point will simulate
 };
 
+using PlanGrid = std::vector<std::pair<std::string, std::vector<std::string>>>;  // KEY = [values], sorted by key
+
 struct Plan {
   std::string name;    // the file's stem
   std::string figure;  // which analysis: "1" ... "11", "fdt"
@@ -40,14 +42,19 @@ struct Plan {
   std::string description;  // what the figure shows and what to look for (the report's text)
   std::string path;
   std::vector<std::pair<std::string, std::string>> base;
-  std::vector<std::pair<std::string, std::vector<std::string>>> grid;  // sorted by key
+  PlanGrid grid;
   DiluteRule dilute;
   // [analysis]: the figures' numeric options (plateau_mass_ratio, derivative_window,
   // derivative_degree) and the law fitted to L*(M/m) ("log", "log_corrected").
   std::map<std::string, double> analysis;
   std::string law = "log";
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> profiles;
+  // [profiles.NAME.grid]: a profile's own values for some of the grid's axes.
+  std::map<std::string, PlanGrid> profile_grids;
 };
+
+// The grid a profile runs: the plan's, with the profile's own axes in place of the plan's.
+PlanGrid plan_grid(const Plan& plan, const std::string& profile);
 
 // Throws InputError (file, line, key) on malformed or inconsistent plans.
 Plan load_plan(const std::string& path);

@@ -39,6 +39,7 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
   const auto defaults = scene_as_text(SceneParams{});
   for (const auto& [key, text] : expected) {
     if (!j["params"].contains(key) && defaults.at(key) == text) continue;  // a key added since, at its default
+    if (key == "duration" && point.scene.has_target()) continue;           // a run to a target records what it measured
     if (!j["params"].contains(key))
       throw OutputError("'" + summary.string() + "' has no parameter '" + key + "': not a result of this version");
     const auto& v = j["params"][key];
