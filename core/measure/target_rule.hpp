@@ -39,9 +39,9 @@ std::vector<Target> scene_targets(const SceneParams& scene);
 // margin of 1.2 would land errors 9% under and reach down to 0.78 of the target).
 constexpr double kTargetDurationMargin = 1.1;
 // A pilot's errors must rest on this many blocks (a relative uncertainty of the error of about
-// 1/sqrt(2 x 128) = 6%; with 64, an AR(1) test reached errors down to 0.73 of the target); a pilot with fewer, or one whose stationarity test finds a drift, is
-// discarded and run again longer (the discarded one lengthens the transient): as long as its
-// blocks ask for, or twice as long after a drift, within max_duration.
+// 1/sqrt(2 x 128) = 6%; with 64, an AR(1) test reached errors down to 0.73 of the target); a pilot with fewer, or one
+// whose stationarity test finds a drift, is discarded and run again longer (the discarded one lengthens the transient):
+// as long as its blocks ask for, or twice as long after a drift, within max_duration.
 constexpr std::size_t kMinPilotBlocks = 128;
 constexpr int kMaxPilots = 8;
 
@@ -56,7 +56,7 @@ struct TargetCheck {
 struct StageOutcome {
   double duration = 0;  // collisions per particle measured
   std::size_t blocks = 0;
-  bool stationary = true;  // or untested
+  bool stationary = true;           // or untested
   std::vector<TargetCheck> checks;  // one per target, in the scene's order
 };
 
