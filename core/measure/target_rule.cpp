@@ -60,8 +60,8 @@ std::vector<Target> scene_targets(const SceneParams& scene) {
     if (std::find(keys.begin(), keys.end(), t.key) != keys.end()) continue;
     std::string known;
     for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
-    throw InputError("key 'target': '" + t.key + "' is not an estimate of this scene's summary.json (known: " +
-                     known + ")");
+    throw InputError("key 'target': '" + t.key + "' is not an estimate of this scene's summary.json (known: " + known +
+                     ")");
   }
   return targets;
 }
@@ -99,10 +99,9 @@ void advance_targets(const SceneParams& scene, const std::vector<Target>& target
       // next pilot asks for the missing factor, with a quarter to spare), or a drift (the pilot
       // was still transient: twice as long).
       const bool usable = outcome.blocks >= kMinPilotBlocks && outcome.stationary;
-      const double factor =
-          outcome.blocks >= kMinPilotBlocks
-              ? 2.0
-              : std::clamp(1.25 * kMinPilotBlocks / std::max<double>(1, outcome.blocks), 2.0, 16.0);
+      const double factor = outcome.blocks >= kMinPilotBlocks
+                                ? 2.0
+                                : std::clamp(1.25 * kMinPilotBlocks / std::max<double>(1, outcome.blocks), 2.0, 16.0);
       const double longer = std::min(factor * outcome.duration, scene.max_duration);
       if (!usable && progress.pilots.size() < static_cast<std::size_t>(kMaxPilots) && longer > outcome.duration) {
         progress.stage_duration = longer;
@@ -126,7 +125,8 @@ void advance_targets(const SceneParams& scene, const std::vector<Target>& target
         const TargetCheck& c = outcome.checks[progress.binding];
         throw InputError("key 'target': '" + targets[progress.binding].text() + "' needs about " +
                          format_number(planned, 2) + " collisions per particle (the pilot of " +
-                         format_number(outcome.duration, 4) + " reached " + format_value_error(c.value, c.error, " +- ") +
+                         format_number(outcome.duration, 4) + " reached " +
+                         format_value_error(c.value, c.error, " +- ") +
                          "), above max_duration = " + format_number(scene.max_duration, 4) +
                          "; raise max_duration, loosen the target or add trajectories");
       }
