@@ -58,7 +58,8 @@ std::vector<Target> parse_targets(const std::string& text) {
   std::size_t begin = 0;
   for (;;) {
     const auto comma = text.find(',', begin);
-    const std::string item = trimmed(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    const std::string item =
+        trimmed(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
     if (item.empty()) bad_item(text, "has an empty item");
     Target t = parse_item(item);
     for (const auto& other : targets)

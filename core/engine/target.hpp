@@ -9,10 +9,10 @@
 namespace vp {
 
 struct Target {
-  std::string key;       // an estimate's path in summary.json, e.g. "piston.ell3"
-  double error = 0;      // the requested standard error (a fraction of |value| when relative)
+  std::string key;   // an estimate's path in summary.json, e.g. "piston.ell3"
+  double error = 0;  // the requested standard error (a fraction of |value| when relative)
   bool relative = false;
-  double as_given = 0;   // the number as written (a percentage when relative)
+  double as_given = 0;       // the number as written (a percentage when relative)
   std::string text() const;  // "piston.ell3=0.02" or "scaled.L_star=0.1%"
 };
 
