@@ -10,6 +10,7 @@ add_library(vibropiston_research STATIC
   derived.cpp
   verdict.cpp
   systematic.cpp
+  method_check.cpp
   analysis.cpp
   analysis_teff.cpp
 )

@@ -15,6 +15,7 @@
 #include "core/research/figures.hpp"
 #include "core/research/fit.hpp"
 #include "core/research/gnuplot.hpp"
+#include "core/research/method_check.hpp"
 #include "core/research/sweep_data.hpp"
 #include "core/research/systematic.hpp"
 #include "core/research/verdict.hpp"
@@ -34,6 +35,9 @@ constexpr double kFlatMargin = 0.05;
 constexpr double kKappaMargin = 0.1;
 constexpr double kKappaExponent = -0.75;
 constexpr double kLineMargin = 0.05;
+// Synthetic sweeps of the method check (core/research/method_check.hpp): the bias of kappa's
+// slope to about a twentieth of one sweep's statistical spread.
+constexpr int kMethodCheckDraws = 400;
 
 double analysis_option(const SweepData& d, const std::string& key, double fallback) {
   if (d.plan.contains("analysis") && d.plan["analysis"].contains(key)) return d.plan["analysis"][key].get<double>();
@@ -42,14 +46,23 @@ double analysis_option(const SweepData& d, const std::string& key, double fallba
 
 // An (alpha, alpha_P) group's analysis with the plan's law and local-slope options; its
 // warnings go to the figure's.
-TeffAnalysis teff_analysis_of(const SweepData& d, const std::vector<const PointData*>& g, FigureOutput& out) {
+struct SlopeOptions {
   MassLaw law = MassLaw::log;
-  if (d.plan.contains("analysis") && d.plan["analysis"].contains("law"))
-    mass_law_from_key(d.plan["analysis"]["law"].get<std::string>(), law);
   LocalSlopeMethod local;
-  local.window = static_cast<int>(analysis_option(d, "derivative_window", local.window));
-  local.degree = static_cast<int>(analysis_option(d, "derivative_degree", local.degree));
-  TeffAnalysis a = teff_analysis(g, series_label(*g.front(), {"alpha", "alpha_p"}), law, local);
+};
+
+SlopeOptions slope_options(const SweepData& d) {
+  SlopeOptions o;
+  if (d.plan.contains("analysis") && d.plan["analysis"].contains("law"))
+    mass_law_from_key(d.plan["analysis"]["law"].get<std::string>(), o.law);
+  o.local.window = static_cast<int>(analysis_option(d, "derivative_window", o.local.window));
+  o.local.degree = static_cast<int>(analysis_option(d, "derivative_degree", o.local.degree));
+  return o;
+}
+
+TeffAnalysis teff_analysis_of(const SweepData& d, const std::vector<const PointData*>& g, FigureOutput& out) {
+  const SlopeOptions o = slope_options(d);
+  TeffAnalysis a = teff_analysis(g, series_label(*g.front(), {"alpha", "alpha_p"}), o.law, o.local);
   for (const auto& w : a.main.warnings) out.warnings.push_back(out.id + ": " + w);
   if (!a.main.local.ok)
     out.warnings.push_back(out.id + ": " + a.main.label + ": " + std::to_string(a.main.points.size()) +
@@ -387,7 +400,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
          "kappa_systematic,kappa_model_free_systematic\n";
   int c = 0;
   bool reference_drawn = false;
-  std::string conclusion;
+  std::string conclusion, checks;
   for (const TeffAnalysis& a : analyses_of(d, out)) {
     const TeffGroup& tg = a.main;
     const std::vector<PointNumbers> rows = point_numbers(a);
@@ -443,6 +456,16 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
                              gp_quote(method_title("power law", m)));
     }
     if (slope_json.contains("slope")) out.numbers["kappa_slopes"].push_back(slope_json);
+    // Which derivative to believe: both on synthetic sweeps from a law that fits these data.
+    std::vector<const PointData*> points;
+    for (const TeffPoint& t : tg.points) points.push_back(t.p);
+    const SlopeOptions o = slope_options(d);
+    const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26);
+    nlohmann::json check_json = method_check_json(check);
+    check_json["alpha"] = tg.alpha;
+    check_json["alpha_p"] = tg.alpha_p;
+    out.numbers["method_check"].push_back(check_json);
+    checks += "\n- " + tg.label + ": " + method_check_text(check);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const PointNumbers& r = rows[i];
       const TeffPoint& t = *r.t;
@@ -465,6 +488,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
         "\n**The research's conclusion, κ ∝ (M/m)^(-3/4)** (as a guide for the eye over the plan's "
         "masses: the log-log slope within " +
         format_number(kKappaMargin, 2) + " of -3/4 at two total errors):" + conclusion + "\n";
+  if (!checks.empty()) out.markdown += "\n" + checks.substr(1) + "\n";
   add_plot_files(out, csv.str(), {pk, pr});
 }
 

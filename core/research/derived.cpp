@@ -282,7 +282,7 @@ FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m) {
     y.push_back(std::log(tg.points[idx[a]].by(m).kappa.v));
     for (std::size_t b = 0; b < idx.size(); ++b) cov[a][b] = ln_kappa_covariance(tg, m, idx[a], idx[b]);
   }
-  return inflated(fit_line_correlated(x, y, cov));
+  return fit_line_equal_weights(x, y, cov);
 }
 
 }  // namespace vp

@@ -96,8 +96,14 @@ FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mas
 std::vector<std::vector<double>> teff_covariance(const TeffGroup& tg, SlopeMethod m);
 // The 95% quantile of chi-square with `dof` degrees of freedom (Wilson-Hilferty, within 1%).
 double chi2_quantile_95(int dof);
-// ln kappa = a + s ln(M/m) by generalised least squares (the research: s = -3/4); not
-// converged with fewer than two points.
+// ln kappa = a + s ln(M/m) by equal-weight least squares over the group's masses (the
+// research: s = -3/4), errors from the method's covariance of ln kappa; not converged with
+// fewer than two points. Kappa is no exact power law (chi2 well above its dof at the quick
+// profile's precision), so its "slope" depends on how the masses are weighted: generalised
+// least squares weighted them by each method's own covariance, and the two methods then
+// estimated different slopes (-0.737 and -0.660 on the quick profile's fig10, where the same
+// weights give both about -0.68: core/research/method_check.hpp). Equal weights make it one
+// quantity, the mean log-log slope over the plan's masses.
 FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m);
 
 }  // namespace vp

@@ -268,6 +268,31 @@ FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<do
   return f;
 }
 
+FitResult fit_line_equal_weights(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<std::vector<double>>& cov) {
+  if (x.size() != y.size() || cov.size() != y.size()) throw std::invalid_argument("fit: sizes differ");
+  if (x.size() < 2) throw std::invalid_argument("fit: too few points");
+  const int n = static_cast<int>(y.size());
+  Eigen::VectorXd yy;
+  Eigen::MatrixXd C;
+  as_eigen(y, cov, "fit", yy, C);
+  Eigen::MatrixXd design(n, 2);
+  for (int a = 0; a < n; ++a) design(a, 0) = 1, design(a, 1) = x[a];
+  const Eigen::MatrixXd A = (design.transpose() * design).inverse() * design.transpose();  // params = A y
+  const Eigen::VectorXd p = A * yy;
+  const Eigen::MatrixXd pc = A * C * A.transpose();
+  FitResult f;
+  f.params = {p[0], p[1]};
+  f.covariance = {{pc(0, 0), pc(0, 1)}, {pc(1, 0), pc(1, 1)}};
+  std::vector<double> r(n);
+  for (int a = 0; a < n; ++a) r[a] = yy[a] - p[0] - p[1] * x[a];
+  const auto [chi2, rank] = chi2_correlated(r, cov);
+  f.chi2 = chi2;
+  f.dof = rank - 2;
+  f.converged = std::isfinite(f.chi2) && pc.allFinite();
+  return f;
+}
+
 std::pair<double, int> chi2_correlated(const std::vector<double>& r, const std::vector<std::vector<double>>& cov) {
   const int n = static_cast<int>(r.size());
   Eigen::VectorXd rr;

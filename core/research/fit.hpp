@@ -51,6 +51,9 @@ double log_law(const FitResult& fit, double mu);
 std::array<double, 2> log_law_slope(const FitResult& fit, double mu);
 
 // y = a + b x, weights 1/err^2 (params {a, b}).
+// y = sum_k c_k x^k, k = 0 .. degree, weights 1/err^2 (params c_0 .. c_degree).
+FitResult fit_polynomial(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err,
+                         int degree);
 FitResult fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& err);
 
 // y = a + b x + c x^2, weights 1/err^2 (params {a, b, c}).
@@ -61,6 +64,11 @@ FitResult fit_parabola(const std::vector<double>& x, const std::vector<double>& 
 // (chi2 from its pseudo-inverse, dof = its rank - 2).
 FitResult fit_line_correlated(const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<std::vector<double>>& cov);
+// The line by ordinary (equal-weight) least squares, its parameters' covariance carried
+// through from `cov`, chi2 of its residuals with `cov`: a slope whose meaning does not depend
+// on the errors, where generalised least squares weights masses by how well each is measured.
+FitResult fit_line_equal_weights(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<std::vector<double>>& cov);
 
 // The fit with its covariance scaled by chi2/dof where that exceeds 1 (the PDG convention:
 // points that scatter more than their errors say the line or law is only approximate).

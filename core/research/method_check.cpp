@@ -1,0 +1,207 @@
+#include "core/research/method_check.hpp"
+
+#include <cmath>
+
+#include "core/engine/format.hpp"
+#include "core/engine/rng.hpp"
+#include "core/measure/run_output.hpp"
+#include "core/research/fit.hpp"
+
+namespace vp {
+
+namespace {
+
+// Kappa's log-log slope of a group by a method (NaN where it cannot be fitted).
+double kappa_slope(const TeffGroup& g, SlopeMethod m) {
+  if (!g.has(m)) return std::nan("");
+  const FitResult f = kappa_power_law(g, m);
+  return f.converged ? f.params[1] : std::nan("");
+}
+
+// The group with each point's kappa (by every method) replaced by the stand-in's exact kappa:
+// its power law has the draw's own weights, so the truth is fitted as the data are.
+TeffGroup with_exact_kappa(TeffGroup g, const StandIn& law) {
+  for (TeffPoint& t : g.points) {
+    const double exact = -law.slope(t.mu) / law.L(t.mu);
+    t.fit.kappa.v = exact;
+    t.model_free.kappa.v = exact;
+  }
+  return g;
+}
+
+struct Accumulator {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  void add(double x) {
+    if (!std::isfinite(x)) return;
+    sum += x, sum2 += x * x, ++n;
+  }
+  double mean() const { return n > 0 ? sum / n : std::nan(""); }
+  double spread() const { return n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : std::nan(""); }
+  Value mean_value() const { return {mean(), n > 1 ? spread() / std::sqrt(n) : std::nan("")}; }
+};
+
+bool fits(const FitResult& f) {
+  return f.converged && f.dof > 0 && f.chi2 <= chi2_quantile_95(f.dof);
+}
+
+std::string chi2_text(const FitResult& f) {
+  return "chi2 " + format_number(f.chi2, 3) + " over " + std::to_string(f.dof);
+}
+
+StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_law, LocalSlopeMethod local, int draws,
+                       Rng& rng) {
+  StandInCheck c;
+  c.law = law;
+  c.draws = draws;
+  Accumulator kappa[2];
+  std::vector<std::array<Accumulator, 2>> slope(real.points.size());
+  for (int draw = 0; draw < draws; ++draw) {
+    // Each point's L at the stand-in plus noise of its own error; the rest of its summary as is.
+    std::vector<PointData> copies;
+    for (const TeffPoint& t : real.points) {
+      PointData p = *t.p;
+      const double length = p.value("piston", "L") / t.L_star.v;  // the point's unit of length
+      p.summary["piston"]["L"]["value"] = (law.L(t.mu) + t.L_star.e * rng.normal()) * length;
+      copies.push_back(std::move(p));
+    }
+    std::vector<const PointData*> pointers;
+    for (const auto& p : copies) pointers.push_back(&p);
+    const TeffGroup g = teff_group(pointers, "draw", fit_law, local);
+    if (g.points.size() != real.points.size()) continue;
+    const TeffGroup exact = with_exact_kappa(g, law);
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      kappa[k].add(kappa_slope(g, m) - kappa_slope(exact, m));
+      if (!g.has(m)) continue;
+      for (std::size_t i = 0; i < g.points.size(); ++i)
+        slope[i][k].add(g.points[i].by(m).slope.v / law.slope(g.points[i].mu) - 1);
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    c.kappa_slope_bias[k] = kappa[k].mean_value();
+    c.kappa_slope_spread[k] = kappa[k].spread();
+  }
+  for (auto& s : slope) c.slope_bias.push_back({s[0].mean_value(), s[1].mean_value()});
+  return c;
+}
+
+}  // namespace
+
+double StandInCheck::yardstick() const {
+  return std::max(kappa_slope_spread[0], kappa_slope_spread[1]);
+}
+
+bool StandInCheck::kappa_slope_biased(int k) const {
+  const Value& v = kappa_slope_bias[k];
+  return std::fabs(v.v) > 3 * v.e && std::fabs(v.v) > yardstick();
+}
+
+std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
+                               const std::vector<double>& err, std::vector<std::string>& not_fitting) {
+  std::vector<StandIn> out;
+  const FitResult corrected = fit_mass_law(MassLaw::log_corrected, mu, y, err);
+  const std::string corrected_formula = mass_law_formula(MassLaw::log_corrected);
+  if (fits(corrected))
+    out.push_back({corrected_formula, corrected.chi2, corrected.dof,
+                   [corrected](double m) { return mass_law(MassLaw::log_corrected, corrected, m); },
+                   [corrected](double m) { return mass_law_slope(MassLaw::log_corrected, corrected, m); }});
+  else
+    not_fitting.push_back(corrected_formula + " (" + chi2_text(corrected) + ")");
+  std::vector<double> x, ly, le;
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    x.push_back(std::log(mu[i]));
+    ly.push_back(std::log(y[i]));
+    le.push_back(err[i] / y[i]);
+  }
+  for (int degree : {4, 5}) {
+    const std::string formula = "ln L* = a polynomial of degree " + std::to_string(degree) + " in ln(M/m)";
+    if (static_cast<int>(mu.size()) < degree + 2) {
+      not_fitting.push_back(formula + " (too few points)");
+      continue;
+    }
+    const FitResult f = fit_polynomial(x, ly, le, degree);
+    if (!fits(f)) {
+      not_fitting.push_back(formula + " (" + chi2_text(f) + ")");
+      continue;
+    }
+    const auto poly = [f](double t, bool derivative) {
+      double v = 0, power = 1;
+      for (std::size_t k = derivative ? 1 : 0; k < f.params.size(); ++k) {
+        v += (derivative ? static_cast<double>(k) : 1.0) * f.params[k] * power;
+        power *= t;
+      }
+      return v;
+    };
+    out.push_back({formula, f.chi2, f.dof, [poly](double m) { return std::exp(poly(std::log(m), false)); },
+                   [poly](double m) { return std::exp(poly(std::log(m), false)) * poly(std::log(m), true) / m; }});
+  }
+  return out;
+}
+
+MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law, LocalSlopeMethod local, int draws,
+                         std::uint64_t seed) {
+  MethodBias out;
+  const TeffGroup real = teff_group(group, "check", law, local);
+  std::vector<double> y, e;
+  for (const TeffPoint& t : real.points) {
+    out.mu.push_back(t.mu);
+    y.push_back(t.L_star.v);
+    e.push_back(t.L_star.e);
+  }
+  if (out.mu.size() < 5) {
+    out.not_fitting.push_back("every stand-in (fewer than 5 points)");
+    return out;
+  }
+  Rng rng(seed, 0);
+  for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting))
+    out.checks.push_back(check_one(real, s, law, local, draws, rng));
+  return out;
+}
+
+nlohmann::json method_check_json(const MethodBias& b) {
+  nlohmann::json j;
+  j["stand_ins"] = nlohmann::json::array();
+  const char* keys[2] = {"fit", "model_free"};
+  for (const StandInCheck& c : b.checks) {
+    nlohmann::json s{{"formula", c.law.formula}, {"chi2", c.law.chi2}, {"dof", c.law.dof}, {"draws", c.draws}};
+    for (int k = 0; k < 2; ++k)
+      s["kappa_slope_bias"][keys[k]] = {{"bias", finite_or_null(c.kappa_slope_bias[k].v)},
+                                        {"error", finite_or_null(c.kappa_slope_bias[k].e)},
+                                        {"spread", finite_or_null(c.kappa_slope_spread[k])},
+                                        {"biased", c.kappa_slope_biased(k)}};
+    for (std::size_t i = 0; i < b.mu.size(); ++i) {
+      nlohmann::json row{{"mass_ratio", b.mu[i]}};
+      for (int k = 0; k < 2; ++k) row[keys[k]] = ve(c.slope_bias[i][k]);
+      s["slope_bias"].push_back(row);
+    }
+    j["stand_ins"].push_back(s);
+  }
+  j["not_fitting"] = b.not_fitting;
+  return j;
+}
+
+std::string method_check_text(const MethodBias& b) {
+  std::string text;
+  const char* names[2] = {"fit", "model-free"};
+  for (const StandInCheck& c : b.checks) {
+    text += (text.empty() ? "" : " ") + std::string("On ") + std::to_string(c.draws) + " synthetic sweeps from " +
+            c.law.formula + " (which fits these data: chi2 " + format_number(c.law.chi2, 3) + " over " +
+            std::to_string(c.law.dof) + ") with this grid and these errors, kappa's log-log slope comes back off by ";
+    for (int k = 0; k < 2; ++k) {
+      const Value& v = c.kappa_slope_bias[k];
+      text += std::string(k ? ", " : "") + format_value_error(v.v, v.e) + " (" + names[k] + ", " +
+              (c.kappa_slope_biased(k) ? "biased" : "unbiased") + ")";
+    }
+    text += ", where one sweep's statistical spread is " + format_number(c.yardstick(), 2) + ".";
+  }
+  if (b.checks.empty()) text = "No stand-in law fits these data, so neither derivative can be checked on one.";
+  if (!b.not_fitting.empty()) {
+    std::string list;
+    for (const auto& n : b.not_fitting) list += (list.empty() ? "" : "; ") + n;
+    text += " (Not fitting: " + list + ".)";
+  }
+  return "Method check: " + text;
+}
+
+}  // namespace vp

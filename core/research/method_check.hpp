@@ -1,0 +1,72 @@
+// Which derivative dL*/dM to believe where the two disagree: both methods run on synthetic
+// sweeps drawn from a stand-in law, a law that fits the sweep's own L*(M/m) (the research's
+// law with a first-order correction, A ln(1 + B/mu) (1 + C/mu)), with the sweep's grid and
+// errors. The method whose results come back unbiased on the stand-in is the one the sweep's
+// result rests on; the other's bias is what it does to these data. (The stand-in is one law
+// the data allow, not the truth: a method unbiased on it is unbiased on laws like it.)
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/research/derived.hpp"
+#include "core/research/sweep_data.hpp"
+
+namespace vp {
+
+// A law L*(mu) that fits a sweep's L* (chi2 within its 95% quantile), standing in for the truth.
+struct StandIn {
+  std::string formula;
+  double chi2 = 0;
+  int dof = 0;
+  std::function<double(double)> L, slope;  // L*(mu) and dL*/dmu
+};
+
+// Both methods on synthetic sweeps from one stand-in.
+struct StandInCheck {
+  StandIn law;
+  int draws = 0;
+  // Over the draws: mean (method - truth) of kappa's log-log slope, with its standard error,
+  // and the spread of one draw's value (the statistical error a sweep would see); by method.
+  std::array<Value, 2> kappa_slope_bias{};
+  std::array<double, 2> kappa_slope_spread{};
+  // Per point: mean relative bias of dL*/dmu (a T_eff's relative bias is its negative), by method.
+  std::vector<std::array<Value, 2>> slope_bias;
+  // One sweep's statistical spread of kappa's slope, the larger of the two methods': the
+  // stand-in is itself known only to about that (it was fitted to noisy data), so a smaller
+  // bias is no finding.
+  double yardstick() const;
+  // Biased: beyond 3 of its own standard errors and beyond the yardstick.
+  bool kappa_slope_biased(int method) const;
+};
+
+struct MethodBias {
+  std::vector<double> mu;                // the group's masses
+  std::vector<StandInCheck> checks;      // one per stand-in that fits
+  std::vector<std::string> not_fitting;  // the candidate stand-ins that do not fit, as text
+  bool done() const { return !checks.empty(); }
+};
+
+// The candidate stand-ins: the research's law with a first-order correction,
+// A ln(1 + B/mu) (1 + C/mu), and polynomials of ln L* in ln mu of degree 4 and 5 (one and two
+// above the model-free method's local cubics, so that their truncation shows). Those that fit.
+std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
+                               const std::vector<double>& err, std::vector<std::string>& not_fitting);
+
+// The check on the group's points with the analysis's law and local-slope method; draws are
+// seeded from `seed` (deterministic).
+MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law, LocalSlopeMethod local, int draws,
+                         std::uint64_t seed);
+
+// analysis.json's "method_check": {"stand_ins": [{formula, chi2, dof, draws, kappa_slope_bias:
+// {fit, model_free} ({bias, error, spread, biased}), slope_bias: [{mass_ratio, fit, model_free}]}],
+// "not_fitting": [text]}.
+nlohmann::json method_check_json(const MethodBias& b);
+// One line for the report: which method comes back biased on each stand-in.
+std::string method_check_text(const MethodBias& b);
+
+}  // namespace vp
