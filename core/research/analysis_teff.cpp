@@ -70,6 +70,20 @@ TeffAnalysis teff_analysis_of(const SweepData& d, const std::vector<const PointD
   return a;
 }
 
+// Which derivative to believe: both on synthetic sweeps from laws that fit the group's data
+// (core/research/method_check.hpp), recorded in the figure's "method_check".
+MethodBias method_check_of(const SweepData& d, const TeffGroup& tg, FigureOutput& out) {
+  std::vector<const PointData*> points;
+  for (const TeffPoint& t : tg.points) points.push_back(t.p);
+  const SlopeOptions o = slope_options(d);
+  const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26);
+  nlohmann::json j = method_check_json(check);
+  j["alpha"] = tg.alpha;
+  j["alpha_p"] = tg.alpha_p;
+  out.numbers["method_check"].push_back(j);
+  return check;
+}
+
 std::vector<TeffAnalysis> analyses_of(const SweepData& d, FigureOutput& out) {
   std::vector<TeffAnalysis> all;
   for (const auto& g : group_by(d, {"alpha", "alpha_p"})) all.push_back(teff_analysis_of(d, g, out));
@@ -254,6 +268,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
       out.numbers["trends"].push_back(trend_json);
       out.markdown += line + "\n";
     }
+    out.markdown += "  - " + teff_bias_text(method_check_of(d, tg, out)) + "\n";
   }
   out.markdown += "\n**The research's conclusion, T_eff/T_P flat in M/m** (for M/m >= " + format_number(from, 6) +
                   ", as the research claims it for large M/m: the slope of T_eff/T_P against ln(M/m) within " +
@@ -456,16 +471,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
                              gp_quote(method_title("power law", m)));
     }
     if (slope_json.contains("slope")) out.numbers["kappa_slopes"].push_back(slope_json);
-    // Which derivative to believe: both on synthetic sweeps from a law that fits these data.
-    std::vector<const PointData*> points;
-    for (const TeffPoint& t : tg.points) points.push_back(t.p);
-    const SlopeOptions o = slope_options(d);
-    const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26);
-    nlohmann::json check_json = method_check_json(check);
-    check_json["alpha"] = tg.alpha;
-    check_json["alpha_p"] = tg.alpha_p;
-    out.numbers["method_check"].push_back(check_json);
-    checks += "\n- " + tg.label + ": " + method_check_text(check);
+    checks += "\n- " + tg.label + ": " + method_check_text(method_check_of(d, tg, out));
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const PointNumbers& r = rows[i];
       const TeffPoint& t = *r.t;
@@ -602,6 +608,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
           ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
     }
     p.series = {se[0], st[0], se[1], st[1], sp, sl};
+    out.markdown += "\n" + teff_bias_text(method_check_of(d, tg, out)) + "\n";
   }
   out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
   out.markdown +=

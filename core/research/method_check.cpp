@@ -41,8 +41,10 @@ struct Accumulator {
   Value mean_value() const { return {mean(), n > 1 ? spread() / std::sqrt(n) : std::nan("")}; }
 };
 
+// A stand-in must fit, and with two degrees of freedom left: one nearly through every point
+// would stand in for the noise as much as for the law.
 bool fits(const FitResult& f) {
-  return f.converged && f.dof > 0 && f.chi2 <= chi2_quantile_95(f.dof);
+  return f.converged && f.dof >= 2 && f.chi2 <= chi2_quantile_95(f.dof);
 }
 
 std::string chi2_text(const FitResult& f) {
@@ -116,7 +118,7 @@ std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<
   }
   for (int degree : {4, 5}) {
     const std::string formula = "ln L* = a polynomial of degree " + std::to_string(degree) + " in ln(M/m)";
-    if (static_cast<int>(mu.size()) < degree + 2) {
+    if (static_cast<int>(mu.size()) < degree + 3) {
       not_fitting.push_back(formula + " (too few points)");
       continue;
     }
@@ -179,6 +181,27 @@ nlohmann::json method_check_json(const MethodBias& b) {
   }
   j["not_fitting"] = b.not_fitting;
   return j;
+}
+
+std::string teff_bias_text(const MethodBias& b) {
+  std::string text;
+  for (const StandInCheck& c : b.checks) {
+    text += (text.empty() ? "" : " ") + std::string("On ") + std::to_string(c.draws) + " synthetic sweeps from " +
+            c.law.formula + " (chi2 " + format_number(c.law.chi2, 3) + " over " + std::to_string(c.law.dof) +
+            "), T_eff's relative bias from the derivative alone (fit, model-free):";
+    for (std::size_t i = 0; i < b.mu.size(); ++i) {
+      const auto percent = [&](int k) { return format_number(-100 * c.slope_bias[i][k].v, 2) + "%"; };
+      text += std::string(i ? "," : "") + " M/m " + format_number(b.mu[i], 6) + ": " + percent(0) + ", " + percent(1);
+    }
+    text += ".";
+  }
+  if (b.checks.empty()) text = "No stand-in law fits these data, so the derivatives' bias cannot be checked on one.";
+  if (!b.not_fitting.empty()) {
+    std::string list;
+    for (const auto& n : b.not_fitting) list += (list.empty() ? "" : "; ") + n;
+    text += " (Not fitting: " + list + ".)";
+  }
+  return "Method check: " + text;
 }
 
 std::string method_check_text(const MethodBias& b) {

@@ -18,7 +18,8 @@
 
 namespace vp {
 
-// A law L*(mu) that fits a sweep's L* (chi2 within its 95% quantile), standing in for the truth.
+// A law L*(mu) that fits a sweep's L* (chi2 within its 95% quantile, at least 2 degrees of
+// freedom left), standing in for the truth.
 struct StandIn {
   std::string formula;
   double chi2 = 0;
@@ -66,6 +67,9 @@ MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law
 // {fit, model_free} ({bias, error, spread, biased}), slope_bias: [{mass_ratio, fit, model_free}]}],
 // "not_fitting": [text]}.
 nlohmann::json method_check_json(const MethodBias& b);
+// One line for the report: T_eff's relative bias from the derivative alone at each mass, by
+// method, on each stand-in.
+std::string teff_bias_text(const MethodBias& b);
 // One line for the report: which method comes back biased on each stand-in.
 std::string method_check_text(const MethodBias& b);
 
