@@ -373,6 +373,21 @@ TEST_CASE("analyze warns of a point that was not stationary, naming the quantity
   CHECK_THAT(f.warnings[0], Contains(s.data.points[1].name) && Contains("piston.T_P drifts by -8.3 SE"));
 }
 
+TEST_CASE("analyze warns of a point run to a target that missed it", "[analysis][target]") {
+  Synthetic s("5", "targets");
+  for (double mu : {24.0, 60.0}) {
+    PointData& p = s.add(0.95, 0.99, mu);
+    set(p, "piston", "sigma_over_L", 0.1, 0.001);
+    p.summary["target"]["targets"] = {
+        {{"requested", "piston.L=0.1%"}, {"met", true}, {"error", 0.9}, {"wanted_error", 1.0}},
+        {{"requested", "piston.T_P=1%"}, {"met", mu < 30}, {"error", 30.5}, {"wanted_error", 26.0}}};
+  }
+  const FigureOutput f = analyze_sweep(s.data);
+  REQUIRE(f.warnings.size() == 1);
+  CHECK_THAT(f.warnings[0],
+             Contains(s.data.points[1].name) && Contains("target piston.T_P=1% not met: error 30 (wanted 26"));
+}
+
 TEST_CASE("fig11: the Z-V correlations passed through, the joint histogram as its grid", "[analysis]") {
   Synthetic s("11", "fig11");
   PointData& p = s.add(0.95, 0.99, 30);

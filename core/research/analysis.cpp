@@ -60,6 +60,20 @@ std::vector<std::string> stationarity_warnings(const PointData& p) {
   return out;
 }
 
+// A point run to a target that missed one (summary.json's "target"): which, and by how much.
+std::vector<std::string> target_warnings(const PointData& p) {
+  std::vector<std::string> out;
+  if (!p.summary.contains("target")) return out;
+  for (const auto& t : p.summary["target"].value("targets", nlohmann::json::array())) {
+    if (t.value("met", true)) continue;
+    const auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+    out.push_back("target " + t.value("requested", "?") + " not met: error " + format_number(number(t["error"]), 2) +
+                  " (wanted " + format_number(number(t["wanted_error"]), 2) +
+                  "; the run stops after one extension or at max_duration)");
+  }
+  return out;
+}
+
 // A plot of one summary scalar against M/m, one series per group.
 void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std::string>& keys,
                     const std::string& group, const std::string& key, const std::string& ylabel, bool logx,
@@ -308,6 +322,7 @@ FigureOutput analyze_sweep(const SweepData& d) {
                              format_number(phi, 3) + " > " + format_number(limit, 3) + " (the plan's threshold)");
     for (const std::string& w : stationarity_warnings(p))
       out.warnings.push_back(out.id + ": point " + p.name + ": " + w);
+    for (const std::string& w : target_warnings(p)) out.warnings.push_back(out.id + ": point " + p.name + ": " + w);
   }
   if (d.points.empty()) {
     out.warnings.push_back(out.id + ": no finished points");
