@@ -49,6 +49,7 @@ TEST_CASE("method check: the research's law fits its own data unbiased", "[metho
     CHECK_FALSE(c.kappa_slope_biased(0));
     CHECK_FALSE(c.kappa_slope_biased(1));
   }
+  CHECK_THAT(kappa_resting_text(b), Catch::Matchers::StartsWith("either derivative"));
 }
 
 TEST_CASE("method check: on a law the fit misses, the fit is found biased and the model-free not", "[method_check]") {
@@ -81,4 +82,5 @@ TEST_CASE("method check: on a law the fit misses, the fit is found biased and th
     CHECK(std::fabs(c.kappa_slope_bias[0].v - fit_error) < c.yardstick());
   }
   CHECK_THAT(method_check_text(b), Catch::Matchers::Contains("(fit, biased"));
+  CHECK_THAT(kappa_resting_text(b), Catch::Matchers::StartsWith("the model-free derivative, much the less biased"));
 }

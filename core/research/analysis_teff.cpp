@@ -471,7 +471,9 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
                              gp_quote(method_title("power law", m)));
     }
     if (slope_json.contains("slope")) out.numbers["kappa_slopes"].push_back(slope_json);
-    checks += "\n- " + tg.label + ": " + method_check_text(method_check_of(d, tg, out));
+    const MethodBias check = method_check_of(d, tg, out);
+    checks += "\n- " + tg.label + ": " + method_check_text(check);
+    if (!conclusion.empty()) conclusion += " " + tg.label + ": the result rests on " + kappa_resting_text(check) + ".";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const PointNumbers& r = rows[i];
       const TeffPoint& t = *r.t;

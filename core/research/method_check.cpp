@@ -204,6 +204,27 @@ std::string teff_bias_text(const MethodBias& b) {
   return "Method check: " + text;
 }
 
+std::string kappa_resting_text(const MethodBias& b) {
+  if (b.checks.empty()) return "neither derivative could be checked (no stand-in law fits the data)";
+  // On every stand-in: is a method biased, and is it the much (3 times) more biased one?
+  bool biased[2] = {false, false}, worse[2] = {true, true};
+  std::string off[2];
+  for (const StandInCheck& c : b.checks)
+    for (int k = 0; k < 2; ++k) {
+      biased[k] = biased[k] || c.kappa_slope_biased(k);
+      worse[k] = worse[k] && c.kappa_slope_biased(k) &&
+                 std::fabs(c.kappa_slope_bias[k].v) > 3 * std::fabs(c.kappa_slope_bias[1 - k].v);
+      off[k] += (off[k].empty() ? "" : ", ") + format_number(c.kappa_slope_bias[k].v, 2);
+    }
+  const std::string n = std::to_string(b.checks.size()) + (b.checks.size() == 1 ? " stand-in law" : " stand-in laws");
+  const std::string offs = "on the " + n + " that fit the data the fit comes back off by " + off[0] +
+                           ", the model-free derivative by " + off[1];
+  if (!biased[0] && !biased[1]) return "either derivative: neither comes back biased (" + offs + ")";
+  if (worse[0]) return "the model-free derivative, much the less biased: " + offs;
+  if (worse[1]) return "the fit, much the less biased: " + offs;
+  return "neither derivative alone: " + offs;
+}
+
 std::string method_check_text(const MethodBias& b) {
   std::string text;
   const char* names[2] = {"fit", "model-free"};

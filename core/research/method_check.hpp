@@ -70,6 +70,10 @@ nlohmann::json method_check_json(const MethodBias& b);
 // One line for the report: T_eff's relative bias from the derivative alone at each mass, by
 // method, on each stand-in.
 std::string teff_bias_text(const MethodBias& b);
+// Which derivative kappa's slope rests on, from the check: the one the others' bias is at
+// least 3 times larger than on every stand-in ("the model-free derivative, much the less
+// biased: ..."), either (neither biased), or neither alone.
+std::string kappa_resting_text(const MethodBias& b);
 // One line for the report: which method comes back biased on each stand-in.
 std::string method_check_text(const MethodBias& b);
 
