@@ -3,6 +3,8 @@
 # (bench/reproduce.sh quick calls it): a header, the research's conclusions as the report
 # tested them, then the report's sections with their figures and data.
 # Usage: bench/write_reproduction.sh REPORT_DIR PROFILE SECONDS
+# With SETTLE_REPORT=DIR (an analyze report of bench/results/settle/*, the settle profile), its
+# conclusions and method checks come first, as the settled verdicts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 report=${1:?usage: bench/write_reproduction.sh REPORT_DIR PROFILE SECONDS}
@@ -43,7 +45,26 @@ every number derived from \`dL/dM\` also carries a systematic error (\`v ± stat
 each verdict (holds, does not hold, undecided at this precision) rests on the total error
 (OUTPUT.md, "Systematic errors" and "Verdicts").
 
-## The research's conclusions, tested
+EOF
+  if [ -n "${SETTLE_REPORT:-}" ]; then
+    settle_plans=$(sed -n 's/^Plan `\([^`]*\)`, profile `settle`, \(.*\)\.$/`\1` (\2)/p' "$SETTLE_REPORT/report.md" |
+      paste -sd';' - | sed 's/;/; /g')
+    cat <<EOF
+## The research's conclusions at the \`settle\` profile's precision
+
+The \`settle\` profile (\`bench/settle.sh\`, outputs in \`bench/results/settle/\`) runs each
+point to a target error on wider and denser mass grids, to decide the verdicts; finished so
+far: $settle_plans. Each verdict is on the total error; where the two derivatives differ, the
+method check (synthetic sweeps from stand-in laws that fit the data) says which one the
+result rests on.
+
+EOF
+    grep -E '^(\*\*The research.s conclusion|Fluctuation-dissipation check|- .*Method check)' "$SETTLE_REPORT/report.md" |
+      sed -E 's/^- //; s/^/- /'
+    echo
+  fi
+  cat <<EOF
+## The research's conclusions at the \`$profile\` profile's precision
 
 Each with the research's fitted law \`L* = A ln(1 + B m/M)\` ("fit") and with the model-free
 derivative ("model-free"), each judged on its total error; the numbers are in the sections

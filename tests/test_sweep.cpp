@@ -219,6 +219,34 @@ TEST_CASE("a profile with its own mass grid, run to a target, and rerun", "[swee
   CHECK_THROWS_WITH(load_plan(p.string()), Contains("not an axis of the plan's [grid]"));
 }
 
+// A sweep directory written before a scene key was added resumes: the key is missing from its
+// plan.json and summaries, and at its default now.
+TEST_CASE("a sweep from before a scene key was added resumes", "[sweep]") {
+  const std::string plan_file = small_plan();
+  const fs::path d = fresh_dir("older");
+  SweepOptions o;
+  o.out_dir = d.string();
+  o.profile = "smoke";
+  run_sweep(load_plan(plan_file), o);
+  nlohmann::json record;
+  std::ifstream(d / "plan.json") >> record;
+  for (auto& p : record["points"]) p["params"].erase("max_duration");
+  std::ofstream(d / "plan.json") << record.dump(2);
+  for (const auto& e : fs::directory_iterator(d / "points")) {
+    nlohmann::json summary;
+    std::ifstream(e.path() / "summary.json") >> summary;
+    summary["params"].erase("max_duration");
+    std::ofstream(e.path() / "summary.json") << summary.dump(2);
+  }
+  const SweepResult again = run_sweep(load_plan(plan_file), o);
+  CHECK(again.ran == 0);
+  CHECK(again.skipped == 6);
+  // a recorded point with another value of a key is still another sweep
+  record["points"][0]["params"]["alpha"] = "0.5";
+  std::ofstream(d / "plan.json") << record.dump(2);
+  CHECK_THROWS_AS(run_sweep(load_plan(plan_file), o), OutputError);
+}
+
 TEST_CASE("equilibrium plan: T_eff = T_w within 3 standard errors at every M/m", "[sweep][physics]") {
   // A small version of assets/plans/equilibrium_fdt.toml: thermal wall, elastic, four masses.
   // T_w = 1000 keeps the disks' excluded-volume offset of L (d + N B2/W, which the log law

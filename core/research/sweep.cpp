@@ -54,6 +54,33 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
   return complete;  // an interrupted point's summary says complete = false
 }
 
+namespace {
+
+// The points of two plan records agree: same names and parameters, where a key the recorded
+// one lacks (added to the program since it was written) is at its default now.
+bool same_points(const nlohmann::json& recorded, const nlohmann::json& now) {
+  if (!recorded.is_array() || recorded.size() != now.size()) return false;
+  const auto defaults = scene_as_text(SceneParams{});
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    if (recorded[k].value("name", "") != now[k].value("name", "")) return false;
+    const nlohmann::json& a = recorded[k]["params"];
+    const nlohmann::json& b = now[k]["params"];
+    for (const auto& [key, value] : b.items()) {
+      if (!a.contains(key)) {
+        const auto d = defaults.find(key);
+        if (d == defaults.end() || value != d->second) return false;
+      } else if (a[key] != value) {
+        return false;
+      }
+    }
+    for (const auto& [key, value] : a.items())
+      if (!b.contains(key)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 SweepState prepare_sweep(const Plan& plan, const SweepOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
     throw InputError("--shard I/N: need 1 <= I <= N");
@@ -72,7 +99,7 @@ SweepState prepare_sweep(const Plan& plan, const SweepOptions& options) {
       throw OutputError("'" + record_path.string() + "' is not readable JSON: not a sweep directory of this program");
     }
     if (old.value("plan", "") != record["plan"] || old.value("profile", "") != record["profile"] ||
-        old["points"] != record["points"])
+        !same_points(old["points"], record["points"]))
       throw OutputError("--out '" + options.out_dir + "' holds a sweep of plan '" + old.value("plan", "?") +
                         "' profile '" + old.value("profile", "?") + "' with other points: use another --out");
     // Same points: analysis settings (title, threshold, options) may have changed; keep the newest.

@@ -59,8 +59,8 @@ plot $d0 using 1:2:3 with yerrorlines lt 1 lw 1.5 title "α = 0.95, α_P = 0.99 
      $d1 using 1:2:3 with yerrorbars lt 1 pt 0 lw 0.8 notitle, \
      $d2 using 1:2:3 with yerrorlines lt 2 lw 1.5 title "α = 0.95, α_P = 0.99 (model-free)", \
      $d3 using 1:2:3 with yerrorbars lt 2 pt 0 lw 0.8 notitle, \
-     0.1913478049*x**(-0.7371772102) with lines dt 3 lc 1 title "power law (fit)", \
-     0.1384709028*x**(-0.6602195367) with lines dt 3 lc 2 title "power law (model-free)", \
+     0.1841405014*x**(-0.7303272951) with lines dt 3 lc 1 title "power law (fit)", \
+     0.1428716734*x**(-0.6682008018) with lines dt 3 lc 2 title "power law (model-free)", \
      0.202365279*x**(-0.75) with lines dt 2 lc rgb 'black' title '(M/m)^{-3/4}'
 unset output
 $d4 << EOD
