@@ -13,6 +13,10 @@ endif()
 set(site_test ${CMAKE_BINARY_DIR}/site-test)
 add_executable(vibropiston_web demo.cpp)
 set_target_properties(vibropiston_web PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${site})
+# The same module with the .wasm inside it (base64), for vibropiston.html, the page in one file.
+add_executable(vibropiston_web_single demo.cpp)
+set_target_properties(vibropiston_web_single PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/single)
 add_executable(vibropiston_web_test demo.cpp ${PROJECT_SOURCE_DIR}/tests/web/demo_test_hooks.cpp)
 set_target_properties(vibropiston_web_test PROPERTIES OUTPUT_NAME vibropiston SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY ${site_test})
@@ -20,7 +24,7 @@ set_target_properties(vibropiston_web_test PROPERTIES OUTPUT_NAME vibropiston SU
 # throwing); an ES module the page imports; WebGL2 only; memory that grows with N; function
 # names kept in the .wasm (readable stack traces in a bug report, no cost in speed).
 set(web_flags -fwasm-exceptions -msimd128)
-foreach(module vibropiston_web vibropiston_web_test)
+foreach(module vibropiston_web vibropiston_web_test vibropiston_web_single)
   target_link_libraries(${module} PRIVATE vibropiston_render_scene)
   target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${module} PRIVATE ${web_flags})
@@ -28,6 +32,7 @@ foreach(module vibropiston_web vibropiston_web_test)
     -sEXPORT_NAME=createVibropiston -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
     -sFILESYSTEM=0 --profiling-funcs)
 endforeach()
+target_link_options(vibropiston_web_single PRIVATE -sSINGLE_FILE=1)
 foreach(lib vibropiston_engine vibropiston_measure vibropiston_render_scene)
   target_compile_options(${lib} PRIVATE ${web_flags})
 endforeach()
@@ -40,3 +45,17 @@ foreach(dir ${site} ${site_test})
   configure_file(${uplot}/uPlot.esm.js ${dir}/uPlot.esm.js COPYONLY)
   configure_file(${uplot}/uPlot.min.css ${dir}/uPlot.min.css COPYONLY)
 endforeach()
+
+# vibropiston.html beside the served folder: the page in one file (web/single_file.mjs).
+find_program(NODE_EXECUTABLE NAMES node nodejs REQUIRED)
+set(single_html ${CMAKE_BINARY_DIR}/vibropiston.html)
+set(single_inputs)
+foreach(f ${page_files} uPlot.esm.js uPlot.min.css)
+  list(APPEND single_inputs ${site}/${f})
+endforeach()
+add_custom_command(OUTPUT ${single_html}
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/single_file.mjs ${site}
+    $<TARGET_FILE:vibropiston_web_single> ${single_html}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/single_file.mjs vibropiston_web_single ${single_inputs}
+  COMMENT "vibropiston.html: the page in one file")
+add_custom_target(vibropiston_single_html ALL DEPENDS ${single_html})

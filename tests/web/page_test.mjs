@@ -2,7 +2,7 @@
 //   node tests/web/page_test.mjs SITE_DIR STATE_TOOL
 // Each check prints "ok" or "FAIL: why"; the exit status is 1 if any failed.
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { copyFileSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { launch, serve } from './harness.mjs';
@@ -297,6 +297,32 @@ try {
         result.error || `${result.off} of ${result.total} pixels off by more than 8, worst ${result.worst}`);
     }
     await page.close();
+  }
+  // ---- the page in one file, alone in a folder, opened from disk ---------------------------
+  {
+    const single = path.join(path.dirname(path.resolve(site)), 'vibropiston.html');
+    const alone = mkdtempSync(path.join(tmpdir(), 'vibropiston-single-'));
+    copyFileSync(single, path.join(alone, 'vibropiston.html'));
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(`file://${alone}/vibropiston.html`);
+    const tau = () => page.$eval('#readouts', (t) => parseFloat((t.innerText.match(/collisions per particle\)\s+([0-9.e+]+)/) || [])[1]));
+    await page.waitForFunction(() => /L\*/.test(document.getElementById('readouts').innerText), { timeout: 60000 });
+    const first = await tau();
+    await sleep(3000);
+    const later = await tau();
+    check('the single file opens from disk, alone: it runs and its readouts update', later > first, `tau ${first} -> ${later}`);
+    check('the single file: no console error', errors.length === 0, errors.join(' | '));
+    check('the single file: no message shown', await page.$eval('#message', (m) => m.hidden));
+    check('the single file is under 2 MB', statSync(single).size < 2e6, `${statSync(single).size} bytes`);
+    // the served folder, opened from disk, says what to do
+    await page.goto(`file://${path.resolve(site)}/index.html`);
+    const message = await page.$eval('#message', (m) => (m.hidden ? '' : m.textContent));
+    check('the served folder opened from disk says to serve it or open vibropiston.html', /vibropiston\.html/.test(message), message);
+    await page.close();
+    rmSync(alone, { recursive: true, force: true });
   }
 } catch (e) {
   check('the test ran to its end', false, e.stack || String(e));
