@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "core/engine/constants.hpp"
+#include "render/panel_layout.hpp"
 
 namespace vp::render {
 
@@ -29,6 +32,18 @@ double nice(double target) {
   for (double m : {1.0, 2.0, 5.0, 10.0})
     if (m * p >= target * 0.7) return m * p;
   return 10 * p;
+}
+
+// Fields laid out in lines that fit the panel (panel_layout.hpp's flow_lines): three panels
+// at 1280x720 leave about 200 pixels each.
+void flow(const std::vector<std::string>& fields) {
+  const float gap = ImGui::CalcTextSize("  ").x;
+  const auto measure = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+  for (const auto& line : flow_lines(fields, ImGui::GetContentRegionAvail().x, gap, measure))
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      if (k > 0) ImGui::SameLine(0, gap);
+      ImGui::TextUnformatted(line[k].c_str());
+    }
 }
 
 void scale_bar(ImDrawList* dl, const ViewPlacement& v, double length, const std::string& label) {
@@ -81,26 +96,23 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   char name[32];
   std::snprintf(name, sizeof name, "##panel%d", index);
   ImGui::Begin(name, nullptr, flags);
-  ImGui::Text("alpha %.4g  alpha_P %.4g  M/m %.4g", s.alpha, s.alpha_p, s.mass_ratio);
-  if (s.wall == "thermal")
-    ImGui::Text("N %d  W %.4g d  thermal wall", s.n, s.width);
-  else
-    ImGui::Text("N %d  W %.4g d  v_W %.4g", s.n, s.width, s.v_wall);
-  ImGui::Text("packing fraction %s", number(s.packing_fraction, "%.2e").c_str());
+  flow({"alpha " + number(s.alpha), "alpha_P " + number(s.alpha_p), "M/m " + number(s.mass_ratio)});
+  flow({"N " + std::to_string(s.n), "W " + number(s.width) + " d",
+        s.wall == "thermal" ? std::string("thermal wall") : "v_W " + number(s.v_wall)});
+  flow({"packing fraction", number(s.packing_fraction, "%.2e")});
   ImGui::Separator();
   const ReadoutTexts r = readout_texts(readouts_of(s), " +- ");  // (the overlay's font is ASCII)
-  ImGui::Text("tau %s   Z* %s", r.tau.c_str(), r.z_star.c_str());
+  flow({"tau " + r.tau, "Z* " + r.z_star});
   if (s.settling) {
     // statistics of the transient after a change would mislead: say so instead
-    ImGui::Text("settling: %s collisions per particle to go", number(s.settling_left, "%.0f").c_str());
-    ImGui::Text("(statistics start after the scene's transient)");
-    ImGui::Text(" ");
+    flow({"settling:", number(s.settling_left, "%.0f"), "collisions per particle to go"});
+    flow({"(statistics start after", "the scene's transient)"});
   } else {
-    ImGui::Text("L* %s   sigma*_Z %s", r.L_star.c_str(), r.sigma_star.c_str());
-    ImGui::Text("<ell^3> %s   <ell^4> %s", r.ell3.c_str(), r.ell4.c_str());
-    ImGui::Text("T_P/T_L %s", r.tp_over_tl.c_str());
+    flow({"L* " + r.L_star, "sigma*_Z " + r.sigma_star});
+    flow({"<ell^3> " + r.ell3, "<ell^4> " + r.ell4});
+    flow({"T_P/T_L " + r.tp_over_tl});
   }
-  ImGui::TextWrapped("%s %s", p.rate_label.c_str(), number(p.collisions_per_second, "%.3g").c_str());
+  flow({p.rate_label, number(p.collisions_per_second, "%.3g")});
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float width = ImGui::GetContentRegionAvail().x;

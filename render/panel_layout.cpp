@@ -15,4 +15,21 @@ PanelLayout panel_layout(int x0, int x1, int height, int min_info_width, int con
   return l;
 }
 
+std::vector<std::vector<std::string>> flow_lines(const std::vector<std::string>& fields, float width, float gap,
+                                                 const std::function<float(const std::string&)>& measure) {
+  std::vector<std::vector<std::string>> lines;
+  float used = 0;
+  for (const std::string& f : fields) {
+    const float w = measure(f);
+    if (!lines.empty() && used + gap + w <= width) {
+      lines.back().push_back(f);
+      used += gap + w;
+    } else {
+      lines.push_back({f});
+      used = w;
+    }
+  }
+  return lines;
+}
+
 }  // namespace vp::render

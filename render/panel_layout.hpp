@@ -4,6 +4,10 @@
 // movie and the viewer, so both frames are laid out alike.
 #pragma once
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "render/scene_renderer.hpp"
 
 namespace vp::render {
@@ -18,5 +22,11 @@ struct PanelLayout {
 // 2/5 of the panel's width, at least `min_info_width` and at most half; `controls_height`
 // pixels at its top are left for controls.
 PanelLayout panel_layout(int x0, int x1, int height, int min_info_width, int controls_height);
+
+// Fields of text ("M/m 30", "L* 6.447") laid out left to right, `gap` apart, a new line begun
+// where the next field would pass `width`: a field is never cut or broken (one wider than the
+// panel gets a line of its own). `measure` gives a text's width.
+std::vector<std::vector<std::string>> flow_lines(const std::vector<std::string>& fields, float width, float gap,
+                                                 const std::function<float(const std::string&)>& measure);
 
 }  // namespace vp::render

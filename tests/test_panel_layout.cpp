@@ -26,3 +26,23 @@ TEST_CASE("panel layout: view and info column tile the panel, info 2/5 within it
   CHECK(viewer.info.y == 334);
   CHECK(viewer.info.y + viewer.info.h == 720 - 4);
 }
+
+TEST_CASE("overlay text: fields flow into lines that fit, never cut or broken", "[panel_layout]") {
+  const auto measure = [](const std::string& t) { return 7.0f * static_cast<float>(t.size()); };  // 7 px a character
+  const std::vector<std::string> fields = {"alpha 0.95", "alpha_P 0.99", "M/m 150", "collisions/s of movie",
+                                           "1.05e+04"};
+  const auto lines = flow_lines(fields, 200, 14, measure);
+  std::vector<std::string> joined;
+  for (const auto& line : lines) {
+    float w = -14;
+    for (const auto& f : line) w += 14 + measure(f), joined.push_back(f);
+    CHECK(w <= 200);
+  }
+  CHECK(joined == fields);  // every field once, whole, in order
+  REQUIRE(lines.size() == 4);
+  CHECK(lines[0] == std::vector<std::string>{"alpha 0.95", "alpha_P 0.99"});  // 70 + 14 + 84 px
+  CHECK(lines[1] == std::vector<std::string>{"M/m 150"});                     // + 14 + 147 would be 210
+  CHECK(lines[3] == std::vector<std::string>{"1.05e+04"});                    // whole, on its own line
+  // a field wider than the panel gets a line of its own
+  CHECK(flow_lines({"a", std::string(40, 'x'), "b"}, 200, 14, measure).size() == 3);
+}
