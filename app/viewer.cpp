@@ -69,6 +69,8 @@ std::uint64_t Viewer::run() {
     if (readouts_log_.is_open()) {
       nlohmann::json line = live_readouts(live_);
       line["frame"] = frame_;
+      line["column_top"] = column_top_.top();  // the whole-column view's height (its scale)
+      line["piston_z"] = snap.piston_z;
       readouts_log_ << line.dump() << '\n' << std::flush;
     }
     ++frame_;
@@ -171,10 +173,12 @@ void Viewer::perform(LiveCommand command) {
       break;
     case LiveCommand::reset:
       live_.reset();
+      column_top_.reset();
       history_ = {};
       break;
     case LiveCommand::reseed:
       live_.reseed(live_.scene().seed + 1);
+      column_top_.reset();
       history_ = {};
       break;
     case LiveCommand::cycle_view:
@@ -241,6 +245,7 @@ void Viewer::set_value(const std::string& key, double value) {
 
 void Viewer::apply_preset(const std::string& name) {
   live_.apply(live_preset(name, live_.scene()));
+  column_top_.reset();  // a preset is a new scene: its own scale at once (a slider's change follows slowly)
   preset_ = name;
   history_.restart_tau = live_.restart_tau();
 }

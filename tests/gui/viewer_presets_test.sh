@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `vibropiston view --script` under its own Xvfb, read through --readouts-log: after the heavy
 # preset no readout appears before its transient has passed; after the equilibrium preset
-# T_P/T_L is within 3 standard errors of 1 once the readouts are shown.
+# T_P/T_L is within 3 standard errors of 1 once the readouts are shown; each preset's view takes
+# its own scale in its first frame (a new scene, not a slider's change that the view follows).
 # Usage: viewer_presets_test.sh VIBROPISTON. Exit 77 (skipped) without Xvfb or python3.
 set -euo pipefail
 bin=$1
@@ -32,6 +33,12 @@ early = [l for l in heavy if l["L_star"] is not None and (l["settling"] or l["ta
 shown = [l for l in heavy if l["L_star"] is not None]
 print(f"heavy: transient to tau {end:.0f}; readouts from tau {shown[0]['tau']:.0f}; {len(early)} shown early")
 assert not early and shown, "heavy: readouts shown before the transient had passed"
+# the whole-column view's top right after each preset: within a factor of the new piston's height
+for name, part in (("heavy", heavy), ("equilibrium", equilibrium)):
+    first = part[0]
+    ratio = first["column_top"] / first["piston_z"]
+    print(f"{name}: first frame's column top {ratio:.2f} times the piston's height")
+    assert 1 <= ratio < 1.5, f"{name}: the view kept the previous scene's scale ({ratio:.1f} x the piston's height)"
 last = equilibrium[-1]
 assert last["scene"]["wall"] == "thermal", "equilibrium: not the thermal wall"
 r, e = last["tp_over_tl"], last["tp_over_tl_error"]
