@@ -170,11 +170,18 @@ TEST_CASE("equilibrium preset: T_P/T_L within 3 SE of 1 once its readouts are sh
   CHECK(frames < 120);  // the transient runs fast: under 2 s of frames
   live.advance(200.0 / 60);
   CHECK(std::isnan(live.temperature_ratio().error));  // fewer than kMinBlocks blocks yet
-  for (int k = 0; k < 450; ++k) live.advance(200.0 / 60);
+  // An error shows once kMinBlocks blocks of 10 correlation times exist: in this preset after
+  // 2000-13000 collisions per particle (bench/live_coverage.cpp); from then on it covers 1.
+  const double start = live.tau();
+  while (!std::isfinite(live.temperature_ratio().error) && live.tau() - start < 20000) live.advance(25);
+  const auto first = live.temperature_ratio();
+  INFO("first shown after " << live.tau() - start << ": T_P/T_L = " << first.value << " +- " << first.error);
+  REQUIRE(std::isfinite(first.error));
+  CHECK(first.error < 0.3);
+  CHECK(std::abs(first.value - 1) < 3 * first.error);
+  live.advance(2000);
   const auto r = live.temperature_ratio();
-  INFO("T_P/T_L = " << r.value << " +- " << r.error);
-  REQUIRE(std::isfinite(r.error));
-  CHECK(r.error < 0.3);
+  INFO("2000 later: T_P/T_L = " << r.value << " +- " << r.error);
   CHECK(std::abs(r.value - 1) < 3 * r.error);
   CHECK(live.snapshot().T_ratio_error == r.error);
 }

@@ -90,7 +90,27 @@ void LiveSimulation::restart_statistics() {
   blocks_.clear();
   block_start_ = Tally{};
   block_start_tau_ = restart_tau_;
+  slowest_tau_bins_ = 0.5;
 }
+
+namespace {
+
+// The slowest integrated correlation time, in bins, of the series the run's blocks are sized
+// from (core/measure/pooling.cpp): the piston's V^2, the layer's population and energy.
+double slowest_correlation(const std::vector<Tally>& bins) {
+  std::vector<double> v2, count, energy;
+  for (const Tally& b : bins) {
+    if (b.time > 0) v2.push_back(b.v2 / b.time);
+    if (b.samples > 0) {
+      count.push_back(b.layer_count / b.samples);
+      energy.push_back((b.layer_kx + b.layer_kz) / b.samples);
+    }
+  }
+  return std::max({integrated_autocorrelation_time({v2}), integrated_autocorrelation_time({count}),
+                   integrated_autocorrelation_time({energy})});
+}
+
+}  // namespace
 
 void LiveSimulation::close_block() {
   Tally block = engine_->tally();
@@ -98,6 +118,9 @@ void LiveSimulation::close_block() {
   blocks_.push_back(block);
   block_start_ = engine_->tally();
   block_start_tau_ = tau();
+  // The largest estimate so far: a short series' estimate fluctuates low as often as high, and
+  // blocks sized from a low one would show an error too small just when it first appears.
+  if (blocks_.size() >= kMinBins) slowest_tau_bins_ = std::max(slowest_tau_bins_, slowest_correlation(blocks_));
 }
 
 LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
@@ -107,16 +130,14 @@ LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
     return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, scene_.piston_mass()) / layer_temperature(x) : nan;
   };
   Ratio r{ratio(engine_->tally()), nan};
-  // Blocks merged 1, 2, 4, ... at a time while at least kMinBlocks remain, and the largest
-  // of their jackknife errors (Flyvbjerg and Petersen's blocking): the piston's slow
-  // oscillations make short blocks understate it (docs/PERFORMANCE.md: the check against the
-  // scatter of 16 seeds).
-  for (std::size_t merge = 1; blocks_.size() / merge >= static_cast<std::size_t>(kMinBlocks); merge *= 2) {
-    std::vector<Tally> merged(blocks_.size() / merge);
-    for (std::size_t b = 0; b < merged.size() * merge; ++b) merged[b / merge] += blocks_[b];
-    const double error = estimate(merged, {}, ratio).error;  // (statistics.hpp: the run's own jackknife)
-    if (!(error <= r.error)) r.error = error;                // (the first, or a larger one)
-  }
+  // The run's rule (core/measure/pooling.cpp): blocks of 10 integrated correlation times of
+  // the slowest series, and no error until kMinBlocks of them exist. A fixed block of 25
+  // collisions per particle, even merged while 6 remained, covered the truth within one error
+  // in 1 to 9 of 16 equilibrium seeds (bench/live_coverage.cpp).
+  const double tau_bins = slowest_tau_bins_;
+  const std::vector<Tally> blocks = make_blocks({blocks_}, block_length_bins(tau_bins));
+  if (blocks.size() >= static_cast<std::size_t>(kMinBlocks))
+    r.error = estimate(blocks, {}, ratio).error;  // (statistics.hpp: the run's own jackknife)
   return r;
 }
 

@@ -56,15 +56,16 @@ class LiveSimulation {
   // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
   // until there is one): the fluctuation-dissipation estimate so far.
   double effective_temperature() const;
-  // T_P/T_L so far with its standard error: the delete-one jackknife over blocks of
-  // kBlockTau collisions per particle, merged in pairs while kMinBlocks remain, the largest
-  // (NaN error until there are kMinBlocks blocks).
+  // T_P/T_L so far with its standard error: the delete-one jackknife over blocks of 10
+  // correlation times (the largest estimated since the restart, from bins of kBlockTau
+  // collisions per particle), NaN until there are kMinBlocks of them.
   struct Ratio {
     double value = 0, error = 0;
   };
   Ratio temperature_ratio() const;
-  static constexpr double kBlockTau = 25;
-  static constexpr int kMinBlocks = 6;
+  static constexpr double kBlockTau = 25;      // the bins' length, collisions per particle
+  static constexpr int kMinBlocks = 10;        // blocks of 10 correlation times before an error shows
+  static constexpr std::size_t kMinBins = 16;  // bins before a correlation time is estimated
   std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:
@@ -89,6 +90,7 @@ class LiveSimulation {
   std::vector<Tally> blocks_;  // the tally of each finished block since the restart
   Tally block_start_;          // the running tally when the current block began
   double block_start_tau_ = 0;
+  double slowest_tau_bins_ = 0.5;  // the largest correlation time estimated since the restart, in bins
 };
 
 }  // namespace vp

@@ -11,9 +11,6 @@ namespace vp {
 
 namespace {
 
-// Blocks span this many integrated correlation times: the blocking estimate of a variance is
-// biased low by about tau_int / block length, so 10 keeps it within ~10%.
-constexpr double kBlockOverTau = 10.0;
 constexpr int kZvBins = 24;       // bins of ell and of u per axis of the joint histogram
 constexpr double kZvRange = 4.0;  // the joint histogram covers [-4, 4] in ell and in u
 
@@ -57,7 +54,7 @@ Blocked block_bins(const SceneParams& scene, const std::vector<TrajectoryResult>
     tau_bins = integrated_autocorrelation_time(virial);
   }
   Blocking& b = out.blocking;
-  b.block_length = std::max(1, static_cast<int>(std::ceil(kBlockOverTau * tau_bins)));
+  b.block_length = block_length_bins(tau_bins);
   out.blocks = make_blocks(bins, b.block_length);
   b.bins = static_cast<std::uint64_t>(bins.empty() ? 0 : bins[0].size()) * n_traj;
   b.blocks = out.blocks.size();

@@ -3,6 +3,8 @@
 // estimators such as <ell^4> get errors from the same mechanism as L.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -23,6 +25,14 @@ struct Estimate {
 // with Sokal's automatic window (the smallest M with M >= 6 tau(M)); pooled over series of
 // independent trajectories (each centred on its own mean). 0.5 means uncorrelated.
 double integrated_autocorrelation_time(const std::vector<std::vector<double>>& series);
+
+// Blocks span this many integrated correlation times: the blocking estimate of a variance is
+// biased low by about tau_int / block length, so 10 keeps it within ~10%.
+constexpr double kBlockOverTau = 10.0;
+// The block length, in bins, for series whose slowest correlation time is `tau_bins` bins.
+inline int block_length_bins(double tau_bins) {
+  return std::max(1, static_cast<int>(std::ceil(kBlockOverTau * tau_bins)));
+}
 
 // Groups each trajectory's bins into blocks of `length` bins (the remainder joins the last
 // block) and pools the blocks of all trajectories.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `vibropiston view --script` under its own Xvfb, read through --readouts-log: after the heavy
 # preset no readout appears before its transient has passed; after the equilibrium preset
-# T_P/T_L is within 3 standard errors of 1 once the readouts are shown; each preset's view takes
+# T_P/T_L is within 3 standard errors of 1 once its error is shown (after some thousand collisions
+# per particle: the speed is raised to 200 x 1.5^6, capped at 2000 per second); each preset's view takes
 # its own scale in its first frame (a new scene, not a slider's change that the view follows).
 # Usage: viewer_presets_test.sh VIBROPISTON. Exit 77 (skipped) without Xvfb or python3.
 set -euo pipefail
@@ -18,10 +19,16 @@ start_xvfb 500
 cat > "$tmp/script.txt" <<SCRIPT
 at 5 preset heavy
 at 200 preset equilibrium
-at 700 quit
+at 201 key plus
+at 202 key plus
+at 203 key plus
+at 204 key plus
+at 205 key plus
+at 206 key plus
+at 1100 quit
 SCRIPT
 "$bin" view --size 960x540 --tau-per-second 200 --script "$tmp/script.txt" --readouts-log "$tmp/readouts.jsonl" \
-  --exit-after-frames 2000 >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
+  --exit-after-frames 3000 >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
 python3 - "$tmp/readouts.jsonl" <<'PY'
 import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]

@@ -182,14 +182,15 @@ try {
   }
   {
     // the equilibrium preset from the menu: T_P/T_L within 3 SE of 1 once the readouts are shown
-    const { page } = await open('?speed=200');
+    // (its error shows after some thousand collisions per particle: full speed)
+    const { page } = await open('?speed=2000');
     await page.select('#preset', 'equilibrium');
     const start = await readouts(page);
     check('equilibrium: settling at first', start.settling && start.scene.wall === 'thermal', start.scene.wall);
     await page.waitForFunction(() => {
       const r = JSON.parse(vibropiston.demo.readouts());
       return r.tp_over_tl_error !== null && r.tau - r.restart_tau >= 1500;
-    }, { timeout: 120000, polling: 200 });
+    }, { timeout: 240000, polling: 200 });
     const r = await readouts(page);
     const text = await page.$eval('#readouts', (e) => e.textContent);
     check('equilibrium: T_P/T_L within 3 SE of 1', Math.abs(r.tp_over_tl - 1) < 3 * r.tp_over_tl_error,
