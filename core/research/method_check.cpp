@@ -41,6 +41,17 @@ struct Accumulator {
   Value mean_value() const { return {mean(), n > 1 ? spread() / std::sqrt(n) : std::nan("")}; }
 };
 
+// "Method check: TEXT (Not fitting: ...)", or that no stand-in fits.
+std::string checked_text(const MethodBias& b, std::string text) {
+  if (b.checks.empty()) text = "No stand-in law fits these data, so neither derivative can be checked on one.";
+  if (!b.not_fitting.empty()) {
+    std::string list;
+    for (const auto& n : b.not_fitting) list += (list.empty() ? "" : "; ") + n;
+    text += " (Not fitting: " + list + ".)";
+  }
+  return "Method check: " + text;
+}
+
 // A stand-in must fit, and with two degrees of freedom left: one nearly through every point
 // would stand in for the noise as much as for the law.
 bool fits(const FitResult& f) {
@@ -195,13 +206,7 @@ std::string teff_bias_text(const MethodBias& b) {
     }
     text += ".";
   }
-  if (b.checks.empty()) text = "No stand-in law fits these data, so the derivatives' bias cannot be checked on one.";
-  if (!b.not_fitting.empty()) {
-    std::string list;
-    for (const auto& n : b.not_fitting) list += (list.empty() ? "" : "; ") + n;
-    text += " (Not fitting: " + list + ".)";
-  }
-  return "Method check: " + text;
+  return checked_text(b, text);
 }
 
 std::string kappa_resting_text(const MethodBias& b) {
@@ -239,13 +244,7 @@ std::string method_check_text(const MethodBias& b) {
     }
     text += ", where one sweep's statistical spread is " + format_number(c.yardstick(), 2) + ".";
   }
-  if (b.checks.empty()) text = "No stand-in law fits these data, so neither derivative can be checked on one.";
-  if (!b.not_fitting.empty()) {
-    std::string list;
-    for (const auto& n : b.not_fitting) list += (list.empty() ? "" : "; ") + n;
-    text += " (Not fitting: " + list + ".)";
-  }
-  return "Method check: " + text;
+  return checked_text(b, text);
 }
 
 }  // namespace vp
