@@ -263,7 +263,7 @@ FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mas
   std::vector<std::vector<double>> cov;
   teff_over_tp(tg, m, idx, r, cov);
   for (std::size_t i : idx) x.push_back(std::log(tg.points[i].mu));
-  return inflated(fit_line_correlated(x, r, cov));
+  return fit_line_equal_weights(x, r, cov);
 }
 
 double chi2_quantile_95(int dof) {

@@ -86,10 +86,11 @@ nlohmann::json both_json(Value fit, Value model_free);
 // mean over the group's points (their slopes are correlated), its error inflated by
 // sqrt(chi2/dof) when the points scatter more than their errors. NaN if no point qualifies.
 Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
-// T_eff/T_P = a + s ln(M/m) over M/m >= from_mass_ratio with the points' covariance: the
-// research finds it flat (s = 0) for large M/m.
-// Not converged with fewer than three points. (This and the next: errors scaled by
-// sqrt(chi2/dof) where above 1.)
+// T_eff/T_P = a + s ln(M/m) over M/m >= from_mass_ratio: the research finds it flat (s = 0)
+// for large M/m. By equal-weight least squares, errors from the points' full covariance, as
+// kappa's slope below and for the same reason: weighted by each method's own covariance, the
+// two methods would estimate different slopes of a curve that is no straight line.
+// Not converged with fewer than three points.
 FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio = 0);
 // The statistical covariance of the points' T_eff by method m (the slopes' covariance and each
 // point's own sigma*); NaN where the method gives none.
