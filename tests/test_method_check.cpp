@@ -45,11 +45,11 @@ TEST_CASE("method check: the research's law fits its own data unbiased", "[metho
   const MethodBias b = check(law_points(0, 0.002, 1));
   REQUIRE(b.done());
   for (const StandInCheck& c : b.checks) {
-    INFO(c.law.formula << ": fit bias " << c.kappa_slope_bias[0].v << " +- " << c.kappa_slope_bias[0].e);
-    CHECK_FALSE(c.kappa_slope_biased(0));
-    CHECK_FALSE(c.kappa_slope_biased(1));
+    INFO(c.law.formula << ": fit bias " << c.kappa_slope.bias[0].v << " +- " << c.kappa_slope.bias[0].e);
+    CHECK_FALSE(c.kappa_slope.biased(0));
+    CHECK_FALSE(c.kappa_slope.biased(1));
   }
-  CHECK_THAT(kappa_resting_text(b), Catch::Matchers::StartsWith("either derivative"));
+  CHECK_THAT(resting_text(b, &StandInCheck::kappa_slope), Catch::Matchers::StartsWith("either derivative"));
 }
 
 TEST_CASE("method check: on a law the fit misses, the fit is found biased and the model-free not", "[method_check]") {
@@ -73,14 +73,25 @@ TEST_CASE("method check: on a law the fit misses, the fit is found biased and th
   const auto json = method_check_json(b);
   CHECK(json["stand_ins"].size() == b.checks.size());
   for (const StandInCheck& c : b.checks) {
-    INFO(c.law.formula << ": fit " << c.kappa_slope_bias[0].v << ", model-free " << c.kappa_slope_bias[1].v
-                       << " (spread " << c.kappa_slope_spread[1] << ")");
-    CHECK(c.kappa_slope_biased(0));
-    CHECK_FALSE(c.kappa_slope_biased(1));
+    INFO(c.law.formula << ": fit " << c.kappa_slope.bias[0].v << ", model-free " << c.kappa_slope.bias[1].v
+                       << " (spread " << c.kappa_slope.spread[1] << ")");
+    CHECK(c.kappa_slope.biased(0));
+    CHECK_FALSE(c.kappa_slope.biased(1));
     // and the bias found is the fit's actual error here, to within the stand-in's uncertainty
     INFO("the fit's actual error " << fit_error);
-    CHECK(std::fabs(c.kappa_slope_bias[0].v - fit_error) < c.yardstick());
+    CHECK(std::fabs(c.kappa_slope.bias[0].v - fit_error) < c.kappa_slope.yardstick());
   }
   CHECK_THAT(method_check_text(b), Catch::Matchers::Contains("(fit, biased"));
-  CHECK_THAT(kappa_resting_text(b), Catch::Matchers::StartsWith("the model-free derivative, much the less biased"));
+  // T_eff/T_P's trend: sigma* and T_P are the same at every mass here, so T_eff goes as
+  // 1/slope, and the fit's wrong slopes tilt it; the model-free one much less (its local
+  // cubics truncate this strongly curved law a little: -0.002 against the fit's -0.012)
+  for (const StandInCheck& c : b.checks) {
+    INFO(c.law.formula << ": trend bias fit " << c.trend.bias[0].v << ", model-free " << c.trend.bias[1].v);
+    CHECK(c.trend.biased(0));
+    CHECK(std::fabs(c.trend.bias[0].v) > 3 * std::fabs(c.trend.bias[1].v));
+  }
+  CHECK(json["stand_ins"][0].contains("trend_bias"));
+  CHECK_THAT(resting_text(b, &StandInCheck::trend), Catch::Matchers::StartsWith("the model-free derivative"));
+  CHECK_THAT(resting_text(b, &StandInCheck::kappa_slope),
+             Catch::Matchers::StartsWith("the model-free derivative, much the less biased"));
 }

@@ -76,7 +76,8 @@ MethodBias method_check_of(const SweepData& d, const TeffGroup& tg, FigureOutput
   std::vector<const PointData*> points;
   for (const TeffPoint& t : tg.points) points.push_back(t.p);
   const SlopeOptions o = slope_options(d);
-  const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26);
+  const double from = analysis_option(d, "plateau_mass_ratio", 60);
+  const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26, from);
   nlohmann::json j = method_check_json(check);
   j["alpha"] = tg.alpha;
   j["alpha_p"] = tg.alpha_p;
@@ -268,7 +269,10 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
       out.numbers["trends"].push_back(trend_json);
       out.markdown += line + "\n";
     }
-    out.markdown += "  - " + teff_bias_text(method_check_of(d, tg, out)) + "\n";
+    const MethodBias check = method_check_of(d, tg, out);
+    out.markdown += "  - " + teff_bias_text(check) + "\n";
+    if (trend_json.contains("slope"))
+      conclusion += " " + tg.label + ": the result rests on " + resting_text(check, &StandInCheck::trend) + ".";
   }
   out.markdown += "\n**The research's conclusion, T_eff/T_P flat in M/m** (for M/m >= " + format_number(from, 6) +
                   ", as the research claims it for large M/m: the slope of T_eff/T_P against ln(M/m) within " +
@@ -473,7 +477,8 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
     if (slope_json.contains("slope")) out.numbers["kappa_slopes"].push_back(slope_json);
     const MethodBias check = method_check_of(d, tg, out);
     checks += "\n- " + tg.label + ": " + method_check_text(check);
-    if (!conclusion.empty()) conclusion += " " + tg.label + ": the result rests on " + kappa_resting_text(check) + ".";
+    if (!conclusion.empty())
+      conclusion += " " + tg.label + ": the result rests on " + resting_text(check, &StandInCheck::kappa_slope) + ".";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const PointNumbers& r = rows[i];
       const TeffPoint& t = *r.t;

@@ -62,12 +62,39 @@ std::string chi2_text(const FitResult& f) {
   return "chi2 " + format_number(f.chi2, 3) + " over " + std::to_string(f.dof);
 }
 
+// The trend of T_eff/T_P by a method (NaN where it cannot be fitted).
+double trend_slope(const TeffGroup& g, SlopeMethod m, double from) {
+  if (!g.has(m)) return std::nan("");
+  const FitResult f = teff_over_tp_trend(g, m, from);
+  return f.converged ? f.params[1] : std::nan("");
+}
+
+// The group with each point's T_eff as the stand-in's exact slope gives it (T_eff goes as
+// 1/slope; sigma* and T_P stay the draw's), for the trend's truth with the draw's weights.
+TeffGroup with_exact_teff(TeffGroup g, const StandIn& law) {
+  for (TeffPoint& t : g.points) {
+    const double truth = law.slope(t.mu);
+    t.fit.teff.v *= t.fit.slope.v / truth;
+    t.model_free.teff.v *= t.model_free.slope.v / truth;
+  }
+  return g;
+}
+
+QuantityBias summary_of(const Accumulator (&a)[2]) {
+  QuantityBias q;
+  for (int k = 0; k < 2; ++k) {
+    q.bias[k] = a[k].mean_value();
+    q.spread[k] = a[k].spread();
+  }
+  return q;
+}
+
 StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_law, LocalSlopeMethod local, int draws,
-                       Rng& rng) {
+                       double trend_from, Rng& rng) {
   StandInCheck c;
   c.law = law;
   c.draws = draws;
-  Accumulator kappa[2];
+  Accumulator kappa[2], trend[2];
   std::vector<std::array<Accumulator, 2>> slope(real.points.size());
   for (int draw = 0; draw < draws; ++draw) {
     // Each point's L at the stand-in plus noise of its own error; the rest of its summary as is.
@@ -82,31 +109,30 @@ StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_la
     for (const auto& p : copies) pointers.push_back(&p);
     const TeffGroup g = teff_group(pointers, "draw", fit_law, local);
     if (g.points.size() != real.points.size()) continue;
-    const TeffGroup exact = with_exact_kappa(g, law);
+    const TeffGroup exact = with_exact_kappa(g, law), exact_teff = with_exact_teff(g, law);
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
       kappa[k].add(kappa_slope(g, m) - kappa_slope(exact, m));
+      trend[k].add(trend_slope(g, m, trend_from) - trend_slope(exact_teff, m, trend_from));
       if (!g.has(m)) continue;
       for (std::size_t i = 0; i < g.points.size(); ++i)
         slope[i][k].add(g.points[i].by(m).slope.v / law.slope(g.points[i].mu) - 1);
     }
   }
-  for (int k = 0; k < 2; ++k) {
-    c.kappa_slope_bias[k] = kappa[k].mean_value();
-    c.kappa_slope_spread[k] = kappa[k].spread();
-  }
+  c.kappa_slope = summary_of(kappa);
+  c.trend = summary_of(trend);
   for (auto& s : slope) c.slope_bias.push_back({s[0].mean_value(), s[1].mean_value()});
   return c;
 }
 
 }  // namespace
 
-double StandInCheck::yardstick() const {
-  return std::max(kappa_slope_spread[0], kappa_slope_spread[1]);
+double QuantityBias::yardstick() const {
+  return std::max(spread[0], spread[1]);
 }
 
-bool StandInCheck::kappa_slope_biased(int k) const {
-  const Value& v = kappa_slope_bias[k];
+bool QuantityBias::biased(int k) const {
+  const Value& v = bias[k];
   return std::fabs(v.v) > 3 * v.e && std::fabs(v.v) > yardstick();
 }
 
@@ -153,7 +179,7 @@ std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<
 }
 
 MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law, LocalSlopeMethod local, int draws,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, double trend_from) {
   MethodBias out;
   const TeffGroup real = teff_group(group, "check", law, local);
   std::vector<double> y, e;
@@ -168,7 +194,7 @@ MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law
   }
   Rng rng(seed, 0);
   for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting))
-    out.checks.push_back(check_one(real, s, law, local, draws, rng));
+    out.checks.push_back(check_one(real, s, law, local, draws, trend_from, rng));
   return out;
 }
 
@@ -178,11 +204,14 @@ nlohmann::json method_check_json(const MethodBias& b) {
   const char* keys[2] = {"fit", "model_free"};
   for (const StandInCheck& c : b.checks) {
     nlohmann::json s{{"formula", c.law.formula}, {"chi2", c.law.chi2}, {"dof", c.law.dof}, {"draws", c.draws}};
-    for (int k = 0; k < 2; ++k)
-      s["kappa_slope_bias"][keys[k]] = {{"bias", finite_or_null(c.kappa_slope_bias[k].v)},
-                                        {"error", finite_or_null(c.kappa_slope_bias[k].e)},
-                                        {"spread", finite_or_null(c.kappa_slope_spread[k])},
-                                        {"biased", c.kappa_slope_biased(k)}};
+    for (int k = 0; k < 2; ++k) {
+      for (const auto& [name, q] :
+           {std::pair<const char*, const QuantityBias*>{"kappa_slope_bias", &c.kappa_slope}, {"trend_bias", &c.trend}})
+        s[name][keys[k]] = {{"bias", finite_or_null(q->bias[k].v)},
+                            {"error", finite_or_null(q->bias[k].e)},
+                            {"spread", finite_or_null(q->spread[k])},
+                            {"biased", q->biased(k)}};
+    }
     for (std::size_t i = 0; i < b.mu.size(); ++i) {
       nlohmann::json row{{"mass_ratio", b.mu[i]}};
       for (int k = 0; k < 2; ++k) row[keys[k]] = ve(c.slope_bias[i][k]);
@@ -209,17 +238,17 @@ std::string teff_bias_text(const MethodBias& b) {
   return checked_text(b, text);
 }
 
-std::string kappa_resting_text(const MethodBias& b) {
+std::string resting_text(const MethodBias& b, QuantityBias StandInCheck::*of) {
   if (b.checks.empty()) return "neither derivative could be checked (no stand-in law fits the data)";
   // On every stand-in: is a method biased, and is it the much (3 times) more biased one?
   bool biased[2] = {false, false}, worse[2] = {true, true};
   std::string off[2];
   for (const StandInCheck& c : b.checks)
     for (int k = 0; k < 2; ++k) {
-      biased[k] = biased[k] || c.kappa_slope_biased(k);
-      worse[k] = worse[k] && c.kappa_slope_biased(k) &&
-                 std::fabs(c.kappa_slope_bias[k].v) > 3 * std::fabs(c.kappa_slope_bias[1 - k].v);
-      off[k] += (off[k].empty() ? "" : ", ") + format_number(c.kappa_slope_bias[k].v, 2);
+      const QuantityBias& q = c.*of;
+      biased[k] = biased[k] || q.biased(k);
+      worse[k] = worse[k] && q.biased(k) && std::fabs(q.bias[k].v) > 3 * std::fabs(q.bias[1 - k].v);
+      off[k] += (off[k].empty() ? "" : ", ") + format_number(q.bias[k].v, 2);
     }
   const std::string n = std::to_string(b.checks.size()) + (b.checks.size() == 1 ? " stand-in law" : " stand-in laws");
   const std::string offs = "on the " + n + " that fit the data the fit comes back off by " + off[0] +
@@ -238,11 +267,11 @@ std::string method_check_text(const MethodBias& b) {
             c.law.formula + " (which fits these data: chi2 " + format_number(c.law.chi2, 3) + " over " +
             std::to_string(c.law.dof) + ") with this grid and these errors, kappa's log-log slope comes back off by ";
     for (int k = 0; k < 2; ++k) {
-      const Value& v = c.kappa_slope_bias[k];
+      const Value& v = c.kappa_slope.bias[k];
       text += std::string(k ? ", " : "") + format_value_error(v.v, v.e) + " (" + names[k] + ", " +
-              (c.kappa_slope_biased(k) ? "biased" : "unbiased") + ")";
+              (c.kappa_slope.biased(k) ? "biased" : "unbiased") + ")";
     }
-    text += ", where one sweep's statistical spread is " + format_number(c.yardstick(), 2) + ".";
+    text += ", where one sweep's statistical spread is " + format_number(c.kappa_slope.yardstick(), 2) + ".";
   }
   return checked_text(b, text);
 }

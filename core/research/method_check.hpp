@@ -27,22 +27,26 @@ struct StandIn {
   std::function<double(double)> L, slope;  // L*(mu) and dL*/dmu
 };
 
+// One derived number's bias by method over the draws: mean (method - truth) with its standard
+// error, and the spread of one draw's value (the statistical error a sweep would see).
+struct QuantityBias {
+  std::array<Value, 2> bias{};
+  std::array<double, 2> spread{};
+  // One sweep's statistical spread, the larger of the two methods': the stand-in is itself
+  // known only to about that (it was fitted to noisy data), so a smaller bias is no finding.
+  double yardstick() const;
+  // Biased: beyond 3 of its own standard errors and beyond the yardstick.
+  bool biased(int method) const;
+};
+
 // Both methods on synthetic sweeps from one stand-in.
 struct StandInCheck {
   StandIn law;
   int draws = 0;
-  // Over the draws: mean (method - truth) of kappa's log-log slope, with its standard error,
-  // and the spread of one draw's value (the statistical error a sweep would see); by method.
-  std::array<Value, 2> kappa_slope_bias{};
-  std::array<double, 2> kappa_slope_spread{};
+  QuantityBias kappa_slope;  // kappa's log-log slope
+  QuantityBias trend;        // the slope of T_eff/T_P against ln(M/m) over the trend's masses
   // Per point: mean relative bias of dL*/dmu (a T_eff's relative bias is its negative), by method.
   std::vector<std::array<Value, 2>> slope_bias;
-  // One sweep's statistical spread of kappa's slope, the larger of the two methods': the
-  // stand-in is itself known only to about that (it was fitted to noisy data), so a smaller
-  // bias is no finding.
-  double yardstick() const;
-  // Biased: beyond 3 of its own standard errors and beyond the yardstick.
-  bool kappa_slope_biased(int method) const;
 };
 
 struct MethodBias {
@@ -60,8 +64,9 @@ std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<
 
 // The check on the group's points with the analysis's law and local-slope method; draws are
 // seeded from `seed` (deterministic).
+// `trend_from`: the lightest M/m of the T_eff/T_P trend.
 MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law, LocalSlopeMethod local, int draws,
-                         std::uint64_t seed);
+                         std::uint64_t seed, double trend_from = 0);
 
 // analysis.json's "method_check": {"stand_ins": [{formula, chi2, dof, draws, kappa_slope_bias:
 // {fit, model_free} ({bias, error, spread, biased}), slope_bias: [{mass_ratio, fit, model_free}]}],
@@ -70,10 +75,10 @@ nlohmann::json method_check_json(const MethodBias& b);
 // One line for the report: T_eff's relative bias from the derivative alone at each mass, by
 // method, on each stand-in.
 std::string teff_bias_text(const MethodBias& b);
-// Which derivative kappa's slope rests on, from the check: the one the others' bias is at
-// least 3 times larger than on every stand-in ("the model-free derivative, much the less
-// biased: ..."), either (neither biased), or neither alone.
-std::string kappa_resting_text(const MethodBias& b);
+// Which derivative a number rests on, from the check: the one the other's bias is at least 3
+// times larger than on every stand-in ("the model-free derivative, much the less biased:
+// ..."), either (neither biased), or neither alone. `of` picks the number.
+std::string resting_text(const MethodBias& b, QuantityBias StandInCheck::*of);
 // One line for the report: which method comes back biased on each stand-in.
 std::string method_check_text(const MethodBias& b);
 
