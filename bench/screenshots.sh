@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The README's pictures (docs/images/*.png), made from this checkout's build, so that they
+# cannot show an older program: two movie stills, the desktop viewer under its own Xvfb, and
+# the page in headless Chromium.
+#   bench/screenshots.sh [BUILD_DIR]   (default build; needs Xvfb, and the page built for web.png)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+bin=$build/app/vibropiston
+tmp=$(mktemp -d)
+xvfb=""
+trap '[ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; rm -rf "$tmp"' EXIT
+out=docs/images
+# movies: frame 119 of the dense preset, frame 105 of the research's first figure
+"$bin" render --scene assets/scenes/movie_dense.toml --duration 4 --frames "$tmp/dense" --quiet > /dev/null
+cp "$tmp/dense/frame_000119.png" "$out/movie_dense.png"
+"$bin" render --scene assets/scenes/movie_fig1.toml --panels mass_ratio=30,75,150 --duration 3.6 \
+  --frames "$tmp/fig1" --quiet > /dev/null
+cp "$tmp/fig1/frame_000105.png" "$out/movie_fig1.png"
+# the viewer: the default scene after 20 s of frames at 1280x720
+. tests/gui/xvfb.sh
+start_xvfb 700
+printf 'at 1200 screenshot %s\nat 1201 quit\n' "$tmp/viewer.png" > "$tmp/script.txt"
+"$bin" view --size 1280x720 --script "$tmp/script.txt" --exit-after-frames 1300 > "$tmp/viewer.log" 2>&1 ||
+  { cat "$tmp/viewer.log"; exit 1; }
+cp "$tmp/viewer.png" "$out/viewer.png"
+# the page, 25 s after it opened
+if [ -f "$build/web/site/vibropiston.wasm" ]; then
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web.png" 25
+else
+  echo "screenshots: the page is not built ($build/web/site): web.png left as it is" >&2
+fi
+ls -la "$out"

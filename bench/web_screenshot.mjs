@@ -1,0 +1,23 @@
+// The page's picture for the README: the served folder in headless Chromium at 1280x720 (the
+// page at its default state after a while), saved as a PNG.
+//   node bench/web_screenshot.mjs SITE_DIR OUT.png [SECONDS]
+import { launch, serve } from '../tests/web/harness.mjs';
+
+const [site, out, seconds = '25'] = process.argv.slice(2);
+if (!site || !out) {
+  console.error('usage: node bench/web_screenshot.mjs SITE_DIR OUT.png [SECONDS]');
+  process.exit(2);
+}
+const { server, url } = await serve(site);
+const browser = await launch();
+try {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 900 });
+  await page.goto(url);
+  await page.waitForFunction(() => window.vibropiston && vibropiston.ready === true, { timeout: 60000 });
+  await new Promise((r) => setTimeout(r, Number(seconds) * 1000));
+  await page.screenshot({ path: out });
+} finally {
+  await browser.close();
+  server.close();
+}
