@@ -1,9 +1,10 @@
 // The page's picture for the README: the served folder in headless Chromium at 1280x720 (the
 // page at its default state after a while), saved as a PNG.
-//   node bench/web_screenshot.mjs SITE_DIR OUT.png [SECONDS]
+//   node bench/web_screenshot.mjs SITE_DIR OUT.png [SECONDS [WIDTHxHEIGHT]]   (default 1280x900)
 import { launch, serve } from '../tests/web/harness.mjs';
 
-const [site, out, seconds = '25'] = process.argv.slice(2);
+const [site, out, seconds = '25', size = '1280x900'] = process.argv.slice(2);
+const [width, height] = size.split('x').map(Number);
 if (!site || !out) {
   console.error('usage: node bench/web_screenshot.mjs SITE_DIR OUT.png [SECONDS]');
   process.exit(2);
@@ -12,7 +13,7 @@ const { server, url } = await serve(site);
 const browser = await launch();
 try {
   const page = await browser.newPage();
-  await page.setViewport({ width: 1280, height: 900 });
+  await page.setViewport({ width, height, isMobile: width < 600, hasTouch: width < 600 });
   await page.goto(url);
   await page.waitForFunction(() => window.vibropiston && vibropiston.ready === true, { timeout: 60000 });
   await new Promise((r) => setTimeout(r, Number(seconds) * 1000));
