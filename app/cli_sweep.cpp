@@ -133,10 +133,17 @@ int do_sweep(const SweepArgs& args) {
   }
   if (args.dry_run) return dry_run(plan, args, options, points);
   double cost = 0;
-  for (const auto& p : points) cost += p.cost();
+  bool targets = false;
+  for (const auto& p : points) {
+    cost += p.cost();
+    targets = targets || p.scene.has_target();
+  }
   if (!args.quiet) {
-    std::fprintf(stderr, "plan %s, profile %s: %zu points, about %s of CPU time\n", plan.name.c_str(),
-                 args.profile.c_str(), points.size(), duration_text(cost / kCollisionsPerCpuSecond).c_str());
+    // (a point run to a target costs what its pilots find: only --dry-run can say)
+    std::fprintf(stderr, "plan %s, profile %s: %zu points, %s %s of CPU time%s\n", plan.name.c_str(),
+                 args.profile.c_str(), points.size(), targets ? "at least" : "about",
+                 duration_text(cost / kCollisionsPerCpuSecond).c_str(),
+                 targets ? " (run to targets: --dry-run predicts it)" : "");
     options.progress = [](double fraction, double rate, double left, const std::string& name, int done, int count) {
       constexpr int kBar = 24;
       const int filled = static_cast<int>(std::lround(fraction * kBar));
