@@ -251,9 +251,14 @@ Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m) {
   std::vector<double> r;
   std::vector<std::vector<double>> cov;
   teff_over_tp(tg, m, idx, r, cov);
-  const auto mean = correlated_mean(r, cov);
-  const double scale = r.size() > 1 ? std::max(1.0, std::sqrt(mean[2] / static_cast<double>(r.size() - 1))) : 1.0;
-  return {mean[0], mean[1] * scale};
+  // the equal-weight mean, its variance the mean of the covariance's entries
+  const double n = static_cast<double>(r.size());
+  double mean = 0, var = 0;
+  for (std::size_t a = 0; a < r.size(); ++a) {
+    mean += r[a] / n;
+    for (std::size_t b = 0; b < r.size(); ++b) var += cov[a][b] / (n * n);
+  }
+  return {mean, std::sqrt(std::max(0.0, var))};
 }
 
 FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio) {

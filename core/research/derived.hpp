@@ -82,9 +82,11 @@ nlohmann::json vst(Value v);
 // {"fit": vst(..), "model_free": vst(..)}
 nlohmann::json both_json(Value fit, Value model_free);
 
-// The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: the generalised least-squares
-// mean over the group's points (their slopes are correlated), its error inflated by
-// sqrt(chi2/dof) when the points scatter more than their errors. NaN if no point qualifies.
+// The plateau b of T_eff/T_P over M/m >= plateau_mass_ratio: the equal-weight mean over the
+// group's points, its error from their full covariance (their slopes are correlated). Equal
+// weights, as for the slopes below: a mean weighted by each method's own covariance is a
+// different quantity per method wherever T_eff/T_P is not exactly flat. NaN if no point
+// qualifies.
 Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
 // T_eff/T_P = a + s ln(M/m) over M/m >= from_mass_ratio: the research finds it flat (s = 0)
 // for large M/m. By equal-weight least squares, errors from the points' full covariance, as
