@@ -41,15 +41,29 @@ double largest_error_ratio(const StageOutcome& outcome) {
 
 }  // namespace
 
-std::vector<std::string> target_keys(const SceneParams& scene) {
-  // Every estimate the scene's summary can carry: a summary with every optional part present.
+namespace {
+
+// Every estimate a summary of a scene with this wall can carry: the paths in a summary with
+// every optional part present.
+std::vector<std::string> keys_of(WallKind wall) {
+  SceneParams scene;
+  scene.wall = wall;
   RunEstimates all;
   all.layer.sampled = scene.has_piston();
-  all.scaled.present = scene.wall == WallKind::sawtooth;
-  all.balance.has_power = scene.wall == WallKind::sawtooth;
+  all.scaled.present = wall == WallKind::sawtooth;
+  all.balance.has_power = wall == WallKind::sawtooth;
   std::vector<std::string> keys;
   estimate_paths(summary_json(scene, all, RunTiming{}), "", keys);
   return keys;
+}
+
+}  // namespace
+
+std::vector<std::string> target_keys(const SceneParams& scene) {
+  // They depend on the wall alone: made once per wall (plans check every point's targets).
+  static const std::vector<std::string> by_wall[3] = {keys_of(WallKind::sawtooth), keys_of(WallKind::thermal),
+                                                      keys_of(WallKind::periodic)};
+  return by_wall[static_cast<int>(scene.wall)];
 }
 
 std::vector<Target> scene_targets(const SceneParams& scene) {
