@@ -221,7 +221,8 @@ Plan parse_plan(const std::string& text, const std::string& path) {
     if (const toml::node* g = v.as_table() ? v.as_table()->get("grid") : nullptr) {
       // A profile's grid replaces some of the plan's axes (a denser or wider mass grid).
       PlanGrid own = grid_table(path, g, "profiles." + name + ".grid");
-      for (const auto& [key, values] : own) {
+      for (const auto& axis_values : own) {
+        const std::string& key = axis_values.first;  // (a lambda may not capture a structured binding in C++17)
         const bool axis =
             std::any_of(plan.grid.begin(), plan.grid.end(), [&](const auto& kv) { return kv.first == key; });
         if (!axis)
