@@ -171,7 +171,7 @@ TEST_CASE("equilibrium preset: T_P/T_L within 3 SE of 1 once its readouts are sh
   live.advance(200.0 / 60);
   CHECK(std::isnan(live.temperature_ratio().error));  // fewer than kMinBlocks blocks yet
   // An error shows once kMinBlocks blocks of 10 correlation times exist: in this preset after
-  // 2000-13000 collisions per particle (bench/live_coverage.cpp); from then on it covers 1.
+  // 3000-20000 collisions per particle (bench/live_coverage.cpp); from then on it covers 1.
   const double start = live.tau();
   while (!std::isfinite(live.temperature_ratio().error) && live.tau() - start < 20000) live.advance(25);
   const auto first = live.temperature_ratio();

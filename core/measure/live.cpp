@@ -7,6 +7,7 @@
 #include "core/engine/format.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/observables.hpp"
+#include "core/measure/pooling.hpp"
 #include "core/measure/statistics.hpp"
 
 namespace vp {
@@ -93,25 +94,6 @@ void LiveSimulation::restart_statistics() {
   slowest_tau_bins_ = 0.5;
 }
 
-namespace {
-
-// The slowest integrated correlation time, in bins, of the series the run's blocks are sized
-// from (core/measure/pooling.cpp): the piston's V^2, the layer's population and energy.
-double slowest_correlation(const std::vector<Tally>& bins) {
-  std::vector<double> v2, count, energy;
-  for (const Tally& b : bins) {
-    if (b.time > 0) v2.push_back(b.v2 / b.time);
-    if (b.samples > 0) {
-      count.push_back(b.layer_count / b.samples);
-      energy.push_back((b.layer_kx + b.layer_kz) / b.samples);
-    }
-  }
-  return std::max({integrated_autocorrelation_time({v2}), integrated_autocorrelation_time({count}),
-                   integrated_autocorrelation_time({energy})});
-}
-
-}  // namespace
-
 void LiveSimulation::close_block() {
   Tally block = engine_->tally();
   block -= block_start_;
@@ -120,7 +102,8 @@ void LiveSimulation::close_block() {
   block_start_tau_ = tau();
   // The largest estimate so far: a short series' estimate fluctuates low as often as high, and
   // blocks sized from a low one would show an error too small just when it first appears.
-  if (blocks_.size() >= kMinBins) slowest_tau_bins_ = std::max(slowest_tau_bins_, slowest_correlation(blocks_));
+  if (blocks_.size() >= kMinBins)
+    slowest_tau_bins_ = std::max(slowest_tau_bins_, slowest_correlation_time(scene_, {blocks_}));
 }
 
 LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
@@ -130,7 +113,7 @@ LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
     return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, scene_.piston_mass()) / layer_temperature(x) : nan;
   };
   Ratio r{ratio(engine_->tally()), nan};
-  // The run's rule (core/measure/pooling.cpp): blocks of 10 integrated correlation times of
+  // The run's rule (core/measure/pooling.hpp): blocks of 10 integrated correlation times of
   // the slowest series, and no error until kMinBlocks of them exist. A fixed block of 25
   // collisions per particle, even merged while 6 remained, covered the truth within one error
   // in 1 to 9 of 16 equilibrium seeds (bench/live_coverage.cpp).

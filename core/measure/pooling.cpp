@@ -27,32 +27,11 @@ Blocked block_bins(const SceneParams& scene, const std::vector<TrajectoryResult>
   std::vector<std::vector<Tally>> bins(n_traj);
   Blocked out;
   out.per_trajectory.resize(n_traj);
-  std::vector<std::vector<double>> height(n_traj), v2(n_traj), wall(n_traj), virial(n_traj), layer_count(n_traj),
-      layer_energy(n_traj);
   for (int k = 0; k < n_traj; ++k) {
     bins[k] = results[k].bins;
-    for (const auto& b : bins[k]) {
-      out.per_trajectory[k] += b;
-      if (b.time > 0) {
-        height[k].push_back(b.z1 / b.time);
-        v2[k].push_back(b.v2 / b.time);
-        wall[k].push_back(b.wall_momentum / b.time);
-        virial[k].push_back(b.virial / b.time);
-      }
-      if (b.samples > 0) {
-        layer_count[k].push_back(b.layer_count / b.samples);
-        layer_energy[k].push_back((b.layer_kx + b.layer_kz) / b.samples);
-      }
-    }
+    for (const auto& b : bins[k]) out.per_trajectory[k] += b;
   }
-  double tau_bins = 0.5;
-  if (scene.has_piston()) {
-    tau_bins = std::max({integrated_autocorrelation_time(height), integrated_autocorrelation_time(v2),
-                         integrated_autocorrelation_time(wall), integrated_autocorrelation_time(layer_count),
-                         integrated_autocorrelation_time(layer_energy)});
-  } else {
-    tau_bins = integrated_autocorrelation_time(virial);
-  }
+  const double tau_bins = slowest_correlation_time(scene, bins);
   Blocking& b = out.blocking;
   b.block_length = block_length_bins(tau_bins);
   out.blocks = make_blocks(bins, b.block_length);
@@ -261,6 +240,28 @@ Counters total_counts(const std::vector<TrajectoryResult>& results) {
 }
 
 }  // namespace
+
+double slowest_correlation_time(const SceneParams& scene, const std::vector<std::vector<Tally>>& bins) {
+  const std::size_t n = bins.size();
+  std::vector<std::vector<double>> height(n), v2(n), wall(n), virial(n), layer_count(n), layer_energy(n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (const auto& b : bins[k]) {
+      if (b.time > 0) {
+        height[k].push_back(b.z1 / b.time);
+        v2[k].push_back(b.v2 / b.time);
+        wall[k].push_back(b.wall_momentum / b.time);
+        virial[k].push_back(b.virial / b.time);
+      }
+      if (b.samples > 0) {
+        layer_count[k].push_back(b.layer_count / b.samples);
+        layer_energy[k].push_back((b.layer_kx + b.layer_kz) / b.samples);
+      }
+    }
+  if (!scene.has_piston()) return integrated_autocorrelation_time(virial);
+  return std::max({integrated_autocorrelation_time(height), integrated_autocorrelation_time(v2),
+                   integrated_autocorrelation_time(wall), integrated_autocorrelation_time(layer_count),
+                   integrated_autocorrelation_time(layer_energy)});
+}
 
 RunEstimates pool_estimates(const SceneParams& scene, const std::vector<TrajectoryResult>& results,
                             const MeasureConfig& config) {

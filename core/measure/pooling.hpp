@@ -93,6 +93,12 @@ struct RunEstimates {
   std::vector<std::uint64_t> final_events, final_state_hash;
 };
 
+// The slowest integrated autocorrelation time, in bins, of the series blocks are sized from
+// (with a piston: its height and V^2, the wall's momentum, the layer's population and energy;
+// the periodic box: the virial), each trajectory's bins a series. Runs and the live
+// simulation block by it.
+double slowest_correlation_time(const SceneParams& scene, const std::vector<std::vector<Tally>>& bins);
+
 // Every estimate of a run from its trajectories' results, in trajectory order (deterministic).
 RunEstimates pool_estimates(const SceneParams& scene, const std::vector<TrajectoryResult>& results,
                             const MeasureConfig& config);

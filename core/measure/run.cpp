@@ -275,17 +275,19 @@ class TrajectoryRunner {
   std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
 };
 
-// A stage's estimates, as run_scene would report them, and each target looked up in them.
-StageOutcome evaluate_stage(const SceneParams& scene, const std::vector<Target>& targets,
-                            const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
-                            double duration) {
-  const RunEstimates estimates = pool_estimates(scene, results, config);
-  StageOutcome o;
-  o.duration = duration;
-  o.blocks = estimates.blocking.blocks;
-  o.stationary = !estimates.stationarity.tested || estimates.stationarity.stationary();
-  o.checks = check_targets(targets, summary_json(scene, estimates, RunTiming{}));
-  return o;
+// A stage's estimates, as run_scene would report them, and each target looked up in them
+// (`scene` and `targets` outlive the evaluation).
+StageEvaluation stage_evaluation(const SceneParams& scene, const std::vector<Target>& targets) {
+  return
+      [&scene, &targets](const std::vector<TrajectoryResult>& results, const MeasureConfig& config, double duration) {
+        const RunEstimates estimates = pool_estimates(scene, results, config);
+        StageOutcome o;
+        o.duration = duration;
+        o.blocks = estimates.blocking.blocks;
+        o.stationary = !estimates.stationarity.tested || estimates.stationarity.stationary();
+        o.checks = check_targets(targets, summary_json(scene, estimates, RunTiming{}));
+        return o;
+      };
 }
 
 }  // namespace
@@ -296,10 +298,7 @@ RunOutput run_scene(const SceneParams& scene, const RunOptions& options) {
   if (!targets.empty() && (options.on_frame || options.frames > 0))
     throw InputError("key 'target': a run to a target cannot draw frames (give a duration)");
   RunClock clock;
-  const StageEvaluation evaluate = [&](const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
-                                       double duration) {
-    return evaluate_stage(scene, targets, results, config, duration);
-  };
+  const StageEvaluation evaluate = stage_evaluation(scene, targets);
   const TrajectoryRunner::Finished runs = TrajectoryRunner(scene, options, clock).run(targets, evaluate);
   // A run to a target reports the duration it measured.
   SceneParams measured = scene;
@@ -325,10 +324,7 @@ TargetForecast forecast_targets(const SceneParams& scene, const RunOptions& opti
   const std::vector<Target> targets = scene_targets(scene);
   if (targets.empty()) throw InputError("key 'target': the scene gives no target to forecast");
   RunClock clock;
-  const StageEvaluation evaluate = [&](const std::vector<TrajectoryResult>& results, const MeasureConfig& config,
-                                       double duration) {
-    return evaluate_stage(scene, targets, results, config, duration);
-  };
+  const StageEvaluation evaluate = stage_evaluation(scene, targets);
   RunOptions quiet = options;
   quiet.checkpoint_path.clear();
   quiet.resume_path.clear();
