@@ -92,6 +92,7 @@ void LiveSimulation::restart_statistics() {
   block_start_ = Tally{};
   block_start_tau_ = restart_tau_;
   slowest_tau_bins_ = 0.5;
+  error_shown_ = false;
 }
 
 void LiveSimulation::close_block() {
@@ -104,6 +105,10 @@ void LiveSimulation::close_block() {
   // blocks sized from a low one would show an error too small just when it first appears.
   if (blocks_.size() >= kMinBins)
     slowest_tau_bins_ = std::max(slowest_tau_bins_, slowest_correlation_time(scene_, {blocks_}));
+  // Once shown, an error stays (a longer correlation time found later may leave fewer than
+  // kMinBlocks blocks for a while: the error then rests on fewer, rather than flickering off).
+  const std::size_t blocks = blocks_.size() / static_cast<std::size_t>(block_length_bins(slowest_tau_bins_));
+  error_shown_ = error_shown_ || blocks >= static_cast<std::size_t>(kMinBlocks);
 }
 
 LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
@@ -119,7 +124,7 @@ LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
   // in 1 to 9 of 16 equilibrium seeds (bench/live_coverage.cpp).
   const double tau_bins = slowest_tau_bins_;
   const std::vector<Tally> blocks = make_blocks({blocks_}, block_length_bins(tau_bins));
-  if (blocks.size() >= static_cast<std::size_t>(kMinBlocks))
+  if (blocks.size() >= (error_shown_ ? 2 : static_cast<std::size_t>(kMinBlocks)))
     r.error = estimate(blocks, {}, ratio).error;  // (statistics.hpp: the run's own jackknife)
   return r;
 }

@@ -91,6 +91,7 @@ class LiveSimulation {
   Tally block_start_;          // the running tally when the current block began
   double block_start_tau_ = 0;
   double slowest_tau_bins_ = 0.5;  // the largest correlation time estimated since the restart, in bins
+  bool error_shown_ = false;       // kMinBlocks blocks have existed since the restart
 };
 
 }  // namespace vp
