@@ -37,7 +37,7 @@ import json, math, os, statistics, sys
 tmp, seeds, targets = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
 
 def polygamma(n, x):
-    """psi^(n)(x), as tests/exact.hpp: recurrence up to x >= 20, then the asymptotic series."""
+    """psi^(n)(x), as core/measure/exact_equilibrium.hpp: recurrence up to x >= 20, then the asymptotic series."""
     bern = [1 / 6, -1 / 30, 1 / 42, -1 / 30, 5 / 66, -691 / 2730, 7 / 6]
     fact = math.factorial(n)
     sign = 1 if n % 2 == 0 else -1

@@ -9,7 +9,7 @@ add_executable(vibropiston_tests
   test_event_queue.cpp
   test_grid.cpp
   test_engine_hard.cpp
-  test_exact.cpp
+  test_exact_equilibrium.cpp
   test_rng.cpp
   test_analysis.cpp
   test_atomic_file.cpp

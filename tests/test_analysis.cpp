@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "core/engine/scene.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/research/analysis.hpp"
-#include "exact.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/engine/rng.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/research/fit.hpp"
-#include "exact.hpp"
 
 using namespace vp;
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_controls.hpp"
-#include "exact.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;

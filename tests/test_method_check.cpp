@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/engine/rng.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/research/method_check.hpp"
 
 using namespace vp;
@@ -94,4 +95,56 @@ TEST_CASE("method check: on a law the fit misses, the fit is found biased and th
   CHECK_THAT(resting_text(b, &StandInCheck::trend), Catch::Matchers::StartsWith("the model-free derivative"));
   CHECK_THAT(resting_text(b, &StandInCheck::kappa_slope),
              Catch::Matchers::StartsWith("the model-free derivative, much the less biased"));
+}
+
+namespace {
+
+// The equilibrium plan's column (thermal wall, N = 420, W = 70, T_w = 1000): L* from the exact
+// law plus the disks' excluded length times `excess`, times `scale`, with relative noise 5e-4.
+std::vector<PointData> equilibrium_points(double excess, double scale, std::uint64_t seed) {
+  Rng rng(seed, 0);
+  const double excluded = (1 + 420 * 3.141592653589793 / 2 / 70) / 1000;
+  std::vector<PointData> points;
+  for (double mu : {14.0, 20.0, 28.0, 40.0, 57.0, 80.0, 113.0, 160.0, 226.0, 320.0}) {
+    const double L_star = scale * (exact::polygamma(0, 421 + mu) - exact::polygamma(0, mu) + excess * excluded);
+    PointData p;
+    p.name = "mass_ratio=" + std::to_string(mu);
+    p.dir = "synthetic";
+    p.summary["params"] = {{"mass", 1.0},       {"gravity", 1.0}, {"wall_temperature", 1000.0},
+                           {"wall", "thermal"}, {"alpha", 1.0},   {"alpha_p", 1.0},
+                           {"mass_ratio", mu},  {"n", 420},       {"width", 70.0},
+                           {"diameter", 1.0},   {"v_wall", 40.0}};
+    p.summary["piston"]["L"] = {{"value", L_star * (1 + 5e-4 * rng.normal()) * 1000}, {"error", 5e-4 * L_star * 1000}};
+    p.summary["piston"]["sigma"] = {{"value", 0.3 * 1000}, {"error", 0.001 * 1000}};
+    p.summary["piston"]["T_P"] = {{"value", 1000.0}, {"error", 3.0}};
+    points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("method check: in equilibrium the exact law stands in, and a column off it does not fit it",
+          "[method_check]") {
+  const MethodBias on_law = check(equilibrium_points(1, 1, 3));
+  REQUIRE(on_law.done());
+  const StandInCheck& exact_law = on_law.checks.front();
+  CHECK_THAT(exact_law.law.formula, Catch::Matchers::Contains("exact equilibrium law, N = 420"));
+  CHECK_THAT(exact_law.law.formula, Catch::Matchers::Contains("(first order in density: 0.01042)"));
+  // the truth's slope, so both methods' biases are measured against the law itself
+  for (double mu : {14.0, 57.0, 320.0})
+    CHECK_THAT(exact_law.law.slope(mu),
+               Catch::Matchers::WithinRel(exact::polygamma(1, 421 + mu) - exact::polygamma(1, mu), 1e-12));
+  // the model-free derivative is unbiased on the exact law well inside the grid
+  for (std::size_t i = 2; i + 2 < on_law.mu.size(); ++i) CHECK(std::fabs(exact_law.slope_bias[i][1].v) < 0.003);
+
+  // 2% more length at every mass (a wrong temperature scale): the exact law no longer fits
+  const MethodBias off_law = check(equilibrium_points(1, 1.02, 3));
+  CHECK_THAT(off_law.not_fitting.front(), Catch::Matchers::StartsWith("L* = c + psi(N + 1 + M/m) - psi(M/m)"));
+  // not in equilibrium: no exact law is tried
+  std::vector<PointData> driven = equilibrium_points(1, 1, 3);
+  for (PointData& p : driven) p.summary["params"]["wall"] = "sawtooth";
+  const MethodBias b = check(driven);
+  for (const StandInCheck& c : b.checks) CHECK_THAT(c.law.formula, !Catch::Matchers::Contains("equilibrium"));
+  for (const std::string& n : b.not_fitting) CHECK_THAT(n, !Catch::Matchers::Contains("equilibrium"));
 }

@@ -6,9 +6,9 @@
 
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/run.hpp"
 #include "core/measure/target_rule.hpp"
-#include "exact.hpp"
 
 using namespace vp;
 

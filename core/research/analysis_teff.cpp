@@ -339,6 +339,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
   const std::vector<TeffAnalysis> analyses = analyses_of(d, out);
   std::map<double, std::vector<TeffAnalysis>> by_alpha_p;            // groups with a plateau, per alpha_P
   std::map<double, std::vector<std::array<Value, 2>>> b_by_alpha_p;  // and their b, by method
+  std::string resting;  // which derivative each group's b rests on (the method check)
   for (const TeffAnalysis& a : analyses) {
     const TeffGroup& tg = a.main;
     out.numbers["fits"].push_back(fit_json(tg));
@@ -347,6 +348,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     if (!std::isfinite(b[0].v) && !std::isfinite(b[1].v)) continue;
     by_alpha_p[tg.alpha_p].push_back(a);
     b_by_alpha_p[tg.alpha_p].push_back(b);
+    resting += " " + tg.label + ": " + resting_text(method_check_of(d, tg, out), &StandInCheck::plateau) + ".";
     const double x = 1 - tg.alpha * tg.alpha;
     csv << csv_line({tg.alpha, tg.alpha_p, x, b[0].v, b[0].e, b[1].v, b[1].e, b[0].s, b[1].s});
     out.numbers["plateaus"].push_back({{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p}, {"b", both_json(b[0], b[1])}});
@@ -399,7 +401,8 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     out.markdown +=
         "\n**The research's conclusion, b linear in 1 - α²** (the parabola through the b's departs from "
         "its chord by less than " +
-        format_number(100 * kLineMargin, 2) + "% of the mean b, at two total errors):" + conclusion + "\n";
+        format_number(100 * kLineMargin, 2) + "% of the mean b, at two total errors):" + conclusion +
+        "\n\nThe b's, and so their line, rest on:" + resting + "\n";
   for (auto& [ap, line] : lines) out.numbers["line_fits"].push_back(line);
   add_plot_files(out, csv.str(), {p});
 }

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
 #include "core/engine/rng.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/run_output.hpp"
 #include "core/research/fit.hpp"
 
@@ -80,6 +82,11 @@ TeffGroup with_exact_teff(TeffGroup g, const StandIn& law) {
   return g;
 }
 
+// The plateau b by a method (NaN where it cannot be formed).
+double plateau_value(const TeffGroup& g, SlopeMethod m, double from) {
+  return g.has(m) ? plateau(g, from, m).v : std::nan("");
+}
+
 QuantityBias summary_of(const Accumulator (&a)[2]) {
   QuantityBias q;
   for (int k = 0; k < 2; ++k) {
@@ -94,7 +101,7 @@ StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_la
   StandInCheck c;
   c.law = law;
   c.draws = draws;
-  Accumulator kappa[2], trend[2];
+  Accumulator kappa[2], trend[2], plateau_b[2];
   std::vector<std::array<Accumulator, 2>> slope(real.points.size());
   for (int draw = 0; draw < draws; ++draw) {
     // Each point's L at the stand-in plus noise of its own error; the rest of its summary as is.
@@ -114,6 +121,7 @@ StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_la
       const int k = method_index(m);
       kappa[k].add(kappa_slope(g, m) - kappa_slope(exact, m));
       trend[k].add(trend_slope(g, m, trend_from) - trend_slope(exact_teff, m, trend_from));
+      plateau_b[k].add(plateau_value(g, m, trend_from) - plateau_value(exact_teff, m, trend_from));
       if (!g.has(m)) continue;
       for (std::size_t i = 0; i < g.points.size(); ++i)
         slope[i][k].add(g.points[i].by(m).slope.v / law.slope(g.points[i].mu) - 1);
@@ -121,8 +129,53 @@ StandInCheck check_one(const TeffGroup& real, const StandIn& law, MassLaw fit_la
   }
   c.kappa_slope = summary_of(kappa);
   c.trend = summary_of(trend);
+  c.plateau = summary_of(plateau_b);
   for (auto& s : slope) c.slope_bias.push_back({s[0].mean_value(), s[1].mean_value()});
   return c;
+}
+
+// The exact equilibrium law of point particles in the thermal wall's units, psi(N + 1 + mu) -
+// psi(mu) (docs/MODEL.md section 5), plus a free offset: the disks' excluded volume adds
+// d + N B2/W to L to first order in density, the same at every mass (at the plans' dilute
+// columns the next order is some 1e-5 of L*, below any error). The scale is exact (T_w), so an
+// engine off the law would show as a misfit.
+void add_equilibrium_law(const EquilibriumColumn& column, const std::vector<double>& mu, const std::vector<double>& y,
+                         const std::vector<double>& err, std::vector<StandIn>& out,
+                         std::vector<std::string>& not_fitting) {
+  const int n = column.n;
+  const auto shape = [n](double m) { return exact::polygamma(0, n + 1 + m) - exact::polygamma(0, m); };
+  const auto shape_slope = [n](double m) { return exact::polygamma(1, n + 1 + m) - exact::polygamma(1, m); };
+  std::vector<double> excess;
+  for (std::size_t i = 0; i < mu.size(); ++i) excess.push_back(y[i] - shape(mu[i]));
+  const FitResult f = fit_polynomial(mu, excess, err, 0);
+  const std::string formula =
+      "L* = c + psi(N + 1 + M/m) - psi(M/m) (the exact equilibrium law, N = " + std::to_string(n) + ")";
+  if (!fits(f)) {
+    not_fitting.push_back(formula + " (" + chi2_text(f) + ")");
+    return;
+  }
+  const double offset = f.params[0];
+  out.push_back({formula + ", c = " + format_value_error(offset, f.error(0)) +
+                     " (first order in density: " + format_number(column.excluded_length, 4) + ")",
+                 f.chi2, f.dof, [=](double m) { return offset + shape(m); }, [=](double m) { return shape_slope(m); }});
+}
+
+// The group's column where every point is in equilibrium (thermal wall, elastic disks and
+// piston, one N), else n = 0.
+EquilibriumColumn equilibrium_column(const std::vector<const PointData*>& group) {
+  if (group.empty()) return {};
+  const PointData& first = *group.front();
+  for (const PointData* p : group)
+    for (const char* key :
+         {"n", "width", "diameter", "wall_temperature", "mass", "gravity", "wall", "alpha", "alpha_p"})
+      if (!p->summary.contains("params") || !p->summary.at("params").contains(key)) return {};  // (synthetic summaries)
+  for (const PointData* p : group)
+    if (p->param_text("wall") != "thermal" || p->param("alpha") != 1 || p->param("alpha_p") != 1 ||
+        p->param("n") != first.param("n") || p->param("width") != first.param("width"))
+      return {};
+  const double n = first.param("n"), d = first.param("diameter"), width = first.param("width");
+  const double unit = first.param("wall_temperature") / (first.param("mass") * first.param("gravity"));
+  return {static_cast<int>(n), (d + n * kPi * d * d / 2 / width) / unit};
 }
 
 }  // namespace
@@ -137,8 +190,10 @@ bool QuantityBias::biased(int k) const {
 }
 
 std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
-                               const std::vector<double>& err, std::vector<std::string>& not_fitting) {
+                               const std::vector<double>& err, std::vector<std::string>& not_fitting,
+                               const EquilibriumColumn& equilibrium) {
   std::vector<StandIn> out;
+  if (equilibrium.n > 0) add_equilibrium_law(equilibrium, mu, y, err, out, not_fitting);
   const FitResult corrected = fit_mass_law(MassLaw::log_corrected, mu, y, err);
   const std::string corrected_formula = mass_law_formula(MassLaw::log_corrected);
   if (fits(corrected))
@@ -193,7 +248,7 @@ MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law
     return out;
   }
   Rng rng(seed, 0);
-  for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting))
+  for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting, equilibrium_column(group)))
     out.checks.push_back(check_one(real, s, law, local, draws, trend_from, rng));
   return out;
 }
@@ -205,8 +260,9 @@ nlohmann::json method_check_json(const MethodBias& b) {
   for (const StandInCheck& c : b.checks) {
     nlohmann::json s{{"formula", c.law.formula}, {"chi2", c.law.chi2}, {"dof", c.law.dof}, {"draws", c.draws}};
     for (int k = 0; k < 2; ++k) {
-      for (const auto& [name, q] :
-           {std::pair<const char*, const QuantityBias*>{"kappa_slope_bias", &c.kappa_slope}, {"trend_bias", &c.trend}})
+      for (const auto& [name, q] : {std::pair<const char*, const QuantityBias*>{"kappa_slope_bias", &c.kappa_slope},
+                                    {"trend_bias", &c.trend},
+                                    {"plateau_bias", &c.plateau}})
         s[name][keys[k]] = {{"bias", finite_or_null(q->bias[k].v)},
                             {"error", finite_or_null(q->bias[k].e)},
                             {"spread", finite_or_null(q->spread[k])},

@@ -45,6 +45,7 @@ struct StandInCheck {
   int draws = 0;
   QuantityBias kappa_slope;  // kappa's log-log slope
   QuantityBias trend;        // the slope of T_eff/T_P against ln(M/m) over the trend's masses
+  QuantityBias plateau;      // the plateau b of T_eff/T_P over the same masses
   // Per point: mean relative bias of dL*/dmu (a T_eff's relative bias is its negative), by method.
   std::vector<std::array<Value, 2>> slope_bias;
 };
@@ -56,21 +57,31 @@ struct MethodBias {
   bool done() const { return !checks.empty(); }
 };
 
+// A column in equilibrium: N disks, and the length their excluded volume adds to L to first
+// order in density, d + N B2/W (B2 = pi d^2/2), in the thermal wall's units T_w/(m g0).
+struct EquilibriumColumn {
+  int n = 0;  // 0: not in equilibrium
+  double excluded_length = 0;
+};
+
 // The candidate stand-ins: the research's law with a first-order correction,
 // A ln(1 + B/mu) (1 + C/mu), and polynomials of ln L* in ln mu of degree 4 and 5 (one and two
-// above the model-free method's local cubics, so that their truncation shows). Those that fit.
+// above the model-free method's local cubics, so that their truncation shows); in equilibrium
+// (`equilibrium.n` > 0) first the exact law, c + psi(N + 1 + mu) - psi(mu) (thermal units), the
+// truth itself up to the disks' excluded volume. Those that fit.
 std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
-                               const std::vector<double>& err, std::vector<std::string>& not_fitting);
+                               const std::vector<double>& err, std::vector<std::string>& not_fitting,
+                               const EquilibriumColumn& equilibrium = {});
 
 // The check on the group's points with the analysis's law and local-slope method; draws are
 // seeded from `seed` (deterministic).
-// `trend_from`: the lightest M/m of the T_eff/T_P trend.
+// `trend_from`: the lightest M/m of the T_eff/T_P trend and plateau.
 MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law, LocalSlopeMethod local, int draws,
                          std::uint64_t seed, double trend_from = 0);
 
 // analysis.json's "method_check": {"stand_ins": [{formula, chi2, dof, draws, kappa_slope_bias:
-// {fit, model_free} ({bias, error, spread, biased}), slope_bias: [{mass_ratio, fit, model_free}]}],
-// "not_fitting": [text]}.
+// {fit, model_free} ({bias, error, spread, biased}), trend_bias, plateau_bias (the same), slope_bias: [{mass_ratio,
+// fit, model_free}]}], "not_fitting": [text]}.
 nlohmann::json method_check_json(const MethodBias& b);
 // One line for the report: T_eff's relative bias from the derivative alone at each mass, by
 // method, on each stand-in.

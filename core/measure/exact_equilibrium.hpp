@@ -1,5 +1,5 @@
-// Exact results of docs/MODEL.md section 5 for the tests: polygamma functions and the moments of
-// the piston height of point particles in equilibrium under a piston.
+// Exact results of docs/MODEL.md section 5: polygamma functions and the moments of the piston
+// height of point particles in equilibrium under a piston (the tests' and the method check's truth).
 #pragma once
 
 #include <cmath>

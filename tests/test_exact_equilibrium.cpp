@@ -1,7 +1,7 @@
 // The exact formulas the physics tests compare with, checked against known values.
 #include <catch2/catch.hpp>
 
-#include "exact.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 
 using namespace vp;
 using Catch::Matchers::WithinRel;
