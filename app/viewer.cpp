@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/engine/format.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/live_readouts.hpp"
@@ -351,9 +352,13 @@ void Viewer::draw_controls(const render::PanelLayout& panel) {
   ImGui::SameLine();
   button(*live_action("p"), false);
   const LiveSegment seg = live_.current();
-  const double teff = live_.effective_temperature();
-  ImGui::Text("T_P %.4g  T_L %.4g  T_eff so far %s", seg.T_P, seg.T_L,
-              std::isfinite(teff) ? std::to_string(teff).c_str() : "-- (change M/m)");
+  const LiveEstimate teff = live_.effective_temperature();
+  const auto shown = [](double v, double e) {  // (ImGui's font is ASCII)
+    return std::isfinite(e) ? format_value_error(v, e, " +- ") : value_error_text(v, e).value;
+  };
+  ImGui::Text("T_P %s  T_L %s  T_eff so far %s", shown(seg.T_P, seg.T_P_error).c_str(),
+              shown(seg.T_L, std::nan("")).c_str(),
+              std::isfinite(teff.value) ? shown(teff.value, teff.error).c_str() : "-- (change M/m)");
   ImGui::Text("%.0f frames/s   %s", fps_shown_, message_.c_str());
   if (!help_) ImGui::TextDisabled("h: keys and help");  // (the help opens on request, not over the view)
   ImGui::End();

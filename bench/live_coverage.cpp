@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     const double start = live.tau();
     for (std::size_t k = 0; k < marks.size(); ++k) {
       while (live.tau() - start < marks[k]) live.advance(5);
-      const LiveSimulation::Ratio r = live.temperature_ratio();
+      const LiveEstimate r = live.temperature_ratio();
       std::fprintf(csv, "%d,%g,%.6g,%.6g\n", seed, marks[k], r.value, r.error);
       if (!std::isfinite(r.error)) continue;
       ++shown[k];

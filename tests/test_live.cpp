@@ -48,14 +48,19 @@ TEST_CASE("moving every slider through its range keeps validate() true", "[live]
 }
 
 TEST_CASE("T_eff so far: two masses give dL/dM, as the exact equilibrium law predicts", "[live][physics]") {
-  // An elastic gas on a thermal wall, dilute: the live estimate -g0 sigma_Z^2(M2) / (secant
-  // dL/dM from M1 to M2) has the exact value of the point-particle Beta law (tests/exact.hpp;
-  // the disks' size shifts L alike at both masses and cancels). Over 8 seeds, within 3 SE.
+  // An elastic gas on a thermal wall, dilute: the live estimate -g0 <sigma_Z^2> / (secant
+  // dL/dM from M1 to M2), <sigma_Z^2> the interval's mean from its ends, has the value the
+  // point-particle Beta law (core/measure/exact_equilibrium.hpp) gives the same formula (the
+  // disks' size shifts L alike at both masses and cancels): T_w to within the mean's
+  // approximation. Over 8 seeds, within 3 SE; each seed's shown error near the seeds' spread.
   constexpr int kN = 60, kSeeds = 8;
   constexpr double kTw = 100, kM1 = 10, kM2 = 20;
   const auto l1 = exact::equilibrium_points(kN, kM1, kTw, 1, 1), l2 = exact::equilibrium_points(kN, kM2, kTw, 1, 1);
-  const double expected = l2.sigma * l2.sigma * (kM2 - kM1) / (l1.L - l2.L);
-  std::vector<double> estimates;
+  const double s1 = l1.sigma * l1.sigma, s2 = l2.sigma * l2.sigma;
+  const double mean_s2 = (std::sqrt(s1 * s2) + s1 * s2 * std::log(s1 / s2) / (s1 - s2)) / 2;
+  const double expected = mean_s2 * (kM2 - kM1) / (l1.L - l2.L);
+  CHECK(std::abs(expected / kTw - 1) < 0.01);  // (the mean's approximation, on the exact law)
+  std::vector<double> estimates, errors;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     SceneParams s;
     s.n = kN;
@@ -67,20 +72,30 @@ TEST_CASE("T_eff so far: two masses give dL/dM, as the exact equilibrium law pre
     s.transient = 50;
     s.seed = static_cast<std::uint64_t>(seed);
     LiveSimulation live(s);
-    CHECK(std::isnan(live.effective_temperature()));
-    for (int f = 0; f < 1500; ++f) live.advance(1);
+    CHECK(std::isnan(live.effective_temperature().value));
+    for (int f = 0; f < 4000; ++f) live.advance(2);  // (errors show after 1800-7000)
     live.set("mass_ratio", kM2);
-    for (int f = 0; f < 1500; ++f) live.advance(1);
+    for (int f = 0; f < 4000; ++f) live.advance(2);  // (errors show after 1800-7000)
     REQUIRE(live.segments().size() == 1);
-    estimates.push_back(live.effective_temperature());
+    const LiveEstimate teff = live.effective_temperature();
+    estimates.push_back(teff.value);
+    errors.push_back(teff.error);
+    // T_eff/T_P: T_P = T_w in equilibrium, so near T_eff/T_w
+    const LiveEstimate ratio = live.effective_over_piston_temperature();
+    CHECK(std::abs(ratio.value - teff.value / kTw) < 4 * ratio.error);
   }
-  double mean = 0, var = 0;
+  double mean = 0, var = 0, mean_error = 0;
   for (double t : estimates) mean += t / kSeeds;
   for (double t : estimates) var += (t - mean) * (t - mean) / (kSeeds - 1);
+  for (double e : errors) mean_error += e / kSeeds;
   const double se = std::sqrt(var / kSeeds);
-  INFO("T_eff so far " << mean << " +- " << se << " over " << kSeeds << " seeds; exact " << expected);
+  INFO("T_eff so far " << mean << " +- " << se << " over " << kSeeds << " seeds; exact " << expected << "; shown error "
+                       << mean_error << ", seeds' spread " << std::sqrt(var));
   CHECK(std::abs(mean - expected) < 3 * se);
   CHECK(se < 0.2 * expected);  // (an estimate, not noise)
+  // the shown error, against the spread over 8 seeds (itself known to about 25%)
+  CHECK(mean_error > 0.5 * std::sqrt(var));
+  CHECK(mean_error < 2 * std::sqrt(var));
 }
 
 TEST_CASE("after a change the statistics wait for the transient, which runs fast, then restart", "[live]") {

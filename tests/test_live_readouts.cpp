@@ -61,12 +61,19 @@ TEST_CASE("readouts_of scales, and says nothing while settling", "[readouts]") {
 
 TEST_CASE("readout_texts: estimates to their error's precision, n/a where none", "[readouts]") {
   const double nan = std::nan("");
-  Readouts r{1234.56, 5.123456, 4.98765, 0.51234, 0.0123456, 3.00049, 0.8423, 0.1234};
+  Readouts r{1234.56, 5.123456, 4.98765, 0.51234, 0.0123456, 3.00049, 0.8423,
+             0.1234,  nan,      nan,     1.0012,  0.0034,    nan,     nan};
   ReadoutTexts t = readout_texts(r, " +- ");
   CHECK(t.tau == "1234.6");
   CHECK(t.z_star == "5.123");
   CHECK(t.L_star == "4.988");
   CHECK(t.sigma_star == "0.5123");
+  CHECK(t.force_balance == "1.0012 +- 0.0034");
+  CHECK(t.teff_over_tp == "n/a");
+  r.L_star_error = 0.0123;
+  r.teff_over_tp = 1.23456;
+  CHECK(readout_texts(r, " +- ").L_star == "4.988 +- 0.012");
+  CHECK(readout_texts(r, " +- ").teff_over_tp == "1.235");
   CHECK(t.ell3 == "0.01235");
   CHECK(t.ell4 == "3");
   CHECK(t.tp_over_tl == "0.84 +- 0.12");

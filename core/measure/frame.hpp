@@ -49,7 +49,13 @@ struct Snapshot {
   double packing_fraction = 0;     // N pi d^2/4 over the area W Z under the piston
   // running statistics of the measurement (NaN where none can be estimated: piston_readouts)
   double L = 0, sigma = 0, ell3 = 0, ell4 = 0, T_P = 0, T_L = 0;
-  double T_ratio_error = std::numeric_limits<double>::quiet_NaN();  // of T_P/T_L (live: jackknife over blocks)
+  // Errors and the live simulation's own estimates (core/measure/live.hpp; NaN in movies,
+  // whose statistics are the run's): of L, sigma_Z and T_P/T_L (jackknife over blocks), the
+  // wall force over the weight, T_eff/T_P from the last two masses.
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  double L_error = kNone, sigma_error = kNone, T_ratio_error = kNone;
+  double force_balance = kNone, force_balance_error = kNone;
+  double teff_over_tp = kNone, teff_over_tp_error = kNone;
   // time-weighted histogram of ell over [-hist_range, hist_range], with the running L, sigma
   double hist_range = 5;
   std::vector<double> hist_ell;  // densities
@@ -62,15 +68,16 @@ Snapshot make_snapshot(const FrameView& view, double measured_time);
 // measured, no spread, no layer sample, or settling after a change); screens print "n/a".
 struct Readouts {
   double tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl, tp_over_tl_error;
+  double L_star_error, sigma_star_error, force_balance, force_balance_error, teff_over_tp, teff_over_tp_error;
 };
 Readouts readouts_of(const Snapshot& snapshot);
 // A readout as a screen shows it: printf `format`, or "n/a" where it is NaN.
 std::string readout_text(double value, const char* format);
 // The readouts as every screen writes them (format.hpp's rule): tau to a tenth, estimates
-// without an error to four significant digits, T_P/T_L to its error's precision ("0.84 +-
-// 0.12" with `separator` " +- "), "n/a" where nothing can be estimated.
+// without an error to four significant digits, the others to their error's precision ("0.84
+// +- 0.12" with `separator` " +- "), "n/a" where nothing can be estimated.
 struct ReadoutTexts {
-  std::string tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl;
+  std::string tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl, force_balance, teff_over_tp;
 };
 ReadoutTexts readout_texts(const Readouts& r, const char* separator);
 // The bodies at the engine's now(), without statistics (a still of a given state).

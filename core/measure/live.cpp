@@ -111,22 +111,41 @@ void LiveSimulation::close_block() {
   error_shown_ = error_shown_ || blocks >= static_cast<std::size_t>(kMinBlocks);
 }
 
-LiveSimulation::Ratio LiveSimulation::temperature_ratio() const {
-  const double nan = std::nan("");
-  if (settling()) return {nan, nan};
-  const auto ratio = [&](const Tally& x) {
-    return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, scene_.piston_mass()) / layer_temperature(x) : nan;
-  };
-  Ratio r{ratio(engine_->tally()), nan};
+LiveEstimate LiveSimulation::blocked(const Estimator& f) const {
+  if (settling()) return {};
+  LiveEstimate r{f(engine_->tally()), std::nan("")};
   // The run's rule (core/measure/pooling.hpp): blocks of 10 integrated correlation times of
   // the slowest series, and no error until kMinBlocks of them exist. A fixed block of 25
   // collisions per particle, even merged while 6 remained, covered the truth within one error
   // in 1 to 9 of 16 equilibrium seeds (bench/live_coverage.cpp).
-  const double tau_bins = slowest_tau_bins_;
-  const std::vector<Tally> blocks = make_blocks({blocks_}, block_length_bins(tau_bins));
+  const std::vector<Tally> blocks = make_blocks({blocks_}, block_length_bins(slowest_tau_bins_));
   if (blocks.size() >= (error_shown_ ? 2 : static_cast<std::size_t>(kMinBlocks)))
-    r.error = estimate(blocks, {}, ratio).error;  // (statistics.hpp: the run's own jackknife)
+    r.error = estimate(blocks, {}, f).error;  // (statistics.hpp: the run's own jackknife)
   return r;
+}
+
+LiveEstimate LiveSimulation::temperature_ratio() const {
+  const double piston_mass = scene_.piston_mass();
+  return blocked([piston_mass](const Tally& x) {
+    return x.time > 0 && x.layer_count > 0 ? piston_temperature(x, piston_mass) / layer_temperature(x) : std::nan("");
+  });
+}
+
+LiveEstimate LiveSimulation::mean_height() const {
+  const double z_ref = z_ref_;
+  return blocked([z_ref](const Tally& x) { return x.time > 0 ? piston_mean_height(x, z_ref) : std::nan(""); });
+}
+
+LiveEstimate LiveSimulation::height_sigma() const {
+  return blocked([](const Tally& x) { return x.time > 0 ? piston_height_sigma(x) : std::nan(""); });
+}
+
+LiveEstimate LiveSimulation::force_balance() const {
+  const Tally& t = engine_->tally();
+  if (settling() || !(t.time > 0)) return {};
+  const double weight = (scene_.n * scene_.mass + scene_.piston_mass()) * scene_.gravity;
+  return {time_mean(t.wall_momentum, t) / weight,
+          balance_error(t.samples, t.momentum_samples, t.momentum2_samples, weight * t.time, 1)};
 }
 
 LiveSegment LiveSimulation::current() const {
@@ -142,6 +161,12 @@ LiveSegment LiveSimulation::current() const {
   s.sigma = r.sigma;
   s.T_P = r.T_P;
   s.T_L = r.T_L;
+  s.L_error = mean_height().error;
+  s.sigma_error = height_sigma().error;
+  const double piston_mass = scene_.piston_mass();
+  s.T_P_error = blocked([piston_mass](const Tally& x) {
+                  return x.time > 0 ? piston_temperature(x, piston_mass) : std::nan("");
+                }).error;
   return s;
 }
 
@@ -159,12 +184,16 @@ void LiveSimulation::advance(double tau) {
   Tally& t = e.tally();
   const double local = frame_abs_ - e.time_offset();
   const double zp = e.piston_height_at(local);
+  double momentum = scene_.piston_mass() * e.piston_velocity_at(local);  // for the force balance's error
   for (int i = 0; i < e.disks(); ++i) {
     double x, z, vx, vz;
     e.disk_at(i, local, x, z, vx, vz);
     add_layer_sample(t, zp, z, scene_.mass * vx * vx, scene_.mass * vz * vz, scene_.layer);
+    momentum += scene_.mass * vz;
   }
   t.samples += 1;
+  t.momentum_samples += momentum;
+  t.momentum2_samples += momentum * momentum;
   measured_time_ += frame_abs_ - before_abs;
   ++frame_;
   if (this->tau() - block_start_tau_ >= kBlockTau) close_block();  // (`tau` here is the step)
@@ -180,7 +209,14 @@ Snapshot LiveSimulation::snapshot() const {
   snap.tau = tau();
   snap.settling = settling();
   snap.settling_left = settling_left();
+  snap.L_error = mean_height().error;
+  snap.sigma_error = height_sigma().error;
   snap.T_ratio_error = temperature_ratio().error;
+  const LiveEstimate force = force_balance(), teff = effective_over_piston_temperature();
+  snap.force_balance = force.value;
+  snap.force_balance_error = force.error;
+  snap.teff_over_tp = teff.value;
+  snap.teff_over_tp_error = teff.error;
   return snap;
 }
 
@@ -217,16 +253,58 @@ void LiveSimulation::reseed(std::uint64_t seed) {
   rebuild(s, false);
 }
 
-double LiveSimulation::effective_temperature() const {
-  const LiveSegment now = current();
-  if (now.tau < kMinSegmentTau) return std::nan("");
-  for (auto it = segments_.rbegin(); it != segments_.rend(); ++it) {
-    if (it->mass_ratio == now.mass_ratio) continue;
-    const double dL_dM = (now.L - it->L) / ((now.mass_ratio - it->mass_ratio) * scene_.mass);
-    if (!(dL_dM < 0)) return std::nan("");
-    return -scene_.gravity * now.sigma * now.sigma / dL_dM;
-  }
-  return std::nan("");
+namespace {
+
+// T_eff over the mass interval from segment a to b (see effective_temperature), and T_eff
+// over the two segments' mean T_P, with errors from the segments' in quadrature.
+struct IntervalTemperature {
+  LiveEstimate teff, teff_over_tp;
+};
+
+// sigma_Z^2's mean over the mass interval from its two ends: -dL/dM's secant is exactly that
+// mean in equilibrium (dL/dM = -sigma^2 g0/T). The geometric mean overestimates it and the
+// mean for sigma^2 ~ 1/M, s_a s_b ln(s_a/s_b)/(s_a - s_b), underestimates it by about as
+// much (1.4% and 1.6% for masses a factor 2 apart on the exact law); their average is within
+// 1% for masses up to a factor 2 apart.
+double interval_mean_variance(double sa, double sb) {
+  if (!(std::fabs(sa - sb) > 1e-12 * sa)) return sa;
+  return (std::sqrt(sa * sb) + sa * sb * std::log(sa / sb) / (sa - sb)) / 2;
+}
+
+IntervalTemperature interval_temperature(const LiveSegment& a, const LiveSegment& b, double mass, double gravity) {
+  IntervalTemperature out;
+  const double dL_dM = (b.L - a.L) / ((b.mass_ratio - a.mass_ratio) * mass);
+  if (!(dL_dM < 0)) return out;
+  const double mean_s2 = interval_mean_variance(a.sigma * a.sigma, b.sigma * b.sigma);
+  const double teff = -gravity * mean_s2 / dL_dM;
+  const double rel_slope = std::hypot(a.L_error, b.L_error) / std::fabs(b.L - a.L);
+  const double rel_sigma = std::hypot(a.sigma_error / a.sigma, b.sigma_error / b.sigma);  // (each sigma^2 weighs ~1/2)
+  const double rel_teff = std::hypot(rel_slope, rel_sigma);
+  out.teff = {teff, teff * rel_teff};
+  const double tp = (a.T_P + b.T_P) / 2, tp_error = std::hypot(a.T_P_error, b.T_P_error) / 2;
+  out.teff_over_tp = {teff / tp, teff / tp * std::hypot(rel_teff, tp_error / tp)};
+  return out;
+}
+
+// The last segment at another M/m and the current one (nothing until both exist).
+IntervalTemperature interval_so_far(const LiveSimulation& live) {
+  const LiveSegment now = live.current();
+  if (now.tau < kMinSegmentTau) return {};
+  const auto& segments = live.segments();
+  for (auto it = segments.rbegin(); it != segments.rend(); ++it)
+    if (it->mass_ratio != now.mass_ratio)
+      return interval_temperature(*it, now, live.scene().mass, live.scene().gravity);
+  return {};
+}
+
+}  // namespace
+
+LiveEstimate LiveSimulation::effective_temperature() const {
+  return interval_so_far(*this).teff;
+}
+
+LiveEstimate LiveSimulation::effective_over_piston_temperature() const {
+  return interval_so_far(*this).teff_over_tp;
 }
 
 }  // namespace vp

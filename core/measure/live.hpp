@@ -9,6 +9,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,14 +18,22 @@
 #include "core/engine/engine.hpp"
 #include "core/engine/scene.hpp"
 #include "core/measure/frame.hpp"
+#include "core/measure/statistics.hpp"
 
 namespace vp {
 
-// Statistics of one stretch of constant parameters.
+// Statistics of one stretch of constant parameters, with the blocked errors (NaN until the
+// blocks allow one).
 struct LiveSegment {
   double mass_ratio = 0;
   double tau = 0;  // collisions per particle measured
   double L = 0, sigma = 0, T_P = 0, T_L = 0;
+  double L_error = std::nan(""), sigma_error = std::nan(""), T_P_error = std::nan("");
+};
+
+// A live estimate and its standard error (NaN where none can be shown yet).
+struct LiveEstimate {
+  double value = std::nan(""), error = std::nan("");
 };
 
 class LiveSimulation {
@@ -53,16 +62,22 @@ class LiveSimulation {
   static constexpr std::uint64_t kSettleEventsPerFrame = 40000;  // about 30 ms here
   const std::vector<LiveSegment>& segments() const { return segments_; }
   LiveSegment current() const;
-  // T_eff = -g0 sigma^2 / (dL/dM) from this segment and the last one at another M/m (NaN
-  // until there is one): the fluctuation-dissipation estimate so far.
-  double effective_temperature() const;
-  // T_P/T_L so far with its standard error: the delete-one jackknife over blocks of 10
-  // correlation times (the largest estimated since the restart, from bins of kBlockTau
-  // collisions per particle), NaN until there are kMinBlocks of them.
-  struct Ratio {
-    double value = 0, error = 0;
-  };
-  Ratio temperature_ratio() const;
+  // T_eff = -g0 <sigma_Z^2> / (dL/dM) from this segment and the last one at another M/m (NaN
+  // until there is one): the secant dL/dM between their masses over sigma_Z^2's mean over
+  // that interval (from its ends, within 1% for masses a factor 2 apart in equilibrium; one
+  // end's sigma^2 would be off by a third).
+  LiveEstimate effective_temperature() const;
+  // T_eff over the piston's temperature over the same interval (the mean of the two T_P).
+  LiveEstimate effective_over_piston_temperature() const;
+  // Every estimate below: its error the delete-one jackknife over blocks of 10 correlation
+  // times (the largest estimated since the restart, from bins of kBlockTau collisions per
+  // particle), NaN until there are kMinBlocks of them.
+  LiveEstimate temperature_ratio() const;  // T_P/T_L
+  LiveEstimate mean_height() const;        // L
+  LiveEstimate height_sigma() const;       // sigma_Z
+  // The wall's mean force over the total weight (1 in a steady state), its error the
+  // balance's boundary term (pooling.hpp), not blocks: the force's telescoping pieces.
+  LiveEstimate force_balance() const;
   static constexpr double kBlockTau = 25;      // the bins' length, collisions per particle
   static constexpr int kMinBlocks = 10;        // blocks of 10 correlation times before an error shows
   static constexpr std::size_t kMinBins = 16;  // bins before a correlation time is estimated
@@ -74,6 +89,7 @@ class LiveSimulation {
   void settle_step();
   void restart_statistics();
   void close_block();
+  LiveEstimate blocked(const Estimator& f) const;  // f of the running tally, error over blocks
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
   std::uint64_t rebuilds_ = 0;

@@ -6,6 +6,7 @@
 // the moments of ell = (Z - L)/sigma_Z follow from the shifted central moments.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -98,6 +99,19 @@ inline void add_layer_sample(Tally& t, double piston_z, double z, double kx, dou
     t.layer_kx += kx;
     t.layer_kz += kz;
   }
+}
+
+// A balance ratio's standard error (wall force / weight, power in / dissipated): over a
+// trajectory the wall's momentum minus weight x time is exactly the change of the total
+// vertical momentum P (energy: input minus dissipation = change of E), so the ratio's
+// deviation from 1 is a boundary term sum_k (X_end - X_start) / total over `trajectories`,
+// each of variance 2 Var(X) (ends far apart in time), Var(X) from `samples` samples of X
+// (sums `sum`, `sum2`). Blocks would treat the telescoping pieces as independent and
+// overstate the error about 5-fold. NaN without samples.
+inline double balance_error(double samples, double sum, double sum2, double total, int trajectories) {
+  if (!(samples > 0) || total == 0 || trajectories < 1) return std::numeric_limits<double>::quiet_NaN();
+  const double mean_x = sum / samples, var_x = std::max(0.0, sum2 / samples - mean_x * mean_x);
+  return std::sqrt(2.0 * trajectories * var_x) / std::fabs(total);
 }
 
 // Units of the scaled quantities (L*, sigma*_Z, T/T_unit): under the sawtooth wall lengths in

@@ -81,16 +81,10 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   }
   layer.mean_count = all.samples > 0 ? all.layer_count / all.samples : 0.0;
 
-  // Balance ratios: over a trajectory the wall's momentum minus weight x time is exactly the
-  // change of the total vertical momentum P (energy: input minus dissipation = change of E),
-  // so each ratio's deviation from 1 is a boundary term sum_k (X_end - X_start) / total, with
-  // variance 2 Var(X) per trajectory (ends far apart in time). Blocks would treat the
-  // telescoping pieces as independent and overstate the error about 5-fold.
+  // Balance ratios: errors from their boundary terms (observables.hpp, balance_error).
   const int n_traj = static_cast<int>(blocked.per_trajectory.size());
   auto boundary_error = [&](double sum, double sum2, double total) {
-    if (!(all.samples > 0) || total == 0 || n_traj < 1) return std::numeric_limits<double>::quiet_NaN();
-    const double mean_x = sum / all.samples, var_x = std::max(0.0, sum2 / all.samples - mean_x * mean_x);
-    return std::sqrt(2.0 * n_traj * var_x) / std::fabs(total);
+    return balance_error(all.samples, sum, sum2, total, n_traj);
   };
   const double weight = (scene.n * scene.mass + M) * scene.gravity;
   BalanceEstimates& balance = out.balance;
