@@ -35,6 +35,7 @@ add_executable(vibropiston_tests
   test_sweep.cpp
   test_live_controls.cpp
   test_live_readouts.cpp
+  test_lessons.cpp
   test_output_dir.cpp
   test_gnuplot.cpp
   test_run_output.cpp

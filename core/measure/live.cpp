@@ -150,6 +150,8 @@ LiveEstimate LiveSimulation::force_balance() const {
 
 LiveSegment LiveSimulation::current() const {
   LiveSegment s;
+  s.scene = scene_as_text(scene_);
+  s.scene.erase("mass_ratio");
   s.mass_ratio = scene_.mass_ratio;
   if (settling()) {  // nothing measured yet
     s.L = s.sigma = s.T_P = s.T_L = std::nan("");
@@ -292,7 +294,7 @@ IntervalTemperature interval_so_far(const LiveSimulation& live) {
   if (now.tau < kMinSegmentTau) return {};
   const auto& segments = live.segments();
   for (auto it = segments.rbegin(); it != segments.rend(); ++it)
-    if (it->mass_ratio != now.mass_ratio)
+    if (it->mass_ratio != now.mass_ratio && it->scene == now.scene)
       return interval_temperature(*it, now, live.scene().mass, live.scene().gravity);
   return {};
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ namespace vp {
 // Statistics of one stretch of constant parameters, with the blocked errors (NaN until the
 // blocks allow one).
 struct LiveSegment {
+  std::map<std::string, std::string> scene;  // its scene but M/m, as text (segments compare on it)
   double mass_ratio = 0;
   double tau = 0;  // collisions per particle measured
   double L = 0, sigma = 0, T_P = 0, T_L = 0;
@@ -62,7 +64,8 @@ class LiveSimulation {
   static constexpr std::uint64_t kSettleEventsPerFrame = 40000;  // about 30 ms here
   const std::vector<LiveSegment>& segments() const { return segments_; }
   LiveSegment current() const;
-  // T_eff = -g0 <sigma_Z^2> / (dL/dM) from this segment and the last one at another M/m (NaN
+  // T_eff = -g0 <sigma_Z^2> / (dL/dM) from this segment and the last one at another M/m and
+  // otherwise the same scene (NaN
   // until there is one): the secant dL/dM between their masses over sigma_Z^2's mean over
   // that interval (from its ends, within 1% for masses a factor 2 apart in equilibrium; one
   // end's sigma^2 would be off by a third).

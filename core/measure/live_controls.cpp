@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/measure/lessons.hpp"
+
 namespace vp {
 
 namespace {
@@ -182,6 +184,7 @@ nlohmann::json live_controls_json() {
                             {"help", a.help},
                             {"typed", a.typed}});
   }
+  j["lessons"] = lessons_json();
   return j;
 }
 

@@ -91,7 +91,7 @@ std::vector<std::string> live_help_lines();
 std::string live_button_label(const LiveAction& action, bool on);
 
 // Every table above as JSON, for the page: {"presets", "sliders", "scene_keys" (the scene
-// table's keys but paths: name, allowed, meaning), "pace", "actions"}.
+// table's keys but paths: name, allowed, meaning), "pace", "actions", "lessons" (lessons.hpp)}.
 nlohmann::json live_controls_json();
 
 }  // namespace vp

@@ -1,0 +1,94 @@
+// Guided lessons for the live demos (`vibropiston view --lesson`, the page's ?lesson=): small
+// data files in assets/lessons/ (compiled in, so the page in one file has them too), each a
+// sequence of steps: text, the scene to set (a preset, slider changes), how long to run,
+// which readout to watch, a question, and the answer the simulation then shows, with the
+// claim it makes checked against the readout and its error. One player for every front end.
+//
+// A step in JSON: {"text", "preset"?, "set"?: {slider key: value}, "run" (collisions per
+// particle measured before the answer shows), "speed"? (the pace it suggests, collisions per
+// particle per second), "watch" (a readout key, lesson_readouts()), "question", "answer",
+// "expect"?: {"value": X} (within 3 errors of X) | {"differs_from": X} (beyond 3 errors) |
+// {"below_step": K} | {"above_step": K} (the same readout at the end of step K, 1-based, by
+// more than 3 combined errors)}.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/measure/live.hpp"
+
+namespace vp {
+
+struct LessonExpect {
+  enum class Kind { none, value, differs_from, below_step, above_step };
+  Kind kind = Kind::none;
+  double value = 0;  // value, differs_from
+  int step = 0;      // below_step, above_step: 0-based
+};
+
+struct LessonStep {
+  std::string text, preset;
+  std::vector<std::pair<std::string, double>> set;  // slider keys and values, in order
+  double run = 0, speed = 0;                        // speed 0: the pace is left as it is
+  std::string watch, question, answer;
+  LessonExpect expect;
+  bool referenced = false;  // a later step compares with this one's readout, so it needs an error
+};
+
+struct Lesson {
+  std::string name;  // the file's name without .json
+  std::string title, summary;
+  std::vector<LessonStep> steps;
+};
+
+// A lesson from its JSON text; InputError "lesson 'SOURCE': step N: ..." naming the field.
+Lesson parse_lesson(const std::string& json_text, const std::string& source);
+// The lessons of assets/lessons/, in their files' order.
+const std::vector<Lesson>& lessons();
+// The readouts a step may watch: the live readouts' keys (live_readouts.hpp) with an error
+// key beside them or none, and how screens label them.
+struct LessonReadout {
+  const char* key;
+  const char* label;
+  const char* error_key;  // "" where the readout has no error
+};
+const std::vector<LessonReadout>& lesson_readouts();
+// Every lesson as JSON for the page: [{name, title, summary, steps: [{text, question, watch,
+// watch_label, run, speed}]}] (the answers come with the player's status).
+nlohmann::json lessons_json();
+
+// Plays a lesson on a live simulation: applies each step's scene when it begins, and reports
+// the step's progress, its answer once the step has run, and the check of its claim.
+class LessonPlayer {
+ public:
+  // Lesson `lesson` (0-based) at step `step` (0-based): the scene of every step up to it is
+  // applied in order (a linked step starts from its lesson's scene). InputError on a bad index.
+  void start(LiveSimulation& live, int lesson, int step);
+  void next(LiveSimulation& live);  // (past the last step: stays)
+  void back(LiveSimulation& live);  // re-applies the step before (its scene, from now)
+  void stop() { lesson_ = -1; }
+  bool active() const { return lesson_ >= 0; }
+  int lesson() const { return lesson_; }
+  int step() const { return step_; }
+  const LessonStep& current() const;
+  // Collisions per particle measured in this step so far (0 while settling).
+  double measured(const LiveSimulation& live) const;
+  // The step has run its length and its watched readout has an error where its claim (or a
+  // later step's comparison with it) needs one, or has run 4 times its length without one.
+  bool done(const LiveSimulation& live) const;
+  // {lesson, lessons, name, title, step, steps, text, question, watch, watch_label, run,
+  //  speed, measured, progress (0..1), done, answer (null until done), check: {kind, text,
+  //  value, error, reference, reference_error, holds (true/false, null without an error)}}.
+  // Remembers the watched readouts of the step while it is done (below_step compares with them).
+  nlohmann::json status(const LiveSimulation& live);
+
+ private:
+  void apply(LiveSimulation& live, int step);
+  int lesson_ = -1, step_ = 0;
+  double step_start_tau_ = 0;
+  std::vector<nlohmann::json> remembered_;  // each step's readouts when last seen done
+};
+
+}  // namespace vp

@@ -1,0 +1,136 @@
+// The lessons (core/measure/lessons.hpp, assets/lessons/): each file parses, bad ones are
+// refused with a message naming the field, and every lesson played through on the live
+// simulation makes each of its claims come true within its errors.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/engine/format.hpp"
+#include "core/measure/lessons.hpp"
+#include "core/measure/live_controls.hpp"
+
+using namespace vp;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const char* kStep = R"({"text": "t", "run": 10, "watch": "L_star", "question": "q", "answer": "a")";
+
+std::string lesson_text(const std::string& first_step_extra, const std::string& more_steps = "") {
+  return std::string(R"({"title": "T", "summary": "S", "steps": [)") + kStep + first_step_extra + "}" + more_steps +
+         "]}";
+}
+
+}  // namespace
+
+TEST_CASE("lessons: the four of assets/lessons, each from a preset, every readout known", "[lessons]") {
+  const auto& all = lessons();
+  REQUIRE(all.size() >= 4);
+  for (const Lesson& l : all) {
+    INFO(l.name);
+    CHECK_FALSE(l.steps.front().preset.empty());
+    for (const LessonStep& s : l.steps) CHECK(s.run > 0);
+  }
+  const nlohmann::json j = live_controls_json();
+  REQUIRE(j["lessons"].size() == all.size());
+  CHECK(j["lessons"][0]["steps"][0]["watch_label"] == "wall force / weight");
+  CHECK_FALSE(j["lessons"][0]["steps"][0].contains("answer"));  // (the answer comes once the step has run)
+}
+
+TEST_CASE("lessons: a bad file is refused naming the lesson, the step and the field", "[lessons]") {
+  CHECK_NOTHROW(parse_lesson(lesson_text(R"(, "preset": "heavy")"), "ok"));
+  CHECK_THROWS_WITH(parse_lesson("{", "x"), Contains("lesson 'x': not JSON"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(""), "x"), Contains("step 1: 'preset' is missing"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "huge")"), "x"), Contains("preset 'huge' is not one of"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "colour": 1)"), "x"),
+                    Contains("lesson 'x': step 1: key 'colour' is unknown"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "watch": "T_P")"), "x"),
+                    Contains("'watch' = 'T_P' is not a readout (allowed: force_balance,"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "set": {"n": 3})"), "x"),
+                    Contains("'set.n' is not a live slider"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "set": {"alpha": 2})"), "x"),
+                    Contains("'set.alpha' must be a number from 0.5 to 1"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "speed": 5000)"), "x"),
+                    Contains("'speed' must be a pace from 1 to 2000"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "expect": {"below_step": 1})"), "x"),
+                    Contains("'expect.below_step' = 1 must name an earlier step (1 to 0)"));
+  CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "expect": {"near": 1})"), "x"),
+                    Contains("'expect.near' is unknown"));
+  CHECK_THROWS_WITH(
+      parse_lesson(lesson_text(R"(, "preset": "heavy")", std::string(",") + kStep + R"(, "run": -1})"), "x"),
+      Contains("step 2: "));
+}
+
+TEST_CASE("lessons: the player applies a step's scene, links start from the lesson's, ranges are checked",
+          "[lessons]") {
+  SceneParams base;
+  base.n = 60;
+  base.width = 12;
+  base.transient = 20;
+  LiveSimulation live(base);
+  LessonPlayer player;
+  CHECK(player.status(live).is_null());
+  CHECK_THROWS_WITH(player.start(live, 99, 0), Contains("lesson 100 does not exist (allowed: 1 to"));
+  CHECK_THROWS_WITH(player.start(live, 0, 99), Contains("lesson 1 has no step 100"));
+  // lesson 3, step 3 (alpha 0.8 after the default preset): the scene of steps 2 and 3
+  player.start(live, 2, 2);
+  CHECK(live.scene().alpha == 0.8);
+  CHECK(live.scene().wall == WallKind::sawtooth);
+  CHECK(live.scene().n == 60);  // (a preset keeps the base's size)
+  nlohmann::json s = player.status(live);
+  CHECK(s["lesson"] == 3);
+  CHECK(s["step"] == 3);
+  CHECK(s["done"] == false);
+  CHECK(s["answer"].is_null());
+  CHECK(s["check"]["holds"].is_null());  // no error yet
+  player.back(live);
+  CHECK(live.scene().wall == WallKind::sawtooth);
+  CHECK(live.scene().alpha == 0.95);  // step 2's preset again
+  player.back(live);
+  CHECK(live.scene().wall == WallKind::thermal);
+  player.back(live);  // (stays at the first)
+  CHECK(player.step() == 0);
+}
+
+namespace {
+
+// Lesson `lesson` on the default scene (N = 420, a fixed seed): each step run until it is
+// done (its length, and its readout's error where a claim needs one), then its check read.
+void play_through(int lesson) {
+  REQUIRE(lesson < static_cast<int>(lessons().size()));
+  SceneParams base;
+  base.seed = 7;
+  LiveSimulation live(base);
+  LessonPlayer player;
+  player.start(live, lesson, 0);
+  for (;;) {
+    const LessonStep& step = player.current();
+    int frames = 0;
+    while (!player.done(live) && frames++ < 200000) {
+      live.advance(20);
+      player.status(live);
+    }
+    const nlohmann::json s = player.status(live);
+    INFO(lessons()[lesson].name << " step " << player.step() + 1 << ": " << s["check"].dump());
+    REQUIRE(s["done"] == true);
+    CHECK(s["answer"] == step.answer);
+    if (step.expect.kind != LessonExpect::Kind::none) CHECK(s["check"]["holds"] == true);
+    if (player.step() + 1 == static_cast<int>(lessons()[lesson].steps.size())) break;
+    player.next(live);
+  }
+}
+
+}  // namespace
+
+// One test case per lesson (they run in parallel under ctest).
+TEST_CASE("lessons: lesson 1 played through, each claim holds within its errors", "[lessons][physics]") {
+  play_through(0);
+}
+TEST_CASE("lessons: lesson 2 played through, each claim holds within its errors", "[lessons][physics]") {
+  play_through(1);
+}
+TEST_CASE("lessons: lesson 3 played through, each claim holds within its errors", "[lessons][physics]") {
+  play_through(2);
+}
+TEST_CASE("lessons: lesson 4 played through, each claim holds within its errors", "[lessons][physics]") {
+  play_through(3);
+}
