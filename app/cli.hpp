@@ -92,6 +92,10 @@ struct ViewArgs {
   std::string layout_file;
   std::string readouts_log;
   bool validate = false;
+  int lesson = 0;                     // a lesson to play (1-based; 0: none)
+  int lesson_step = 1;                // its first step (1-based)
+  double lesson_autoplay = -1;        // seconds an answer shows before the next step (< 0: wait for the user)
+  bool tau_per_second_given = false;  // (then a lesson step's suggested pace does not replace it)
 };
 
 void add_view(CLI::App& app, ViewArgs& args);

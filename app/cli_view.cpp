@@ -27,7 +27,14 @@ void add_view(CLI::App& app, ViewArgs& args) {
       ->check(CLI::Range(0ull, 1000000000ull));
   view->add_option("--tau-per-second", args.tau_per_second, "Simulation speed: collisions per particle per second")
       ->check(CLI::Range(1e-3, 1e6))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([&args](const std::string&) { args.tau_per_second_given = true; });
+  view->add_option("--lesson", args.lesson, "Play a guided lesson (1-based; assets/lessons): Right / Left step it")
+      ->check(CLI::Range(1, 1000));
+  view->add_option("--step", args.lesson_step, "The lesson's first step (1-based)")->check(CLI::Range(1, 1000));
+  view->add_option("--lesson-autoplay", args.lesson_autoplay,
+                   "Move to the next step by itself, this many seconds after a step's answer shows (kiosks, tests)")
+      ->check(CLI::Range(0.0, 3600.0));
   view->add_option("--layout-file", args.layout_file, "Write the controls' screen rectangles here as JSON (tests)");
   view->add_option("--readouts-log", args.readouts_log,
                    "Append the panel's readouts here, one JSON line a frame (core/measure/live_readouts.hpp)");

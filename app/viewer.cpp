@@ -28,6 +28,8 @@ std::string key_name(SDL_Keycode k) {
   if (k == SDLK_ESCAPE) return "escape";
   if (k == SDLK_PLUS || k == SDLK_EQUALS || k == SDLK_KP_PLUS) return "plus";
   if (k == SDLK_MINUS || k == SDLK_KP_MINUS) return "minus";
+  if (k == SDLK_RIGHT) return "right";
+  if (k == SDLK_LEFT) return "left";
   if (k >= SDLK_a && k <= SDLK_z) return std::string(1, static_cast<char>(k));
   return "";
 }
@@ -49,6 +51,10 @@ Viewer::Viewer(const ViewArgs& args, const SceneParams& scene, std::vector<Scrip
     readouts_log_.open(args.readouts_log, std::ios::trunc);
     if (!readouts_log_) throw OutputError("--readouts-log: cannot write '" + args.readouts_log + "'");
   }
+  if (args.lesson > 0) {
+    lessons_.start(live_, args.lesson - 1, args.lesson_step - 1);  // (InputError naming the range)
+    begin_lesson_step();
+  }
 }
 
 Viewer::~Viewer() {
@@ -62,6 +68,8 @@ std::uint64_t Viewer::run() {
     if (quit_) break;
     advance_simulation();
     if (args_.validate) live_.engine().validate();  // throws EngineError: exit 3
+    autoplay_lesson();  // (on the last frame's status: a done step is shown, and logged, once at least)
+    lesson_status_ = lessons_.status(live_);
     const Snapshot snap = live_.snapshot();
     if (history_.tau.empty() || snap.tau > history_.tau.back()) history_.add(snap);
     draw_frame(snap);
@@ -72,6 +80,7 @@ std::uint64_t Viewer::run() {
       line["frame"] = frame_;
       line["column_top"] = column_top_.top();  // the whole-column view's height (its scale)
       line["piston_z"] = snap.piston_z;
+      if (lessons_.active()) line["lesson"] = lesson_status_;
       readouts_log_ << line.dump() << '\n' << std::flush;
     }
     ++frame_;
@@ -206,10 +215,44 @@ void Viewer::perform(LiveCommand command) {
     case LiveCommand::slower:
       tau_per_second_ = kLivePace.clamp(tau_per_second_ / kLivePace.step);
       break;
+    case LiveCommand::lesson_next:
+      if (lessons_.active()) {
+        lessons_.next(live_);
+        begin_lesson_step();
+      }
+      break;
+    case LiveCommand::lesson_back:
+      if (lessons_.active()) {
+        lessons_.back(live_);
+        begin_lesson_step();
+      }
+      break;
     case LiveCommand::quit:
       quit_ = true;
       break;
   }
+}
+
+// A step's scene is a new start (a preset) or a slider's change: the view's scale, the trace's
+// restart mark and the pace the step suggests (unless --tau-per-second was given).
+void Viewer::begin_lesson_step() {
+  if (!lessons_.current().preset.empty()) column_top_.reset();
+  history_.restart_tau = live_.restart_tau();
+  if (lessons_.current().speed > 0 && !args_.tau_per_second_given) tau_per_second_ = lessons_.current().speed;
+  lesson_done_frames_ = 0;
+  lesson_status_ = lessons_.status(live_);
+}
+
+// --lesson-autoplay: the next step once this one's answer has shown long enough; after the
+// last step, quit (a lesson played through, e.g. by a test).
+void Viewer::autoplay_lesson() {
+  if (!lessons_.active() || args_.lesson_autoplay < 0 || !lesson_status_["done"].get<bool>()) return;
+  if (++lesson_done_frames_ < static_cast<std::uint64_t>(args_.lesson_autoplay * kFramesPerSecond)) return;
+  if (lesson_status_["step"] == lesson_status_["steps"]) {
+    quit_ = true;
+    return;
+  }
+  perform(LiveCommand::lesson_next);
 }
 
 // The script's actions due at this frame (app/viewer_script.hpp; checked when it was loaded).
@@ -286,6 +329,7 @@ void Viewer::draw_frame(const Snapshot& snap) {
   layout_ = nlohmann::json::object();
   g_.overlay->draw({po}, 1.0 / kFramesPerSecond, [&] {
     draw_controls(panel);
+    if (lessons_.active()) draw_lesson(panel);
     if (help_) draw_help(panel);
   });
 }
@@ -372,6 +416,41 @@ void Viewer::draw_help(const render::PanelLayout& panel) {
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32);
   ImGui::TextWrapped("Preset %s: %s", preset_.c_str(), live_preset_description(preset_).c_str());
   ImGui::PopTextWrapPos();
+  ImGui::End();
+}
+
+// The lesson's step over the view: its text and question, the run's progress, then the
+// answer and its check, with Back / Next (the Left / Right keys).
+void Viewer::draw_lesson(const render::PanelLayout& panel) {
+  const nlohmann::json& s = lesson_status_;
+  const float width = static_cast<float>(panel.view.w) * 0.42f;
+  ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
+  const std::string title =
+      "Lesson " + std::to_string(s["lesson"].get<int>()) + ": " + s["title"].get<std::string>() + "###lesson";
+  ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize);
+  ImGui::Text("Step %d of %d", s["step"].get<int>(), s["steps"].get<int>());
+  ImGui::TextWrapped("%s", s["text"].get<std::string>().c_str());
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", s["question"].get<std::string>().c_str());
+  const std::string watched = "watch: " + s["watch"].get<std::string>();
+  ImGui::ProgressBar(static_cast<float>(s["progress"].get<double>()), ImVec2(-1, 0), watched.c_str());
+  if (s["done"].get<bool>()) {
+    ImGui::TextWrapped("%s", s["answer"].get<std::string>().c_str());
+    const nlohmann::json& c = s["check"];
+    if (c.contains("claim")) {
+      const std::string holds = c["holds"].is_null()     ? "no error yet"
+                                : c["holds"].get<bool>() ? "holds"
+                                                         : "does not hold";
+      ImGui::TextWrapped("Claim: %s: %s", c["claim"].get<std::string>().c_str(), holds.c_str());
+    }
+  } else {
+    ImGui::TextDisabled("(the answer shows once the step has run)");
+  }
+  if (ImGui::Button("Back (Left)")) perform(LiveCommand::lesson_back);
+  ImGui::SameLine();
+  if (ImGui::Button("Next (Right)")) perform(LiveCommand::lesson_next);
+  remember("lesson");
   ImGui::End();
 }
 

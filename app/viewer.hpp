@@ -16,6 +16,7 @@
 
 #include "app/cli.hpp"
 #include "app/viewer_script.hpp"
+#include "core/measure/lessons.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_controls.hpp"
 #include "render/column_view.hpp"
@@ -67,6 +68,9 @@ class Viewer {
   void draw_frame(const Snapshot& snap);
   void draw_controls(const render::PanelLayout& panel);
   void draw_help(const render::PanelLayout& panel);
+  void draw_lesson(const render::PanelLayout& panel);
+  void begin_lesson_step();
+  void autoplay_lesson();
   void button(const LiveAction& action, bool on);
   void remember(const std::string& name);
   void show_and_record();
@@ -80,6 +84,9 @@ class Viewer {
   std::vector<ScriptAction> script_;
   std::size_t next_action_ = 0;
   LiveSimulation live_;
+  LessonPlayer lessons_;
+  nlohmann::json lesson_status_;          // the step being played (null when none), this frame's
+  std::uint64_t lesson_done_frames_ = 0;  // frames since the step's answer showed (autoplay)
   std::ofstream readouts_log_;
   std::string preset_ = "default";  // the last preset applied (its paragraph is in the help)
   Graphics g_;

@@ -73,6 +73,12 @@ if(VIBROPISTON_HAVE_VIEWER)
   set_tests_properties(viewer_gui PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
   add_test(NAME viewer_presets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_presets_test.sh $<TARGET_FILE:vibropiston>)
   set_tests_properties(viewer_presets PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # every lesson played through, two tests so that they run in parallel
+  add_test(NAME viewer_lessons_1_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_lessons_test.sh
+           $<TARGET_FILE:vibropiston> 1 2)
+  add_test(NAME viewer_lessons_3_4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_lessons_test.sh
+           $<TARGET_FILE:vibropiston> 3 4)
+  set_tests_properties(viewer_lessons_1_2 viewer_lessons_3_4 PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 # MPI sweeps (label mpi): run when the MPI build is on, reported as skipped otherwise.

@@ -18,6 +18,11 @@ EMSCRIPTEN_BINDINGS(vibropiston) {
       .function("reset", &Demo::reset)
       .function("reseed", &Demo::reseed)
       .function("readouts", &Demo::readouts)
+      .function("lesson_start", &Demo::lesson_start)
+      .function("lesson_next", &Demo::lesson_next)
+      .function("lesson_back", &Demo::lesson_back)
+      .function("lesson_stop", &Demo::lesson_stop)
+      .function("lesson_status", &Demo::lesson_status)
       .function("layout", &Demo::layout);
   // The controls' tables (presets, sliders, pace, actions; core/measure/live_controls.hpp)
   // and the views, as JSON: the page builds its controls, help and URL keys from them.

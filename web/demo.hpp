@@ -16,6 +16,7 @@
 
 #include "core/engine/format.hpp"
 #include "core/measure/frame.hpp"
+#include "core/measure/lessons.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/live_readouts.hpp"
@@ -127,6 +128,31 @@ class Demo {
     });
   }
 
+  // The lessons (core/measure/lessons.hpp): lesson and step 1-based, as the URL has them;
+  // "" or the one-line message (a bad number names the allowed range).
+  std::string lesson_start(double lesson, double step) {
+    return guarded([&] {
+      const auto whole = [](double v, const char* what) {
+        if (!(v >= 1 && v <= 1e6 && v == std::floor(v)))
+          throw InputError(std::string(what) + " must be a whole number from 1 (got " + format_number(v) + ")");
+        return static_cast<int>(v) - 1;
+      };
+      lessons_.start(live_, whole(lesson, "lesson"), whole(step, "step"));
+      column_.reset();
+    });
+  }
+  void lesson_next() {
+    lessons_.next(live_);
+    column_.reset();
+  }
+  void lesson_back() {
+    lessons_.back(live_);
+    column_.reset();
+  }
+  void lesson_stop() { lessons_.stop(); }
+  // The step being played (null when none): lessons.hpp's status.
+  std::string lesson_status() { return lessons_.status(live_).dump(); }
+
   // The readouts as the movie's overlay has them (core/measure/live_readouts.hpp).
   std::string readouts() const { return live_readouts(live_).dump(); }
   // Where the last frame put things (pixels, origin top left), for the page's own tests.
@@ -170,6 +196,7 @@ class Demo {
   }
 
   LiveSimulation live_;
+  LessonPlayer lessons_;
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context_ = 0;
   std::unique_ptr<render::SceneRenderer> renderer_;
   render::ViewOptions view_;

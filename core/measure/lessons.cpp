@@ -143,9 +143,15 @@ Lesson parse_lesson(const std::string& json_text, const std::string& source) {
     throw InputError(where + "'steps' must be a list of at least one step");
   for (std::size_t k = 0; k < j["steps"].size(); ++k)
     l.steps.push_back(parse_step(j["steps"][k], static_cast<int>(k), source));
-  for (const LessonStep& s : l.steps)
+  for (std::size_t k = 0; k < l.steps.size(); ++k) {
+    const LessonStep& s = l.steps[k];
     if (s.expect.kind == LessonExpect::Kind::below_step || s.expect.kind == LessonExpect::Kind::above_step)
       l.steps[s.expect.step].referenced = true;
+    // T_eff's error needs the previous mass's L and sigma_Z with theirs (LiveSimulation keeps
+    // a segment's errors as they were when its mass was changed)
+    if (k > 0 && s.watch == "teff_over_tp" && s.expect.kind != LessonExpect::Kind::none)
+      l.steps[k - 1].referenced = true;
+  }
   if (l.steps.front().preset.empty())
     throw InputError(where + "step 1: 'preset' is missing (a lesson starts from a preset)");
   return l;

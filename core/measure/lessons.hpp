@@ -34,7 +34,9 @@ struct LessonStep {
   double run = 0, speed = 0;                        // speed 0: the pace is left as it is
   std::string watch, question, answer;
   LessonExpect expect;
-  bool referenced = false;  // a later step compares with this one's readout, so it needs an error
+  // A later step compares with this one's readout, or measures T_eff from its mass: it needs
+  // its errors before it is done.
+  bool referenced = false;
 };
 
 struct Lesson {

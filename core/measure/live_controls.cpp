@@ -113,6 +113,8 @@ const std::vector<LiveAction>& live_actions() {
       {"m", LiveCommand::toggle_recording, "toggle_recording", "start / stop recording (MP4; WebM in a browser)",
        "Record MP4", "Stop recording", "record", "m", false},
       {"h", LiveCommand::toggle_help, "toggle_help", "this help", "", "", "", "h", false},
+      {"right", LiveCommand::lesson_next, "lesson_next", "lesson: next step", "", "", "", "ArrowRight", false},
+      {"left", LiveCommand::lesson_back, "lesson_back", "lesson: step back", "", "", "", "ArrowLeft", false},
       {"q", LiveCommand::quit, "quit", "quit", "", "", "", "", true},
       {"escape", LiveCommand::quit, "quit", "quit", "", "", "", "", true},
   };
@@ -135,6 +137,8 @@ std::string key_label(const std::string& key) {
   if (key == "plus") return "+";
   if (key == "minus") return "-";
   if (key == "escape") return "Esc";
+  if (key == "right") return "Right";
+  if (key == "left") return "Left";
   return key;
 }
 

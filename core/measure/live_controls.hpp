@@ -63,19 +63,21 @@ enum class LiveCommand {
   toggle_recording,
   faster,
   slower,
+  lesson_next,
+  lesson_back,
   quit,
 };
 
 struct LiveAction {
-  const char* key;  // its key's name: a letter, "space", "plus", "minus" or "escape" (scripts use it)
+  const char* key;  // its key's name: a letter, "space", "plus", "minus", "escape", "right" or "left" (scripts use it)
   LiveCommand command;
   const char* command_name;  // the command as the page names it
   const char* help;          // what it does, for the help panels
   const char* button;        // its button's label in the viewer's controls ("" if it has none)
   const char* button_on;     // the label while the toggle is on (pause: "Resume"), or ""
   const char* layout_name;   // the button's name in --layout-file ("" if it has none)
-  const char* typed;         // the characters a browser reports for it (KeyboardEvent.key), each one key
-  bool desktop_only;         // (quit: a page is closed by its browser)
+  const char* typed;  // what a browser reports for it (KeyboardEvent.key): characters, each one key, or one key's name
+  bool desktop_only;  // (quit: a page is closed by its browser)
 };
 
 const std::vector<LiveAction>& live_actions();
@@ -83,7 +85,7 @@ const std::vector<LiveAction>& live_actions();
 const LiveAction* live_action(const std::string& key);
 // Every key name, in the table's order (scripts check theirs against it).
 std::vector<std::string> live_key_names();
-// How a key is shown in help: "+" for plus, "Esc" for escape.
+// How a key is shown in help: "+" for plus, "Esc" for escape, "Right" for right.
 std::string key_label(const std::string& key);
 // The help panel: a line per action, "KEY  what it does".
 std::vector<std::string> live_help_lines();
