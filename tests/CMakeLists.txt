@@ -112,3 +112,7 @@ endif()
 add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh ${VIBROPISTON_WEB_SITE}
                                $<TARGET_FILE:vibropiston_state_tool> ${render_state_tool})
 set_tests_properties(web_page PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 600)
+# every lesson played through in the page, two tests so that they run in parallel
+add_test(NAME web_lessons_1_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 1 2)
+add_test(NAME web_lessons_3_4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 3 4)
+set_tests_properties(web_lessons_1_2 web_lessons_3_4 PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -63,7 +63,7 @@ function applyQuery() {
   // every other scene key (n, width, wall, ...) starts the demo from a scene with it
   const sceneKeys = page.controls.scene_keys.map((k) => k.name).filter((k) => k !== 'seed' && !sliderKeys.includes(k));
   const rules = pageKeys(page.controls);
-  const known = ['preset', 'seed', ...sceneKeys, ...sliderKeys, ...Object.keys(rules)];
+  const known = ['preset', 'seed', 'lesson', 'step', ...sceneKeys, ...sliderKeys, ...Object.keys(rules)];
   const { entries, messages } = readQuery(location.search, known);
   const get = (key) => entries.filter(([k]) => k === key).map(([, v]) => v).pop();
   const preset = get('preset');
@@ -106,10 +106,23 @@ function applyQuery() {
       continue;
     }
     page.url[key] = text;
-    if (key === 'speed') page.speed = v.value;
+    if (key === 'speed') {
+      page.speed = v.value;
+      page.speedPinned = true;  // (a lesson step's suggested pace does not replace it)
+    }
     if (key === 'view') setView(v.value);
     if (key === 'log') page.log = v.value === '1';
     if (key === 'size') page.size = v.value;
+  }
+  // a lesson last: its first step sets the scene (?lesson=2&step=3, both 1-based)
+  const lesson = get('lesson');
+  if (lesson !== undefined) {
+    const n = urlNumber('lesson', lesson);
+    const stepText = get('step') ?? '1';
+    const k = urlNumber('step', stepText);
+    const error = n.message || k.message || page.demo.lesson_start(n.value, k.value);
+    if (error) messages.push(n.message || k.message ? error : `URL: ${error}; no lesson started`);
+    else beginLessonStep();
   }
   if (messages.length) showMessages(messages);
 }
@@ -152,6 +165,15 @@ function buildControls() {
     option.value = option.textContent = name;
     $('view').appendChild(option);
   }
+  page.controls.lessons.forEach((l, k) => {
+    const option = document.createElement('option');
+    option.value = String(k + 1);
+    option.textContent = `${k + 1}. ${l.title}`;
+    $('lesson').appendChild(option);
+  });
+  $('lesson').addEventListener('change', () => startLesson($('lesson').value));
+  $('lesson-next').addEventListener('click', () => COMMANDS.lesson_next());
+  $('lesson-back').addEventListener('click', () => COMMANDS.lesson_back());
   $('preset').addEventListener('change', () => applyPreset($('preset').value));
   $('view').addEventListener('change', () => {
     setView($('view').value);
@@ -226,6 +248,65 @@ function applyPreset(name) {
   updateUrl();
 }
 
+// ---- lessons (core/measure/lessons.hpp: the module plays them; the page shows the step) ----
+
+function startLesson(value) {
+  if (value === '') {
+    page.demo.lesson_stop();
+    page.lesson = null;
+    page.url.lesson = page.url.step = undefined;
+    showLesson(null);
+    updateUrl();
+    return;
+  }
+  const error = page.demo.lesson_start(Number(value), 1);
+  if (error) showMessages([error]);
+  else beginLessonStep();
+}
+
+// A step has begun: its scene is set (a preset is a new scene: the trace restarts), the pace it
+// suggests taken unless the URL fixed one, the URL says where the class is.
+function beginLessonStep() {
+  const s = JSON.parse(page.demo.lesson_status());
+  page.lesson = s;
+  if (s.speed !== null && !page.speedPinned) page.speed = s.speed;
+  page.url.lesson = s.lesson;
+  page.url.step = s.step;
+  // the preset the step's scene comes from: the last one at or before it
+  const steps = page.controls.lessons[s.lesson - 1].steps.slice(0, s.step);
+  page.preset = steps.map((k) => k.preset).filter((p) => p).pop() || page.preset;
+  page.trace?.clear();
+  page.dirty = true;
+  if (page.ready) {
+    syncControls();
+    updateUrl();
+  }
+  showLesson(s);
+}
+
+function showLesson(s) {
+  $('lesson-panel').hidden = !s;
+  $('lesson').value = s ? String(s.lesson) : '';
+  if (!s) return;
+  $('lesson-title').textContent = `Lesson ${s.lesson}: ${s.title}`;
+  $('lesson-count').textContent = `Step ${s.step} of ${s.steps}`;
+  $('lesson-text').textContent = s.text;
+  $('lesson-question').textContent = s.question;
+  $('lesson-progress').value = s.progress;
+  $('lesson-watch').textContent = `watch ${s.watch_label}`;
+  $('lesson-answer').hidden = !s.done;
+  $('lesson-answer').textContent = s.done ? s.answer : '';
+  const c = s.check;
+  let check = s.done ? '' : 'The answer shows once the step has run.';
+  if (s.done && c.claim) {
+    const verdict = c.holds === null ? 'no error yet' : c.holds ? 'holds' : 'does not hold';
+    check = `The claim, ${s.watch_label} ${c.claim}: ${verdict}.`;
+  }
+  $('lesson-check').textContent = check;
+  $('lesson-back').disabled = s.step === 1;
+  $('lesson-next').disabled = s.step === s.steps;
+}
+
 function setView(name) {
   const error = page.demo.set_view(name);
   if (error) showMessages([error]);
@@ -264,7 +345,8 @@ function reseed() {
 
 function onKey(event) {
   if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
-  const action = page.controls.actions.find((a) => a.typed.includes(event.key));
+  // (typed: characters, each one key, or one key's name such as ArrowRight)
+  const action = page.controls.actions.find((a) => a.typed === event.key || (event.key.length === 1 && a.typed.includes(event.key)));
   if (!action) return;
   event.preventDefault();
   COMMANDS[action.command]();
@@ -292,6 +374,16 @@ const COMMANDS = {
   },
   faster: () => faster(page.controls.pace.step),
   slower: () => faster(1 / page.controls.pace.step),
+  lesson_next: () => {
+    if (!page.lesson) return;
+    page.demo.lesson_next();
+    beginLessonStep();
+  },
+  lesson_back: () => {
+    if (!page.lesson) return;
+    page.demo.lesson_back();
+    beginLessonStep();
+  },
 };
 
 function faster(factor) {
@@ -357,6 +449,8 @@ function showReadouts(r) {
       ['⟨ℓ³⟩', t.ell3],
       ['⟨ℓ⁴⟩', t.ell4],
       ['T_P/T_L', t.tp_over_tl],
+      ['wall force / weight', t.force_balance],
+      ['T_eff/T_P (last two M/m)', t.teff_over_tp],
     );
   rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
   $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');
@@ -416,6 +510,10 @@ function tick(now) {
     const r = JSON.parse(page.demo.readouts());
     page.last = r;
     showReadouts(r);
+    if (page.lesson) {
+      page.lesson = JSON.parse(page.demo.lesson_status());
+      showLesson(page.lesson);
+    }
     if (page.frames % page.chartsEvery === 0 || !moving) {
       showViewCaption();
       page.histogram.setLog(page.log);

@@ -186,6 +186,7 @@ nlohmann::json lessons_json() {
     nlohmann::json steps = nlohmann::json::array();
     for (const LessonStep& s : l.steps)
       steps.push_back({{"text", s.text},
+                       {"preset", s.preset},
                        {"question", s.question},
                        {"watch", s.watch},
                        {"watch_label", find_readout(s.watch)->label},

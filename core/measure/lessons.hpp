@@ -57,8 +57,8 @@ struct LessonReadout {
   const char* error_key;  // "" where the readout has no error
 };
 const std::vector<LessonReadout>& lesson_readouts();
-// Every lesson as JSON for the page: [{name, title, summary, steps: [{text, question, watch,
-// watch_label, run, speed}]}] (the answers come with the player's status).
+// Every lesson as JSON for the page: [{name, title, summary, steps: [{text, preset ("" for
+// none), question, watch, watch_label, run, speed}]}] (the answers come with the player's status).
 nlohmann::json lessons_json();
 
 // Plays a lesson on a live simulation: applies each step's scene when it begins, and reports

@@ -556,6 +556,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
          "Teff_over_Tw_model_free,Teff_model_free_error,deviation_se_model_free,Teff_systematic,"
          "Teff_model_free_systematic\n";
   bool all_ok[2] = {true, true};
+  std::string resting;  // which derivative the check rests on (the method check)
   for (const TeffAnalysis& a : analyses_of(d, out)) {
     const TeffGroup& tg = a.main;
     const std::vector<PointNumbers> rows = point_numbers(a);
@@ -618,13 +619,16 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
           ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
     }
     p.series = {se[0], st[0], se[1], st[1], sp, sl};
-    out.markdown += "\n" + teff_bias_text(method_check_of(d, tg, out)) + "\n";
+    const MethodBias check = method_check_of(d, tg, out);
+    out.markdown += "\n" + teff_bias_text(check) + "\n";
+    resting += " " + tg.label + ": " + teff_resting_text(check) + ".";
   }
   out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
   out.markdown +=
       "\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 total errors and a statistical error < 5% at every M/m, "
       "and the joint test): fit-based " +
-      std::string(all_ok[0] ? "**pass**" : "**FAIL**") + ", model-free " + (all_ok[1] ? "**pass**" : "**FAIL**") + "\n";
+      std::string(all_ok[0] ? "**pass**" : "**FAIL**") + ", model-free " + (all_ok[1] ? "**pass**" : "**FAIL**") +
+      ". The check rests on" + (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
   add_plot_files(out, csv.str(), {p});
 }
 

@@ -315,6 +315,29 @@ std::string resting_text(const MethodBias& b, QuantityBias StandInCheck::*of) {
   return "neither derivative alone: " + offs;
 }
 
+std::string teff_resting_text(const MethodBias& b) {
+  if (b.checks.empty()) return "neither derivative could be checked (no stand-in law fits the data)";
+  // each method's largest |relative bias of T_eff| over the masses, on each stand-in
+  bool worse[2] = {true, true};
+  std::string worst[2];
+  for (const StandInCheck& c : b.checks) {
+    double largest[2] = {0, 0};
+    for (const auto& point : c.slope_bias)
+      for (int k = 0; k < 2; ++k)
+        if (std::isfinite(point[k].v)) largest[k] = std::max(largest[k], std::fabs(point[k].v));
+    for (int k = 0; k < 2; ++k) {
+      worse[k] = worse[k] && largest[k] > 3 * largest[1 - k];
+      worst[k] += (worst[k].empty() ? "" : ", ") + format_number(100 * largest[k], 2) + "%";
+    }
+  }
+  const std::string offs = "T_eff's largest bias over the masses on the " + std::to_string(b.checks.size()) +
+                           " stand-in laws that fit is " + worst[0] + " with the fit, " + worst[1] +
+                           " with the model-free derivative";
+  if (worse[0]) return "the model-free derivative, much the less biased: " + offs;
+  if (worse[1]) return "the fit, much the less biased: " + offs;
+  return "either derivative alike: " + offs;
+}
+
 std::string method_check_text(const MethodBias& b) {
   std::string text;
   const char* names[2] = {"fit", "model-free"};

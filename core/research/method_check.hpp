@@ -90,6 +90,9 @@ std::string teff_bias_text(const MethodBias& b);
 // times larger than on every stand-in ("the model-free derivative, much the less biased:
 // ..."), either (neither biased), or neither alone. `of` picks the number.
 std::string resting_text(const MethodBias& b, QuantityBias StandInCheck::*of);
+// The same for each mass's T_eff: the method whose largest bias over the masses is at least 3
+// times smaller than the other's on every stand-in, or either.
+std::string teff_resting_text(const MethodBias& b);
 // One line for the report: which method comes back biased on each stand-in.
 std::string method_check_text(const MethodBias& b);
 

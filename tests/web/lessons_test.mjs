@@ -1,0 +1,103 @@
+// Every lesson played through in the page (Debian's Chromium, headless, from 127.0.0.1):
+//   node tests/web/lessons_test.mjs SITE_DIR [LESSON...]
+// Each lesson opens from its link (?lesson=K), each step's text and question show, the
+// simulation is moved on through the page's own module (demo.frame, fast, on a small canvas)
+// until the step's answer shows, its claim reads "holds", and Next (the button or the Right
+// key) goes on. Prints "ok" or "FAIL: why"; exit 1 if any failed.
+import { launch, serve } from './harness.mjs';
+
+const [site, ...which] = process.argv.slice(2);
+if (!site) {
+  console.error('usage: node lessons_test.mjs SITE_DIR [LESSON...]');
+  process.exit(2);
+}
+const { server, url } = await serve(site);
+const browser = await launch();
+let failures = 0;
+function check(what, ok, detail = '') {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
+  if (!ok) ++failures;
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const panel = (page) =>
+  page.evaluate(() => ({
+    count: document.getElementById('lesson-count').textContent,
+    text: document.getElementById('lesson-text').textContent,
+    question: document.getElementById('lesson-question').textContent,
+    answerShown: !document.getElementById('lesson-answer').hidden,
+    answer: document.getElementById('lesson-answer').textContent,
+    check: document.getElementById('lesson-check').textContent,
+    url: location.search,
+  }));
+
+try {
+  const count = await (async () => {
+    const page = await browser.newPage();
+    await page.goto(url);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const n = await page.evaluate(() => vibropiston.controls.lessons.length);
+    await page.close();
+    return n;
+  })();
+  const lessons = which.length ? which.map(Number) : Array.from({ length: count }, (_, k) => k + 1);
+  for (const lesson of lessons) {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.setViewport({ width: 1280, height: 800 });
+    await page.goto(`${url}?lesson=${lesson}&size=320x180`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const steps = await page.evaluate((k) => vibropiston.controls.lessons[k - 1].steps.length, lesson);
+    for (let step = 1; step <= steps; ++step) {
+      await sleep(300);  // (the page's next update of its panel)
+      const before = await panel(page);
+      check(`lesson ${lesson} step ${step}: its text and question show, no answer yet`,
+        before.count === `Step ${step} of ${steps}` && before.text.length > 20 && before.question.endsWith('?') && !before.answerShown,
+        `${before.count}; answer shown: ${before.answerShown}`);
+      check(`lesson ${lesson} step ${step}: the URL says where`, before.url.includes(`lesson=${lesson}`) && before.url.includes(`step=${step}`), before.url);
+      // on through the page's module until the step is done (its length, and its readout's error)
+      const done = await page.evaluate(async () => {
+        const started = performance.now();
+        for (;;) {
+          for (let k = 0; k < 20; ++k) vibropiston.demo.frame(50);
+          const s = JSON.parse(vibropiston.demo.lesson_status());
+          if (s.done) return true;
+          if (performance.now() - started > 240000) return false;
+          await new Promise((r) => setTimeout(r, 0));
+        }
+      });
+      await sleep(400);
+      const after = await panel(page);
+      check(`lesson ${lesson} step ${step}: once run, its answer shows`, done && after.answerShown && after.answer.length > 20, after.answer.slice(0, 60));
+      if (/claim/i.test(after.check))
+        check(`lesson ${lesson} step ${step}: its claim holds`, /: holds\.$/.test(after.check), after.check);
+      if (step < steps) {
+        if (step % 2) await page.click('#lesson-next');
+        else await page.keyboard.press('ArrowRight');
+      }
+    }
+    check(`lesson ${lesson}: no console error`, errors.length === 0, errors.join(' | '));
+    await page.close();
+  }
+  // a linked step starts from its lesson's scene: lesson 3, step 3 is the default scene at alpha 0.8
+  {
+    const page = await browser.newPage();
+    await page.goto(`${url}?lesson=3&step=3&size=320x180`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const r = await page.evaluate(() => JSON.parse(vibropiston.demo.readouts()).scene);
+    check('?lesson=3&step=3 starts from the lesson\'s scene at that step', r.alpha === 0.8 && r.wall === 'sawtooth', JSON.stringify({ alpha: r.alpha, wall: r.wall }));
+    await page.goto(`${url}?lesson=9`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const message = await page.$eval('#message', (m) => (m.hidden ? '' : m.textContent));
+    check('a lesson that does not exist is named with the range', /lesson 9 does not exist \(allowed: 1 to 4\)/.test(message), message);
+    await page.close();
+  }
+} catch (e) {
+  check('the test ran to its end', false, e.stack || String(e));
+} finally {
+  await browser.close();
+  server.close();
+}
+console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+process.exit(failures ? 1 : 0);
