@@ -17,10 +17,11 @@ constexpr float kPiston[4] = {0.82f, 0.83f, 0.88f, 1};
 constexpr float kFloor[4] = {0.95f, 0.55f, 0.15f, 1};
 constexpr float kFrame[4] = {0.95f, 0.95f, 0.95f, 0.9f};
 constexpr float kProfileShade[4] = {0.45f, 0.62f, 0.90f, 0.22f};
-constexpr float kSigmaBand[4] = {1.0f, 0.70f, 0.28f, 0.16f};  // L +- sigma_Z in the stretched view
-constexpr float kMeanLine[4] = {1.0f, 0.70f, 0.28f, 0.9f};    // L
-constexpr int kPistonPixels = 6;                              // the piston bar is at least this thick
-constexpr double kDotPixels = 2.2;                            // radius of a disk's dot in the stretched view
+constexpr float kSigmaBand[4] = {1.0f, 0.70f, 0.28f, 0.16f};   // L +- sigma_Z in the stretched view
+constexpr float kMeanLine[4] = {1.0f, 0.70f, 0.28f, 0.9f};     // L
+constexpr float kExactLine[4] = {0.95f, 0.95f, 0.55f, 0.85f};  // the exact equilibrium profile
+constexpr int kPistonPixels = 6;                               // the piston bar is at least this thick
+constexpr double kDotPixels = 2.2;                             // radius of a disk's dot in the stretched view
 
 // World -> NDC for a placement, in a frame of fw x fh pixels.
 void world_transform(const ViewPlacement& v, int fw, int fh, float scale[2], float offset[2]) {
@@ -124,6 +125,30 @@ void SceneRenderer::add_profile(const Snapshot& s, double x0, double x1, double 
     if (count[b] > 0) rect(x0, z0 + b * band, x0 + (x1 - x0) * count[b] / fullest, z0 + (b + 1) * band, rgba);
 }
 
+// The gas's density profile averaged over the measurement (the live simulation's), as bars
+// from x0 scaled to the fullest bin, and in equilibrium the exact profile over them as a
+// stepped line 2 pixels wide (xpx, zpx: world units per pixel); false if the snapshot has none.
+bool SceneRenderer::add_average_profile(const Snapshot& s, double x0, double x1, double xpx, double zpx,
+                                        const float bars[4]) {
+  if (s.profile.empty() || !(s.profile_bin > 0)) return false;
+  double fullest = 0;
+  for (double d : s.profile) fullest = std::max(fullest, d);
+  for (double d : s.profile_exact) fullest = std::max(fullest, d);
+  if (!(fullest > 0)) return false;
+  const auto x_of = [&](double d) { return x0 + (x1 - x0) * d / fullest; };
+  for (std::size_t b = 0; b < s.profile.size(); ++b)
+    if (s.profile[b] > 0) rect(x0, b * s.profile_bin, x_of(s.profile[b]), (b + 1) * s.profile_bin, bars);
+  for (std::size_t b = 0; b < s.profile_exact.size(); ++b) {
+    const double x = x_of(s.profile_exact[b]), z_lo = b * s.profile_bin, z_hi = z_lo + s.profile_bin;
+    rect(x - xpx, z_lo, x + xpx, z_hi, kExactLine);
+    if (b + 1 < s.profile_exact.size()) {
+      const double next = x_of(s.profile_exact[b + 1]);
+      rect(std::min(x, next) - xpx, z_hi - zpx, std::max(x, next) + xpx, z_hi + zpx, kExactLine);
+    }
+  }
+  return true;
+}
+
 void SceneRenderer::add_disk_quad(float x, float z, float speed) {
   // the triangles a strip of corners (-1,-1) (1,-1) (-1,1) (1,1) makes
   static constexpr float kCorners[6][2] = {{-1, -1}, {1, -1}, {-1, 1}, {-1, 1}, {1, -1}, {1, 1}};
@@ -160,8 +185,11 @@ void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, do
   scissor(v.rect, fh);
   const double zpx = (v.z1 - v.z0) / v.rect.h;  // world z per pixel
   rect(0, 0, s.width, s.piston_z, kColumn);
-  // the density profile at this instant in bands 12 pixels high, under the dots
-  add_profile(s, 0, s.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
+  // the density profile under the dots: averaged over the measurement where the snapshot has
+  // one (live), else this instant's in bands 12 pixels high
+  const double xpx = (v.x1 - v.x0) / v.rect.w;
+  if (!add_average_profile(s, 0, s.width, xpx, zpx, kProfileShade))
+    add_profile(s, 0, s.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
   add_floor(s.width, kFloorPixels * zpx, s.width / 40);
   // the piston's running mean L and its band L +- sigma_Z (once there are statistics)
   if (std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0) {
@@ -243,13 +271,14 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
 }
 
 void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int fw, int fh) {
-  // The gas's height profile at this instant, in bands of 4 pixels: where the disks are when
-  // they are too small to see.
+  // The gas's height profile (averaged over the measurement when live, else this instant's in
+  // bands of 4 pixels): where the disks are when they are too small to see.
   scissor(v.rect, fh);
   rect(v.x0, v.z0, v.x1, v.z1, kColumn);
   const float bars[4] = {0.45f, 0.62f, 0.90f, 0.9f};
-  add_profile(s, v.x0, v.x1, v.z0, v.z1, std::max(1, v.rect.h / 4), bars);
   const double px = 1 / v.pixels_per_unit;
+  if (!add_average_profile(s, v.x0, v.x1, px, px, bars))
+    add_profile(s, v.x0, v.x1, v.z0, v.z1, std::max(1, v.rect.h / 4), bars);
   rect(v.x0, s.piston_z, v.x1, s.piston_z + 2 * px, kPiston);
   rect(v.x0, -kFloorPixels * px, v.x1, 0, kFloor);
   flush_solids(v, fw, fh);

@@ -35,6 +35,7 @@ class SceneRenderer {
   void add_floor(double width, double floor_height, double tooth);  // the sawtooth band below z = 0
   // bars of the disks' count per band of height over [z0, z1), as long as (x1 - x0) at the fullest
   void add_profile(const Snapshot& snap, double x0, double x1, double z0, double z1, int bands, const float rgba[4]);
+  bool add_average_profile(const Snapshot& snap, double x0, double x1, double xpx, double zpx, const float bars[4]);
   void draw_view(const Snapshot& snap, const ViewPlacement& v, double speed_top, int fw, int fh);
   void draw_profile(const Snapshot& snap, const ViewPlacement& v, int fw, int fh);
   void draw_stretched(const Snapshot& snap, const ViewPlacement& v, double speed_top, int fw, int fh);

@@ -1,7 +1,9 @@
 // The viewer's live simulation: every slider moved through its range keeps the engine valid,
 // statistics restart at each change, and T_eff so far comes from two masses.
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "core/measure/exact_equilibrium.hpp"
@@ -73,9 +75,15 @@ TEST_CASE("T_eff so far: two masses give dL/dM, as the exact equilibrium law pre
     s.seed = static_cast<std::uint64_t>(seed);
     LiveSimulation live(s);
     CHECK(std::isnan(live.effective_temperature().value));
-    for (int f = 0; f < 4000; ++f) live.advance(2);  // (errors show after 1800-7000)
+    // each mass run until its errors show (after 1800-7000 collisions per particle), at least 4000
+    const auto run = [&live](const std::function<bool()>& shown) {
+      while (live.settling()) live.advance(2);
+      const double start = live.tau();
+      while (live.tau() - start < 4000 || (!shown() && live.tau() - start < 40000)) live.advance(2);
+    };
+    run([&live] { return std::isfinite(live.current().L_error); });
     live.set("mass_ratio", kM2);
-    for (int f = 0; f < 4000; ++f) live.advance(2);  // (errors show after 1800-7000)
+    run([&live] { return std::isfinite(live.effective_temperature().error); });
     REQUIRE(live.segments().size() == 1);
     const LiveEstimate teff = live.effective_temperature();
     estimates.push_back(teff.value);
@@ -199,4 +207,48 @@ TEST_CASE("equilibrium preset: T_P/T_L within 3 SE of 1 once its readouts are sh
   INFO("2000 later: T_P/T_L = " << r.value << " +- " << r.error);
   CHECK(std::abs(r.value - 1) < 3 * r.error);
   CHECK(live.snapshot().T_ratio_error == r.error);
+}
+
+TEST_CASE("the live density profile: averaged since the restart, the exact barometric one in equilibrium",
+          "[live][physics]") {
+  // Elastic disks on a thermal wall: each seed's time-averaged profile against the exact
+  // profile of point particles under the piston corrected to first order in density for the
+  // disks' size (core/measure/exact_equilibrium.hpp) on the same bins, in 4 bands of the bins up to the piston's height
+  // at the restart; the differences over 8 seeds each within 3.5 SE of 0 (4 comparisons).
+  constexpr int kN = 60, kSeeds = 8, kBands = 4;
+  std::vector<std::array<double, kBands>> differences;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SceneParams s;
+    s.n = kN;
+    s.width = 60;
+    s.wall = WallKind::thermal;
+    s.wall_temperature = 100;
+    s.alpha = s.alpha_p = 1;
+    s.mass_ratio = 10;
+    s.transient = 50;
+    s.seed = static_cast<std::uint64_t>(seed);
+    LiveSimulation live(s);
+    while (live.settling()) live.advance(1);
+    CHECK(live.snapshot().profile.empty());  // (nothing counted yet)
+    for (int f = 0; f < 2000; ++f) live.advance(2);
+    const Snapshot snap = live.snapshot();
+    REQUIRE(snap.profile.size() >= 64u);  // (more where the piston rose above its height at the restart)
+    REQUIRE(snap.profile_exact.size() == snap.profile.size());
+    CHECK(snap.profile_tau == live.tau() - live.restart_tau());
+    double total = 0;
+    for (double d : snap.profile) total += d * snap.profile_bin;
+    CHECK(total == Approx(kN).epsilon(1e-9));  // every disk in some bin, every frame
+    std::array<double, kBands> diff{};
+    for (std::size_t b = 0; b < 64; ++b) diff[b / 16] += (snap.profile[b] - snap.profile_exact[b]) * snap.profile_bin;
+    differences.push_back(diff);
+  }
+  for (int k = 0; k < kBands; ++k) {
+    double mean = 0, var = 0;
+    for (const auto& d : differences) mean += d[k] / kSeeds;
+    for (const auto& d : differences) var += (d[k] - mean) * (d[k] - mean) / (kSeeds - 1);
+    const double se = std::sqrt(var / kSeeds);
+    INFO("band " << k << ": measured - exact " << mean << " +- " << se << " disks");
+    CHECK(std::abs(mean) < 3.5 * se);
+    CHECK(se < 1.0);  // (a comparison, not noise: the bands hold some 10-25 disks)
+  }
 }

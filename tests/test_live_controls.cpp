@@ -67,13 +67,18 @@ TEST_CASE("actions: unique keys, help and buttons from one table", "[live]") {
   for (const LiveAction& a : live_actions()) {
     CHECK(keys.insert(a.key).second);
     CHECK(*a.help != '\0');
-    for (const char* c = a.typed; *c; ++c) CHECK(typed.insert(std::string(1, *c)).second);  // one action per key
+    const std::string t = a.typed;
+    if (t.rfind("Arrow", 0) == 0)  // a key's name (KeyboardEvent.key), not characters
+      CHECK(typed.insert(t).second);
+    else
+      for (char c : t) CHECK(typed.insert(std::string(1, c)).second);  // one action per key
     CHECK(live_action(a.key) == &a);
   }
   CHECK(live_action("x") == nullptr);
   CHECK(live_button_label(*live_action("space"), false) == "Pause (space)");
   CHECK(live_button_label(*live_action("space"), true) == "Resume (space)");
   CHECK(key_label("plus") == "+");
+  CHECK(key_label("right") == "Right");
   CHECK(live_help_lines().size() == live_actions().size() + 2);
   CHECK(live_key_names().size() == live_actions().size());
 }

@@ -457,6 +457,16 @@ function showReadouts(r) {
   $('readouts').dataset.settling = r.settling ? '1' : '0';
 }
 
+// How the density profile is made (core/measure/frame.hpp's profile): averaged since the
+// statistics restarted, with the exact equilibrium profile beside it in equilibrium.
+function profileText() {
+  const r = page.last;
+  if (!r || r.settling || r.profile_tau === null) return ' (this instant\'s, while settling)';
+  const exact = r.scene.wall === 'thermal' && r.scene.alpha === 1 && r.scene.alpha_p === 1;
+  return ` (bars: averaged over the last ${Math.round(r.profile_tau)} collisions per particle` +
+    (exact ? '; light line: the exact equilibrium profile, point particles corrected to first order in density for the disks\' size)' : ')');
+}
+
 // What the canvas shows, in words (the movie's overlay labels its views; the page says it here).
 function showViewCaption() {
   const layout = JSON.parse(page.demo.layout());
@@ -465,9 +475,9 @@ function showViewCaption() {
     const v = layout.stretched;
     const stretch = v.w / (v.x1 - v.x0) / v.pixels_per_unit;
     text = `Stretched view: the whole column, x scaled up ${stretch.toFixed(1)} times, disks as dots over the gas's ` +
-      `density profile; orange: the piston's running mean L and the band L ± σ_Z. Press v for the true-aspect views.`;
-  } else if (layout.mode === 'both') text = 'Left: the whole column at true aspect, its density profile and the close-up\'s window; right: the close-up under the piston.';
-  else if (layout.mode === 'column') text = 'The whole column at true aspect, with its density profile.';
+      `density profile${profileText()}; orange: the piston's running mean L and the band L ± σ_Z. Press v for the true-aspect views.`;
+  } else if (layout.mode === 'both') text = `Left: the whole column at true aspect, its density profile${profileText()} and the close-up's window; right: the close-up under the piston.`;
+  else if (layout.mode === 'column') text = `The whole column at true aspect, with its density profile${profileText()}.`;
   else text = 'The close-up under the piston, at true aspect.';
   $('view-caption').textContent = text;
 }

@@ -2,7 +2,9 @@
 // height of point particles in equilibrium under a piston (the tests' and the method check's truth).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace vp::exact {
 
@@ -49,6 +51,53 @@ inline PistonMoments equilibrium_points(int n, double mass_ratio, double tempera
   const double k3 = -(polygamma(2, a) - polygamma(2, a + b));
   const double k4 = polygamma(3, a) - polygamma(3, a + b);
   return {unit * k1, unit * std::sqrt(k2), k3 / std::pow(k2, 1.5), 3 + k4 / (k2 * k2)};
+}
+
+// The number density against height (disks per unit height, all N of them) in equilibrium
+// under a piston, averaged over the piston's motion. Point particles, exactly: with u = m g/T
+// and a = M/m, n_p(z) = C e^{-u z} int_z^inf e^{-a u Z} (1 - e^{-u Z})^(N-1) dZ (the joint
+// Boltzmann weight integrated over the piston's height Z and the other N - 1 particles), C
+// such that it integrates to N. Disks, to first order in density: at a given pressure (the
+// weight above) each takes `b2_over_width` = B2/W more height per disk (B2 = pi d^2/2), so the
+// point profile's height z_p maps to z0 + z_p + (B2/W) N_below(z_p), where the density is
+// n_p / (1 + (B2/W) n_p); z0 = d/2, where the centres start (0 and 0: point particles). Each
+// of `bins` bins of width `bin` from z = 0: its count over its width.
+inline std::vector<double> equilibrium_density_profile(int n, double mass_ratio, double temperature, double mass,
+                                                       double g, double z0, double b2_over_width, double bin,
+                                                       int bins) {
+  const double u = mass * g / temperature;
+  // on a fine grid in the scaled point height s = u z_p, from far above the top down:
+  // J(s) = int_s^inf e^{-a t} (1 - e^{-t})^(N-1) dt (in logs: the power underflows near 0)
+  const double top = u * bin * bins + 40 / mass_ratio + 40;
+  const int steps = 4000 + 8 * bins;
+  const double h = top / steps;
+  const auto integrand = [&](double t) {
+    return t > 0 ? std::exp(-mass_ratio * t + (n - 1) * std::log1p(-std::exp(-t))) : 0.0;
+  };
+  std::vector<double> J(static_cast<std::size_t>(steps) + 1, 0.0);
+  for (int k = steps - 1; k >= 0; --k) J[k] = J[k + 1] + 0.5 * h * (integrand(k * h) + integrand((k + 1) * h));
+  std::vector<double> point(J.size());  // n_p at s = k h, per unit height, to be normalised
+  double total = 0;
+  for (std::size_t k = 0; k < J.size(); ++k) {
+    point[k] = std::exp(-static_cast<double>(k) * h) * J[k];
+    if (k > 0) total += 0.5 * (point[k] + point[k - 1]) * h / u;
+  }
+  // the disks' heights z(s) and the count below each; a bin's density is its count over its width
+  std::vector<double> z(J.size()), below(J.size(), 0.0);
+  for (std::size_t k = 0; k < J.size(); ++k) {
+    if (k > 0) below[k] = below[k - 1] + 0.5 * n * (point[k - 1] + point[k]) / total * h / u;
+    z[k] = z0 + static_cast<double>(k) * h / u + b2_over_width * below[k];
+  }
+  const auto count_below = [&](double height) {  // (interpolated; z increases with k)
+    if (height <= z.front()) return 0.0;
+    const auto it = std::lower_bound(z.begin(), z.end(), height);
+    if (it == z.end()) return below.back();
+    const std::size_t k = static_cast<std::size_t>(it - z.begin());
+    return below[k - 1] + (below[k] - below[k - 1]) * (height - z[k - 1]) / (z[k] - z[k - 1]);
+  };
+  std::vector<double> out(static_cast<std::size_t>(bins), 0.0);
+  for (int b = 0; b < bins; ++b) out[b] = (count_below((b + 1) * bin) - count_below(b * bin)) / bin;
+  return out;
 }
 
 }  // namespace vp::exact

@@ -59,6 +59,13 @@ struct Snapshot {
   // time-weighted histogram of ell over [-hist_range, hist_range], with the running L, sigma
   double hist_range = 5;
   std::vector<double> hist_ell;  // densities
+  // The gas's density profile averaged over the measurement so far (the live simulation's;
+  // empty in movies, whose renderer then counts the disks of the frame): disks per unit height
+  // in bins of profile_bin from z = 0, over profile_tau collisions per particle; in
+  // equilibrium (thermal wall, elastic) the exact profile of point particles beside it
+  // (exact_equilibrium.hpp), else empty.
+  std::vector<double> profile, profile_exact;
+  double profile_bin = 0, profile_tau = 0;
 };
 
 Snapshot make_snapshot(const FrameView& view, double measured_time);

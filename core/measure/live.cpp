@@ -4,7 +4,9 @@
 #include <cmath>
 #include <map>
 
+#include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
+#include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/observables.hpp"
 #include "core/measure/pooling.hpp"
@@ -62,6 +64,8 @@ void LiveSimulation::begin_settling() {
   dwell_ = DwellHistogram{};
   measured_time_ = 0;
   settle_until_tau_ = tau() + scene_.transient;
+  settle_start_abs_ = engine_->time_offset() + engine_->now();
+  settle_start_tau_ = tau();
   if (!settling()) restart_statistics();
 }
 
@@ -80,6 +84,13 @@ void LiveSimulation::settle_step() {
 }
 
 void LiveSimulation::restart_statistics() {
+  // The pace's conversion from the whole transient, then fixed while measuring: frames at equal
+  // steps of time sample the steady state fairly, while steps following the collision rate
+  // came more often when the gas was compressed (the time-averaged profile read 0.2% too many
+  // disks in its second band, 4 SE over 8 seeds).
+  const double settled_tau = tau() - settle_start_tau_;
+  if (settled_tau >= kMinSegmentTau)
+    time_per_tau_ = (engine_->time_offset() + engine_->now() - settle_start_abs_) / settled_tau;
   engine_->stop_measuring();
   engine_->tally() = Tally{};
   z_ref_ = engine_->piston_height_at(engine_->now());
@@ -93,6 +104,10 @@ void LiveSimulation::restart_statistics() {
   block_start_tau_ = restart_tau_;
   slowest_tau_bins_ = 0.5;
   error_shown_ = false;
+  profile_bin_ = std::max(1e-9, z_ref_ / kProfileBins);
+  profile_counts_.assign(kProfileBins, 0.0);
+  profile_samples_ = 0;
+  profile_exact_.clear();
 }
 
 void LiveSimulation::close_block() {
@@ -178,7 +193,7 @@ void LiveSimulation::advance(double tau) {
     return;
   }
   Engine& e = *engine_;
-  const double before_tau = e.tau(), before_abs = frame_abs_;
+  const double before_abs = frame_abs_;
   frame_abs_ += tau * time_per_tau_;
   e.advance_to(frame_abs_ - e.time_offset());
   e.flush();
@@ -192,16 +207,18 @@ void LiveSimulation::advance(double tau) {
     e.disk_at(i, local, x, z, vx, vz);
     add_layer_sample(t, zp, z, scene_.mass * vx * vx, scene_.mass * vz * vz, scene_.layer);
     momentum += scene_.mass * vz;
+    const auto bin = static_cast<std::size_t>(std::max(0.0, z / profile_bin_));
+    if (bin >= profile_counts_.size()) profile_counts_.resize(bin + 1, 0.0);
+    profile_counts_[bin] += 1;
   }
+  profile_samples_ += 1;
   t.samples += 1;
   t.momentum_samples += momentum;
   t.momentum2_samples += momentum * momentum;
   measured_time_ += frame_abs_ - before_abs;
   ++frame_;
   if (this->tau() - block_start_tau_ >= kBlockTau) close_block();  // (`tau` here is the step)
-  // keep the conversion honest as the gas heats or cools
-  const double dtau = e.tau() - before_tau;
-  if (dtau > 0) time_per_tau_ = 0.9 * time_per_tau_ + 0.1 * (frame_abs_ - before_abs) / dtau;
+  // (time_per_tau_ stays as the transient measured it: see restart_statistics)
 }
 
 Snapshot LiveSimulation::snapshot() const {
@@ -219,6 +236,12 @@ Snapshot LiveSimulation::snapshot() const {
   snap.force_balance_error = force.error;
   snap.teff_over_tp = teff.value;
   snap.teff_over_tp_error = teff.error;
+  if (!settling() && profile_samples_ > 0) {
+    snap.profile_bin = profile_bin_;
+    snap.profile_tau = tau() - restart_tau_;
+    for (double c : profile_counts_) snap.profile.push_back(c / profile_samples_ / profile_bin_);
+    snap.profile_exact = exact_profile(static_cast<int>(snap.profile.size()));
+  }
   return snap;
 }
 
@@ -300,6 +323,16 @@ IntervalTemperature interval_so_far(const LiveSimulation& live) {
 }
 
 }  // namespace
+
+std::vector<double> LiveSimulation::exact_profile(int bins) const {
+  const SceneParams& s = scene_;
+  if (s.wall != WallKind::thermal || s.alpha != 1 || s.alpha_p != 1) return {};
+  if (static_cast<int>(profile_exact_.size()) != bins)  // (computed once per restart and size)
+    profile_exact_ = exact::equilibrium_density_profile(
+        s.n, s.mass_ratio, s.wall_temperature, s.mass, s.effective_gravity(), s.diameter / 2,
+        kPi * s.diameter * s.diameter / 2 / s.width, profile_bin_, bins);
+  return profile_exact_;
+}
 
 LiveEstimate LiveSimulation::effective_temperature() const {
   return interval_so_far(*this).teff;

@@ -92,7 +92,8 @@ class LiveSimulation {
   void settle_step();
   void restart_statistics();
   void close_block();
-  LiveEstimate blocked(const Estimator& f) const;  // f of the running tally, error over blocks
+  LiveEstimate blocked(const Estimator& f) const;     // f of the running tally, error over blocks
+  std::vector<double> exact_profile(int bins) const;  // equilibrium's density profile, or empty
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
   std::uint64_t rebuilds_ = 0;
@@ -103,7 +104,8 @@ class LiveSimulation {
   DwellHistogram dwell_;
   double restart_tau_ = 0;
   double settle_until_tau_ = 0;
-  double tau_base_ = 0;  // collisions per particle of the engines before this one
+  double settle_start_abs_ = 0, settle_start_tau_ = 0;  // where the transient began
+  double tau_base_ = 0;                                 // collisions per particle of the engines before this one
   std::uint64_t frame_ = 0;
   std::vector<LiveSegment> segments_;
   std::vector<Tally> blocks_;  // the tally of each finished block since the restart
@@ -111,6 +113,12 @@ class LiveSimulation {
   double block_start_tau_ = 0;
   double slowest_tau_bins_ = 0.5;  // the largest correlation time estimated since the restart, in bins
   bool error_shown_ = false;       // kMinBlocks blocks have existed since the restart
+  // the gas's density profile since the restart: disks counted at each frame in bins of
+  // profile_bin_ (kProfileBins of them span the piston's height at the restart)
+  static constexpr int kProfileBins = 64;
+  std::vector<double> profile_counts_;
+  double profile_bin_ = 1, profile_samples_ = 0;
+  mutable std::vector<double> profile_exact_;  // in equilibrium (else empty), for as many bins
 };
 
 }  // namespace vp

@@ -47,6 +47,7 @@ nlohmann::json live_readouts(const LiveSimulation& live) {
                {"force_balance", t.force_balance},
                {"teff_over_tp", t.teff_over_tp}};
   j["restart_tau"] = live.restart_tau();
+  j["profile_tau"] = s.profile.empty() ? nlohmann::json() : nlohmann::json(s.profile_tau);
   j["hist_range"] = s.hist_range;
   j["hist_ell"] = s.settling ? std::vector<double>{} : s.hist_ell;
   j["speed_unit_name"] = s.speed_unit_name;
