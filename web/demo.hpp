@@ -164,6 +164,7 @@ class Demo {
     j["column"] = detail::placement_json(layout_.column);
     j["closeup"] = detail::placement_json(layout_.closeup);
     j["piston_z"] = s.piston_z;
+    j["column_top"] = column_top_;  // the whole-column views' height (their scale)
     j["L"] = finite_or_null(s.L);
     nlohmann::json disks = nlohmann::json::array();
     for (std::size_t i = 0; i < s.x.size() && i < 64; ++i) disks.push_back({s.x[i], s.z[i]});
@@ -191,8 +192,8 @@ class Demo {
   void draw(bool moving) {
     if (!renderer_) return;
     last_snapshot_ = live_.snapshot();
-    const double column_top = column_.update(last_snapshot_, moving);
-    layout_ = renderer_->draw(last_snapshot_, {0, 0, width_, height_}, view_, column_top, width_, height_);
+    column_top_ = column_.update(last_snapshot_, moving);
+    layout_ = renderer_->draw(last_snapshot_, {0, 0, width_, height_}, view_, column_top_, width_, height_);
   }
 
   LiveSimulation live_;
@@ -202,6 +203,7 @@ class Demo {
   render::ViewOptions view_;
   render::ColumnTop column_;
   render::SceneLayout layout_;
+  double column_top_ = 0;
   Snapshot last_snapshot_;
   int width_ = 1280, height_ = 720;
 };

@@ -4,6 +4,7 @@
 # T_P/T_L is within 3 standard errors of 1 once its error is shown (after some thousand collisions
 # per particle: the speed is raised to 200 x 1.5^6, capped at 2000 per second); each preset's view takes
 # its own scale in its first frame (a new scene, not a slider's change that the view follows).
+# Then every preset after every other (the 20 ordered pairs): the new scale in the first frame.
 # Usage: viewer_presets_test.sh VIBROPISTON. Exit 77 (skipped) without Xvfb or python3.
 set -euo pipefail
 bin=$1
@@ -52,4 +53,43 @@ r, e = last["tp_over_tl"], last["tp_over_tl_error"]
 assert r is not None and e is not None, "equilibrium: no T_P/T_L with an error by the end"
 print(f"equilibrium: T_P/T_L = {r:.3f} +- {e:.3f} at tau {last['tau']:.0f} ({(r - 1) / e:+.1f} SE)")
 assert abs(r - 1) < 3 * e, "equilibrium: T_P/T_L not within 3 SE of 1"
+PY
+
+# Every preset after every other (all 20 ordered pairs, 6 frames each): the first frame after
+# each switch has the new scene's scale (the whole-column view's top within 1 to 1.5 times the
+# piston's height).
+python3 - "$tmp/order.txt" <<'PY'
+import sys
+presets = ["default", "light", "heavy", "dense", "equilibrium"]
+# an Euler circuit of the complete digraph (Hierholzer): every ordered pair once, from default
+pairs = {(a, b) for a in presets for b in presets if a != b}
+circuit = []
+def walk(at):
+    for b in presets:
+        if (at, b) in pairs:
+            pairs.remove((at, b))
+            walk(b)
+    circuit.append(at)
+walk("default")
+seq = circuit[::-1]
+with open(sys.argv[1], "w") as f:
+    for k, name in enumerate(seq[1:]):
+        f.write(f"at {6 * (k + 1)} preset {name}\n")
+    f.write(f"at {6 * len(seq) + 2} quit\n")
+PY
+"$bin" view --size 640x360 --script "$tmp/order.txt" --readouts-log "$tmp/order.jsonl" --exit-after-frames 1000 \
+  >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
+python3 - "$tmp/order.txt" "$tmp/order.jsonl" <<'PY'
+import json, sys
+switches = [(int(l.split()[1]), l.split()[3]) for l in open(sys.argv[1]) if " preset " in l]
+lines = {l["frame"]: l for l in map(json.loads, open(sys.argv[2]))}
+pairs, previous = set(), "default"
+for frame, name in switches:
+    first = lines[frame]
+    ratio = first["column_top"] / first["piston_z"]
+    assert 1 <= ratio < 1.5, f"{previous} -> {name}: the first frame kept another scale ({ratio:.2f} x the piston's height)"
+    pairs.add((previous, name))
+    previous = name
+assert len(pairs) == 20, f"only {len(pairs)} of the 20 ordered pairs switched"
+print(f"every preset after every other ({len(pairs)} switches): the first frame's scale is the new scene's")
 PY

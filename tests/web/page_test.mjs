@@ -254,6 +254,44 @@ try {
     await page.close();
   }
 
+  // ---- every preset after every other: the first frame has the new scene's scale ------------
+  {
+    const { page, errors } = await open();
+    const result = await page.evaluate(() => {
+      const presets = vibropiston.controls.presets.map((p) => p.name);
+      // an Euler circuit of the complete digraph (Hierholzer): every ordered pair once
+      const left = new Set();
+      for (const a of presets) for (const b of presets) if (a !== b) left.add(`${a}>${b}`);
+      const circuit = [];
+      const walk = (at) => {
+        for (const b of presets) {
+          if (left.delete(`${at}>${b}`)) walk(b);
+        }
+        circuit.push(at);
+      };
+      walk(presets[0]);
+      const order = circuit.reverse();
+      vibropiston.paused = true;  // (the test draws each first frame itself)
+      const bad = [];
+      let pairs = 0;
+      for (let k = 1; k < order.length; ++k) {
+        const select = document.getElementById('preset');
+        select.value = order[k];
+        select.dispatchEvent(new Event('change'));
+        vibropiston.demo.frame(0.01);  // the first frame after the switch
+        const l = JSON.parse(vibropiston.demo.layout());
+        const ratio = l.column_top / l.piston_z;  // (the whole-column views' height: their scale)
+        if (!(ratio >= 1 && ratio < 1.5)) bad.push(`${order[k - 1]} -> ${order[k]}: ${ratio.toFixed(2)}`);
+        ++pairs;
+      }
+      return { pairs, bad };
+    });
+    check(`every preset after every other (${result.pairs} switches): the first frame has the new scene's scale`,
+      result.pairs === 20 && result.bad.length === 0, result.bad.join('; '));
+    check('the switches: no console error', errors.length === 0, errors.join(' | '));
+    await page.close();
+  }
+
   // ---- the same physics, bit for bit ---------------------------------------------------------
   {
     const { page } = await open();
