@@ -31,7 +31,7 @@ if [ -f "$build/web/site/vibropiston.wasm" ]; then
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_projector.png" 30 1024x768
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_phone.png" 30 390x844
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_lesson.png" 40 1280x900 '?lesson=1'
-  node bench/web_screenshot.mjs "$build/web/site" "$out/web_equilibrium.png" 40 1280x900 '?preset=equilibrium&speed=400'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_equilibrium.png" 40 1280x900 '?preset=equilibrium&speed=400&view=stretched'
 else
   echo "screenshots: the page is not built ($build/web/site): web.png left as it is" >&2
 fi
