@@ -1,5 +1,7 @@
 #include "core/measure/live_readouts.hpp"
 
+#include <utility>
+
 #include "core/measure/run_output.hpp"
 
 namespace vp {
@@ -24,18 +26,22 @@ nlohmann::json live_readouts(const LiveSimulation& live) {
   j["z_star"] = finite_or_null(r.z_star);
   j["settling"] = s.settling;
   j["settling_left"] = s.settling_left;
-  j["L_star"] = finite_or_null(r.L_star);
-  j["sigma_star"] = finite_or_null(r.sigma_star);
-  j["ell3"] = finite_or_null(r.ell3);
-  j["ell4"] = finite_or_null(r.ell4);
-  j["tp_over_tl"] = finite_or_null(r.tp_over_tl);
-  j["tp_over_tl_error"] = finite_or_null(r.tp_over_tl_error);
-  j["L_star_error"] = finite_or_null(r.L_star_error);
-  j["sigma_star_error"] = finite_or_null(r.sigma_star_error);
-  j["force_balance"] = finite_or_null(r.force_balance);
-  j["force_balance_error"] = finite_or_null(r.force_balance_error);
-  j["teff_over_tp"] = finite_or_null(r.teff_over_tp);
-  j["teff_over_tp_error"] = finite_or_null(r.teff_over_tp_error);
+  // the estimates, null where none can be shown
+  const std::pair<const char*, double> estimates[] = {
+      {"L_star", r.L_star},
+      {"sigma_star", r.sigma_star},
+      {"ell3", r.ell3},
+      {"ell4", r.ell4},
+      {"tp_over_tl", r.tp_over_tl},
+      {"tp_over_tl_error", r.tp_over_tl_error},
+      {"L_star_error", r.L_star_error},
+      {"sigma_star_error", r.sigma_star_error},
+      {"force_balance", r.force_balance},
+      {"force_balance_error", r.force_balance_error},
+      {"teff_over_tp", r.teff_over_tp},
+      {"teff_over_tp_error", r.teff_over_tp_error},
+  };
+  for (const auto& [key, value] : estimates) j[key] = finite_or_null(value);
   const ReadoutTexts t = readout_texts(r, " \u00b1 ");
   j["text"] = {{"tau", t.tau},
                {"z_star", t.z_star},
