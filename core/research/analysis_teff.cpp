@@ -329,6 +329,17 @@ PlateauLine plateau_line(const std::vector<TeffAnalysis>& groups, SlopeMethod m,
   return out;
 }
 
+// " The verdict is the same with both derivatives (α_P = ...)." where it is: then it rests on
+// neither alone, checked or not.
+std::string same_verdicts(const std::map<double, std::vector<VerdictKind>>& verdicts) {
+  std::string same;
+  for (const auto& [ap, kinds] : verdicts)
+    if (kinds.size() == 2 && kinds[0] == kinds[1])
+      same += (same.empty() ? "" : ", ") + std::string("α_P = ") + format_number(ap, 6) + ": " + verdict_key(kinds[0]);
+  return same.empty() ? ""
+                      : " The verdict is the same with both derivatives (" + same + "), so it rests on neither alone.";
+}
+
 }  // namespace
 
 void figure_plateau(const SweepData& d, FigureOutput& out) {
@@ -356,7 +367,8 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
                     " (model-free), M/m >= " + format_number(from, 6) + "; " + fit_text(tg) + "\n";
   }
   Plot p("fig9_plateau.png", "plateau b of T_{eff}/T_P against 1 - α^2 (bars: stat, stat + sys)", "1 - α^2", "b");
-  std::map<double, nlohmann::json> lines;  // per alpha_P
+  std::map<double, nlohmann::json> lines;               // per alpha_P
+  std::map<double, std::vector<VerdictKind>> verdicts;  // per alpha_P, by method
   std::string conclusion;
   int c = 0;
   for (SlopeMethod m : kSlopeMethods) {
@@ -395,6 +407,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
       line["curvature"][key] = vst(pl.curvature);
       line["verdict"][key] = verdict_json(pl.verdict);
       conclusion += verdict_line("α_P = " + format_number(ap, 6), m, pl.curvature, pl.verdict);
+      verdicts[ap].push_back(pl.verdict.kind);
     }
   }
   if (!conclusion.empty())
@@ -402,7 +415,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
         "\n**The research's conclusion, b linear in 1 - α²** (the parabola through the b's departs from "
         "its chord by less than " +
         format_number(100 * kLineMargin, 2) + "% of the mean b, at two total errors):" + conclusion +
-        "\n\nThe b's, and so their line, rest on:" + resting + "\n";
+        "\n\nThe b's, and so their line, rest on:" + resting + same_verdicts(verdicts) + "\n";
   for (auto& [ap, line] : lines) out.numbers["line_fits"].push_back(line);
   add_plot_files(out, csv.str(), {p});
 }
