@@ -59,7 +59,7 @@ method check (synthetic sweeps from stand-in laws that fit the data) says which 
 result rests on.
 
 EOF
-    grep -E '^(\*\*The research.s conclusion|Fluctuation-dissipation check|- .*Method check)' "$SETTLE_REPORT/report.md" |
+    grep -E '^(\*\*The research.s conclusion|Fluctuation-dissipation check|Joint test|The b.s, and so|- .*Method check)' "$SETTLE_REPORT/report.md" |
       sed -E 's/^- //; s/^/- /'
     echo
   fi

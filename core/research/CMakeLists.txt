@@ -13,6 +13,8 @@ add_library(vibropiston_research STATIC
   method_check.cpp
   analysis.cpp
   analysis_teff.cpp
+  analysis_fdt.cpp
+  teff_figure_parts.cpp
 )
 target_link_libraries(vibropiston_research
   PUBLIC vibropiston_measure nlohmann_json::nlohmann_json

@@ -1,4 +1,4 @@
-// The effective temperature's figures (8-10) and the exact equilibrium check: each group's
+// The effective temperature's figures (8-10): each group's
 // T_eff by both derivatives of L*(M/m) with statistical and systematic errors
 // (core/research/systematic.hpp), its plateau b, kappa and kappa's slope, and the verdicts on
 // the research's three derived conclusions (core/research/verdict.hpp). Each figure first
@@ -18,13 +18,12 @@
 #include "core/research/method_check.hpp"
 #include "core/research/sweep_data.hpp"
 #include "core/research/systematic.hpp"
+#include "core/research/teff_figure_parts.hpp"
 #include "core/research/verdict.hpp"
 
 namespace vp {
 
 namespace {
-
-const Value kNone{std::nan(""), std::nan("")};
 
 // The margins of the research's claims (docs/OUTPUT.md, "Verdicts"): what its figures could
 // show. T_eff/T_P "independent of M/m" for large M/m: its slope against ln(M/m) under 0.05
@@ -35,145 +34,6 @@ constexpr double kFlatMargin = 0.05;
 constexpr double kKappaMargin = 0.1;
 constexpr double kKappaExponent = -0.75;
 constexpr double kLineMargin = 0.05;
-// Synthetic sweeps of the method check (core/research/method_check.hpp): the bias of kappa's
-// slope to about a twentieth of one sweep's statistical spread.
-constexpr int kMethodCheckDraws = 400;
-
-double analysis_option(const SweepData& d, const std::string& key, double fallback) {
-  if (d.plan.contains("analysis") && d.plan["analysis"].contains(key)) return d.plan["analysis"][key].get<double>();
-  return fallback;
-}
-
-// An (alpha, alpha_P) group's analysis with the plan's law and local-slope options; its
-// warnings go to the figure's.
-struct SlopeOptions {
-  MassLaw law = MassLaw::log;
-  LocalSlopeMethod local;
-};
-
-SlopeOptions slope_options(const SweepData& d) {
-  SlopeOptions o;
-  if (d.plan.contains("analysis") && d.plan["analysis"].contains("law"))
-    mass_law_from_key(d.plan["analysis"]["law"].get<std::string>(), o.law);
-  o.local.window = static_cast<int>(analysis_option(d, "derivative_window", o.local.window));
-  o.local.degree = static_cast<int>(analysis_option(d, "derivative_degree", o.local.degree));
-  return o;
-}
-
-TeffAnalysis teff_analysis_of(const SweepData& d, const std::vector<const PointData*>& g, FigureOutput& out) {
-  const SlopeOptions o = slope_options(d);
-  TeffAnalysis a = teff_analysis(g, series_label(*g.front(), {"alpha", "alpha_p"}), o.law, o.local);
-  for (const auto& w : a.main.warnings) out.warnings.push_back(out.id + ": " + w);
-  if (!a.main.local.ok)
-    out.warnings.push_back(out.id + ": " + a.main.label + ": " + std::to_string(a.main.points.size()) +
-                           " masses with errors: a derivative dL*/dM needs at least 3");
-  return a;
-}
-
-// Which derivative to believe: both on synthetic sweeps from laws that fit the group's data
-// (core/research/method_check.hpp), recorded in the figure's "method_check".
-MethodBias method_check_of(const SweepData& d, const TeffGroup& tg, FigureOutput& out) {
-  std::vector<const PointData*> points;
-  for (const TeffPoint& t : tg.points) points.push_back(t.p);
-  const SlopeOptions o = slope_options(d);
-  const double from = analysis_option(d, "plateau_mass_ratio", 60);
-  const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26, from);
-  nlohmann::json j = method_check_json(check);
-  j["alpha"] = tg.alpha;
-  j["alpha_p"] = tg.alpha_p;
-  out.numbers["method_check"].push_back(j);
-  return check;
-}
-
-std::vector<TeffAnalysis> analyses_of(const SweepData& d, FigureOutput& out) {
-  std::vector<TeffAnalysis> all;
-  for (const auto& g : group_by(d, {"alpha", "alpha_p"})) all.push_back(teff_analysis_of(d, g, out));
-  return all;
-}
-
-std::string method_title(const std::string& label, SlopeMethod m) {
-  return label + " (" + slope_method_label(m) + ")";
-}
-
-// "0.040 ± 0.028 (stat) ± 0.010 (sys)"
-std::string derived_text(Value v) {
-  return format_value_errors(v.v, v.e, v.s);
-}
-
-// ---- computing ------------------------------------------------------------------------
-
-// Point i's quantity f by method m (NaN where the group lacks the method or the point).
-GroupQuantity at_point(std::size_t i, Value (*f)(const TeffPoint&, SlopeMethod)) {
-  return
-      [i, f](const TeffGroup& g, SlopeMethod m) { return g.has(m) && i < g.points.size() ? f(g.points[i], m) : kNone; };
-}
-Value slope_of(const TeffPoint& t, SlopeMethod m) {
-  return t.by(m).slope;
-}
-Value teff_of(const TeffPoint& t, SlopeMethod m) {
-  return t.by(m).teff;
-}
-Value over_TL_of(const TeffPoint& t, SlopeMethod m) {
-  return ratio(t.by(m).teff, t.TL);
-}
-Value over_TP_of(const TeffPoint& t, SlopeMethod m) {
-  return ratio(t.by(m).teff, t.TP);
-}
-Value kappa_of(const TeffPoint& t, SlopeMethod m) {
-  return t.by(m).kappa;
-}
-
-// One point's derived numbers by method (index method_index), with systematic errors.
-struct PointNumbers {
-  const TeffPoint* t;
-  std::array<Value, 2> slope, teff, over_TL, over_TP, kappa;
-};
-
-std::vector<PointNumbers> point_numbers(const TeffAnalysis& a) {
-  std::vector<PointNumbers> rows;
-  for (std::size_t i = 0; i < a.main.points.size(); ++i) {
-    PointNumbers r{&a.main.points[i], {}, {}, {}, {}, {}};
-    for (SlopeMethod m : kSlopeMethods) {
-      const int k = method_index(m);
-      r.slope[k] = with_systematic(a, m, at_point(i, slope_of));
-      r.teff[k] = with_systematic(a, m, at_point(i, teff_of));
-      r.over_TL[k] = with_systematic(a, m, at_point(i, over_TL_of));
-      r.over_TP[k] = with_systematic(a, m, at_point(i, over_TP_of));
-      r.kappa[k] = with_systematic(a, m, at_point(i, kappa_of));
-    }
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-Value slope_param(const FitResult& f) {
-  return f.converged ? Value{f.params[1], f.error(1)} : kNone;
-}
-
-// The claims' group quantities, with systematic errors.
-Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from) {
-  return with_systematic(a, m, [from](const TeffGroup& g, SlopeMethod k) {
-    return g.has(k) ? slope_param(teff_over_tp_trend(g, k, from)) : kNone;
-  });
-}
-Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from) {
-  return with_systematic(a, m,
-                         [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNone; });
-}
-Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m) {
-  return with_systematic(
-      a, m, [](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? slope_param(kappa_power_law(g, k)) : kNone; });
-}
-
-std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
-  return {f(SlopeMethod::fit), f(SlopeMethod::model_free)};
-}
-
-// "α = 0.9, α_P = 0.99, model-free: 0.010 ± 0.030 (stat) ± 0.012 (sys): holds;"
-std::string verdict_line(const std::string& label, SlopeMethod m, Value x, const Verdict& v) {
-  return " " + label + ", " + slope_method_label(m) + ": " + derived_text(x) + ": " + verdict_text(v) + ";";
-}
-
 }  // namespace
 
 void figure_teff(const SweepData& d, FigureOutput& out) {
@@ -294,7 +154,7 @@ PlateauLine plateau_line(const std::vector<TeffAnalysis>& groups, SlopeMethod m,
   const auto points = [from](const std::vector<const TeffGroup*>& gs, SlopeMethod k, std::vector<double>& x,
                              std::vector<double>& y, std::vector<double>& e) {
     for (const TeffGroup* g : gs) {
-      const Value b = g->has(k) ? plateau(*g, from, k) : kNone;
+      const Value b = g->has(k) ? plateau(*g, from, k) : kNoValue;
       if (!(std::isfinite(b.v) && std::isfinite(b.e) && b.e > 0)) return false;
       x.push_back(1 - g->alpha * g->alpha), y.push_back(b.v), e.push_back(b.e);
     }
@@ -303,14 +163,14 @@ PlateauLine plateau_line(const std::vector<TeffAnalysis>& groups, SlopeMethod m,
   const auto parameter = [&](int which) -> GroupsQuantity {
     return [&, which](const std::vector<const TeffGroup*>& gs, SlopeMethod k) {
       std::vector<double> x, y, e;
-      if (!points(gs, k, x, y, e)) return kNone;
+      if (!points(gs, k, x, y, e)) return kNoValue;
       const FitResult f = inflated(fit_line(x, y, e));
       return Value{f.params[which], f.error(which)};
     };
   };
   const GroupsQuantity curvature = [&](const std::vector<const TeffGroup*>& gs, SlopeMethod k) {
     std::vector<double> x, y, e;
-    if (!points(gs, k, x, y, e) || x.size() < 3) return kNone;
+    if (!points(gs, k, x, y, e) || x.size() < 3) return kNoValue;
     const FitResult f = inflated(fit_parabola(x, y, e));
     const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
     const double mid = (*lo + *hi) / 2, span2 = (*hi - *lo) * (*hi - *lo) / 4;
@@ -442,7 +302,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
     const std::array<Value, 2> b = by_method([&](SlopeMethod m) { return plateau_of(a, m, from); });
     const std::array<Value, 2> slope = by_method([&](SlopeMethod m) { return kappa_slope_of(a, m); });
     // sigma^2 m g0/(L b T_P) = sigma*^2 / (L* b T_P*) in scaled units (statistical errors)
-    std::vector<std::array<Value, 2>> scaled(rows.size(), {kNone, kNone});
+    std::vector<std::array<Value, 2>> scaled(rows.size(), {kNoValue, kNoValue});
     for (std::size_t i = 0; i < rows.size(); ++i)
       for (int k = 0; k < 2; ++k) {
         const TeffPoint& t = *rows[i].t;
@@ -519,130 +379,6 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
         format_number(kKappaMargin, 2) + " of -3/4 at two total errors):" + conclusion + "\n";
   if (!checks.empty()) out.markdown += "\n" + checks.substr(1) + "\n";
   add_plot_files(out, csv.str(), {pk, pr});
-}
-
-namespace {
-
-// The equilibrium check's joint test of T_eff/T_w = 1 at every mass by one method: chi2 of
-// the deviations with their statistical covariance plus the systematic errors as one shift of
-// every point (a derivative's bias moves them together), against its 95% quantile.
-struct JointCheck {
-  double chi2 = std::nan("");
-  int dof = 0;
-  double limit = std::nan("");
-  bool pass = false;
-};
-
-JointCheck joint_check(const TeffGroup& tg, const std::vector<PointNumbers>& rows, SlopeMethod m) {
-  JointCheck j;
-  const int k = method_index(m);
-  if (!tg.has(m)) return j;
-  const std::vector<std::vector<double>> stat = teff_covariance(tg, m);
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (std::isfinite(rows[i].teff[k].v) && std::isfinite(rows[i].teff[k].s)) idx.push_back(i);
-  if (idx.empty()) return j;
-  std::vector<double> r;
-  std::vector<std::vector<double>> cov(idx.size(), std::vector<double>(idx.size()));
-  for (std::size_t a = 0; a < idx.size(); ++a) {
-    r.push_back(rows[idx[a]].teff[k].v - 1);
-    for (std::size_t b = 0; b < idx.size(); ++b)
-      cov[a][b] = stat[idx[a]][idx[b]] + rows[idx[a]].teff[k].s * rows[idx[b]].teff[k].s;
-  }
-  const auto [chi2, rank] = chi2_correlated(r, cov);
-  j.chi2 = chi2;
-  j.dof = rank;
-  j.limit = chi2_quantile_95(rank);
-  j.pass = rank > 0 && chi2 <= j.limit;
-  return j;
-}
-
-}  // namespace
-
-void figure_fdt(const SweepData& d, FigureOutput& out) {
-  Plot p("fdt_Teff.png", "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1; bars: stat, stat + sys)", "M/m",
-         "temperature / T_w");
-  p.logx = true;
-  p.functions = {"1 with lines dt 2 lc rgb 'black' title 'T_w'"};
-  std::ostringstream csv;
-  csv << "alpha,alpha_p,mass_ratio,Teff_over_Tw,Teff_error,TP_over_Tw,TP_error,TL_over_Tw,TL_error,deviation_se,"
-         "Teff_over_Tw_model_free,Teff_model_free_error,deviation_se_model_free,Teff_systematic,"
-         "Teff_model_free_systematic\n";
-  bool all_ok[2] = {true, true};
-  std::string resting;  // which derivative the check rests on (the method check)
-  for (const TeffAnalysis& a : analyses_of(d, out)) {
-    const TeffGroup& tg = a.main;
-    const std::vector<PointNumbers> rows = point_numbers(a);
-    const JointCheck joint[2] = {joint_check(tg, rows, SlopeMethod::fit),
-                                 joint_check(tg, rows, SlopeMethod::model_free)};
-
-    // writing
-    out.markdown += "- " + fit_text(tg) + "\n";
-    out.numbers["fits"].push_back(fit_json(tg));
-    for (SlopeMethod m : kSlopeMethods) all_ok[method_index(m)] &= tg.has(m) && joint[method_index(m)].pass;
-    Plot::Series se[2] = {{"T_{eff}/T_w (fit)", {}}, {"T_{eff}/T_w (model-free)", {}}},
-                 st[2] = {{"T_{eff}/T_w (fit), stat + sys", {}, true},
-                          {"T_{eff}/T_w (model-free), stat + sys", {}, true}},
-                 sp{"T_P/T_w", {}}, sl{"T_L/T_w", {}};
-    out.markdown +=
-        "\n| M/m | T_eff/T_w (fit) | dev/total | T_eff/T_w (model-free) | dev/total | T_P/T_w | T_L/T_w "
-        "|\n|---|---|---|---|---|---|---|\n";
-    for (const PointNumbers& r : rows) {
-      const TeffPoint& t = *r.t;
-      double dev[2], dev_total[2];
-      bool ok[2];
-      std::string cells;
-      for (SlopeMethod m : kSlopeMethods) {
-        const int k = method_index(m);
-        const Value te = r.teff[k];
-        dev[k] = (te.v - 1) / te.e;
-        dev_total[k] = (te.v - 1) / te.total();
-        ok[k] = std::abs(dev_total[k]) < 3 && te.e < 0.05;  // (false for NaN)
-        all_ok[k] = all_ok[k] && ok[k];
-        if (std::isfinite(te.v)) se[k].points.push_back({t.mu, te.v, te.e});
-        if (std::isfinite(te.total())) st[k].points.push_back({t.mu, te.v, te.total()});
-        cells += " | " + derived_text(te) + " | " + format_number(dev_total[k], 2);
-      }
-      sp.points.push_back({t.mu, t.TP.v, t.TP.e});
-      sl.points.push_back({t.mu, t.TL.v, t.TL.e});
-      csv << csv_line({tg.alpha, tg.alpha_p, t.mu, r.teff[0].v, r.teff[0].e, t.TP.v, t.TP.e, t.TL.v, t.TL.e, dev[0],
-                       r.teff[1].v, r.teff[1].e, dev[1], r.teff[0].s, r.teff[1].s});
-      out.markdown += "| " + format_number(t.mu, 6) + cells + " | " + format_value_error(t.TP.v, t.TP.e) + " | " +
-                      format_value_error(t.TL.v, t.TL.e) + " |\n";
-      out.numbers[t.p->name] = {
-          {"Teff_over_Tw", both_json(r.teff[0], r.teff[1])},
-          {"deviation_se", {{"fit", finite_or_null(dev[0])}, {"model_free", finite_or_null(dev[1])}}},
-          {"deviation_total", {{"fit", finite_or_null(dev_total[0])}, {"model_free", finite_or_null(dev_total[1])}}},
-          {"TP_over_Tw", ve(t.TP)},
-          {"TL_over_Tw", ve(t.TL)},
-          {"pass", {{"fit", ok[0]}, {"model_free", ok[1]}}}};
-    }
-    for (SlopeMethod m : kSlopeMethods) {
-      const JointCheck& j = joint[method_index(m)];
-      out.numbers["joint"].push_back({{"alpha", tg.alpha},
-                                      {"alpha_p", tg.alpha_p},
-                                      {"method", slope_method_key(m)},
-                                      {"chi2", finite_or_null(j.chi2)},
-                                      {"dof", j.dof},
-                                      {"limit_95", finite_or_null(j.limit)},
-                                      {"pass", j.pass}});
-      out.markdown +=
-          std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
-          std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
-          ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
-    }
-    p.series = {se[0], st[0], se[1], st[1], sp, sl};
-    const MethodBias check = method_check_of(d, tg, out);
-    out.markdown += "\n" + teff_bias_text(check) + "\n";
-    resting += " " + tg.label + ": " + teff_resting_text(check) + ".";
-  }
-  out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
-  out.markdown +=
-      "\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 total errors and a statistical error < 5% at every M/m, "
-      "and the joint test): fit-based " +
-      std::string(all_ok[0] ? "**pass**" : "**FAIL**") + ", model-free " + (all_ok[1] ? "**pass**" : "**FAIL**") +
-      ". The check rests on" + (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
-  add_plot_files(out, csv.str(), {p});
 }
 
 }  // namespace vp

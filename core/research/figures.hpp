@@ -1,6 +1,6 @@
 // The figures of `analyze` (analysis.cpp's table names them), for the files that draw them:
 // analysis.cpp (traces, distributions, moments, v_W, the joint histogram, scalar curves) and
-// analysis_teff.cpp (the effective temperature's figures and the equilibrium check).
+// analysis_teff.cpp (the effective temperature's figures) and analysis_fdt.cpp (the equilibrium check).
 #pragma once
 
 #include <string>

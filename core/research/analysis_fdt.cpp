@@ -1,0 +1,139 @@
+// The exact equilibrium check (fdt): in equilibrium T_eff = T_w at every M/m, by both
+// derivatives point by point and jointly (chi2 with the points' covariance), with the method
+// check saying which derivative the check rests on.
+#include <cmath>
+#include <sstream>
+
+#include "core/engine/format.hpp"
+#include "core/measure/run_output.hpp"
+#include "core/research/figures.hpp"
+#include "core/research/fit.hpp"
+#include "core/research/teff_figure_parts.hpp"
+
+namespace vp {
+
+namespace {
+
+// The equilibrium check's joint test of T_eff/T_w = 1 at every mass by one method: chi2 of
+// the deviations with their statistical covariance plus the systematic errors as one shift of
+// every point (a derivative's bias moves them together), against its 95% quantile.
+struct JointCheck {
+  double chi2 = std::nan("");
+  int dof = 0;
+  double limit = std::nan("");
+  bool pass = false;
+};
+
+JointCheck joint_check(const TeffGroup& tg, const std::vector<PointNumbers>& rows, SlopeMethod m) {
+  JointCheck j;
+  const int k = method_index(m);
+  if (!tg.has(m)) return j;
+  const std::vector<std::vector<double>> stat = teff_covariance(tg, m);
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (std::isfinite(rows[i].teff[k].v) && std::isfinite(rows[i].teff[k].s)) idx.push_back(i);
+  if (idx.empty()) return j;
+  std::vector<double> r;
+  std::vector<std::vector<double>> cov(idx.size(), std::vector<double>(idx.size()));
+  for (std::size_t a = 0; a < idx.size(); ++a) {
+    r.push_back(rows[idx[a]].teff[k].v - 1);
+    for (std::size_t b = 0; b < idx.size(); ++b)
+      cov[a][b] = stat[idx[a]][idx[b]] + rows[idx[a]].teff[k].s * rows[idx[b]].teff[k].s;
+  }
+  const auto [chi2, rank] = chi2_correlated(r, cov);
+  j.chi2 = chi2;
+  j.dof = rank;
+  j.limit = chi2_quantile_95(rank);
+  j.pass = rank > 0 && chi2 <= j.limit;
+  return j;
+}
+
+}  // namespace
+
+void figure_fdt(const SweepData& d, FigureOutput& out) {
+  Plot p("fdt_Teff.png", "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1; bars: stat, stat + sys)", "M/m",
+         "temperature / T_w");
+  p.logx = true;
+  p.functions = {"1 with lines dt 2 lc rgb 'black' title 'T_w'"};
+  std::ostringstream csv;
+  csv << "alpha,alpha_p,mass_ratio,Teff_over_Tw,Teff_error,TP_over_Tw,TP_error,TL_over_Tw,TL_error,deviation_se,"
+         "Teff_over_Tw_model_free,Teff_model_free_error,deviation_se_model_free,Teff_systematic,"
+         "Teff_model_free_systematic\n";
+  bool all_ok[2] = {true, true};
+  std::string resting;  // which derivative the check rests on (the method check)
+  for (const TeffAnalysis& a : analyses_of(d, out)) {
+    const TeffGroup& tg = a.main;
+    const std::vector<PointNumbers> rows = point_numbers(a);
+    const JointCheck joint[2] = {joint_check(tg, rows, SlopeMethod::fit),
+                                 joint_check(tg, rows, SlopeMethod::model_free)};
+
+    // writing
+    out.markdown += "- " + fit_text(tg) + "\n";
+    out.numbers["fits"].push_back(fit_json(tg));
+    for (SlopeMethod m : kSlopeMethods) all_ok[method_index(m)] &= tg.has(m) && joint[method_index(m)].pass;
+    Plot::Series se[2] = {{"T_{eff}/T_w (fit)", {}}, {"T_{eff}/T_w (model-free)", {}}},
+                 st[2] = {{"T_{eff}/T_w (fit), stat + sys", {}, true},
+                          {"T_{eff}/T_w (model-free), stat + sys", {}, true}},
+                 sp{"T_P/T_w", {}}, sl{"T_L/T_w", {}};
+    out.markdown +=
+        "\n| M/m | T_eff/T_w (fit) | dev/total | T_eff/T_w (model-free) | dev/total | T_P/T_w | T_L/T_w "
+        "|\n|---|---|---|---|---|---|---|\n";
+    for (const PointNumbers& r : rows) {
+      const TeffPoint& t = *r.t;
+      double dev[2], dev_total[2];
+      bool ok[2];
+      std::string cells;
+      for (SlopeMethod m : kSlopeMethods) {
+        const int k = method_index(m);
+        const Value te = r.teff[k];
+        dev[k] = (te.v - 1) / te.e;
+        dev_total[k] = (te.v - 1) / te.total();
+        ok[k] = std::abs(dev_total[k]) < 3 && te.e < 0.05;  // (false for NaN)
+        all_ok[k] = all_ok[k] && ok[k];
+        if (std::isfinite(te.v)) se[k].points.push_back({t.mu, te.v, te.e});
+        if (std::isfinite(te.total())) st[k].points.push_back({t.mu, te.v, te.total()});
+        cells += " | " + derived_text(te) + " | " + format_number(dev_total[k], 2);
+      }
+      sp.points.push_back({t.mu, t.TP.v, t.TP.e});
+      sl.points.push_back({t.mu, t.TL.v, t.TL.e});
+      csv << csv_line({tg.alpha, tg.alpha_p, t.mu, r.teff[0].v, r.teff[0].e, t.TP.v, t.TP.e, t.TL.v, t.TL.e, dev[0],
+                       r.teff[1].v, r.teff[1].e, dev[1], r.teff[0].s, r.teff[1].s});
+      out.markdown += "| " + format_number(t.mu, 6) + cells + " | " + format_value_error(t.TP.v, t.TP.e) + " | " +
+                      format_value_error(t.TL.v, t.TL.e) + " |\n";
+      out.numbers[t.p->name] = {
+          {"Teff_over_Tw", both_json(r.teff[0], r.teff[1])},
+          {"deviation_se", {{"fit", finite_or_null(dev[0])}, {"model_free", finite_or_null(dev[1])}}},
+          {"deviation_total", {{"fit", finite_or_null(dev_total[0])}, {"model_free", finite_or_null(dev_total[1])}}},
+          {"TP_over_Tw", ve(t.TP)},
+          {"TL_over_Tw", ve(t.TL)},
+          {"pass", {{"fit", ok[0]}, {"model_free", ok[1]}}}};
+    }
+    for (SlopeMethod m : kSlopeMethods) {
+      const JointCheck& j = joint[method_index(m)];
+      out.numbers["joint"].push_back({{"alpha", tg.alpha},
+                                      {"alpha_p", tg.alpha_p},
+                                      {"method", slope_method_key(m)},
+                                      {"chi2", finite_or_null(j.chi2)},
+                                      {"dof", j.dof},
+                                      {"limit_95", finite_or_null(j.limit)},
+                                      {"pass", j.pass}});
+      out.markdown +=
+          std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
+          std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
+          ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
+    }
+    p.series = {se[0], st[0], se[1], st[1], sp, sl};
+    const MethodBias check = method_check_of(d, tg, out);
+    out.markdown += "\n" + teff_bias_text(check) + "\n";
+    resting += " " + tg.label + ": " + teff_resting_text(check) + ".";
+  }
+  out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
+  out.markdown +=
+      "\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 total errors and a statistical error < 5% at every M/m, "
+      "and the joint test): fit-based " +
+      std::string(all_ok[0] ? "**pass**" : "**FAIL**") + ", model-free " + (all_ok[1] ? "**pass**" : "**FAIL**") +
+      ". The check rests on" + (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
+  add_plot_files(out, csv.str(), {p});
+}
+
+}  // namespace vp

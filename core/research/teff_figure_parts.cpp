@@ -1,0 +1,146 @@
+#include "core/research/teff_figure_parts.hpp"
+
+#include "core/engine/format.hpp"
+#include "core/research/fit.hpp"
+
+namespace vp {
+
+namespace {
+
+// Synthetic sweeps of the method check (core/research/method_check.hpp): the bias of kappa's
+// slope to about a twentieth of one sweep's statistical spread.
+constexpr int kMethodCheckDraws = 400;
+
+// An (alpha, alpha_P) group's analysis with the plan's law and local-slope options; its
+// warnings go to the figure's.
+struct SlopeOptions {
+  MassLaw law = MassLaw::log;
+  LocalSlopeMethod local;
+};
+
+SlopeOptions slope_options(const SweepData& d) {
+  SlopeOptions o;
+  if (d.plan.contains("analysis") && d.plan["analysis"].contains("law"))
+    mass_law_from_key(d.plan["analysis"]["law"].get<std::string>(), o.law);
+  o.local.window = static_cast<int>(analysis_option(d, "derivative_window", o.local.window));
+  o.local.degree = static_cast<int>(analysis_option(d, "derivative_degree", o.local.degree));
+  return o;
+}
+
+TeffAnalysis teff_analysis_of(const SweepData& d, const std::vector<const PointData*>& g, FigureOutput& out) {
+  const SlopeOptions o = slope_options(d);
+  TeffAnalysis a = teff_analysis(g, series_label(*g.front(), {"alpha", "alpha_p"}), o.law, o.local);
+  for (const auto& w : a.main.warnings) out.warnings.push_back(out.id + ": " + w);
+  if (!a.main.local.ok)
+    out.warnings.push_back(out.id + ": " + a.main.label + ": " + std::to_string(a.main.points.size()) +
+                           " masses with errors: a derivative dL*/dM needs at least 3");
+  return a;
+}
+
+// Point i's quantity f by method m (NaN where the group lacks the method or the point).
+GroupQuantity at_point(std::size_t i, Value (*f)(const TeffPoint&, SlopeMethod)) {
+  return [i, f](const TeffGroup& g, SlopeMethod m) {
+    return g.has(m) && i < g.points.size() ? f(g.points[i], m) : kNoValue;
+  };
+}
+Value slope_of(const TeffPoint& t, SlopeMethod m) {
+  return t.by(m).slope;
+}
+Value teff_of(const TeffPoint& t, SlopeMethod m) {
+  return t.by(m).teff;
+}
+Value over_TL_of(const TeffPoint& t, SlopeMethod m) {
+  return ratio(t.by(m).teff, t.TL);
+}
+Value over_TP_of(const TeffPoint& t, SlopeMethod m) {
+  return ratio(t.by(m).teff, t.TP);
+}
+Value kappa_of(const TeffPoint& t, SlopeMethod m) {
+  return t.by(m).kappa;
+}
+
+Value slope_param(const FitResult& f) {
+  return f.converged ? Value{f.params[1], f.error(1)} : kNoValue;
+}
+
+}  // namespace
+
+double analysis_option(const SweepData& d, const std::string& key, double fallback) {
+  if (d.plan.contains("analysis") && d.plan["analysis"].contains(key)) return d.plan["analysis"][key].get<double>();
+  return fallback;
+}
+
+// Which derivative to believe: both on synthetic sweeps from laws that fit the group's data
+// (core/research/method_check.hpp), recorded in the figure's "method_check".
+MethodBias method_check_of(const SweepData& d, const TeffGroup& tg, FigureOutput& out) {
+  std::vector<const PointData*> points;
+  for (const TeffPoint& t : tg.points) points.push_back(t.p);
+  const SlopeOptions o = slope_options(d);
+  const double from = analysis_option(d, "plateau_mass_ratio", 60);
+  const MethodBias check = check_methods(points, o.law, o.local, kMethodCheckDraws, 26, from);
+  nlohmann::json j = method_check_json(check);
+  j["alpha"] = tg.alpha;
+  j["alpha_p"] = tg.alpha_p;
+  out.numbers["method_check"].push_back(j);
+  return check;
+}
+
+std::vector<TeffAnalysis> analyses_of(const SweepData& d, FigureOutput& out) {
+  std::vector<TeffAnalysis> all;
+  for (const auto& g : group_by(d, {"alpha", "alpha_p"})) all.push_back(teff_analysis_of(d, g, out));
+  return all;
+}
+
+std::string method_title(const std::string& label, SlopeMethod m) {
+  return label + " (" + slope_method_label(m) + ")";
+}
+
+// "0.040 ± 0.028 (stat) ± 0.010 (sys)"
+std::string derived_text(Value v) {
+  return format_value_errors(v.v, v.e, v.s);
+}
+
+// ---- computing ------------------------------------------------------------------------
+
+std::vector<PointNumbers> point_numbers(const TeffAnalysis& a) {
+  std::vector<PointNumbers> rows;
+  for (std::size_t i = 0; i < a.main.points.size(); ++i) {
+    PointNumbers r{&a.main.points[i], {}, {}, {}, {}, {}};
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      r.slope[k] = with_systematic(a, m, at_point(i, slope_of));
+      r.teff[k] = with_systematic(a, m, at_point(i, teff_of));
+      r.over_TL[k] = with_systematic(a, m, at_point(i, over_TL_of));
+      r.over_TP[k] = with_systematic(a, m, at_point(i, over_TP_of));
+      r.kappa[k] = with_systematic(a, m, at_point(i, kappa_of));
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The claims' group quantities, with systematic errors.
+Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from) {
+  return with_systematic(a, m, [from](const TeffGroup& g, SlopeMethod k) {
+    return g.has(k) ? slope_param(teff_over_tp_trend(g, k, from)) : kNoValue;
+  });
+}
+Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from) {
+  return with_systematic(
+      a, m, [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNoValue; });
+}
+Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m) {
+  return with_systematic(
+      a, m, [](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? slope_param(kappa_power_law(g, k)) : kNoValue; });
+}
+
+std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
+  return {f(SlopeMethod::fit), f(SlopeMethod::model_free)};
+}
+
+// "α = 0.9, α_P = 0.99, model-free: 0.010 ± 0.030 (stat) ± 0.012 (sys): holds;"
+std::string verdict_line(const std::string& label, SlopeMethod m, Value x, const Verdict& v) {
+  return " " + label + ", " + slope_method_label(m) + ": " + derived_text(x) + ": " + verdict_text(v) + ";";
+}
+
+}  // namespace vp

@@ -1,0 +1,51 @@
+// What the effective temperature's figures share (analysis_teff.cpp: fig8-10;
+// analysis_fdt.cpp: the equilibrium check): each group's analysis with the plan's options,
+// the method check recorded in the figure, each point's derived numbers with systematic
+// errors, and the claims' group quantities.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/research/analysis.hpp"
+#include "core/research/derived.hpp"
+#include "core/research/method_check.hpp"
+#include "core/research/sweep_data.hpp"
+#include "core/research/systematic.hpp"
+#include "core/research/verdict.hpp"
+
+namespace vp {
+
+inline const Value kNoValue{std::nan(""), std::nan("")};
+
+// The plan's `[analysis] key`, or `fallback`.
+double analysis_option(const SweepData& d, const std::string& key, double fallback);
+// Every (alpha, alpha_P) group's analysis with the plan's law and local-slope options; their
+// warnings go to the figure's.
+std::vector<TeffAnalysis> analyses_of(const SweepData& d, FigureOutput& out);
+// Which derivative to believe: both on synthetic sweeps from laws that fit the group's data
+// (core/research/method_check.hpp), recorded in the figure's "method_check".
+MethodBias method_check_of(const SweepData& d, const TeffGroup& tg, FigureOutput& out);
+
+std::string method_title(const std::string& label, SlopeMethod m);  // "LABEL (model-free)"
+std::string derived_text(Value v);                                  // "0.040 ± 0.028 (stat) ± 0.010 (sys)"
+
+// One point's derived numbers by method (index method_index), with systematic errors.
+struct PointNumbers {
+  const TeffPoint* t;
+  std::array<Value, 2> slope, teff, over_TL, over_TP, kappa;
+};
+std::vector<PointNumbers> point_numbers(const TeffAnalysis& a);
+
+// The claims' group quantities, with systematic errors.
+Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);
+Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from);
+Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m);
+std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
+// "α = 0.9, α_P = 0.99, model-free: 0.010 ± 0.030 (stat) ± 0.012 (sys): holds;"
+std::string verdict_line(const std::string& label, SlopeMethod m, Value x, const Verdict& v);
+
+}  // namespace vp
