@@ -1,8 +1,8 @@
 // Every lesson played through in the page (Debian's Chromium, headless, from 127.0.0.1):
 //   node tests/web/lessons_test.mjs SITE_DIR [LESSON...]
 // Each lesson opens from its link (?lesson=K), each step's text and question show, the
-// simulation is moved on through the page's own module (demo.frame, fast, on a small canvas)
-// until the step's answer shows, its claim reads "holds", and Next (the button or the Right
+// simulation, paused, is moved on through the page's own module (demo.frame, fast, on a small
+// canvas; so the same every time) until the step's answer shows, its claim reads "holds", and Next (the button or the Right
 // key) goes on. Prints "ok" or "FAIL: why"; exit 1 if any failed.
 import { launch, serve } from './harness.mjs';
 
@@ -48,6 +48,10 @@ try {
     await page.setViewport({ width: 1280, height: 800 });
     await page.goto(`${url}?lesson=${lesson}&size=320x180`);
     await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    // paused: only the test's frames move it, so a lesson plays the same every time (same seed)
+    await page.evaluate(() => {
+      vibropiston.paused = true;
+    });
     const steps = await page.evaluate((k) => vibropiston.controls.lessons[k - 1].steps.length, lesson);
     for (let step = 1; step <= steps; ++step) {
       await sleep(300);  // (the page's next update of its panel)
@@ -62,7 +66,10 @@ try {
         for (;;) {
           for (let k = 0; k < 20; ++k) vibropiston.demo.frame(50);
           const s = JSON.parse(vibropiston.demo.lesson_status());
-          if (s.done) return true;
+          if (s.done) {
+            vibropiston.dirty = true;  // (the paused page redraws once and shows the step)
+            return true;
+          }
           if (performance.now() - started > 240000) return false;
           await new Promise((r) => setTimeout(r, 0));
         }
