@@ -252,3 +252,20 @@ TEST_CASE("the live density profile: averaged since the restart, the exact barom
     CHECK(se < 1.0);  // (a comparison, not noise: the bands hold some 10-25 disks)
   }
 }
+
+TEST_CASE("the live force balance: its error only from enough frames", "[live]") {
+  // A few frames (a fast pace) understate the momentum's variance: no error before 50 frames.
+  SceneParams s;
+  s.n = 60;
+  s.width = 12;
+  s.transient = 20;
+  LiveSimulation live(s);
+  while (live.settling()) live.advance(1);
+  for (int f = 0; f < 10; ++f) live.advance(20);
+  CHECK(std::isfinite(live.force_balance().value));
+  CHECK(std::isnan(live.force_balance().error));
+  for (int f = 0; f < 60; ++f) live.advance(20);
+  const LiveEstimate b = live.force_balance();
+  REQUIRE(std::isfinite(b.error));
+  CHECK(std::abs(b.value - 1) < 4 * b.error);
+}

@@ -159,8 +159,12 @@ LiveEstimate LiveSimulation::force_balance() const {
   const Tally& t = engine_->tally();
   if (settling() || !(t.time > 0)) return {};
   const double weight = (scene_.n * scene_.mass + scene_.piston_mass()) * scene_.gravity;
-  return {time_mean(t.wall_momentum, t) / weight,
-          balance_error(t.samples, t.momentum_samples, t.momentum2_samples, weight * t.time, 1)};
+  // (the error from the momentum's variance over the frames: none before kMinBalanceSamples of
+  // them, since a few frames, as at a fast pace, understate it)
+  const double error = t.samples >= kMinBalanceSamples
+                           ? balance_error(t.samples, t.momentum_samples, t.momentum2_samples, weight * t.time, 1)
+                           : std::nan("");
+  return {time_mean(t.wall_momentum, t) / weight, error};
 }
 
 LiveSegment LiveSimulation::current() const {

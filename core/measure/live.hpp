@@ -81,9 +81,10 @@ class LiveSimulation {
   // The wall's mean force over the total weight (1 in a steady state), its error the
   // balance's boundary term (pooling.hpp), not blocks: the force's telescoping pieces.
   LiveEstimate force_balance() const;
-  static constexpr double kBlockTau = 25;      // the bins' length, collisions per particle
-  static constexpr int kMinBlocks = 10;        // blocks of 10 correlation times before an error shows
-  static constexpr std::size_t kMinBins = 16;  // bins before a correlation time is estimated
+  static constexpr double kBlockTau = 25;           // the bins' length, collisions per particle
+  static constexpr int kMinBlocks = 10;             // blocks of 10 correlation times before an error shows
+  static constexpr std::size_t kMinBins = 16;       // bins before a correlation time is estimated
+  static constexpr double kMinBalanceSamples = 50;  // frames before the force balance's error shows
   std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:

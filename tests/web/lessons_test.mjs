@@ -64,7 +64,7 @@ try {
       const done = await page.evaluate(async () => {
         const started = performance.now();
         for (;;) {
-          for (let k = 0; k < 20; ++k) vibropiston.demo.frame(50);
+          for (let k = 0; k < 40; ++k) vibropiston.demo.frame(10);  // (frames as at a fast pace)
           const s = JSON.parse(vibropiston.demo.lesson_status());
           if (s.done) {
             vibropiston.dirty = true;  // (the paused page redraws once and shows the step)
