@@ -18,7 +18,7 @@ namespace {
 // A claim holds within this many errors (and differs beyond it).
 constexpr double kLessonSE = 3;
 // A step whose readout has no error yet waits for one, up to this many times its length.
-constexpr double kWaitForError = 4;
+constexpr double kWaitForError = 10;
 
 const LessonReadout* find_readout(const std::string& key) {
   for (const LessonReadout& r : lesson_readouts())

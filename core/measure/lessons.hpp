@@ -78,7 +78,7 @@ class LessonPlayer {
   // Collisions per particle measured in this step so far (0 while settling).
   double measured(const LiveSimulation& live) const;
   // The step has run its length and its watched readout has an error where its claim (or a
-  // later step's comparison with it) needs one, or has run 4 times its length without one.
+  // later step's comparison with it) needs one, or has run 10 times its length without one.
   bool done(const LiveSimulation& live) const;
   // {lesson, lessons, name, title, step, steps, text, question, watch, watch_label, run,
   //  speed, measured, progress (0..1), done, answer (null until done), check: {kind, text,

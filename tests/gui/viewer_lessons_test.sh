@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every lesson played through by `vibropiston view --lesson N --lesson-autoplay 0` under its
-# own Xvfb (fast: --tau-per-second 6000), read through --readouts-log: each step is shown in
+# own Xvfb (fast: --tau-per-second 6000, lesson 1 at 2000), read through --readouts-log: each step is shown in
 # order, its answer only once it has run, and every claim a step makes holds within its
 # errors when its answer shows; the viewer quits after the last step.
 # Usage: viewer_lessons_test.sh VIBROPISTON [LESSON...]. Exit 77 (skipped) without Xvfb or python3.
@@ -18,7 +18,10 @@ trap '[ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/xvfb.sh"
 start_xvfb 700
 for lesson in "${lessons[@]}"; do
-  "$bin" view --size 640x360 --tau-per-second 6000 --lesson "$lesson" --lesson-autoplay 0 \
+  # lesson 1 at the controls' fastest pace: its force balance's error needs 50 frames
+  pace=6000
+  [ "$lesson" = 1 ] && pace=2000
+  "$bin" view --size 640x360 --tau-per-second "$pace" --lesson "$lesson" --lesson-autoplay 0 \
     --readouts-log "$tmp/readouts.jsonl" --exit-after-frames 200000 >"$tmp/viewer.log" 2>&1 ||
     { cat "$tmp/viewer.log"; exit 1; }
   python3 - "$tmp/readouts.jsonl" "$lesson" <<'PY'
