@@ -282,11 +282,41 @@ try {
         const l = JSON.parse(vibropiston.demo.layout());
         const ratio = l.column_top / l.piston_z;  // (the whole-column views' height: their scale)
         if (!(ratio >= 1 && ratio < 1.5)) bad.push(`${order[k - 1]} -> ${order[k]}: ${ratio.toFixed(2)}`);
+        // and in the pixels: the piston's bar (its colour across most of the view's width) where
+        // that scale puts it in the whole-column view (a stale scale would put it elsewhere)
+        const v = l.stretched.shown ? l.stretched : l.column;
+        const scene = document.getElementById('scene');
+        const c = document.createElement('canvas');
+        c.width = scene.width;
+        c.height = scene.height;
+        const g = c.getContext('2d');
+        g.drawImage(scene, 0, 0);
+        const px = g.getImageData(v.x, v.y, v.w, v.h).data;
+        const isBar = (row) => {
+          let hits = 0;
+          for (let col = 0; col < v.w; ++col) {
+            const i = 4 * (row * v.w + col);
+            if (Math.abs(px[i] - 209) < 14 && Math.abs(px[i + 1] - 212) < 14 && Math.abs(px[i + 2] - 224) < 14) ++hits;
+          }
+          return hits > 0.6 * v.w;
+        };
+        // the bar's lowest row, the piston's face (the bar is drawn from it up, several pixels
+        // thick: single rows of that colour are the views' frames)
+        let bar = -1;
+        for (let row = 0, run = 0; row < v.h && bar < 0; ++row) {
+          run = isBar(row) ? run + 1 : 0;
+          if (run >= 3 && !isBar(row + 1)) bar = row;
+        }
+        // the bar's face, rows from the top: the stretched view's own z scale, or true aspect's
+        const zScale = l.stretched.shown ? v.h / (v.z1 - v.z0) : v.pixels_per_unit;
+        const expected = v.h - (l.piston_z - v.z0) * zScale;
+        if (!(bar >= 0 && Math.abs(bar - expected) <= 4 && l.column_top >= l.piston_z))
+          bad.push(`${order[k - 1]} -> ${order[k]}: piston drawn at row ${bar}, the layout says ${expected.toFixed(0)}`);
         ++pairs;
       }
       return { pairs, bad };
     });
-    check(`every preset after every other (${result.pairs} switches): the first frame has the new scene's scale`,
+    check(`every preset after every other (${result.pairs} switches): the first frame has the new scene's scale (its layout and its pixels)`,
       result.pairs === 20 && result.bad.length === 0, result.bad.join('; '));
     check('the switches: no console error', errors.length === 0, errors.join(' | '));
     await page.close();
