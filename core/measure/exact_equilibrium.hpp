@@ -53,6 +53,11 @@ inline PistonMoments equilibrium_points(int n, double mass_ratio, double tempera
   return {unit * k1, unit * std::sqrt(k2), k3 / std::pow(k2, 1.5), 3 + k4 / (k2 * k2)};
 }
 
+// The hard-disk second virial coefficient B2 = pi d^2/2 (an area).
+inline double hard_disk_b2(double diameter) {
+  return 3.14159265358979323846 * diameter * diameter / 2;
+}
+
 // The number density against height (disks per unit height, all N of them) in equilibrium
 // under a piston, averaged over the piston's motion. Point particles, exactly: with u = m g/T
 // and a = M/m, n_p(z) = C e^{-u z} int_z^inf e^{-a u Z} (1 - e^{-u Z})^(N-1) dZ (the joint

@@ -242,13 +242,15 @@ double LessonPlayer::measured(const LiveSimulation& live) const {
 }
 
 bool LessonPlayer::done(const LiveSimulation& live) const {
-  if (!active()) return false;
+  return active() && done(live, live_readouts(live));
+}
+
+bool LessonPlayer::done(const LiveSimulation& live, const nlohmann::json& readouts) const {
   const LessonStep& s = current();
   const double m = measured(live);
   if (m < s.run) return false;
   if (!needs_error(s) || m >= kWaitForError * s.run) return true;
-  const nlohmann::json r = live_readouts(live);
-  return std::isfinite(readout_value(r, *find_readout(s.watch)).second);
+  return std::isfinite(readout_value(readouts, *find_readout(s.watch)).second);
 }
 
 nlohmann::json LessonPlayer::status(const LiveSimulation& live) {
@@ -257,7 +259,7 @@ nlohmann::json LessonPlayer::status(const LiveSimulation& live) {
   const LessonStep& s = current();
   const LessonReadout& watched = *find_readout(s.watch);
   const nlohmann::json readouts = live_readouts(live);
-  const bool is_done = done(live);
+  const bool is_done = done(live, readouts);
   if (is_done) remembered_[step_] = readouts;
   const double m = measured(live);
   nlohmann::json j{{"lesson", lesson_ + 1}, {"lessons", lessons().size()},

@@ -88,6 +88,7 @@ class LessonPlayer {
 
  private:
   void apply(LiveSimulation& live, int step);
+  bool done(const LiveSimulation& live, const nlohmann::json& readouts) const;  // (readouts: live_readouts)
   int lesson_ = -1, step_ = 0;
   double step_start_tau_ = 0;
   std::vector<nlohmann::json> remembered_;  // each step's readouts when last seen done

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
 #include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/live_controls.hpp"
@@ -158,7 +157,7 @@ LiveEstimate LiveSimulation::height_sigma() const {
 LiveEstimate LiveSimulation::force_balance() const {
   const Tally& t = engine_->tally();
   if (settling() || !(t.time > 0)) return {};
-  const double weight = (scene_.n * scene_.mass + scene_.piston_mass()) * scene_.gravity;
+  const double weight = total_weight(scene_);
   // (the error from the momentum's variance over the frames: none before kMinBalanceSamples of
   // them, since a few frames, as at a fast pace, understate it)
   const double error = t.samples >= kMinBalanceSamples
@@ -332,9 +331,9 @@ std::vector<double> LiveSimulation::exact_profile(int bins) const {
   const SceneParams& s = scene_;
   if (s.wall != WallKind::thermal || s.alpha != 1 || s.alpha_p != 1) return {};
   if (static_cast<int>(profile_exact_.size()) != bins)  // (computed once per restart and size)
-    profile_exact_ = exact::equilibrium_density_profile(
-        s.n, s.mass_ratio, s.wall_temperature, s.mass, s.effective_gravity(), s.diameter / 2,
-        kPi * s.diameter * s.diameter / 2 / s.width, profile_bin_, bins);
+    profile_exact_ = exact::equilibrium_density_profile(s.n, s.mass_ratio, s.wall_temperature, s.mass,
+                                                        s.effective_gravity(), s.diameter / 2,
+                                                        exact::hard_disk_b2(s.diameter) / s.width, profile_bin_, bins);
   return profile_exact_;
 }
 

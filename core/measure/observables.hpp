@@ -101,6 +101,11 @@ inline void add_layer_sample(Tally& t, double piston_z, double z, double kx, dou
   }
 }
 
+// The total weight the wall carries in a steady state, (N m + M) g0.
+inline double total_weight(const SceneParams& s) {
+  return (s.n * s.mass + s.piston_mass()) * s.gravity;
+}
+
 // A balance ratio's standard error (wall force / weight, power in / dissipated): over a
 // trajectory the wall's momentum minus weight x time is exactly the change of the total
 // vertical momentum P (energy: input minus dissipation = change of E), so the ratio's

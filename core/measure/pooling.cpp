@@ -86,7 +86,7 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   auto boundary_error = [&](double sum, double sum2, double total) {
     return balance_error(all.samples, sum, sum2, total, n_traj);
   };
-  const double weight = (scene.n * scene.mass + M) * scene.gravity;
+  const double weight = total_weight(scene);
   BalanceEstimates& balance = out.balance;
   balance.wall_force_over_weight = est([=](const Tally& t) { return time_mean(t.wall_momentum, t) / weight; });
   balance.wall_force_over_weight.error = boundary_error(all.momentum_samples, all.momentum2_samples, weight * all.time);

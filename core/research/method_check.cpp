@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/engine/constants.hpp"
 #include "core/engine/format.hpp"
 #include "core/engine/rng.hpp"
 #include "core/measure/exact_equilibrium.hpp"
@@ -175,7 +174,7 @@ EquilibriumColumn equilibrium_column(const std::vector<const PointData*>& group)
       return {};
   const double n = first.param("n"), d = first.param("diameter"), width = first.param("width");
   const double unit = first.param("wall_temperature") / (first.param("mass") * first.param("gravity"));
-  return {static_cast<int>(n), (d + n * kPi * d * d / 2 / width) / unit};
+  return {static_cast<int>(n), (d + n * exact::hard_disk_b2(d) / width) / unit};
 }
 
 }  // namespace
