@@ -3,11 +3,15 @@
 //   piston : the default scene of `vibropiston run`
 //   growth : the piston scene with N = 420, 4200, 42000 and W scaled so N/W = 6
 //   threads: parallel trajectories of the default scene on 1 and 2 threads
+//   large  : bulk boxes of 10^4, 10^5, 10^6 disks (cost per collision against 10^4, start-up)
+//   order  : bulk boxes of 10^5 and 10^6 disks with and without the memory order (Engine::renumber),
+//            alternating in this process, after a transient of 8 collisions per particle
 // Each figure is the median of --repeat runs, all measured in this one process; results
 // go to bench/results/throughput.csv and stdout.
 //
 //   build/bench/vibropiston_bench_throughput [--repeat 5] [--quick] [--only NAME] [--out bench/results/throughput.csv]
-// --only bulk|piston|growth|threads runs one group (for profiling; the CSV then holds that group).
+// --only bulk|piston|growth|threads|large|order runs one group (for profiling; the CSV then holds
+// that group). large and order run only when asked for.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,9 +42,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Warm up for `transient` collisions per particle, then time `measure` collisions per particle.
 Sample measure_engine(const SceneParams& s, double transient, double measure, std::uint64_t stream,
-                      double* start_seconds = nullptr) {
+                      double* start_seconds = nullptr, EngineTuning tuning = {}) {
   const auto t_start = std::chrono::steady_clock::now();
-  Engine e(s, stream);
+  Engine e(s, stream, tuning);
   if (start_seconds) *start_seconds = seconds_since(t_start);
   e.advance_collisions_per_particle(transient);
   const Counters c0 = e.counters();
@@ -82,18 +86,21 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
       only = argv[++k];
     else {
-      std::fprintf(stderr,
-                   "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads|large] [--out FILE.csv]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr, "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads|large|order] [--out FILE.csv]\n",
+          argv[0]);
       return 2;
     }
   }
-  if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads" && only != "large") {
-    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads, large\n", only.c_str());
+  if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads" && only != "large" &&
+      only != "order") {
+    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads, large, order\n", only.c_str());
     return 2;
   }
   // The large systems run only when asked for (a minute or more each at 10^6 disks).
-  auto wanted = [&](const char* group) { return only.empty() ? std::strcmp(group, "large") != 0 : only == group; };
+  auto wanted = [&](const char* group) {
+    return only.empty() ? std::strcmp(group, "large") != 0 && std::strcmp(group, "order") != 0 : only == group;
+  };
   const double scale = quick ? 0.2 : 1.0;
   std::vector<Row> rows;
   auto run = [&](const std::string& name, const SceneParams& s, double transient, double measure) {
@@ -191,6 +198,32 @@ int main(int argc, char** argv) {
           name, n, median(c) / 1e6, base_rate / median(c), median(b), median(start));
       std::fflush(stdout);
     }
+  }
+
+  // The memory order's gain (issue 28): the same boxes renumbered (the default from 32768 disks)
+  // and kept in the ids' order, alternately, timed over 4 collisions per particle after 8 (the
+  // random start's order has gone by then in the plain engine, as in any long run).
+  for (int n : wanted("order") ? std::vector<int>{100000, 1000000} : std::vector<int>{}) {
+    SceneParams s;
+    s.wall = WallKind::periodic;
+    s.alpha = 1;
+    s.n = n;
+    s.width = s.height = std::sqrt(n * kPi / 4 / 0.1);
+    std::vector<double> on, off;
+    for (int r = 0; r < repeat; ++r)
+      for (bool renumbered : {false, true}) {
+        EngineTuning t;
+        t.never_renumber = !renumbered;
+        const double c =
+            measure_engine(s, quick ? 2.0 : 8.0, quick ? 1.0 : 4.0, static_cast<std::uint64_t>(r), nullptr, t)
+                .collisions_per_second;
+        (renumbered ? on : off).push_back(c);
+      }
+    rows.push_back({"order bulk phi=0.1, ids' order", n, 1, median(off), 0, 0});
+    rows.push_back({"order bulk phi=0.1, memory order", n, 1, median(on), 0, 0});
+    std::printf("%-28s N=%-7d 1 thread : ids' order %6.3f, memory order %6.3f M collisions/s: ratio %.2f\n",
+                "order bulk phi=0.1", n, median(off) / 1e6, median(on) / 1e6, median(on) / median(off));
+    std::fflush(stdout);
   }
 
   std::ofstream csv(out);

@@ -5,6 +5,7 @@ add_executable(vibropiston_tests
   test_contact.cpp
   test_pair_scan.cpp
   test_collide.cpp
+  test_cell_order.cpp
   test_engine.cpp
   test_event_queue.cpp
   test_grid.cpp

@@ -124,13 +124,15 @@ TEST_CASE("hostile checkpoints: truncated, bit-flipped, other version, other sce
   };
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
-  std::string version = bytes;
+  std::string version = bytes, older = bytes;
   version[8] = 7;
+  older[8] = 5;  // the last version before the disks' memory order: its engine state lacks the ids
   const std::vector<std::pair<std::string, std::string>> cases = {
       {write("truncated.bin", bytes.substr(0, bytes.size() - 100)), "truncated"},
       {write("header_only.bin", bytes.substr(0, 12)), "truncated"},
       {write("flipped.bin", flipped), "checksum"},
       {write("version.bin", version), "version 7"},
+      {write("older.bin", older), "format version 5, this program reads version 6"},
       {write("empty.bin", ""), "truncated"},
       {write("text.bin", "n = 420\nalpha = 0.9\nmass_ratio = 60\nv_wall = 40\n"), "not a vibropiston checkpoint"},
       {(dir / "missing.bin").string(), "cannot read"},

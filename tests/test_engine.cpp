@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 #include "core/engine/engine.hpp"
@@ -316,4 +317,118 @@ TEST_CASE("reading positions never changes the trajectory", "[engine][determinis
   Engine direct(s, 2);
   direct.advance_events(stepped.counters().events);
   CHECK(stepped.state_hash() == direct.state_hash());
+}
+
+// ---- memory order (Engine::renumber) -------------------------------------------------------
+
+namespace {
+
+// The same scene twice, one engine renumbered every `every` events and one never: after each
+// block of events both have the same state (by id), the same last event and the same counts.
+void check_memory_order_keeps_trajectory(const SceneParams& s, std::uint64_t every, std::uint64_t events) {
+  EngineTuning renumbered, plain;
+  renumbered.renumber_every = every;
+  plain.never_renumber = true;
+  Engine a(s, 3, renumbered), b(s, 3, plain);
+  for (std::uint64_t done = 0; done < events; done += 10007) {
+    a.advance_events(10007);
+    b.advance_events(10007);
+    INFO("after " << a.counters().events << " events, " << a.renumberings() << " renumberings");
+    REQUIRE(a.state_hash() == b.state_hash());
+    REQUIRE(a.last_event_body() == b.last_event_body());
+    REQUIRE(a.last_event().partner == b.last_event().partner);
+    REQUIRE(a.counters().pair == b.counters().pair);
+  }
+  REQUIRE_NOTHROW(a.validate());
+  CHECK(a.renumberings() >= events / every);
+  CHECK(b.renumberings() == 0);
+  // the ids are stable: each disk's state read by id is the same in both
+  for (int id = 0; id < s.n; ++id) {
+    const DiskState &p = a.disk_state(id), &q = b.disk_state(id);
+    REQUIRE((p.x == q.x && p.z == q.z && p.vx == q.vx && p.vz == q.vz && p.t == q.t));
+  }
+  // and the memory order is the cells' curve order: consecutive indices in the same or a
+  // neighbouring cell far more often than in the ids' order
+  auto neighbours_in_order = [](const Engine& e, bool by_index) {
+    const Grid& g = e.grid();
+    int near = 0;
+    for (int k = 0; k + 1 < e.disks(); ++k) {
+      const int i = by_index ? k : e.internal_index(k), j = by_index ? k + 1 : e.internal_index(k + 1);
+      const int ci = g.cell_of(i), cj = g.cell_of(j);
+      const int dx = std::abs(g.column(ci) - g.column(cj)), dz = std::abs(g.row(ci) - g.row(cj));
+      near += std::min(dx, g.shape().nx - dx) <= 1 && dz <= 1;
+    }
+    return near;
+  };
+  a.renumber_now();
+  CHECK(neighbours_in_order(a, true) > 0.8 * (s.n - 1));
+  CHECK(neighbours_in_order(a, false) < 0.2 * (s.n - 1));
+}
+
+}  // namespace
+
+TEST_CASE("memory order leaves the trajectory as it is: bulk box", "[engine][memory-order]") {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 3000;
+  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.2);
+  s.seed = 5;
+  check_memory_order_keeps_trajectory(s, 4000, 200000);
+}
+
+TEST_CASE("memory order leaves the trajectory as it is: wide column, thermal wall", "[engine][memory-order]") {
+  SceneParams s;
+  s.n = 1200;
+  s.width = 200;
+  s.wall = WallKind::thermal;  // random draws at the wall, in event order
+  s.alpha = 0.95;
+  s.seed = 9;
+  check_memory_order_keeps_trajectory(s, 3000, 200000);
+}
+
+TEST_CASE("memory order: automatic from 32768 disks, never below", "[engine][memory-order]") {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 20000;
+  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.1);
+  CHECK(Engine(s, 0).renumberings() == 0);
+  s.n = 40000;
+  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.1);
+  Engine big(s, 0);
+  CHECK(big.renumberings() == 1);  // at the start: a random start's ids are all over the box
+  REQUIRE_NOTHROW(big.validate());
+}
+
+TEST_CASE("memory order: a checkpoint taken before a renumbering resumes identically", "[engine][memory-order]") {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 2000;
+  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.15);
+  EngineTuning t;
+  t.renumber_every = 5000;
+  Engine whole(s, 1, t), stopped(s, 1, t);
+  stopped.advance_events(12345);  // 2 renumberings behind, the third 2655 events ahead
+  ArchiveWriter w;
+  stopped.serialize(w);
+  ArchiveReader r(w.bytes().data(), w.bytes().size());
+  std::unique_ptr<Engine> resumed = Engine::restore(s, r);
+  resumed->advance_events(50000 - 12345);
+  whole.advance_events(50000);
+  CHECK(resumed->renumberings() == whole.renumberings());
+  CHECK(resumed->renumberings() >= 10);
+  CHECK(resumed->state_hash() == whole.state_hash());
+  // ids that are not a permutation are refused: the second disk given the first one's id
+  // (the ids follow the rng, disks, counts, last collisions and collapse runs, each vector
+  // after its 64-bit length)
+  const std::size_t n = static_cast<std::size_t>(s.n);
+  const std::size_t ids = 32 + (8 + 40 * n) + (8 + 8 * n) + (8 + 8 * n) + (8 + 4 * n) + 8;
+  std::string bytes = w.bytes();
+  std::int32_t first = 0;
+  std::memcpy(&first, bytes.data() + ids, 4);
+  std::memcpy(&bytes[ids + 4], &first, 4);
+  ArchiveReader bad(bytes.data(), bytes.size());
+  CHECK_THROWS_WITH(Engine::restore(s, bad), Catch::Contains("ids are not a permutation"));
 }

@@ -7,6 +7,7 @@ add_library(vibropiston_engine STATIC
   collide.cpp
   event_queue.cpp
   grid.cpp
+  cell_order.cpp
   pair_scan.cpp
   engine.cpp
   engine_validate.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "core/engine/collide.hpp"
 #include "core/engine/contact.hpp"
@@ -31,6 +32,13 @@ constexpr std::uint32_t kMaxRapidCollisions = 20000;
 // Events without a single disk-disk collision beyond this (plus a per-disk allowance) mean a
 // gas too dilute to ever reach a duration counted in collisions per particle.
 constexpr std::uint64_t kMaxEventsWithoutCollision = 20000000;
+// Memory order: systems of this many disks or more are renumbered into their cells' curve
+// order (smaller ones fit the cache in any order), every kEventsPerRenumbering events per disk
+// (a few collisions per particle, as often as the clock's rebase: a renumbering costs about as
+// much as 10^4 events in a box of 10^4 disks, 8% of the events' time when done every 2 events
+// per disk, docs/PERFORMANCE.md).
+constexpr int kRenumberFrom = 32768;
+constexpr std::uint64_t kEventsPerRenumbering = 16;
 
 }  // namespace
 
@@ -67,6 +75,13 @@ void Engine::init_common() {
   events_.assign(n + 1, Event{});
   best_pair_.assign(n, Event{});
   rapid_.assign(n, 0);
+  external_id_.resize(n);
+  for (int i = 0; i < n; ++i) external_id_[i] = i;
+  internal_index_ = external_id_;
+  renumber_every_ = tuning_.never_renumber   ? 0
+                    : tuning_.renumber_every ? tuning_.renumber_every
+                    : n >= kRenumberFrom     ? kEventsPerRenumbering * static_cast<std::uint64_t>(n)
+                                             : 0;
   double v2 = 0;
   for (const auto& d : disk_) v2 += d.vx * d.vx + d.vz * d.vz;
   speed_scale_ = std::max(std::sqrt(v2 / n), 1e-300);
@@ -74,6 +89,7 @@ void Engine::init_common() {
   rebase_every_ = tuning_.rebase_every ? tuning_.rebase_every
                                        : std::max<std::uint64_t>(1u << 16, 16ull * static_cast<std::uint64_t>(n));
   build_grid();
+  if (renumber_every_) renumber();
   set_rebase_horizon();
   validate();
 }
@@ -85,7 +101,7 @@ double Engine::total_energy() const {
   double e = 0;
   for (int i = 0; i < scene_.n; ++i) {
     double x, z, vx, vz;
-    disk_at(i, now_, x, z, vx, vz);
+    motion_at(i, now_, x, z, vx, vz);
     e += 0.5 * scene_.mass * (vx * vx + vz * vz) + scene_.mass * g_ * z;
   }
   if (scene_.has_piston()) {
@@ -104,7 +120,7 @@ std::uint64_t Engine::state_hash() const {
       h *= 1099511628211ULL;
     }
   };
-  for (const auto& s : disk_) mix(&s, sizeof s);
+  for (int id = 0; id < scene_.n; ++id) mix(&disk_[static_cast<std::size_t>(internal_index_[id])], sizeof(DiskState));
   mix(&piston_, sizeof piston_);
   mix(&now_, sizeof now_);
   mix(&counters_.pair, sizeof counters_.pair);
@@ -115,7 +131,8 @@ std::uint64_t Engine::state_hash() const {
 std::size_t Engine::memory_bytes() const {
   std::size_t bytes = disk_.capacity() * sizeof(DiskState) + count_.capacity() * sizeof(std::uint64_t) +
                       last_collision_.capacity() * sizeof(double) + rapid_.capacity() * sizeof(std::uint32_t) +
-                      events_.capacity() * sizeof(Event) + best_pair_.capacity() * sizeof(Event);
+                      events_.capacity() * sizeof(Event) + best_pair_.capacity() * sizeof(Event) +
+                      (external_id_.capacity() + internal_index_.capacity() + cell_curve_.capacity()) * sizeof(int);
   bytes += grid_.memory_bytes() + queue_.memory_bytes();
   return bytes;
 }
@@ -289,6 +306,7 @@ bool Engine::step() {
   ++counters_.events;
   if (measuring_) ++tally_.events;
   if (rebase_due()) rebase();
+  if (renumber_due()) renumber();
   return true;
 }
 
@@ -510,6 +528,51 @@ void Engine::rebase() {
   for (Event& e : events_) e.time -= shift;
   for (Event& e : best_pair_) e.time -= shift;
   queue_.shift(shift);
+}
+
+[[gnu::always_inline]] inline bool Engine::renumber_due() {
+  return renumber_every_ && ++events_since_renumber_ >= renumber_every_;
+}
+
+// The disks' records into the cells' curve order, cell by cell and each cell's members in
+// their slots' order, and every index that names a disk renamed with them: the per-disk
+// arrays, the partners of the predictions, the cells' members, the calendar's slots, the ids.
+// Nothing moves and no prediction changes; only ties in the calendar (to the lower slot) may
+// pop in another order.
+void Engine::renumber() {
+  const int n = scene_.n;
+  std::vector<int> old_of_new;
+  old_of_new.reserve(static_cast<std::size_t>(n));
+  for (int c : cell_curve_)
+    for (int i : grid_.members(c)) old_of_new.push_back(i);
+  std::vector<int> new_of_old(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) new_of_old[static_cast<std::size_t>(old_of_new[k])] = k;
+  auto permute = [&old_of_new](auto& per_disk) {
+    std::remove_reference_t<decltype(per_disk)> out(per_disk.size());
+    for (std::size_t k = 0; k < old_of_new.size(); ++k) out[k] = per_disk[static_cast<std::size_t>(old_of_new[k])];
+    for (std::size_t k = old_of_new.size(); k < per_disk.size(); ++k) out[k] = per_disk[k];  // the piston's slot
+    per_disk.swap(out);
+  };
+  permute(disk_);
+  permute(count_);
+  permute(last_collision_);
+  permute(rapid_);
+  permute(external_id_);
+  permute(events_);
+  permute(best_pair_);
+  const auto rename = [&new_of_old](Event& e) {
+    if (e.partner >= 0) e.partner = new_of_old[static_cast<std::size_t>(e.partner)];
+  };
+  for (Event& e : events_) rename(e);
+  for (Event& e : best_pair_) rename(e);
+  rename(last_event_);
+  if (last_event_body_ >= 0 && last_event_body_ < n)
+    last_event_body_ = new_of_old[static_cast<std::size_t>(last_event_body_)];
+  for (int k = 0; k < n; ++k) internal_index_[static_cast<std::size_t>(external_id_[k])] = k;
+  grid_.renumber(new_of_old);
+  queue_.renumber(old_of_new);
+  events_since_renumber_ = 0;
+  ++renumberings_;
 }
 
 // ---------------------------------------------------------------------------------------

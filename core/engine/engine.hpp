@@ -8,6 +8,13 @@
 // records the partner's collision count; a popped event whose partner has collided since is
 // stale and the body is simply predicted again. The clock is rebased to zero periodically so
 // event times keep their digits in long runs.
+//
+// Memory order: in a large system the disks' records are renumbered every couple of collisions
+// per particle into the order of their cells along a curve (core/engine/cell_order.hpp), so a
+// prediction finds its partners' records in the cache lines next to its own instead of all
+// over memory. Every index inside the engine is the internal one; the public reads take and
+// give the disk's id, its index at the start (a given start's order, a random start's draw),
+// which never changes.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +25,7 @@
 #include <vector>
 
 #include "core/engine/archive.hpp"
+#include "core/engine/cell_order.hpp"
 #include "core/engine/event.hpp"
 #include "core/engine/event_queue.hpp"
 #include "core/engine/grid.hpp"
@@ -57,10 +65,12 @@ struct Counters {
 
 // Tuning that does not change the physics (only speed and round-off).
 struct EngineTuning {
-  double column_target = 0;        // wanted column width (0: automatic)
-  double row_target = 0;           // wanted row height (0: automatic)
-  std::uint64_t rebase_every = 0;  // valid events between clock rebases (0: automatic)
-  bool never_rebase = false;       // one clock for the whole run: bench/energy_drift measures what rebasing buys
+  double column_target = 0;          // wanted column width (0: automatic)
+  double row_target = 0;             // wanted row height (0: automatic)
+  std::uint64_t rebase_every = 0;    // valid events between clock rebases (0: automatic)
+  bool never_rebase = false;         // one clock for the whole run: bench/energy_drift measures what rebasing buys
+  std::uint64_t renumber_every = 0;  // valid events between renumberings into memory order (0: automatic)
+  bool never_renumber = false;       // the disks kept in their ids' order (tests compare the two)
 };
 
 class Engine {
@@ -84,9 +94,18 @@ class Engine {
   double next_event_time();
   double tau() const { return 2.0 * static_cast<double>(counters_.pair) / scene_.n; }
   const Counters& counters() const { return counters_; }
-  // The last valid event processed (kind, body, partner for disk_disk, time), for tests and tools.
-  const Event& last_event() const { return last_event_; }
-  int last_event_body() const { return last_event_body_; }
+  // The last valid event processed (kind, body, partner for disk_disk, time), for tests and
+  // tools: the disks by id, the piston as body N.
+  Event last_event() const {
+    Event e = last_event_;
+    if (e.partner >= 0) e.partner = external_id_[static_cast<std::size_t>(e.partner)];
+    return e;
+  }
+  int last_event_body() const {
+    return last_event_body_ >= 0 && last_event_body_ < scene_.n
+               ? external_id_[static_cast<std::size_t>(last_event_body_)]
+               : last_event_body_;
+  }
 
   // ---- clock epochs -----------------------------------------------------------------
   // Times are kept relative to the last rebase; absolute time = time_offset() + now().
@@ -95,16 +114,27 @@ class Engine {
   double time_offset() const { return time_offset_; }
 
   // ---- pure reads (never change the trajectory) ---------------------------------------
+  // Disks by id (0 .. N-1, stable; see memory order above).
   int disks() const { return scene_.n; }
-  void disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const;
+  void disk_at(int id, double time, double& x, double& z, double& vx, double& vz) const {
+    motion_at(internal_index_[static_cast<std::size_t>(id)], time, x, z, vx, vz);
+  }
   double piston_height_at(double time) const;
   double piston_velocity_at(double time) const;
-  const DiskState& disk_state(int i) const { return disk_[i]; }
+  const DiskState& disk_state(int id) const {
+    return disk_[static_cast<std::size_t>(internal_index_[static_cast<std::size_t>(id)])];
+  }
+  // The memory order: the internal index of the disk of id `id`, and the reverse; the cell
+  // grid (grid()) names disks by internal index.
+  int internal_index(int id) const { return internal_index_[static_cast<std::size_t>(id)]; }
+  int disk_id(int index) const { return external_id_[static_cast<std::size_t>(index)]; }
+  std::uint64_t renumberings() const { return renumberings_; }
+  void renumber_now() { renumber(); }  // (tests and tools: the ids, and so the trajectory, stay)
   const PistonState& piston_state() const { return piston_; }
   const Grid& grid() const { return grid_; }
   int piston_row() const { return piston_row_; }
-  double total_energy() const;  // kinetic + potential of disks and piston, at now()
-  std::uint64_t state_hash() const;
+  double total_energy() const;       // kinetic + potential of disks and piston, at now()
+  std::uint64_t state_hash() const;  // over the disks in id order: the memory order leaves it as it is
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
 
   // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
@@ -144,6 +174,7 @@ class Engine {
     double x, z, vx, vz;  // at now()
   };
   Kinematics kinematics(int i) const;
+  void motion_at(int i, double time, double& x, double& z, double& vx, double& vz) const;  // internal index
   Event boundary_events(int i, const Kinematics& k) const;
   struct CellRef {
     int cell;
@@ -187,6 +218,8 @@ class Engine {
   void do_piston_row(int side);
   void rebase();
   void set_rebase_horizon();
+  bool renumber_due();
+  void renumber();  // the disks' records into the cells' curve order
   std::string describe(int i) const;
   struct CellOrdered {           // the disks' positions at now(), cell by cell (for validate)
     std::vector<int> start, id;  // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
@@ -205,6 +238,12 @@ class Engine {
   std::vector<std::uint64_t> count_;    // per-disk collision counts (staleness)
   std::vector<double> last_collision_;  // per-disk time of last disk-disk collision (TC model)
   std::vector<std::uint32_t> rapid_;    // per-disk run of collisions in quick succession (collapse watchdog)
+  std::vector<int> external_id_;        // per disk: its id (the memory order's inverse is internal_index_)
+  std::vector<int> internal_index_;     // per id: the disk's index (derived from external_id_)
+  std::vector<int> cell_curve_;         // the grid's cells in curve order (derived from the grid's shape)
+  std::uint64_t renumber_every_ = 0;    // 0: never
+  std::uint64_t events_since_renumber_ = 0;
+  std::uint64_t renumberings_ = 0;
   std::uint64_t events_without_collision_ = 0;
   double speed_scale_ = 1;  // rms speed of the start: floor of the collapse watchdog's speeds
   std::uint64_t no_collision_limit_ = 0;
@@ -239,7 +278,7 @@ class Engine {
 };
 
 // The reads are inline: the pair scans call them for every partner they try.
-inline void Engine::disk_at(int i, double time, double& x, double& z, double& vx, double& vz) const {
+inline void Engine::motion_at(int i, double time, double& x, double& z, double& vx, double& vz) const {
   const DiskState& s = disk_[i];
   const double dt = time - s.t;
   x = s.x + s.vx * dt;
@@ -267,6 +306,10 @@ void Engine::serialize(Archive& a) {
   a.io(count_);
   a.io(last_collision_);
   a.io(rapid_);
+  a.io(external_id_);
+  a.io(renumber_every_);
+  a.io(events_since_renumber_);
+  a.io(renumberings_);
   a.io(events_without_collision_);
   a.io(speed_scale_);
   a.io(no_collision_limit_);
@@ -300,8 +343,16 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
   e->serialize(a);
   const auto n = static_cast<std::size_t>(scene.n);
   if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
-      e->events_.size() != n + 1 || e->best_pair_.size() != n)
+      e->events_.size() != n + 1 || e->best_pair_.size() != n || e->external_id_.size() != n)
     throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
+  // the ids: a permutation of 0 .. N-1
+  e->internal_index_.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int id = e->external_id_[i];
+    if (id < 0 || id >= scene.n || e->internal_index_[static_cast<std::size_t>(id)] != -1)
+      throw CheckpointError("engine state: the disks' ids are not a permutation of 0 .. N-1");
+    e->internal_index_[static_cast<std::size_t>(id)] = static_cast<int>(i);
+  }
   if (!e->grid_.consistent(scene.n, scene.width)) throw CheckpointError("engine state: inconsistent cell grid");
   if (!e->queue_.consistent(scene.n + 1)) throw CheckpointError("engine state: inconsistent event queue");
   auto bad_event = [&](const Event& ev) {
@@ -323,6 +374,7 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
       e->last_event_body_ > scene.n)
     throw CheckpointError("engine state: index out of range");
   e->sync_all();  // the cells' mirrors of the disk states are derived data
+  e->cell_curve_ = cells_in_curve_order(e->grid_.shape().nx, e->grid_.shape().nz);
   try {
     e->validate();
   } catch (const EngineError& err) {

@@ -12,7 +12,7 @@ namespace vp {
 
 double Engine::piston_contact_time(int i) const {
   double x, z, vx, vz;
-  disk_at(i, now_, x, z, vx, vz);
+  motion_at(i, now_, x, z, vx, vz);
   const double gap = piston_height_at(now_) - radius_ - z;
   return disk_piston_time(gap, vz, piston_velocity_at(now_));
 }
@@ -149,7 +149,7 @@ template <bool all_images_x>
                                                        const Kinematics& k, Event& best) const {
   if (j == i) return;
   double xj, zj, vxj, vzj;
-  disk_at(j, now_, xj, zj, vxj, vzj);
+  motion_at(j, now_, xj, zj, vxj, vzj);
   double dt;
   if constexpr (all_images_x)
     dt = disk_disk_time_periodic_x(xj - k.x, zj - k.z, vxj - k.vx, vzj - k.vz, scene_.diameter, scene_.width);
@@ -305,7 +305,7 @@ template <bool all_images_x>
 
 Engine::Kinematics Engine::kinematics(int i) const {
   Kinematics k;
-  disk_at(i, now_, k.x, k.z, k.vx, k.vz);
+  motion_at(i, now_, k.x, k.z, k.vx, k.vz);
   return k;
 }
 

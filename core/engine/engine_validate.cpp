@@ -23,9 +23,10 @@ double position_roundoff(double size) {
 
 std::string Engine::describe(int i) const {
   double x, z, vx, vz;
-  disk_at(i, now_, x, z, vx, vz);
-  return "disk " + std::to_string(i) + " at (" + format_number(x) + ", " + format_number(z) + ") v (" +
-         format_number(vx) + ", " + format_number(vz) + ") cell " + std::to_string(grid_.cell_of(i));
+  motion_at(i, now_, x, z, vx, vz);
+  return "disk " + std::to_string(external_id_[static_cast<std::size_t>(i)]) + " at (" + format_number(x) + ", " +
+         format_number(z) + ") v (" + format_number(vx) + ", " + format_number(vz) + ") cell " +
+         std::to_string(grid_.cell_of(i));
 }
 
 void Engine::validate() const {
@@ -37,7 +38,7 @@ void Engine::validate() const {
   std::vector<double> xs(scene_.n), zs(scene_.n);
   for (int i = 0; i < scene_.n; ++i) {
     double vx, vz;
-    disk_at(i, now_, xs[i], zs[i], vx, vz);
+    motion_at(i, now_, xs[i], zs[i], vx, vz);
     if (!std::isfinite(xs[i]) || !std::isfinite(zs[i]) || !std::isfinite(vx) || !std::isfinite(vz))
       throw EngineError("validate: non-finite state of " + describe(i) + when);
     if (scene_.has_piston()) {
@@ -78,6 +79,11 @@ void Engine::validate() const {
   cells.start.push_back(static_cast<int>(cells.id.size()));
   for (int c = 0; c < grid_.cells(); ++c) check_overlaps(c, cells, when);
   if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
+  for (int i = 0; i < scene_.n; ++i) {
+    const int id = external_id_[static_cast<std::size_t>(i)];
+    if (id < 0 || id >= scene_.n || internal_index_[static_cast<std::size_t>(id)] != i)
+      throw EngineError("validate: the disks' ids and indices disagree at index " + std::to_string(i) + when);
+  }
 }
 
 // Overlaps of the disks of cell c with the disks of higher index in its neighbourhood, beyond

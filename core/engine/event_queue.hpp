@@ -26,6 +26,15 @@ class EventQueue {
   void update(int slot, double time);  // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
+  // The first old_of_new.size() slots renamed, slot k taking the time of slot old_of_new[k]
+  // (the engine's memory order); later slots keep theirs. Rebuilt (the order holds ties to the
+  // lower slot, so the renamed slots' ties may pop in another order).
+  void renumber(const std::vector<int>& old_of_new) {
+    std::vector<double> time(time_);
+    for (std::size_t k = 0; k < old_of_new.size(); ++k) time[k] = time_[static_cast<std::size_t>(old_of_new[k])];
+    time_.swap(time);
+    rebuild();
+  }
   // Every time less `by` (a clock rebase), the same operation as on the engine's copies.
   void shift(double by) {
     for (double& t : time_) t -= by;

@@ -98,6 +98,19 @@ void Grid::remove(int disk) {
   list.pop_back();
 }
 
+void Grid::renumber(const std::vector<int>& new_of_old) {
+  for (auto& list : members_)
+    for (int& disk : list) disk = new_of_old[disk];
+  std::vector<int> cell_of(cell_of_.size()), slot(slot_in_cell_.size());
+  for (std::size_t old = 0; old < cell_of_.size(); ++old) {
+    cell_of[new_of_old[old]] = cell_of_[old];
+    slot[new_of_old[old]] = slot_in_cell_[old];
+  }
+  cell_of_.swap(cell_of);
+  slot_in_cell_.swap(slot);
+  reset_first();
+}
+
 void Grid::move(int disk, int cell) {
   remove(disk);
   insert(disk, cell);

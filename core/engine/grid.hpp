@@ -48,6 +48,9 @@ class Grid {
   double min_row_height() const;
   void insert(int disk, int cell);
   void move(int disk, int cell);
+  // Every disk renamed, disk i becoming new_of_old[i] (the engine's memory order): each keeps
+  // its cell and its slot there, so the mirrors stay as they are.
+  void renumber(const std::vector<int>& new_of_old);
   // The mirror of a disk's state in its cell's arrays; the engine calls it whenever the state
   // changes (the mirror is derived data: not serialized, rebuilt after a restore).
   void set_state(int disk, double x, double z, double vx, double vz, double t) {

@@ -20,8 +20,9 @@
 namespace vp {
 
 // 2: balance-ratio sums in the tally; 3: event queue as times; 4: the final state hash;
-// 5: runs to a target (their stages)
-constexpr std::uint32_t kCheckpointVersion = 5;
+// 5: runs to a target (their stages); 6: the disks' memory order (their ids, the renumbering's
+// schedule)
+constexpr std::uint32_t kCheckpointVersion = 6;
 
 struct RunState {
   SceneParams scene;
