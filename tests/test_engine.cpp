@@ -323,6 +323,16 @@ TEST_CASE("reading positions never changes the trajectory", "[engine][determinis
 
 namespace {
 
+// An elastic periodic box of n disks at packing fraction phi.
+SceneParams bulk_box(int n, double phi) {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = n;
+  s.width = s.height = std::sqrt(n * 3.14159 / 4 / phi);
+  return s;
+}
+
 // The same scene twice, one engine renumbered every `every` events and one never: after each
 // block of events both have the same state (by id), the same last event and the same counts.
 void check_memory_order_keeps_trajectory(const SceneParams& s, std::uint64_t every, std::uint64_t events) {
@@ -368,11 +378,7 @@ void check_memory_order_keeps_trajectory(const SceneParams& s, std::uint64_t eve
 }  // namespace
 
 TEST_CASE("memory order leaves the trajectory as it is: bulk box", "[engine][memory-order]") {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = 3000;
-  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.2);
+  SceneParams s = bulk_box(3000, 0.2);
   s.seed = 5;
   check_memory_order_keeps_trajectory(s, 4000, 200000);
 }
@@ -388,25 +394,14 @@ TEST_CASE("memory order leaves the trajectory as it is: wide column, thermal wal
 }
 
 TEST_CASE("memory order: automatic from 32768 disks, never below", "[engine][memory-order]") {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = 20000;
-  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.1);
-  CHECK(Engine(s, 0).renumberings() == 0);
-  s.n = 40000;
-  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.1);
-  Engine big(s, 0);
+  CHECK(Engine(bulk_box(20000, 0.1), 0).renumberings() == 0);
+  Engine big(bulk_box(40000, 0.1), 0);
   CHECK(big.renumberings() == 1);  // at the start: a random start's ids are all over the box
   REQUIRE_NOTHROW(big.validate());
 }
 
 TEST_CASE("memory order: a checkpoint taken before a renumbering resumes identically", "[engine][memory-order]") {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = 2000;
-  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.15);
+  const SceneParams s = bulk_box(2000, 0.15);
   EngineTuning t;
   t.renumber_every = 5000;
   Engine whole(s, 1, t), stopped(s, 1, t);

@@ -8,7 +8,7 @@
 import { copyFileSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { puppeteer } from './harness.mjs';
+import { checkSingleFile, puppeteer } from './harness.mjs';
 
 const [single] = process.argv.slice(2);
 if (!single) {
@@ -16,7 +16,6 @@ if (!single) {
   process.exit(2);
 }
 const firefoxPath = process.env.FIREFOX || '/usr/bin/firefox-esr';
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 let failures = 0;
 function check(what, ok, detail = '') {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
@@ -34,18 +33,7 @@ const browser = await p.launch({
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 720 });
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`file://${alone}/vibropiston.html`);
-  const tau = () => page.$eval('#readouts', (t) => parseFloat((t.innerText.match(/collisions per particle\)\s+([0-9.e+]+)/) || [])[1]));
-  await page.waitForFunction(() => /L\*/.test(document.getElementById('readouts').innerText), { timeout: 120000 });
-  const first = await tau();
-  await sleep(3000);
-  const later = await tau();
-  check('Firefox: the single file opens from disk, alone: it runs and its readouts update', later > first, `tau ${first} -> ${later}`);
-  check('Firefox: no console error', errors.length === 0, errors.join(' | '));
-  check('Firefox: no message shown', await page.$eval('#message', (m) => m.hidden));
+  await checkSingleFile(page, `file://${alone}/vibropiston.html`, check, 'Firefox: ');
   // it draws: the canvas holds more than its background (the disks, the piston, the charts)
   const colours = await page.$eval('#scene', (c) => {
     const copy = document.createElement('canvas');

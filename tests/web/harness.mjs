@@ -59,3 +59,20 @@ export async function launch() {
       '--disable-features=Translate,MediaRouter,OptimizationHints'],
   });
 }
+
+// The single file's checks in a fresh page of any browser: opened from disk as `fileUrl`, it
+// shows its readouts, they update, no console error, no message. `label` prefixes each check.
+export async function checkSingleFile(page, fileUrl, check, label) {
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(fileUrl);
+  const tau = () => page.$eval('#readouts', (t) => parseFloat((t.innerText.match(/collisions per particle\)\s+([0-9.e+]+)/) || [])[1]));
+  await page.waitForFunction(() => /L\*/.test(document.getElementById('readouts').innerText), { timeout: 120000 });
+  const first = await tau();
+  await new Promise((r) => setTimeout(r, 3000));
+  const later = await tau();
+  check(`${label}the single file opens from disk, alone: it runs and its readouts update`, later > first, `tau ${first} -> ${later}`);
+  check(`${label}the single file: no console error`, errors.length === 0, errors.join(' | '));
+  check(`${label}the single file: no message shown`, await page.$eval('#message', (m) => m.hidden));
+}

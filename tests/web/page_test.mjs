@@ -5,7 +5,7 @@ import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { launch, serve } from './harness.mjs';
+import { checkSingleFile, launch, serve } from './harness.mjs';
 
 const [site, stateTool, renderTool] = process.argv.slice(2);  // (renderTool: only with the native renderer)
 if (!site || !stateTool) {
@@ -373,18 +373,7 @@ try {
     const alone = mkdtempSync(path.join(tmpdir(), 'vibropiston-single-'));
     copyFileSync(single, path.join(alone, 'vibropiston.html'));
     const page = await browser.newPage();
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(`file://${alone}/vibropiston.html`);
-    const tau = () => page.$eval('#readouts', (t) => parseFloat((t.innerText.match(/collisions per particle\)\s+([0-9.e+]+)/) || [])[1]));
-    await page.waitForFunction(() => /L\*/.test(document.getElementById('readouts').innerText), { timeout: 60000 });
-    const first = await tau();
-    await sleep(3000);
-    const later = await tau();
-    check('the single file opens from disk, alone: it runs and its readouts update', later > first, `tau ${first} -> ${later}`);
-    check('the single file: no console error', errors.length === 0, errors.join(' | '));
-    check('the single file: no message shown', await page.$eval('#message', (m) => m.hidden));
+    await checkSingleFile(page, `file://${alone}/vibropiston.html`, check, '');
     check('the single file is under 2 MB', statSync(single).size < 2e6, `${statSync(single).size} bytes`);
     // the served folder, opened from disk, says what to do
     await page.goto(`file://${path.resolve(site)}/index.html`);
