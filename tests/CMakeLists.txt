@@ -62,7 +62,9 @@ if(VIBROPISTON_SANITIZE)
   # runner includes, when the sanitizers are on; our own sources stay warning-clean.
   set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
-catch_discover_tests(vibropiston_tests)
+# --warn NoTests: a ctest test whose name matches no case fails instead of running nothing
+catch_discover_tests(vibropiston_tests EXTRA_ARGS --warn NoTests)
+add_test(NAME catch_cases_registered COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/catch_registered.sh $<TARGET_FILE:vibropiston_tests>)
 
 # The viewer under Xvfb with real X input (label gui; skipped without Xvfb or xdotool).
 if(VIBROPISTON_HAVE_VIEWER)

@@ -110,7 +110,7 @@ TEST_CASE("fig1: the first trajectory's trace in scaled units from tau = 0, L* a
   CHECK_THAT(error(n.at("sigma_star")), WithinRel(0.005, 1e-12));
 }
 
-TEST_CASE("fig2: P(ell) with the unit Gaussian, empty bins left out; a renamed column is named", "[analysis]") {
+TEST_CASE("fig2: P(ell) with the unit Gaussian, empty bins left out, a renamed column named", "[analysis]") {
   Synthetic s("2", "fig2");
   PointData& p = s.add(0.94, 0.99, 60);
   set(p, "piston", "ell3", 0.15, 0.04);
@@ -161,7 +161,7 @@ TEST_CASE("table3 and fig5-7: each point's moments and ratios passed through, er
   }
 }
 
-TEST_CASE("fig4: the v_W-independent sigma* and L* as weighted means within 3 SE; dense points left out",
+TEST_CASE("fig4: the v_W-independent sigma* and L* as weighted means within 3 SE, dense points left out",
           "[analysis]") {
   // sigma* = 0.2 and L* = 5 at every v_W, noise of 1% (sigma*) and 0.3% (L*), fixed seed.
   Synthetic s("4", "fig4");

@@ -41,7 +41,7 @@ TEST_CASE("cell order: a Hilbert curve over a power-of-two square steps to a sid
   }
 }
 
-TEST_CASE("cell order: other shapes are permutations with few jumps; one column is its rows", "[cell_order]") {
+TEST_CASE("cell order: other shapes are permutations with few jumps, one column is its rows", "[cell_order]") {
   for (auto [nx, nz] : {std::pair{5, 13}, std::pair{100, 3}, std::pair{3, 1000}, std::pair{1000, 1000}}) {
     INFO(nx << " x " << nz);
     const std::vector<int> order = cells_in_curve_order(nx, nz);

@@ -154,7 +154,7 @@ TEST_CASE("unwritable output directory: exit 2 before running", "[cli]") {
   CHECK_THAT(r.err, Contains("--out"));
 }
 
-TEST_CASE("run writes every documented file; same seed, same summary", "[cli]") {
+TEST_CASE("run writes every documented file, and the same seed gives the same summary", "[cli]") {
   const fs::path a = fs::temp_directory_path() / "vibropiston_cli_a",
                  b = fs::temp_directory_path() / "vibropiston_cli_b";
   fs::remove_all(a);
@@ -270,7 +270,7 @@ TEST_CASE("run killed with SIGKILL three times and resumed: the summary of an un
   CHECK(!fs::exists(dir / "t.xyz.part"));
 }
 
-TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary; resuming finishes identically",
+TEST_CASE("SIGINT: a resumable checkpoint and an incomplete summary, and resuming finishes identically",
           "[cli][checkpoint]") {
   const fs::path ref = fs::temp_directory_path() / "vibropiston_int_ref";
   const fs::path dir = fs::temp_directory_path() / "vibropiston_int";

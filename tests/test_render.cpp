@@ -179,7 +179,7 @@ TEST_CASE("a video has exactly the frames and duration asked for", "[render]") {
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
 }
 
-TEST_CASE("render statistics equal run statistics; frames byte-identical on rerun", "[render]") {
+TEST_CASE("render statistics equal run statistics, and frames are byte-identical on rerun", "[render]") {
   const SceneParams s = small_scene();
   MovieOptions o;
   o.width = 320;
