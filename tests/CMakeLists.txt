@@ -6,6 +6,7 @@ add_executable(vibropiston_tests
   test_pair_scan.cpp
   test_collide.cpp
   test_cell_order.cpp
+  test_portable_math.cpp
   test_engine.cpp
   test_event_queue.cpp
   test_grid.cpp

@@ -5,7 +5,13 @@
 // test pass"; a refactoring or a speed-up keeps them all. The values hold for IEEE doubles
 // without fused multiply-add (-ffp-contract=off, as the build sets), at any optimisation
 // level and with either build of the pair filter (AVX2 or generic: the same operations).
-// Recorded at 8d8d61e (before issue 9's restructuring) and unchanged by it.
+// Recorded at 8d8d61e (before issue 9's restructuring) and unchanged by it; recorded again
+// once for issue 28: the random start's Maxwellian (Marsaglia's polar method instead of
+// Box-Muller) and the thermal wall's draws now come from the engine's own sampler (+ - * /,
+// sqrt and portable_log; core/engine/portable_math.hpp), and the rows of wide columns are
+// sized with portable_cbrt, so that a seed gives the same trajectory natively and in the
+// browser (whose C library's log, cos and pow differ in the last bits). Every start from a
+// seed changed with it; the disks' memory order (issue 28 too) changed none of these hashes.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -69,10 +75,10 @@ std::string hex(std::uint64_t h) {
 
 TEST_CASE("golden: each scene reaches its recorded state hash", "[golden]") {
   const Golden cases[] = {
-      {"default", default_scene(), 300000, 0xb686b9d0611fcf73ULL},
-      {"bulk box", bulk_box(), 300000, 0xa3b907aed2d3d3c9ULL},
-      {"wide column", wide_column(), 300000, 0x78192d1df0cb5613ULL},
-      {"thermal wall", thermal_wall(), 300000, 0x6707e998dd197fdeULL},
+      {"default", default_scene(), 300000, 0xb7f821f9e746c027ULL},
+      {"bulk box", bulk_box(), 300000, 0x3b5f7caca6e882daULL},
+      {"wide column", wide_column(), 300000, 0x6a4ab8ae3a66e0a4ULL},
+      {"thermal wall", thermal_wall(), 300000, 0x1d66a2069af57e17ULL},
   };
   for (const auto& golden : cases) {
     Engine engine(golden.scene, 0);

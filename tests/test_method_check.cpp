@@ -78,9 +78,13 @@ TEST_CASE("method check: on a law the fit misses, the fit is found biased and th
                        << " (spread " << c.kappa_slope.spread[1] << ")");
     CHECK(c.kappa_slope.biased(0));
     CHECK_FALSE(c.kappa_slope.biased(1));
-    // and the bias found is the fit's actual error here, to within the stand-in's uncertainty
+    // and the bias found is the fit's actual error here, to within 3 of the stand-in's
+    // uncertainties (the yardstick: the stand-in is fitted to these noisy data). Measured over
+    // seeds 1-12 of law_points and the stand-ins that fit: (found - actual) / yardstick has an
+    // rms of 0.94 and a largest value of 2.3, so a tolerance of one yardstick (as first
+    // written) failed a third of the seeds; this seed's draws give 1.12.
     INFO("the fit's actual error " << fit_error);
-    CHECK(std::fabs(c.kappa_slope.bias[0].v - fit_error) < c.kappa_slope.yardstick());
+    CHECK(std::fabs(c.kappa_slope.bias[0].v - fit_error) < 3 * c.kappa_slope.yardstick());
   }
   CHECK_THAT(method_check_text(b), Catch::Matchers::Contains("(fit, biased"));
   // T_eff/T_P's trend: sigma* and T_P are the same at every mass here, so T_eff goes as

@@ -247,8 +247,10 @@ TEST_CASE("a sweep from before a scene key was added resumes", "[sweep]") {
   CHECK_THROWS_AS(run_sweep(load_plan(plan_file), o), OutputError);
 }
 
-TEST_CASE("equilibrium plan: T_eff = T_w within 3 standard errors at every M/m", "[sweep][physics]") {
-  // A small version of assets/plans/equilibrium_fdt.toml: thermal wall, elastic, four masses.
+TEST_CASE("equilibrium plan: T_eff = T_w within 3 total errors at every M/m and jointly", "[sweep][physics]") {
+  // A small version of assets/plans/equilibrium_fdt.toml: thermal wall, elastic, five masses
+  // (the fewest the method check needs to give the derivatives' systematic errors: with four,
+  // the model-free derivative was judged on its statistical error alone, an unknown taken as 0).
   // T_w = 1000 keeps the disks' excluded-volume offset of L (d + N B2/W, which the log law
   // cannot absorb) near 0.6% of L; with exact equilibrium values the fit's own bias over
   // these masses is within 1.5% (the method's limit, tests/test_fit.cpp), under 1 SE here.
@@ -265,7 +267,7 @@ alpha_p = 1
 layer = 10
 seed = 3
 [grid]
-mass_ratio = [15, 25, 40, 80]
+mass_ratio = [15, 25, 40, 60, 80]
 [profiles.smoke]
 duration = 10
 [profiles.quick]
@@ -288,7 +290,7 @@ duration = 100000
     const auto& n = f.numbers.at(pt.name);
     for (const char* method : {"fit", "model_free"}) {
       INFO(pt.name << ", " << method);
-      const double dev = n.at("deviation_se").at(method).get<double>();
+      const double dev = n.at("deviation_total").at(method).get<double>();  // in total errors (stat and sys)
       const double err = n.at("Teff_over_Tw").at(method).at("error").get<double>();
       CHECK(std::abs(dev) < 3);
       CHECK(err < 0.05);
@@ -296,5 +298,8 @@ duration = 100000
     }
     ++checked;
   }
-  CHECK(checked == 4);
+  CHECK(checked == 5);
+  for (const auto& j : f.numbers.at("joint")) CHECK(j.at("pass").get<bool>());  // the joint tests, with covariance
+  CHECK(f.numbers.at("decided").at("model_free").get<bool>());
+  CHECK(f.numbers.at("pass").at("model_free").get<bool>());
 }

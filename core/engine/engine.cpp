@@ -383,7 +383,7 @@ void Engine::do_wall(int i) {
       const double sd = std::sqrt(scene_.wall_temperature / scene_.mass);
       const double vz_in = s.vz;
       s.vx = sd * rng_.normal();
-      s.vz = sd * std::sqrt(-2.0 * std::log(rng_.uniform_open0()));
+      s.vz = sd * rng_.wall_normal_speed();
       momentum = scene_.mass * (s.vz - vz_in);
       energy = 0.5 * scene_.mass * (s.vx * s.vx + s.vz * s.vz) - before;
     }

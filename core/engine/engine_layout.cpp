@@ -7,6 +7,7 @@
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/periodic.hpp"
+#include "core/engine/portable_math.hpp"
 
 namespace vp {
 
@@ -131,7 +132,8 @@ void Engine::build_grid() {
     const double free_path = per_disk / (2 * d);
     if (tuning_.column_target <= 0 && (w < 1.5 * kCellAspect * row || w <= 2 * free_path)) {
       shape.nx = 1;
-      row = area * std::max(1.0, std::pow(w / (70 * d), 2.0 / 3.0)) / w;
+      const double widths = w / (70 * d);  // (W/70d)^(2/3), from + - * / alone (portable_math.hpp)
+      row = area * std::max(1.0, portable_cbrt(widths * widths)) / w;
     } else if (tuning_.column_target <= 0 && 2 * kCellAspect * std::sqrt(area / 3 / kCellAspect) < free_path) {
       // Wide and dilute: cells of twice kDisksPerCell disks, 1.5 times wider than tall, cut
       // the x-crossings (at W = 7000 d: 140 x 95 d cells 0.110 M collisions/s, 34 x 68 d 0.098).

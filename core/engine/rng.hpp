@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/engine/portable_math.hpp"
+
 namespace vp {
 
 inline std::uint64_t splitmix64(std::uint64_t& x) {
@@ -36,12 +38,20 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   // Uniform in (0, 1]: safe under a logarithm.
   double uniform_open0() { return static_cast<double>((next() >> 11) + 1) * 0x1.0p-53; }
-  // Standard normal by Box-Muller (one value per call; the pair's second value is dropped
-  // to keep the generator state a plain function of the number of calls).
+  // Standard normal by Marsaglia's polar method, from + - * /, sqrt and portable_log only, so a
+  // seed gives the same numbers on every build (Box-Muller's log and cos differ between C
+  // libraries in their last bits). A point uniform in the square, kept once inside the unit
+  // disk (pi/4 of the time); one value per call, the pair's second dropped.
   double normal() {
-    const double r = std::sqrt(-2.0 * std::log(uniform_open0()));
-    return r * std::cos(6.283185307179586476925 * uniform());
+    for (;;) {
+      const double u = 2 * uniform() - 1, v = 2 * uniform() - 1;
+      const double s = u * u + v * v;
+      if (s < 1 && s > 0) return u * std::sqrt(-2 * portable_log(s) / s);
+    }
   }
+  // The speed off a thermal wall along its normal, in units of the wall's sqrt(T/m): the
+  // flux-weighted Maxwellian v exp(-v^2/2), by inversion.
+  double wall_normal_speed() { return std::sqrt(-2 * portable_log(uniform_open0())); }
   const std::uint64_t* state() const { return s_; }
   void set_state(const std::uint64_t* s) {
     for (int k = 0; k < 4; ++k) s_[k] = s[k];

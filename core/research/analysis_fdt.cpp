@@ -60,7 +60,8 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
          "Teff_over_Tw_model_free,Teff_model_free_error,deviation_se_model_free,Teff_systematic,"
          "Teff_model_free_systematic\n";
   bool all_ok[2] = {true, true};
-  std::string resting;  // which derivative the check rests on (the method check)
+  bool decided[2] = {true, true};  // every point's total error known (the method check gives the systematic)
+  std::string resting;             // which derivative the check rests on (the method check)
   for (const TeffAnalysis& a : analyses_of(d, out)) {
     const TeffGroup& tg = a.main;
     const std::vector<PointNumbers> rows = point_numbers(a);
@@ -90,6 +91,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
         dev_total[k] = (te.v - 1) / te.total();
         ok[k] = std::abs(dev_total[k]) < 3 && te.e < 0.05;  // (false for NaN)
         all_ok[k] = all_ok[k] && ok[k];
+        decided[k] = decided[k] && std::isfinite(te.total());
         if (std::isfinite(te.v)) se[k].points.push_back({t.mu, te.v, te.e});
         if (std::isfinite(te.total())) st[k].points.push_back({t.mu, te.v, te.total()});
         cells += " | " + derived_text(te) + " | " + format_number(dev_total[k], 2);
@@ -117,10 +119,14 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
                                       {"dof", j.dof},
                                       {"limit_95", finite_or_null(j.limit)},
                                       {"pass", j.pass}});
-      out.markdown +=
-          std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
-          std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
-          ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
+      if (j.dof == 0)
+        out.markdown += std::string("\nJoint test, ") + slope_method_label(m) +
+                        ": n/a (no mass with a known systematic error; the method check needs 5 or more masses)\n";
+      else
+        out.markdown +=
+            std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
+            std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
+            ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
     }
     p.series = {se[0], st[0], se[1], st[1], sp, sl};
     const MethodBias check = method_check_of(d, tg, out);
@@ -128,11 +134,16 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
     resting += " " + tg.label + ": " + teff_resting_text(check) + ".";
   }
   out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
+  out.numbers["decided"] = {{"fit", decided[0]}, {"model_free", decided[1]}};
+  // a derivative whose systematic errors are unknown somewhere can neither pass nor fail
+  const auto verdict = [&](int k) {
+    return std::string(!decided[k] ? "**undecided** (systematic errors unknown)" : all_ok[k] ? "**pass**" : "**FAIL**");
+  };
   out.markdown +=
       "\nFluctuation-dissipation check (|T_eff/T_w - 1| < 3 total errors and a statistical error < 5% at every M/m, "
       "and the joint test): fit-based " +
-      std::string(all_ok[0] ? "**pass**" : "**FAIL**") + ", model-free " + (all_ok[1] ? "**pass**" : "**FAIL**") +
-      ". The check rests on" + (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
+      verdict(0) + ", model-free " + verdict(1) + ". The check rests on" +
+      (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
   add_plot_files(out, csv.str(), {p});
 }
 

@@ -4,6 +4,8 @@
 //   const hooks = new module.TestHooks(page.demo);  hooks.load_state(text); ...
 #include <emscripten/bind.h>
 
+#include <sstream>
+
 #include "bench/engine_rate.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
@@ -33,6 +35,24 @@ class TestHooks {
     });
     return failure.empty() ? hash : "error: " + failure;
   }
+  // The state hash (hex) after `events` events from a scene's random start, the scene given as
+  // "KEY=VALUE" lines (its seed among them), as `state_tool seed` computes it natively; or
+  // "error: ...".
+  std::string seed_hash(const std::string& keys, double events) {
+    std::string hash;
+    const std::string failure = guarded([&] {
+      SceneParams scene;
+      std::istringstream lines(keys);
+      for (std::string kv; std::getline(lines, kv);) {
+        const auto eq = kv.find('=');
+        if (eq != std::string::npos) set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
+      }
+      Engine engine(scene, 0);
+      engine.advance_events(static_cast<std::uint64_t>(events));
+      hash = state_hash_text(engine.state_hash());
+    });
+    return failure.empty() ? hash : "error: " + failure;
+  }
   // Draws the loaded engine's bodies as a still, as render_state does natively; "" or why not.
   std::string draw_state(int width, int height, const std::string& mode) {
     if (!engine_) return "no state loaded";
@@ -54,6 +74,7 @@ EMSCRIPTEN_BINDINGS(vibropiston_test_hooks) {
       .constructor<vp::web::Demo&>()
       .function("load_state", &TestHooks::load_state)
       .function("advance_state", &TestHooks::advance_state)
+      .function("seed_hash", &TestHooks::seed_hash)
       .function("draw_state", &TestHooks::draw_state)
       .function("engine_rate", &TestHooks::engine_rate);
 }

@@ -19,6 +19,12 @@ const stateFile = path.join(scratch, 'state.json');
 const EVENTS = 100000;
 execFileSync(stateTool, ['write', stateFile, '50000']);
 const nativeHash = execFileSync(stateTool, ['hash', stateFile, String(EVENTS)]).toString().trim();
+// ... and from a seed alone: the random start (a Maxwellian) and the thermal wall's draws come
+// from the engine's own sampler (+ - * / sqrt), so a seed means the same trajectory in both
+const SEED_EVENTS = 1000000;
+const seedScenes = { 'default scene, seed 3': ['seed=3'], 'thermal wall, seed 5': ['seed=5', 'wall=thermal', 'alpha=0.9'] };
+const seedHashes = Object.fromEntries(Object.entries(seedScenes).map(([name, keys]) =>
+  [name, execFileSync(stateTool, ['seed', '-', String(SEED_EVENTS), ...keys]).toString().trim()]));
 
 // the same state drawn natively by the movie's renderer, as the page must draw it
 const STILL = { width: 640, height: 360, events: 2000 };
@@ -332,6 +338,12 @@ try {
       return error ? `error: ${error}` : hooks.advance_state(events);
     }, EVENTS);
     check(`a native state advanced ${EVENTS} events in the page reaches the native hash`, hash === nativeHash, `page ${hash}, native ${nativeHash}`);
+    for (const [name, keys] of Object.entries(seedScenes)) {
+      const fromSeed = await page.evaluate((k, events) => new vibropiston.module.TestHooks(vibropiston.demo).seed_hash(k, events),
+        keys.join('\n'), SEED_EVENTS);
+      check(`${name}: the same seed reaches the native hash after ${SEED_EVENTS} events in the page`, fromSeed === seedHashes[name],
+        `page ${fromSeed}, native ${seedHashes[name]}`);
+    }
     // the canvas shows what a movie frame shows for the same state (the golden image's tolerance:
     // every channel within 8 at all but 0.5% of the pixels)
     for (const [mode, still] of Object.entries(stills)) {
