@@ -9,11 +9,7 @@ namespace vp::cli {
 
 SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
   if (!scene_file.empty()) load_scene_file(scene, scene_file);
-  for (const auto& kv : sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
-    set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  for (const auto& kv : sets) set_scene_assignment(scene, kv, "--set ");
   validate_scene(scene);
   for (const auto& line : scene_warnings(scene)) std::fprintf(stderr, "vibropiston: warning: %s\n", line.c_str());
   return scene;

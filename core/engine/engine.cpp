@@ -8,6 +8,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "core/engine/cell_order.hpp"
 #include "core/engine/collide.hpp"
 #include "core/engine/contact.hpp"
 #include "core/engine/format.hpp"
@@ -77,7 +78,7 @@ void Engine::init_common() {
   rapid_.assign(n, 0);
   external_id_.resize(n);
   for (int i = 0; i < n; ++i) external_id_[i] = i;
-  internal_index_ = external_id_;
+  index_ids();
   renumber_every_ = tuning_.never_renumber   ? 0
                     : tuning_.renumber_every ? tuning_.renumber_every
                     : n >= kRenumberFrom     ? kEventsPerRenumbering * static_cast<std::uint64_t>(n)
@@ -541,6 +542,7 @@ void Engine::rebase() {
 // pop in another order.
 void Engine::renumber() {
   const int n = scene_.n;
+  if (cell_curve_.empty()) cell_curve_ = cells_in_curve_order(grid_.shape().nx, grid_.shape().nz);
   std::vector<int> old_of_new;
   old_of_new.reserve(static_cast<std::size_t>(n));
   for (int c : cell_curve_)
@@ -568,11 +570,22 @@ void Engine::renumber() {
   rename(last_event_);
   if (last_event_body_ >= 0 && last_event_body_ < n)
     last_event_body_ = new_of_old[static_cast<std::size_t>(last_event_body_)];
-  for (int k = 0; k < n; ++k) internal_index_[static_cast<std::size_t>(external_id_[k])] = k;
+  index_ids();
   grid_.renumber(new_of_old);
   queue_.renumber(old_of_new);
   events_since_renumber_ = 0;
   ++renumberings_;
+}
+
+bool Engine::index_ids() {
+  const int n = scene_.n;
+  internal_index_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const int id = external_id_[static_cast<std::size_t>(i)];
+    if (id < 0 || id >= n || internal_index_[static_cast<std::size_t>(id)] != -1) return false;
+    internal_index_[static_cast<std::size_t>(id)] = i;
+  }
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------

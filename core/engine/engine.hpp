@@ -9,8 +9,8 @@
 // stale and the body is simply predicted again. The clock is rebased to zero periodically so
 // event times keep their digits in long runs.
 //
-// Memory order: in a large system the disks' records are renumbered every couple of collisions
-// per particle into the order of their cells along a curve (core/engine/cell_order.hpp), so a
+// Memory order: in a large system the disks' records are renumbered every few collisions per
+// particle into the order of their cells along a curve (core/engine/cell_order.hpp), so a
 // prediction finds its partners' records in the cache lines next to its own instead of all
 // over memory. Every index inside the engine is the internal one; the public reads take and
 // give the disk's id, its index at the start (a given start's order, a random start's draw),
@@ -25,7 +25,6 @@
 #include <vector>
 
 #include "core/engine/archive.hpp"
-#include "core/engine/cell_order.hpp"
 #include "core/engine/event.hpp"
 #include "core/engine/event_queue.hpp"
 #include "core/engine/grid.hpp"
@@ -219,7 +218,8 @@ class Engine {
   void rebase();
   void set_rebase_horizon();
   bool renumber_due();
-  void renumber();  // the disks' records into the cells' curve order
+  void renumber();   // the disks' records into the cells' curve order
+  bool index_ids();  // internal_index_ from external_id_; false unless the ids are 0 .. N-1 once each
   std::string describe(int i) const;
   struct CellOrdered {           // the disks' positions at now(), cell by cell (for validate)
     std::vector<int> start, id;  // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
@@ -240,7 +240,7 @@ class Engine {
   std::vector<std::uint32_t> rapid_;    // per-disk run of collisions in quick succession (collapse watchdog)
   std::vector<int> external_id_;        // per disk: its id (the memory order's inverse is internal_index_)
   std::vector<int> internal_index_;     // per id: the disk's index (derived from external_id_)
-  std::vector<int> cell_curve_;         // the grid's cells in curve order (derived from the grid's shape)
+  std::vector<int> cell_curve_;         // the grid's cells in curve order (derived: made when first needed)
   std::uint64_t renumber_every_ = 0;    // 0: never
   std::uint64_t events_since_renumber_ = 0;
   std::uint64_t renumberings_ = 0;
@@ -345,14 +345,7 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
   if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
       e->events_.size() != n + 1 || e->best_pair_.size() != n || e->external_id_.size() != n)
     throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
-  // the ids: a permutation of 0 .. N-1
-  e->internal_index_.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int id = e->external_id_[i];
-    if (id < 0 || id >= scene.n || e->internal_index_[static_cast<std::size_t>(id)] != -1)
-      throw CheckpointError("engine state: the disks' ids are not a permutation of 0 .. N-1");
-    e->internal_index_[static_cast<std::size_t>(id)] = static_cast<int>(i);
-  }
+  if (!e->index_ids()) throw CheckpointError("engine state: the disks' ids are not a permutation of 0 .. N-1");
   if (!e->grid_.consistent(scene.n, scene.width)) throw CheckpointError("engine state: inconsistent cell grid");
   if (!e->queue_.consistent(scene.n + 1)) throw CheckpointError("engine state: inconsistent event queue");
   auto bad_event = [&](const Event& ev) {
@@ -374,7 +367,6 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
       e->last_event_body_ > scene.n)
     throw CheckpointError("engine state: index out of range");
   e->sync_all();  // the cells' mirrors of the disk states are derived data
-  e->cell_curve_ = cells_in_curve_order(e->grid_.shape().nx, e->grid_.shape().nz);
   try {
     e->validate();
   } catch (const EngineError& err) {

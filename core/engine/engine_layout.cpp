@@ -181,7 +181,7 @@ void Engine::build_grid() {
     sync(i);
   }
   piston_row_ = scene_.has_piston() ? grid_.row_of(piston_.z - radius_) : 0;
-  cell_curve_ = cells_in_curve_order(shape.nx, shape.nz);
+  cell_curve_.clear();  // of the old shape (the next renumbering makes it again)
   queue_.reset(scene_.n + 1);
   // In cell order: neighbouring predictions read the same cells, which stay in cache (in index
   // order a large box reads its disks' neighbourhoods from all over memory). The calendar's

@@ -319,6 +319,12 @@ const std::vector<std::string>& scene_keys() {
   return names;
 }
 
+void set_scene_assignment(SceneParams& scene, const std::string& assignment, const std::string& source) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(source + "'" + assignment + "': expected KEY=VALUE");
+  set_scene_key(scene, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
 void set_scene_key(SceneParams& s, const std::string& name, const std::string& value) {
   const SceneKey* key = find_scene_key(name);
   if (!key) {

@@ -112,6 +112,9 @@ const std::vector<std::string>& scene_keys();
 
 // Applies KEY=VALUE (VALUE as text) to the scene; throws InputError naming the key.
 void set_scene_key(SceneParams& scene, const std::string& key, const std::string& value);
+// The same from one "KEY=VALUE" text (`--set`, the tools); without an '=' after a key, InputError
+// "SOURCE'TEXT': expected KEY=VALUE" (source: e.g. "--set ").
+void set_scene_assignment(SceneParams& scene, const std::string& assignment, const std::string& source = "");
 
 // Checks ranges and mutual consistency; throws InputError naming the key and the range.
 void validate_scene(const SceneParams& scene);

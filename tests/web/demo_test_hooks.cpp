@@ -43,10 +43,7 @@ class TestHooks {
     const std::string failure = guarded([&] {
       SceneParams scene;
       std::istringstream lines(keys);
-      for (std::string kv; std::getline(lines, kv);) {
-        const auto eq = kv.find('=');
-        if (eq != std::string::npos) set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-      }
+      for (std::string kv; std::getline(lines, kv);) set_scene_assignment(scene, kv);
       Engine engine(scene, 0);
       engine.advance_events(static_cast<std::uint64_t>(events));
       hash = state_hash_text(engine.state_hash());

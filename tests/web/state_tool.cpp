@@ -20,12 +20,7 @@ int main(int argc, char** argv) {
     const std::string mode = argv[1], path = argv[2];
     const auto events = static_cast<std::uint64_t>(std::stod(argv[3]));
     vp::SceneParams scene;
-    for (int k = 4; k < argc; ++k) {
-      const std::string kv = argv[k];
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw std::runtime_error("'" + kv + "' is not KEY=VALUE");
-      vp::set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-    }
+    for (int k = 4; k < argc; ++k) vp::set_scene_assignment(scene, argv[k]);
     if (mode == "seed") {
       vp::Engine engine(scene, 0);
       engine.advance_events(events);
