@@ -3,7 +3,7 @@
 # SITE is the product page (it must hold no test hook); the test serves SITE-test, the same page
 # with the test build of the module (tests/web/demo_test_hooks.cpp).
 set -euo pipefail
-site="${1:-}" tool="$2" render_tool="${3:-}"
+site="${1:-}" tool="${2:-}" render_tool="${3:-}"
 here="$(cd "$(dirname "$0")" && pwd)"
 if [ -z "$site" ] || [ ! -f "$site/vibropiston.wasm" ]; then echo "SKIP: the page is not built (needs emscripten: web/build.sh)"; exit 77; fi
 command -v chromium >/dev/null || { echo "SKIP: no chromium"; exit 77; }
