@@ -1,7 +1,9 @@
 // The cell grid: rows of one height and rows of unequal heights agree on which row holds a
 // height, their edges, and what a consistent shape is.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -85,4 +87,77 @@ TEST_CASE("grid: under a piston, full-width rows hold about equal counts", "[gri
   CHECK(mean > 5);
   CHECK(mean < 12);
   CHECK(spread < 0.6 * mean);  // Poisson-like scatter only (sqrt(8) / 8 = 0.35)
+}
+
+// Membership against a plain model (a vector per cell, a removal moving the last member into
+// the gap): the cells' blocks, their lists for more than Grid::kFirst members, the moves back
+// into the block, a renumbering and a checkpoint's round trip keep the same members in the
+// same slots, in both kinds of grid (bulk cells, and mirrored rows under a piston).
+TEST_CASE("grid: membership in blocks and lists, as a vector per cell would keep it", "[grid]") {
+  for (bool bulk : {true, false}) {
+    GridShape shape;
+    shape.nx = bulk ? 3 : 1;
+    shape.nz = 3;
+    shape.cell_width = bulk ? 2 : 6;
+    shape.row_height = 2;
+    shape.periodic_z = bulk;
+    shape.period_z = bulk ? 6 : 0;
+    const int disks = 40, cells = shape.nx * shape.nz;
+    Grid g;
+    g.build(shape, disks);
+    std::vector<std::vector<int>> model(static_cast<std::size_t>(cells));
+    std::vector<int> cell_of(disks);
+    auto same = [&] {
+      for (int c = 0; c < cells; ++c) {
+        const Grid::Members m = g.members(c);
+        if (std::vector<int>(m.begin(), m.end()) != model[c] || g.count(c) != static_cast<int>(model[c].size()))
+          return false;
+        for (int k = 0; k < g.count(c) && k < Grid::kFirst; ++k)
+          if (model[c].size() <= static_cast<std::size_t>(Grid::kFirst) && g.first_members(c)[k] != model[c][k])
+            return false;
+      }
+      return g.consistent(disks, shape.nx * shape.cell_width);
+    };
+    for (int d = 0; d < disks; ++d) {  // most into cell 0: it goes through every size up to 20 and more
+      cell_of[d] = d % 2 ? 0 : d % cells;
+      g.insert(d, cell_of[d]);
+      model[cell_of[d]].push_back(d);
+    }
+    REQUIRE(same());
+    // Moves that take cells up and down through kFirst members many times, in a fixed order.
+    std::uint64_t r = 12345;
+    for (int step = 0; step < 4000; ++step) {
+      r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+      const int d = static_cast<int>((r >> 33) % disks), to = static_cast<int>((r >> 13) % cells);
+      auto& from = model[cell_of[d]];
+      const auto slot = std::find(from.begin(), from.end(), d) - from.begin();
+      from[slot] = from.back();
+      from.pop_back();
+      model[to].push_back(d);
+      cell_of[d] = to;
+      g.move(d, to);
+      if (step % 97 == 0) REQUIRE(same());
+    }
+    REQUIRE(same());
+    // Renamed: disk i becomes (i * 7) mod 40 (a permutation), each in its cell and slot.
+    std::vector<int> new_of_old(disks);
+    for (int d = 0; d < disks; ++d) new_of_old[d] = (d * 7) % disks;
+    g.renumber(new_of_old);
+    for (auto& list : model)
+      for (int& d : list) d = new_of_old[d];
+    CHECK(same());
+    ArchiveWriter w;
+    g.serialize(w);
+    Grid back;
+    ArchiveReader rd(w.bytes().data(), w.bytes().size());
+    back.serialize(rd);
+    for (int c = 0; c < cells; ++c) {
+      const Grid::Members a = g.members(c), b = back.members(c);
+      CHECK(std::vector<int>(a.begin(), a.end()) == std::vector<int>(b.begin(), b.end()));
+    }
+    CHECK(back.consistent(disks, shape.nx * shape.cell_width));
+    ArchiveWriter again;
+    back.serialize(again);
+    CHECK(again.bytes() == w.bytes());
+  }
 }

@@ -54,8 +54,8 @@ Engine::Engine(const SceneParams& scene, const std::vector<DiskState>& disks, Pi
   if (static_cast<int>(disks.size()) != scene_.n)
     throw EngineError("given start has " + std::to_string(disks.size()) +
                       " disks, scene says n = " + std::to_string(scene_.n));
-  disk_ = disks;
-  for (auto& d : disk_) d.t = 0;
+  disk_.clear();
+  for (const DiskState& d : disks) disk_.push_back(DiskRecord{{d.x, d.z, d.vx, d.vz, 0}, 0, 0, 0});
   piston_ = piston;
   piston_.t = 0;
   init_common();
@@ -71,11 +71,13 @@ Engine::Engine(const SceneParams& scene, EngineTuning tuning, std::uint64_t stre
 
 void Engine::init_common() {
   const int n = scene_.n;
-  count_.assign(n, 0);
-  last_collision_.assign(n, -std::numeric_limits<double>::infinity());
+  for (DiskRecord& r : disk_) {
+    r.count = 0;
+    r.last_collision = -std::numeric_limits<double>::infinity();
+    r.rapid = 0;
+  }
   events_.assign(n + 1, Event{});
   best_pair_.assign(n, Event{});
-  rapid_.assign(n, 0);
   external_id_.resize(n);
   for (int i = 0; i < n; ++i) external_id_[i] = i;
   index_ids();
@@ -121,7 +123,7 @@ std::uint64_t Engine::state_hash() const {
       h *= 1099511628211ULL;
     }
   };
-  for (int id = 0; id < scene_.n; ++id) mix(&disk_[static_cast<std::size_t>(internal_index_[id])], sizeof(DiskState));
+  for (int id = 0; id < scene_.n; ++id) mix(&disk_state(id), sizeof(DiskState));
   mix(&piston_, sizeof piston_);
   mix(&now_, sizeof now_);
   mix(&counters_.pair, sizeof counters_.pair);
@@ -130,9 +132,8 @@ std::uint64_t Engine::state_hash() const {
 }
 
 std::size_t Engine::memory_bytes() const {
-  std::size_t bytes = disk_.capacity() * sizeof(DiskState) + count_.capacity() * sizeof(std::uint64_t) +
-                      last_collision_.capacity() * sizeof(double) + rapid_.capacity() * sizeof(std::uint32_t) +
-                      events_.capacity() * sizeof(Event) + best_pair_.capacity() * sizeof(Event) +
+  std::size_t bytes = disk_.capacity() * sizeof(DiskRecord) + events_.capacity() * sizeof(Event) +
+                      best_pair_.capacity() * sizeof(Event) +
                       (external_id_.capacity() + internal_index_.capacity() + cell_curve_.capacity()) * sizeof(int);
   bytes += grid_.memory_bytes() + queue_.memory_bytes();
   return bytes;
@@ -207,7 +208,7 @@ void Engine::stop_measuring() {
 bool Engine::is_stale(int slot) const {
   if (slot == scene_.n) return false;
   const Event& e = events_[slot];
-  if (e.kind == EventKind::disk_disk) return count_[e.partner] != e.partner_count;
+  if (e.kind == EventKind::disk_disk) return disk_[e.partner].count != e.partner_count;
   if (e.kind == EventKind::disk_piston) return piston_count_ != e.partner_count;
   return false;
 }
@@ -314,7 +315,7 @@ bool Engine::step() {
 // The TC model: a collision within tc of either disk's previous one is elastic.
 [[gnu::always_inline]] inline double Engine::pair_restitution(int i, int j) {
   if (scene_.tc > 0 && scene_.alpha < 1 &&
-      (now_ - last_collision_[i] < scene_.tc || now_ - last_collision_[j] < scene_.tc)) {
+      (now_ - disk_[i].last_collision < scene_.tc || now_ - disk_[j].last_collision < scene_.tc)) {
     ++counters_.tc_elastic;
     if (measuring_) ++tally_.tc_elastic;
     return 1;
@@ -327,20 +328,28 @@ bool Engine::step() {
 [[gnu::always_inline]] inline void Engine::watch_collapse(int i, int j, double approach) {
   const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
   for (int k : {i, j}) {
-    rapid_[k] = (now_ - last_collision_[k] < rapid_gap) ? rapid_[k] + 1 : 0;
-    if (rapid_[k] > kMaxRapidCollisions) collapse_failure(k, k == i ? j : i, rapid_gap);
+    disk_[k].rapid = (now_ - disk_[k].last_collision < rapid_gap) ? disk_[k].rapid + 1 : 0;
+    if (disk_[k].rapid > kMaxRapidCollisions) collapse_failure(k, k == i ? j : i, rapid_gap);
   }
 }
 
 void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
-  throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(rapid_[k]) +
+  throw EngineError("inelastic collapse: " + describe(k) + " had " + std::to_string(disk_[k].rapid) +
                     " disk-disk collisions in a row within " + format_number(rapid_gap) +
                     " of each other, the last with disk " + std::to_string(partner) +
                     ", at t = " + format_number(time_offset_ + now_) +
                     "; enable the TC model (key tc, e.g. tc = 1e-4 of a mean free time) or raise v_wall");
 }
 
+// The prefetches (hints only) ask for what the two predictions will touch while the
+// collision is computed: in a large box each is a cache miss that would otherwise wait its
+// turn (10^6 disks: +5% collisions/s, docs/PERFORMANCE.md).
 void Engine::do_pair(int i, int j) {
+  for (int k : {i, j}) {
+    grid_.prefetch_disk(k);
+    queue_.prefetch(k);
+    __builtin_prefetch(&best_pair_[k]);
+  }
   advance_disk(i, now_);
   advance_disk(j, now_);
   DiskState& a = disk_[i];
@@ -360,12 +369,13 @@ void Engine::do_pair(int i, int j) {
       tally_.virial += scene_.diameter * pc.impulse;
       tally_.loss_pair += pc.energy_loss;
     }
-    last_collision_[i] = last_collision_[j] = now_;
-    ++count_[i];
-    ++count_[j];
+    disk_[i].last_collision = disk_[j].last_collision = now_;
+    ++disk_[i].count;
+    ++disk_[j].count;
   }
   sync(i);
   sync(j);
+  if (!grid_.mirrored()) grid_.prefetch_neighbourhood(grid_.cell_of(j));
   predict(i);
   predict(j);
 }
@@ -389,7 +399,7 @@ void Engine::do_wall(int i) {
       energy = 0.5 * scene_.mass * (s.vx * s.vx + s.vz * s.vz) - before;
     }
     ++counters_.wall;
-    ++count_[i];
+    ++disk_[i].count;
     if (measuring_) {
       ++tally_.wall;
       tally_.wall_momentum += momentum;
@@ -408,7 +418,7 @@ void Engine::do_piston(int i) {
   if (s.vz > piston_.v) {
     const PistonCollision pc = collide_piston(s.vz, piston_.v, scene_.mass, piston_mass_, scene_.alpha_p);
     ++counters_.piston;
-    ++count_[i];
+    ++disk_[i].count;
     ++piston_count_;
     if (measuring_) {
       ++tally_.piston;
@@ -461,6 +471,8 @@ void Engine::do_crossing(int i, int side) {
     default:
       throw EngineError("crossing with bad side for " + describe(i));
   }
+  queue_.prefetch(i);
+  if (!grid_.mirrored()) grid_.prefetch_neighbourhood(grid_.cell(col, row));
   grid_.move(i, grid_.cell(col, row));
   sync(i);
   ++counters_.crossings;
@@ -503,7 +515,7 @@ void Engine::rebase() {
   for (int i = 0; i < scene_.n; ++i) {
     advance_disk(i, now_);
     disk_[i].t = 0;
-    last_collision_[i] -= shift;
+    disk_[i].last_collision -= shift;
     sync(i);
   }
   if (scene_.has_piston()) advance_piston(now_);
@@ -556,9 +568,6 @@ void Engine::renumber() {
     per_disk.swap(out);
   };
   permute(disk_);
-  permute(count_);
-  permute(last_collision_);
-  permute(rapid_);
   permute(external_id_);
   permute(events_);
   permute(best_pair_);

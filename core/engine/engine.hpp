@@ -234,14 +234,21 @@ class Engine {
   const double piston_mass_;
   Rng rng_;
 
-  std::vector<DiskState> disk_;
-  std::vector<std::uint64_t> count_;    // per-disk collision counts (staleness)
-  std::vector<double> last_collision_;  // per-disk time of last disk-disk collision (TC model)
-  std::vector<std::uint32_t> rapid_;    // per-disk run of collisions in quick succession (collapse watchdog)
-  std::vector<int> external_id_;        // per disk: its id (the memory order's inverse is internal_index_)
-  std::vector<int> internal_index_;     // per id: the disk's index (derived from external_id_)
-  std::vector<int> cell_curve_;         // the grid's cells in curve order (derived: made when first needed)
-  std::uint64_t renumber_every_ = 0;    // 0: never
+  // A disk's record, one cache line: its state and what its events read and write along with
+  // it. Every prediction that names a partner reads the partner's count, every collision the
+  // collapse watchdog's fields: in one line they cost a large box one cache miss per disk, not
+  // three (and a 40-byte state alone straddled two lines every other disk).
+  struct alignas(64) DiskRecord : DiskState {
+    std::uint64_t count;    // collisions so far (a prediction naming the disk is stale once it changes)
+    double last_collision;  // time of its last disk-disk collision (TC model, collapse watchdog)
+    std::uint32_t rapid;    // run of collisions in quick succession (collapse watchdog)
+  };
+  static_assert(sizeof(DiskRecord) == 64, "a disk's record is one cache line");
+  std::vector<DiskRecord> disk_;
+  std::vector<int> external_id_;      // per disk: its id (the memory order's inverse is internal_index_)
+  std::vector<int> internal_index_;   // per id: the disk's index (derived from external_id_)
+  std::vector<int> cell_curve_;       // the grid's cells in curve order (derived: made when first needed)
+  std::uint64_t renumber_every_ = 0;  // 0: never
   std::uint64_t events_since_renumber_ = 0;
   std::uint64_t renumberings_ = 0;
   std::uint64_t events_without_collision_ = 0;
@@ -302,10 +309,29 @@ void Engine::serialize(Archive& a) {
   if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
   for (auto& w : rng) a.io(w);
   if constexpr (Archive::reading) rng_.set_state(rng);
-  a.io(disk_);
-  a.io(count_);
-  a.io(last_collision_);
-  a.io(rapid_);
+  {  // the records as the format's four arrays
+    std::vector<DiskState> states;
+    std::vector<std::uint64_t> counts;
+    std::vector<double> last_collisions;
+    std::vector<std::uint32_t> rapids;
+    if constexpr (!Archive::reading)
+      for (const DiskRecord& r : disk_) {
+        states.push_back(r);
+        counts.push_back(r.count);
+        last_collisions.push_back(r.last_collision);
+        rapids.push_back(r.rapid);
+      }
+    a.io(states);
+    a.io(counts);
+    a.io(last_collisions);
+    a.io(rapids);
+    if constexpr (Archive::reading) {
+      disk_.clear();  // (arrays of unequal lengths leave no records: restore refuses them)
+      if (counts.size() == states.size() && last_collisions.size() == states.size() && rapids.size() == states.size())
+        for (std::size_t i = 0; i < states.size(); ++i)
+          disk_.push_back(DiskRecord{states[i], counts[i], last_collisions[i], rapids[i]});
+    }
+  }
   a.io(external_id_);
   a.io(renumber_every_);
   a.io(events_since_renumber_);
@@ -342,8 +368,7 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
   std::unique_ptr<Engine> e(new Engine(scene, EngineTuning{}, 0));
   e->serialize(a);
   const auto n = static_cast<std::size_t>(scene.n);
-  if (e->disk_.size() != n || e->count_.size() != n || e->last_collision_.size() != n || e->rapid_.size() != n ||
-      e->events_.size() != n + 1 || e->best_pair_.size() != n || e->external_id_.size() != n)
+  if (e->disk_.size() != n || e->events_.size() != n + 1 || e->best_pair_.size() != n || e->external_id_.size() != n)
     throw CheckpointError("engine state does not match the scene (n = " + std::to_string(scene.n) + ")");
   if (!e->index_ids()) throw CheckpointError("engine state: the disks' ids are not a permutation of 0 .. N-1");
   if (!e->grid_.consistent(scene.n, scene.width)) throw CheckpointError("engine state: inconsistent cell grid");

@@ -82,7 +82,7 @@ void Engine::place_random(Rng& rng) {
     int& cell = occupant[static_cast<std::size_t>(cz) * gx + cx];
     if (cell >= 0) throw EngineError("place_random: two disks in one scratch cell (cells too wide)");
     cell = static_cast<int>(disk_.size());
-    disk_.push_back({x, z, 0, 0, 0});
+    disk_.push_back(DiskRecord{{x, z, 0, 0, 0}, 0, 0, 0});
   }
   // Maxwellian velocities at a temperature of the scene's own scale.
   double temperature = 1.0;

@@ -155,7 +155,7 @@ template <bool all_images_x>
     dt = disk_disk_time_periodic_x(xj - k.x, zj - k.z, vxj - k.vx, vzj - k.vz, scene_.diameter, scene_.width);
   else
     dt = disk_disk_time(xj + shift_x - k.x, zj + shift_z - k.z, vxj - k.vx, vzj - k.vz, scene_.diameter);
-  offer(best, dt, EventKind::disk_disk, 0, j, count_[j]);
+  offer(best, dt, EventKind::disk_disk, 0, j, disk_[j].count);
 }
 
 // Used with two columns (a width of 2 to 3 cells): both columns of each row are scanned and
@@ -183,7 +183,7 @@ template <bool all_images_x>
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
     const PartnerStates all = grid_.states(ref.cell);
-    const std::vector<int>& members = grid_.members(ref.cell);
+    const Grid::Members members = grid_.members(ref.cell);
     for (int start = 0; start < all.count; start += kFilterChunk) {
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
@@ -226,7 +226,7 @@ template <bool all_images_x>
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
     const int* first = grid_.first_members(ref.cell);
-    const int count = first[Grid::kCountSlot];
+    const int count = grid_.count(ref.cell);
     if (count <= Grid::kFirst) {
       if (b.count + Grid::kFirst > kFilterChunk) finish();
       std::memcpy(b.id + b.count, first, sizeof(int) * Grid::kFirst);
@@ -293,7 +293,7 @@ template <bool all_images_x>
   }
   for (int r = 0; r < n; ++r) {
     const PartnerStates& all = rows[r];
-    const std::vector<int>& members = grid_.members(lo + r);
+    const Grid::Members members = grid_.members(lo + r);
     for (int start = 0; start < all.count; start += kFilterChunk) {
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = periodic_x_candidates(o, part);
@@ -354,7 +354,7 @@ void Engine::predict_after_crossing(int i, int side) {
   const GridShape& gs = grid_.shape();
   const bool x_side = side == side_right || side == side_left;
   Event pair = best_pair_[i];
-  if ((x_side && gs.nx < 3) || (pair.kind == EventKind::disk_disk && count_[pair.partner] != pair.partner_count)) {
+  if ((x_side && gs.nx < 3) || (pair.kind == EventKind::disk_disk && disk_[pair.partner].count != pair.partner_count)) {
     predict(i);
     return;
   }

@@ -21,6 +21,7 @@ struct Event {
   double time = 0;  // absolute time in the current clock epoch
   EventKind kind = EventKind::none;
   std::uint8_t side = 0;            // for crossings
+  std::uint8_t unused[2] = {0, 0};  // (the padding, named so that checkpoints write zeros, not stack bytes)
   std::int32_t partner = -1;        // disk index for disk_disk
   std::uint64_t partner_count = 0;  // partner's (or the piston's) collision count at prediction
 };

@@ -9,8 +9,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Events per bucket the width aims at: fewer leaves more empty buckets to step over, more
-// makes the near heap deeper.
-constexpr double kEventsPerBucket = 2.0;
+// makes the near heap deeper. In a large box fewer buckets also keep more of the ring's list
+// heads in cache: at 10^6 disks 4 gave 0.333 M collisions/s against 0.305 with 2 (8: 0.329,
+// 16: 0.330; at 10^4 disks 1.438 against 1.430, 16: 1.414; medians of 5 alternating runs).
+constexpr double kEventsPerBucket = 4.0;
 // Ring buckets per slot: the ring spans kRingPerSlot * kEventsPerBucket typical horizons, so
 // only a far tail of events waits in the overflow list.
 constexpr int kRingPerSlot = 4;

@@ -7,7 +7,7 @@
 // slots, so moving a slot costs O(1)); events beyond the ring's span in an overflow list;
 // events that never happen in a list of their own. When the near heap empties, the next
 // bucket is poured into it. rebuild() chooses the width from the events at hand so a bucket
-// holds about two: the heap stays a few entries deep instead of log4(N) levels.
+// holds about four: the heap stays a few entries deep instead of log4(N) levels.
 //
 // The order is earlier time first, ties to the lower slot, whatever the width and the layout,
 // so the structure never changes a trajectory (and a checkpoint needs only the times).
@@ -44,6 +44,12 @@ class EventQueue {
   // With the heap empty every event is `never` (infinity).
   double top_time() const { return near_ == 0 ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key); }
   double time_of(int slot) const { return time_[slot]; }
+  void prefetch(int slot) const {  // a hint: the slot's entries, ahead of an update
+    __builtin_prefetch(&time_[slot]);
+    __builtin_prefetch(&loc_[slot]);
+    __builtin_prefetch(&next_[slot]);
+    __builtin_prefetch(&prev_[slot]);
+  }
   int size() const { return static_cast<int>(time_.size()); }
   bool check() const;  // order and bookkeeping, for tests and validate()
   // Sizes and times sane and check() true (state read from a file).

@@ -7,27 +7,68 @@ namespace vp {
 void Grid::build(const GridShape& shape, int disks) {
   shape_ = shape;
   set_edges();
-  members_.assign(cells(), {});
+  blocks_.assign(mirrored() ? 0 : cells(), Block{{}, 0});
+  spill_.clear();
+  spare_lists_.clear();
   cell_of_.assign(disks, -1);
   slot_in_cell_.assign(disks, -1);
   mirror_.assign(mirrored() ? cells() : 0, {});
-  first_.assign(mirrored() ? 0 : static_cast<std::size_t>(cells()) * kFirstStride, 0);
 }
 
-void Grid::reset_first() {
-  first_.assign(mirrored() ? 0 : members_.size() * kFirstStride, 0);
-  for (std::size_t c = 0; c < members_.size() && !mirrored(); ++c) {
-    for (std::size_t k = 0; k < members_[c].size() && k < static_cast<std::size_t>(kFirst); ++k)
-      first_[c * kFirstStride + k] = members_[c][k];
-    first_[c * kFirstStride + kCountSlot] = static_cast<int>(members_[c].size());
+std::vector<std::vector<int>> Grid::member_lists() const {
+  std::vector<std::vector<int>> lists(mirrored() ? mirror_.size() : blocks_.size());
+  for (std::size_t c = 0; c < lists.size(); ++c) {
+    const Members m = members(static_cast<int>(c));
+    lists[c].assign(m.begin(), m.end());
+  }
+  return lists;
+}
+
+void Grid::set_members(const std::vector<std::vector<int>>& lists) {
+  spill_.clear();
+  spare_lists_.clear();
+  if (mirrored()) {
+    blocks_.clear();
+    mirror_.assign(lists.size(), {});
+    for (std::size_t c = 0; c < lists.size(); ++c) mirror_[c].ids = lists[c];
+    return;
+  }
+  mirror_.clear();
+  blocks_.assign(lists.size(), Block{{}, 0});
+  for (std::size_t c = 0; c < lists.size(); ++c) {
+    Block& b = blocks_[c];
+    b.count = static_cast<int>(lists[c].size());
+    if (b.count > kFirst) {
+      b.member[0] = static_cast<int>(spill_.size());
+      spill_.push_back(lists[c]);
+    } else {
+      std::copy(lists[c].begin(), lists[c].end(), b.member);
+    }
   }
 }
 
+void Grid::spill_out(Block& b) {
+  if (spare_lists_.empty()) {
+    spare_lists_.push_back(static_cast<int>(spill_.size()));
+    spill_.emplace_back();
+  }
+  const int list = spare_lists_.back();
+  spare_lists_.pop_back();
+  spill_[list].assign(b.member, b.member + kFirst);
+  b.member[0] = list;
+}
+
+void Grid::spill_in(Block& b) {
+  const int index = b.member[0];
+  std::vector<int>& list = spill_[index];
+  std::copy(list.begin(), list.begin() + kFirst, b.member);
+  list.clear();
+  spare_lists_.push_back(index);
+}
+
 void Grid::reset_mirror() {
-  mirror_.assign(mirrored() ? members_.size() : 0, {});
-  for (std::size_t c = 0; c < mirror_.size(); ++c) {
-    Mirror& m = mirror_[c];
-    m.stride = static_cast<std::size_t>(PartnerStates::padded(static_cast<int>(members_[c].size())));
+  for (Mirror& m : mirror_) {
+    m.stride = static_cast<std::size_t>(PartnerStates::padded(static_cast<int>(m.ids.size())));
     m.data.assign(5 * m.stride, 0.0);
   }
 }
@@ -35,12 +76,11 @@ void Grid::reset_mirror() {
 // Room for one more member: twice the lanes, in whole vectors.
 void Grid::grow_mirror(int cell) {
   Mirror& m = mirror_[cell];
-  const std::size_t stride =
-      static_cast<std::size_t>(PartnerStates::padded(std::max(1, 2 * static_cast<int>(members_[cell].size()))));
+  const std::size_t count = m.ids.size();
+  const std::size_t stride = static_cast<std::size_t>(PartnerStates::padded(std::max(1, 2 * static_cast<int>(count))));
   std::vector<double> data(5 * stride, 0.0);
   for (int a = 0; a < 5; ++a)
-    std::copy(m.data.begin() + a * m.stride, m.data.begin() + a * m.stride + members_[cell].size(),
-              data.begin() + a * stride);
+    std::copy(m.data.begin() + a * m.stride, m.data.begin() + a * m.stride + count, data.begin() + a * stride);
   m.data.swap(data);
   m.stride = stride;
 }
@@ -74,33 +114,60 @@ int Grid::row_of(double z) const {
 }
 
 void Grid::insert(int disk, int cell) {
-  if (mirrored() && members_[cell].size() + 1 > mirror_[cell].stride) grow_mirror(cell);
   cell_of_[disk] = cell;
-  const int slot = static_cast<int>(members_[cell].size());
-  slot_in_cell_[disk] = slot;
-  members_[cell].push_back(disk);
-  set_first(cell, slot, disk, slot + 1);
-}
-
-void Grid::remove(int disk) {
-  const int cell = cell_of_[disk];
-  auto& list = members_[cell];
-  const int slot = slot_in_cell_[disk];
-  const int last = list.back();
-  list[slot] = last;
-  slot_in_cell_[last] = slot;
-  set_first(cell, slot, last, static_cast<int>(list.size()) - 1);
   if (mirrored()) {
     Mirror& m = mirror_[cell];
-    const std::size_t from = list.size() - 1;
-    for (int a = 0; a < 5; ++a) m.data[a * m.stride + slot] = m.data[a * m.stride + from];
+    if (m.ids.size() + 1 > m.stride) grow_mirror(cell);
+    slot_in_cell_[disk] = static_cast<int>(m.ids.size());
+    m.ids.push_back(disk);
+    return;
   }
-  list.pop_back();
+  Block& b = blocks_[cell];
+  const int slot = b.count;
+  slot_in_cell_[disk] = slot;
+  if (slot < kFirst) {
+    b.member[slot] = disk;
+  } else {
+    if (slot == kFirst) spill_out(b);
+    spill_[b.member[0]].push_back(disk);
+  }
+  b.count = slot + 1;
+}
+
+// The last member takes the leaving one's slot (and, in a mirror, its states' lanes).
+void Grid::remove(int disk) {
+  const int cell = cell_of_[disk];
+  const int slot = slot_in_cell_[disk];
+  if (mirrored()) {
+    Mirror& m = mirror_[cell];
+    const std::size_t from = m.ids.size() - 1;
+    const int last = m.ids[from];
+    m.ids[slot] = last;
+    slot_in_cell_[last] = slot;
+    for (std::size_t a = 0; a < 5; ++a) m.data[a * m.stride + slot] = m.data[a * m.stride + from];
+    m.ids.pop_back();
+    return;
+  }
+  Block& b = blocks_[cell];
+  int* list = members_of(b);
+  const int from = b.count - 1;
+  const int last = list[from];
+  list[slot] = last;
+  slot_in_cell_[last] = slot;
+  if (from >= kFirst) {  // the members were in a list
+    spill_[b.member[0]].pop_back();
+    if (from == kFirst) spill_in(b);
+  }
+  b.count = from;
 }
 
 void Grid::renumber(const std::vector<int>& new_of_old) {
-  for (auto& list : members_)
-    for (int& disk : list) disk = new_of_old[disk];
+  for (Block& b : blocks_) {
+    int* list = members_of(b);
+    for (int k = 0; k < b.count; ++k) list[k] = new_of_old[list[k]];
+  }
+  for (Mirror& m : mirror_)
+    for (int& disk : m.ids) disk = new_of_old[disk];
   std::vector<int> cell_of(cell_of_.size()), slot(slot_in_cell_.size());
   for (std::size_t old = 0; old < cell_of_.size(); ++old) {
     cell_of[new_of_old[old]] = cell_of_[old];
@@ -108,7 +175,6 @@ void Grid::renumber(const std::vector<int>& new_of_old) {
   }
   cell_of_.swap(cell_of);
   slot_in_cell_.swap(slot);
-  reset_first();
 }
 
 void Grid::move(int disk, int cell) {

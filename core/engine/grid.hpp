@@ -69,29 +69,64 @@ class Grid {
     const Mirror& m = mirror_[cell];
     const double* d = m.data.data();
     const std::size_t s = m.stride;
-    return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(members_[cell].size())};
+    return {d, d + s, d + 2 * s, d + 3 * s, d + 4 * s, static_cast<int>(m.ids.size())};
   }
   // Asks for a cell's mirrored states to be fetched into the cache ahead of a scan.
   void prefetch_states(int cell) const {
     const Mirror& m = mirror_[cell];
     const double* d = m.data.data();
-    const std::size_t s = m.stride, n = members_[cell].size();
+    const std::size_t s = m.stride, n = m.ids.size();
     if (n == 0) return;
     for (std::size_t a = 0; a < 5; ++a) {
       for (std::size_t k = 0; k < n; k += 8) __builtin_prefetch(d + a * s + k);
       __builtin_prefetch(d + a * s + n - 1);
     }
   }
-  // The first kFirst members of a cell side by side (entries past its count are stale), and
-  // at kCountSlot its member count: a scan copies the members as a block, without a loop over
-  // the cell's few members, and reads the count from the same cache line. (Kept only for the
-  // cells without mirrors.)
-  static constexpr int kFirst = 4;
-  static constexpr int kCountSlot = kFirst + 1;
-  const int* first_members(int cell) const { return first_.data() + static_cast<std::size_t>(cell) * kFirstStride; }
+  // Membership. A mirrored cell (tens of disks) keeps its members' ids beside their states.
+  // A cell of the bulk box (about one disk) has a block of 16 bytes (four to a cache line)
+  // holding its count and its members side by side while they are at most kFirst (entries past
+  // the count are stale); for a cell of more (2% of them), the index of the list in spill_ that
+  // then holds all of them in slot order. So nearly all live in their block alone: no vector
+  // per cell (24 bytes and an allocation each, and two more cache lines per move), and a
+  // 10^6-disk box's blocks take 16 MB, not 32. A scan copies a block's members without a loop
+  // over the cell's few members and reads the count from the same line.
+  static constexpr int kFirst = 3;
+  struct alignas(16) Block {
+    int member[kFirst];  // the members while count <= kFirst; else member[0] is the list's index
+    int count;
+  };
+  // A cell's members in slot order (valid until the cell changes).
+  struct Members {
+    const int* data;
+    int count;
+    const int* begin() const { return data; }
+    const int* end() const { return data + count; }
+    std::size_t size() const { return static_cast<std::size_t>(count); }
+    int operator[](int k) const { return data[k]; }
+  };
+  const int* first_members(int cell) const { return blocks_[cell].member; }  // (cells without mirrors)
+  int count(int cell) const { return mirrored() ? static_cast<int>(mirror_[cell].ids.size()) : blocks_[cell].count; }
+  Members members(int cell) const {
+    if (mirrored()) return {mirror_[cell].ids.data(), static_cast<int>(mirror_[cell].ids.size())};
+    const Block& b = blocks_[cell];
+    return {b.count <= kFirst ? b.member : spill_[b.member[0]].data(), b.count};
+  }
   int cell_of(int disk) const { return cell_of_[disk]; }
+  // Prefetches (hints, no effect on results): a disk's entries, and the blocks of a cell's 3x3
+  // neighbourhood (away from the edges: those of a wrapped neighbourhood are left to the scan).
+  void prefetch_disk(int disk) const {
+    __builtin_prefetch(&cell_of_[disk]);
+    __builtin_prefetch(&slot_in_cell_[disk]);
+  }
+  void prefetch_neighbourhood(int cell) const {
+    const int nx = shape_.nx;
+    if (cell < nx + 1 || cell + nx + 1 >= cells()) return;
+    for (int oz = -1; oz <= 1; ++oz) {
+      __builtin_prefetch(&blocks_[cell + oz * nx - 1]);
+      __builtin_prefetch(&blocks_[cell + oz * nx + 1]);
+    }
+  }
   int slot_of(int disk) const { return slot_in_cell_[disk]; }
-  const std::vector<int>& members(int cell) const { return members_[cell]; }
   // Shape and membership consistent for `disks` disks in a box of width `width` (checks
   // every index before using it: for state read from a file).
   bool consistent(int disks, double width) const {
@@ -104,22 +139,20 @@ class Grid {
       for (std::size_t r = 1; r < g.row_lo.size(); ++r)
         if (!(g.row_lo[r] > g.row_lo[r - 1]) || !std::isfinite(g.row_lo[r])) return false;
     }
-    if (members_.size() != static_cast<std::size_t>(g.nx) * g.nz ||
+    if ((mirrored() ? mirror_.size() : blocks_.size()) != static_cast<std::size_t>(g.nx) * g.nz ||
         edge_.size() != static_cast<std::size_t>(g.nz) + 1 || cell_of_.size() != static_cast<std::size_t>(disks) ||
         slot_in_cell_.size() != static_cast<std::size_t>(disks))
       return false;
     std::size_t total = 0;
-    for (const auto& m : members_) {
-      total += m.size();
-      for (int j : m)
+    for (int c = 0; c < cells(); ++c) {
+      total += members(c).size();
+      for (int j : members(c))
         if (j < 0 || j >= disks) return false;
     }
     if (total != static_cast<std::size_t>(disks)) return false;
     for (int i = 0; i < disks; ++i) {
       const int c = cell_of_[i], k = slot_in_cell_[i];
-      if (c < 0 || c >= static_cast<int>(members_.size()) || k < 0 || k >= static_cast<int>(members_[c].size()) ||
-          members_[c][k] != i)
-        return false;
+      if (c < 0 || c >= cells() || k < 0 || k >= count(c) || members(c)[k] != i) return false;
     }
     return true;
   }
@@ -132,25 +165,27 @@ class Grid {
     a.io(shape_.periodic_z);
     a.io(shape_.period_z);
     a.io(shape_.row_lo);
-    a.io(members_);
+    std::vector<std::vector<int>> lists;  // the members, cell by cell (the format's layout)
+    if constexpr (!Archive::reading) lists = member_lists();
+    a.io(lists);
     a.io(cell_of_);
     a.io(slot_in_cell_);
     if constexpr (Archive::reading) {
+      set_members(lists);
       reset_mirror();
-      reset_first();
       // (only for a shape that matches the members read: a corrupted nz must not size the edges)
       if (shape_.nz > 0 && shape_.nx > 0 &&
-          members_.size() == static_cast<std::size_t>(shape_.nx) * static_cast<std::size_t>(shape_.nz) &&
+          lists.size() == static_cast<std::size_t>(shape_.nx) * static_cast<std::size_t>(shape_.nz) &&
           (shape_.row_lo.empty() || shape_.row_lo.size() == static_cast<std::size_t>(shape_.nz)))
         set_edges();
     }
   }
   std::size_t memory_bytes() const {
-    std::size_t b = members_.capacity() * sizeof(std::vector<int>) + 2 * cell_of_.capacity() * sizeof(int);
-    for (const auto& m : members_) b += m.capacity() * sizeof(int);
-    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double) +
-         first_.capacity() * sizeof(int);
-    for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double);
+    std::size_t b = blocks_.capacity() * sizeof(Block) + 2 * cell_of_.capacity() * sizeof(int) +
+                    spill_.capacity() * sizeof(std::vector<int>) + spare_lists_.capacity() * sizeof(int);
+    for (const auto& m : spill_) b += m.capacity() * sizeof(int);
+    b += mirror_.capacity() * sizeof(Mirror) + (edge_.capacity() + shape_.row_lo.capacity()) * sizeof(double);
+    for (const auto& m : mirror_) b += m.data.capacity() * sizeof(double) + m.ids.capacity() * sizeof(int);
     return b;
   }
 
@@ -158,25 +193,22 @@ class Grid {
   struct Mirror {
     std::vector<double> data;  // 5 arrays of `stride`
     std::size_t stride = 0;
+    std::vector<int> ids;  // the members, in slot order
   };
-  void reset_mirror();  // sized for the members; states to be set again by the engine
+  void reset_mirror();  // the states' arrays sized for the members; states to be set again by the engine
   void set_edges();     // edge_ from the shape
-  void reset_first();   // first_ from the members
   void grow_mirror(int cell);
+  std::vector<std::vector<int>> member_lists() const;
+  void set_members(const std::vector<std::vector<int>>& lists);
+  int* members_of(Block& b) { return b.count <= kFirst ? b.member : spill_[b.member[0]].data(); }
+  void spill_out(Block& b);  // a member past kFirst comes: the block's members move to a list
+  void spill_in(Block& b);   // down to kFirst: back into the block
   GridShape shape_;
   std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
-  std::vector<std::vector<int>> members_;
+  std::vector<Block> blocks_;
+  std::vector<std::vector<int>> spill_;  // lists of the cells of more than kFirst members
+  std::vector<int> spare_lists_;         // lists in spill_ not in use (kept with their capacity)
   std::vector<Mirror> mirror_;
-  // kFirst per cell, one spare that takes the writes for later members (so that keeping
-  // first_ needs no branch on the slot), and the count.
-  static constexpr int kFirstStride = kFirst + 2;
-  std::vector<int> first_;
-  void set_first(int cell, int slot, int disk, int count) {
-    if (mirrored()) return;  // mirrored cells are read from their mirrors instead
-    int* block = first_.data() + static_cast<std::size_t>(cell) * kFirstStride;
-    block[std::min(slot, kFirst)] = disk;
-    block[kCountSlot] = count;
-  }
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
   void remove(int disk);
