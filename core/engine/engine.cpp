@@ -131,6 +131,25 @@ std::uint64_t Engine::state_hash() const {
   return h;
 }
 
+Engine::DiskArrays Engine::disk_arrays() const {
+  DiskArrays out;
+  for (const DiskRecord& r : disk_) {
+    out.states.push_back(r);
+    out.counts.push_back(r.count);
+    out.last_collisions.push_back(r.last_collision);
+    out.rapids.push_back(r.rapid);
+  }
+  return out;
+}
+
+void Engine::set_disk_records(const DiskArrays& arrays) {
+  const std::size_t n = arrays.states.size();
+  disk_.clear();
+  if (arrays.counts.size() != n || arrays.last_collisions.size() != n || arrays.rapids.size() != n) return;
+  for (std::size_t i = 0; i < n; ++i)
+    disk_.push_back(DiskRecord{arrays.states[i], arrays.counts[i], arrays.last_collisions[i], arrays.rapids[i]});
+}
+
 std::size_t Engine::memory_bytes() const {
   std::size_t bytes = disk_.capacity() * sizeof(DiskRecord) + events_.capacity() * sizeof(Event) +
                       best_pair_.capacity() * sizeof(Event) +

@@ -245,6 +245,16 @@ class Engine {
   };
   static_assert(sizeof(DiskRecord) == 64, "a disk's record is one cache line");
   std::vector<DiskRecord> disk_;
+  // The records as the checkpoint's four arrays, and back (arrays of unequal lengths leave no
+  // records: restore refuses them).
+  struct DiskArrays {
+    std::vector<DiskState> states;
+    std::vector<std::uint64_t> counts;
+    std::vector<double> last_collisions;
+    std::vector<std::uint32_t> rapids;
+  };
+  DiskArrays disk_arrays() const;
+  void set_disk_records(const DiskArrays& arrays);
   std::vector<int> external_id_;      // per disk: its id (the memory order's inverse is internal_index_)
   std::vector<int> internal_index_;   // per id: the disk's index (derived from external_id_)
   std::vector<int> cell_curve_;       // the grid's cells in curve order (derived: made when first needed)
@@ -309,29 +319,13 @@ void Engine::serialize(Archive& a) {
   if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
   for (auto& w : rng) a.io(w);
   if constexpr (Archive::reading) rng_.set_state(rng);
-  {  // the records as the format's four arrays
-    std::vector<DiskState> states;
-    std::vector<std::uint64_t> counts;
-    std::vector<double> last_collisions;
-    std::vector<std::uint32_t> rapids;
-    if constexpr (!Archive::reading)
-      for (const DiskRecord& r : disk_) {
-        states.push_back(r);
-        counts.push_back(r.count);
-        last_collisions.push_back(r.last_collision);
-        rapids.push_back(r.rapid);
-      }
-    a.io(states);
-    a.io(counts);
-    a.io(last_collisions);
-    a.io(rapids);
-    if constexpr (Archive::reading) {
-      disk_.clear();  // (arrays of unequal lengths leave no records: restore refuses them)
-      if (counts.size() == states.size() && last_collisions.size() == states.size() && rapids.size() == states.size())
-        for (std::size_t i = 0; i < states.size(); ++i)
-          disk_.push_back(DiskRecord{states[i], counts[i], last_collisions[i], rapids[i]});
-    }
-  }
+  DiskArrays disks;
+  if constexpr (!Archive::reading) disks = disk_arrays();
+  a.io(disks.states);
+  a.io(disks.counts);
+  a.io(disks.last_collisions);
+  a.io(disks.rapids);
+  if constexpr (Archive::reading) set_disk_records(disks);
   a.io(external_id_);
   a.io(renumber_every_);
   a.io(events_since_renumber_);

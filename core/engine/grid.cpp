@@ -149,7 +149,7 @@ void Grid::remove(int disk) {
     return;
   }
   Block& b = blocks_[cell];
-  int* list = members_of(b);
+  int* list = block_members(b);
   const int from = b.count - 1;
   const int last = list[from];
   list[slot] = last;
@@ -163,7 +163,7 @@ void Grid::remove(int disk) {
 
 void Grid::renumber(const std::vector<int>& new_of_old) {
   for (Block& b : blocks_) {
-    int* list = members_of(b);
+    int* list = block_members(b);
     for (int k = 0; k < b.count; ++k) list[k] = new_of_old[list[k]];
   }
   for (Mirror& m : mirror_)

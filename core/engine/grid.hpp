@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/engine/pair_scan.hpp"
@@ -108,8 +109,7 @@ class Grid {
   int count(int cell) const { return mirrored() ? static_cast<int>(mirror_[cell].ids.size()) : blocks_[cell].count; }
   Members members(int cell) const {
     if (mirrored()) return {mirror_[cell].ids.data(), static_cast<int>(mirror_[cell].ids.size())};
-    const Block& b = blocks_[cell];
-    return {b.count <= kFirst ? b.member : spill_[b.member[0]].data(), b.count};
+    return {block_members(blocks_[cell]), blocks_[cell].count};
   }
   int cell_of(int disk) const { return cell_of_[disk]; }
   // Prefetches (hints, no effect on results): a disk's entries, and the blocks of a cell's 3x3
@@ -200,7 +200,9 @@ class Grid {
   void grow_mirror(int cell);
   std::vector<std::vector<int>> member_lists() const;
   void set_members(const std::vector<std::vector<int>>& lists);
-  int* members_of(Block& b) { return b.count <= kFirst ? b.member : spill_[b.member[0]].data(); }
+  // A block's members: in the block, or in its list once they are more than kFirst.
+  const int* block_members(const Block& b) const { return b.count <= kFirst ? b.member : spill_[b.member[0]].data(); }
+  int* block_members(Block& b) { return const_cast<int*>(std::as_const(*this).block_members(std::as_const(b))); }
   void spill_out(Block& b);  // a member past kFirst comes: the block's members move to a list
   void spill_in(Block& b);   // down to kFirst: back into the block
   GridShape shape_;
