@@ -310,8 +310,9 @@ Engine::Kinematics Engine::kinematics(int i) const {
 }
 
 // Keeps the disk's best pair event (`pair`, time from now) and puts the earlier of it and its
-// boundary event into its queue slot.
-void Engine::schedule(int i, Event pair, const Kinematics& k) {
+// boundary event into its queue slot. Inlined into its four callers: a call had cost the
+// default scene 1% of its instructions (passing the event by value).
+[[gnu::always_inline]] inline void Engine::schedule(int i, Event pair, const Kinematics& k) {
   pair.time += now_;
   best_pair_[i] = pair;
   Event e = boundary_events(i, k);
