@@ -160,3 +160,30 @@ TEST_CASE("event queue: far events predicted again and again keep the overflow's
   for (int s = 1; s < 100; ++s) q.update(s, kInf);
   CHECK(q.top() == 0);  // and is found once it is the only one left
 }
+
+TEST_CASE("event queue: slots placed again and again within the ring keep its size bounded", "[queue]") {
+  // Slot 0 moved 10^5 times among buckets ahead of every other event (never poured meanwhile):
+  // the queue must not grow with the number of moves (a calendar whose bucket lists are only
+  // appended to, with stale entries, would unless it drops them), and every move is checked.
+  EventQueue q;
+  q.reset(100);
+  Rng rng(11, 0);
+  for (int s = 1; s < 100; ++s) q.update(s, 1 + rng.uniform());
+  q.rebuild();
+  const std::size_t bytes = q.memory_bytes();
+  for (int k = 0; k < 100000; ++k) {
+    q.update(0, 2 + 10 * rng.uniform());  // within the ring's span, later than every other slot
+    if (k % 1000 == 0) REQUIRE(q.check());
+  }
+  CHECK(q.memory_bytes() < bytes + 8192);
+  CHECK(q.check());
+  // and the events still come out in order, slot 0 last
+  double last = -kInf;
+  for (int k = 0; k < 99; ++k) {
+    REQUIRE(q.top() != 0);
+    REQUIRE(q.top_time() >= last);
+    last = q.top_time();
+    q.update(q.top(), kInf);
+  }
+  CHECK(q.top() == 0);
+}
