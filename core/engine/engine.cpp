@@ -394,7 +394,7 @@ void Engine::do_pair(int i, int j) {
   }
   sync(i);
   sync(j);
-  if (!grid_.mirrored()) grid_.prefetch_neighbourhood(grid_.cell_of(j));
+  grid_.prefetch_neighbourhood(grid_.cell_of(j));
   predict(i);
   predict(j);
 }
@@ -491,7 +491,7 @@ void Engine::do_crossing(int i, int side) {
       throw EngineError("crossing with bad side for " + describe(i));
   }
   queue_.prefetch(i);
-  if (!grid_.mirrored()) grid_.prefetch_neighbourhood(grid_.cell(col, row));
+  grid_.prefetch_neighbourhood(grid_.cell(col, row));
   grid_.move(i, grid_.cell(col, row));
   sync(i);
   ++counters_.crossings;

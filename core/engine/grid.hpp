@@ -113,14 +113,15 @@ class Grid {
   }
   int cell_of(int disk) const { return cell_of_[disk]; }
   // Prefetches (hints, no effect on results): a disk's entries, and the blocks of a cell's 3x3
-  // neighbourhood (away from the edges: those of a wrapped neighbourhood are left to the scan).
+  // neighbourhood (away from the edges: those of a wrapped neighbourhood are left to the scan;
+  // a mirrored grid has no blocks, its scans prefetch their states themselves).
   void prefetch_disk(int disk) const {
     __builtin_prefetch(&cell_of_[disk]);
     __builtin_prefetch(&slot_in_cell_[disk]);
   }
   void prefetch_neighbourhood(int cell) const {
     const int nx = shape_.nx;
-    if (cell < nx + 1 || cell + nx + 1 >= cells()) return;
+    if (mirrored() || cell < nx + 1 || cell + nx + 1 >= cells()) return;
     for (int oz = -1; oz <= 1; ++oz) {
       __builtin_prefetch(&blocks_[cell + oz * nx - 1]);
       __builtin_prefetch(&blocks_[cell + oz * nx + 1]);
