@@ -20,8 +20,8 @@ namespace vp::cli {
 
 namespace {
 
-// Single-thread throughput of the default scene on the reference 2-core machine (README,
-// Performance): turns collision counts into a CPU-time estimate for --dry-run.
+// Single-thread throughput of the default scene on the reference 2-core machine
+// (docs/PERFORMANCE.md): turns collision counts into a CPU-time estimate for --dry-run.
 constexpr double kCollisionsPerCpuSecond = 5e5;
 
 std::string duration_text(double seconds) {

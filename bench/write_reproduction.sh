@@ -39,7 +39,7 @@ section gives its plan's share); this call took $seconds s of wall-clock time (p
 finished in its output directory are not run again). The figures and data are
 \`docs/reproduction/*\`, copied from the report. How the numbers are made (fits, the two
 derivatives dL/dM, effective temperatures, errors) is in [\`OUTPUT.md\`](OUTPUT.md). Every point
-keeps the column dilute by choosing its own \`v_W\` (README, "Dilution"); results are in the
+keeps the column dilute by choosing its own \`v_W\` (USAGE.md, "Dilution"); results are in the
 scaled units \`L* = L g0/v_W^2\`, temperatures in \`m v_W^2\`. Errors are one standard error;
 every number derived from \`dL/dM\` also carries a systematic error (\`v ± stat ± sys\`), and
 each verdict (holds, does not hold, undecided at this precision) rests on the total error

@@ -49,6 +49,7 @@ add_executable(vibropiston_tests
   test_target.cpp
   test_target_rule.cpp
   test_method_check.cpp
+  test_docs.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)

@@ -92,7 +92,6 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"figure = \"5\"\nbogus = 1\n", "unknown key 'bogus'"},
       {"figure = \"12\"\n", "'figure' = '12'"},
-      {"[grid]\nalpha = [0.9]\n", "'figure'"},
       {"figure = \"5\"\n[grid]\nalpha = [0.9, 1.5]\n", "key 'alpha'"},
       {"figure = \"5\"\n[grid]\nalpha = []\n", "non-empty array"},
       {"figure = \"5\"\n[grid]\nalpha = [0.9, 0.9]\n", "repeats"},
@@ -125,6 +124,15 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
   CHECK(load_plan(good).law == "log_corrected");
   const std::string no_paper = write_plan("nopaper", "figure = \"5\"\n[profiles.smoke]\n[profiles.quick]\n");
   CHECK_THROWS_WITH(load_plan(no_paper), Contains("profile 'paper' is missing"));
+  CHECK_THROWS_WITH(load_plan(write_plan("noprofile", "[grid]\nalpha = [0.9]\n")), Contains("at least one profile"));
+  // a plan of one's own (no research figure): any profile names, no figure
+  const std::string own = write_plan("own",
+                                     "[base]\nn = 30\nwidth = 10\n[grid]\nalpha = [0.9, 0.95]\n"
+                                     "[profiles.short]\nduration = 10\n");
+  const Plan plan = load_plan(own);
+  CHECK(plan.figure.empty());
+  CHECK(expand_plan(plan, "short").size() == 2);
+  CHECK_THROWS_WITH(expand_plan(plan, "quick"), Contains("has profiles short"));
 }
 
 TEST_CASE("every plan in assets/plans loads and expands in every profile", "[plan]") {

@@ -127,8 +127,8 @@ TEST_CASE("ranges the engine needs are checked before a run", "[scene]") {
   CHECK(scene_warnings(column).size() == 1);  // (wall_temperature; height is the box's)
 }
 
-TEST_CASE("the README's key table is the scene table's", "[scene]") {
-  std::ifstream file(std::string(VIBROPISTON_SOURCE_DIR) + "/README.md");
+TEST_CASE("the key table of docs/USAGE.md is the scene table's", "[scene]") {
+  std::ifstream file(std::string(VIBROPISTON_SOURCE_DIR) + "/docs/USAGE.md");
   REQUIRE(file);
   std::stringstream text;
   text << file.rdbuf();
@@ -141,9 +141,9 @@ TEST_CASE("the README's key table is the scene table's", "[scene]") {
   REQUIRE(b != std::string::npos);
   const std::string shown = readme.substr(a + begin.size(), b - a - begin.size());
   if (shown != scene_keys_markdown()) {
-    std::ofstream("README.scene_keys.md") << scene_keys_markdown();
+    std::ofstream("USAGE.scene_keys.md") << scene_keys_markdown();
     FAIL(
-        "README.md's key table differs from the scene table: the table to paste between its markers is in "
-        "README.scene_keys.md (the test's working directory)");
+        "docs/USAGE.md's key table differs from the scene table: the table to paste between its markers is in "
+        "USAGE.scene_keys.md (the test's working directory)");
   }
 }

@@ -214,9 +214,26 @@ TEST_CASE("a profile with its own mass grid, run to a target, and rerun", "[swee
   nlohmann::json record;
   std::ifstream(d / "plan.json") >> record;
   CHECK(record["grid"]["mass_ratio"] == nlohmann::json({"15", "30"}));
-  // an axis the plan does not have is refused
-  std::ofstream(p) << text << "v_wall = [1, 2]\n";
-  CHECK_THROWS_WITH(load_plan(p.string()), Contains("not an axis of the plan's [grid]"));
+  // a denser mass grid keeps the finished points and runs only the new ones (issue 37)
+  std::string denser = text;
+  denser.replace(denser.find("mass_ratio = [15, 30]"), 21, "mass_ratio = [15, 22, 30]");
+  std::ofstream(p) << denser;
+  const SweepResult more = run_sweep(load_plan(p.string()), o);
+  CHECK(more.ran == 2);
+  CHECK(more.skipped == 4);
+  std::ifstream(d / "plan.json") >> record;
+  CHECK(record["grid"]["mass_ratio"] == nlohmann::json({"15", "22", "30"}));
+  // a grid that drops a finished point is another sweep
+  std::ofstream(p) << text;
+  CHECK_THROWS_WITH(run_sweep(load_plan(p.string()), o), Contains("use another --out"));
+  // a profile may add an axis of its own: the other profiles' points keep their names
+  std::ofstream(p) << text << "alpha_p = [0.8, 0.99]\n";
+  const Plan added = load_plan(p.string());
+  const auto with_axis = expand_plan(added, "settle");
+  REQUIRE(with_axis.size() == 8);
+  CHECK(with_axis[1].name == "alpha=0.9_alpha_p=0.8_mass_ratio=30");
+  CHECK(with_axis[1].scene.alpha_p == 0.8);
+  CHECK(expand_plan(added, "quick")[1].name == expand_plan(plan, "quick")[1].name);
 }
 
 // A sweep directory written before a scene key was added resumes: the key is missing from its

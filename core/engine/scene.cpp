@@ -98,7 +98,7 @@ const std::vector<SceneKey>& table() {
        {-kInfinity, kInfinity, false, false, "KEY=ERROR items separated by commas; ERROR > 0, or a percentage"},
        "",
        "run to a precision instead of a duration: the standard error each estimate of `summary.json` (by its path, "
-       "e.g. `piston.ell3=0.02`, `scaled.L_star=0.1%`) must reach (README, \"Runs to a precision\")",
+       "e.g. `piston.ell3=0.02`, `scaled.L_star=0.1%`) must reach (docs/USAGE.md, \"Runs to a precision\")",
        kEveryWall},
       {"pilot",
        &SceneParams::pilot,

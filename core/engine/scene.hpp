@@ -25,7 +25,7 @@ struct SceneParams {
   double alpha_p = 0.99;     // disk-piston restitution, in (0, 1]
   double mass_ratio = 60.0;  // M/m
   WallKind wall = WallKind::sawtooth;
-  double v_wall = 40.0;           // v_W, sawtooth wall velocity (default: dilute, see README)
+  double v_wall = 40.0;           // v_W, sawtooth wall velocity (default: dilute, docs/USAGE.md)
   double wall_temperature = 1.0;  // T_w, thermal wall temperature (energy units)
   double height = 0.0;            // periodic box: period in z
   double tc = 0.0;                // TC model: collisions within tc of a disk's previous one are elastic (0 = off)
@@ -59,7 +59,7 @@ const char* wall_name(WallKind w);
 
 // ---- the scene keys: one table ------------------------------------------------------------
 // Every front end (scene files, --set, summaries, checkpoints, the Python module's keyword
-// types, the page's URL and sliders, the README's key table) reads this table; adding a key
+// types, the page's URL and sliders, the key table of docs/USAGE.md) reads this table; adding a key
 // is one entry here plus its use in the engine.
 
 // The walls that use a key (a key moved off its default under another wall is ignored, and
@@ -92,7 +92,7 @@ struct SceneKey {
   SceneField field;     // the SceneParams member it sets
   KeyRange range;       // allowed values
   const char* unit;     // "" for a pure number
-  const char* meaning;  // one line, for the README's table and the docs
+  const char* meaning;  // one line, for the key table of docs/USAGE.md
   unsigned walls;       // WallSet: the walls that use it
 };
 
@@ -103,7 +103,7 @@ const SceneKey* find_scene_key(const std::string& name);
 KeyType key_type(const SceneKey& key);
 // Whether a scene with this wall uses the key.
 bool scene_key_used(const SceneKey& key, WallKind wall);
-// The allowed values as the errors and the README write them, e.g. "(0, 1]".
+// The allowed values as the errors and the docs write them, e.g. "(0, 1]".
 std::string range_text(const SceneKey& key);
 // The walls that use a key, as text ("all", "sawtooth", "piston walls", ...).
 std::string walls_text(unsigned walls);
@@ -129,7 +129,7 @@ double scene_number(const SceneParams& scene, const SceneKey& key);
 // One key's value as text.
 std::string scene_value_text(const SceneParams& scene, const SceneKey& key);
 
-// The README's key table (markdown), made from the table; a test compares the two.
+// The key table of docs/USAGE.md (markdown), made from the table; a test compares the two.
 std::string scene_keys_markdown();
 
 }  // namespace vp

@@ -144,11 +144,13 @@ Plan parse_plan(const std::string& text, const std::string& path) {
       fail(path, &v,
            "unknown key '" + std::string(k.str()) +
                "' (allowed: figure, title, description, base, grid, dilute, analysis, profiles)");
-  const toml::node* figure = root.get("figure");
-  if (!figure || scalar_text(*figure).empty()) fail(path, figure, "'figure' (\"1\" ... \"11\" or \"fdt\") is required");
-  plan.figure = scalar_text(*figure);
-  static const std::set<std::string> figures = {"1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "fdt"};
-  if (!figures.count(plan.figure)) fail(path, figure, "'figure' = '" + plan.figure + "' is not one of 1 ... 11, fdt");
+  // A plan of the research names its figure; a plan of one's own has none (issue 41).
+  if (const toml::node* figure = root.get("figure")) {
+    plan.figure = scalar_text(*figure);
+    static const std::set<std::string> figures = {"1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "fdt"};
+    if (!figures.count(plan.figure))
+      fail(path, figure, "'figure' = '" + plan.figure + "' is not one of 1 ... 11, fdt (or leave it out)");
+  }
   if (const toml::node* t = root.get("title")) plan.title = scalar_text(*t);
   if (const toml::node* t = root.get("description")) {
     if (!t->as_string()) fail(path, t, "'description' must be a string");
@@ -214,28 +216,20 @@ Plan parse_plan(const std::string& text, const std::string& path) {
       fail(path, a, "'analysis.derivative_window' must be at least derivative_degree + 1");
   }
   const toml::node* p = root.get("profiles");
-  if (!p || !p->as_table()) fail(path, p, "'profiles' (tables smoke, quick, paper) is required");
+  if (!p || !p->as_table() || p->as_table()->empty())
+    fail(path, p, "'profiles' (a table of at least one profile, [profiles.NAME]) is required");
   for (const auto& [k, v] : *p->as_table()) {
     const std::string name(k.str());
     plan.profiles[name] = scene_table(path, &v, "profiles." + name);
     if (const toml::node* g = v.as_table() ? v.as_table()->get("grid") : nullptr) {
-      // A profile's grid replaces some of the plan's axes (a denser or wider mass grid).
-      PlanGrid own = grid_table(path, g, "profiles." + name + ".grid");
-      for (const auto& axis_values : own) {
-        const std::string& key = axis_values.first;  // (a lambda may not capture a structured binding in C++17)
-        const bool axis =
-            std::any_of(plan.grid.begin(), plan.grid.end(), [&](const auto& kv) { return kv.first == key; });
-        if (!axis)
-          fail(path, g,
-               "'profiles." + name + ".grid." + key +
-                   "': not an axis of the plan's [grid] (a profile may "
-                   "change an axis's values, not add one)");
-      }
-      plan.profile_grids[name] = own;
+      // A profile's grid changes some of the plan's axes (a denser or wider mass grid) or adds
+      // axes of its own (issue 37: kappa at several alpha in the settle profile only).
+      plan.profile_grids[name] = grid_table(path, g, "profiles." + name + ".grid");
     }
   }
-  for (const char* needed : {"smoke", "quick", "paper"})
-    if (!plan.profiles.count(needed)) fail(path, p, std::string("profile '") + needed + "' is missing");
+  if (!plan.figure.empty())  // the research's plans all run in CI's smoke report and the quick one
+    for (const char* needed : {"smoke", "quick", "paper"})
+      if (!plan.profiles.count(needed)) fail(path, p, std::string("profile '") + needed + "' is missing");
   // Every point must be a valid scene: expand each profile once.
   for (const auto& [name, kv] : plan.profiles) expand_plan(plan, name);
   return plan;
@@ -245,9 +239,15 @@ PlanGrid plan_grid(const Plan& plan, const std::string& profile) {
   PlanGrid grid = plan.grid;
   const auto own = plan.profile_grids.find(profile);
   if (own == plan.profile_grids.end()) return grid;
-  for (auto& [key, values] : grid)
-    for (const auto& [own_key, own_values] : own->second)
-      if (own_key == key) values = own_values;
+  for (const auto& [own_key, own_values] : own->second) {
+    const std::string& key = own_key;  // (a lambda may not capture a structured binding in C++17)
+    const auto axis = std::find_if(grid.begin(), grid.end(), [&](const auto& kv) { return kv.first == key; });
+    if (axis != grid.end())
+      axis->second = own_values;
+    else
+      grid.emplace_back(own_key, own_values);
+  }
+  std::sort(grid.begin(), grid.end());  // the names' order: by key, as the plan's [grid]
   return grid;
 }
 

@@ -49,11 +49,12 @@ struct Plan {
   std::map<std::string, double> analysis;
   std::string law = "log";
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> profiles;
-  // [profiles.NAME.grid]: a profile's own values for some of the grid's axes.
+  // [profiles.NAME.grid]: a profile's own values for some of the grid's axes, or axes of its own.
   std::map<std::string, PlanGrid> profile_grids;
 };
 
-// The grid a profile runs: the plan's, with the profile's own axes in place of the plan's.
+// The grid a profile runs: the plan's, with the profile's own axes in place of the plan's or
+// beside them, sorted by key.
 PlanGrid plan_grid(const Plan& plan, const std::string& profile);
 
 // Throws InputError (file, line, key) on malformed or inconsistent plans.

@@ -1,8 +1,10 @@
 #include "core/research/sweep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/run.hpp"
@@ -56,25 +58,38 @@ bool point_finished(const std::string& dir, const PlanPoint& point) {
 
 namespace {
 
-// The points of two plan records agree: same names and parameters, where a key the recorded
-// one lacks (added to the program since it was written) is at its default now.
-bool same_points(const nlohmann::json& recorded, const nlohmann::json& now) {
-  if (!recorded.is_array() || recorded.size() != now.size()) return false;
-  const auto defaults = scene_as_text(SceneParams{});
-  for (std::size_t k = 0; k < now.size(); ++k) {
-    if (recorded[k].value("name", "") != now[k].value("name", "")) return false;
-    const nlohmann::json& a = recorded[k]["params"];
-    const nlohmann::json& b = now[k]["params"];
-    for (const auto& [key, value] : b.items()) {
-      if (!a.contains(key)) {
-        const auto d = defaults.find(key);
-        if (d == defaults.end() || value != d->second) return false;
-      } else if (a[key] != value) {
-        return false;
-      }
+// One recorded point is the plan's point now: same name and parameters, where a key the
+// recorded one lacks (added to the program since it was written) is at its default now.
+bool same_point(const nlohmann::json& recorded, const nlohmann::json& now,
+                const std::map<std::string, std::string>& defaults) {
+  if (recorded.value("name", "") != now.value("name", "")) return false;
+  const nlohmann::json& a = recorded["params"];
+  const nlohmann::json& b = now["params"];
+  for (const auto& [key, value] : b.items()) {
+    if (!a.contains(key)) {
+      const auto d = defaults.find(key);
+      if (d == defaults.end() || value != d->second) return false;
+    } else if (a[key] != value) {
+      return false;
     }
-    for (const auto& [key, value] : a.items())
-      if (!b.contains(key)) return false;
+  }
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key)) return false;
+  return true;
+}
+
+// The recorded sweep is the plan's now, or a part of it: every recorded point is one of the
+// plan's with the same parameters. A profile's grid made denser or wider (issue 37's settle
+// grids) so keeps its finished points (a point's seed comes from its name alone, plan.hpp);
+// a point dropped or changed is another sweep.
+bool recorded_within(const nlohmann::json& recorded, const nlohmann::json& now) {
+  if (!recorded.is_array() || recorded.size() > now.size()) return false;
+  const auto defaults = scene_as_text(SceneParams{});
+  for (const auto& r : recorded) {
+    const bool found = std::any_of(now.begin(), now.end(), [&](const nlohmann::json& p) {
+      return p.value("name", "") == r.value("name", "") && same_point(r, p, defaults);
+    });
+    if (!found) return false;
   }
   return true;
 }
@@ -99,10 +114,11 @@ SweepState prepare_sweep(const Plan& plan, const SweepOptions& options) {
       throw OutputError("'" + record_path.string() + "' is not readable JSON: not a sweep directory of this program");
     }
     if (old.value("plan", "") != record["plan"] || old.value("profile", "") != record["profile"] ||
-        !same_points(old["points"], record["points"]))
+        !recorded_within(old["points"], record["points"]))
       throw OutputError("--out '" + options.out_dir + "' holds a sweep of plan '" + old.value("plan", "?") +
                         "' profile '" + old.value("profile", "?") + "' with other points: use another --out");
-    // Same points: analysis settings (title, threshold, options) may have changed; keep the newest.
+    // The same points or more: the grid or the analysis settings (title, threshold, options)
+    // may have changed; keep the newest record.
     if (old != record) write_file_atomic(record_path.string(), record.dump(2) + "\n");
   } else {
     write_file_atomic(record_path.string(), record.dump(2) + "\n");

@@ -1,0 +1,89 @@
+// The docs against the code they describe (issue 38): every module of the product is named in
+// docs/ARCHITECTURE.md, and each verb's options in docs/USAGE.md are what its --help prints.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A module is a source file's name up to its first dot (`engine_predict`, `lessons_data`,
+// `app`); the folders of tests and installed packages are not the product's.
+std::set<std::string> modules_under(const fs::path& root) {
+  static const std::set<std::string> sources = {".cpp", ".hpp", ".in", ".js",   ".mjs",
+                                                ".py",  ".pyi", ".sh", ".html", ".css"};
+  std::set<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && (name == "tests" || name == "node_modules")) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file() || !sources.count(it->path().extension().string())) continue;
+    out.insert(name.substr(0, name.find('.')));
+  }
+  return out;
+}
+
+// `vibropiston VERB --help` with the program's path as the docs write it.
+std::string help_of(const std::string& verb) {
+  std::string text = vp::test::vibropiston(verb + " --help", true).err;
+  const std::string path = VIBROPISTON_BINARY;
+  for (auto at = text.find(path); at != std::string::npos; at = text.find(path))
+    text.replace(at, path.size(), "vibropiston");
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("every module of core/, render/, app/, web/ and python/ is in docs/ARCHITECTURE.md", "[docs]") {
+  const fs::path source = VIBROPISTON_SOURCE_DIR;
+  const std::string doc = read_text(source / "docs" / "ARCHITECTURE.md");
+  REQUIRE(!doc.empty());
+  int checked = 0;
+  for (const char* folder : {"core", "render", "app", "web", "python"}) {
+    for (const std::string& module : modules_under(source / folder)) {
+      INFO(folder << "/ module '" << module << "': name it in docs/ARCHITECTURE.md as `" << module << "...`");
+      // named as code: `cell_order.*`, `engine.cpp`, `app.js`, `__init__.py`
+      CHECK((doc.find("`" + module + ".") != std::string::npos || doc.find("`" + module + "`") != std::string::npos));
+      ++checked;
+    }
+  }
+  CHECK(checked > 80);  // (the walk found the tree)
+}
+
+TEST_CASE("each verb's options in docs/USAGE.md are its --help", "[docs]") {
+  const std::string doc = read_text(fs::path(VIBROPISTON_SOURCE_DIR) / "docs" / "USAGE.md");
+  REQUIRE(!doc.empty());
+  for (const std::string verb : {"run", "sweep", "analyze", "render", "view"}) {
+    INFO(verb);
+    const std::string begin =
+        "<!-- help: " + verb + " begin (`vibropiston " + verb + " --help`; tests/test_docs.cpp) -->\n";
+    const std::string end = "<!-- help: " + verb + " end -->";
+    const auto a = doc.find(begin), b = doc.find(end);
+    REQUIRE(a != std::string::npos);
+    REQUIRE(b != std::string::npos);
+    const std::string shown = doc.substr(a + begin.size(), b - a - begin.size());
+    const std::string expected = "```text\n" + help_of(verb) + "```\n";
+    if (shown != expected) {
+      const std::string file = "USAGE.help_" + verb + ".md";
+      std::ofstream(file) << expected;
+      FAIL("docs/USAGE.md's options of `" + verb + "` differ from `vibropiston " + verb +
+           " --help`: the block to paste between its markers is in " + file + " (the test's working directory)");
+    }
+  }
+}
