@@ -3,15 +3,29 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/engine/scene.hpp"
 
 namespace vp::cli {
 
+// The options every subcommand that runs a scene takes, registered in one place (cli_args.cpp).
+struct SceneArgs {
+  std::string scene_file;         // --scene FILE
+  std::vector<std::string> sets;  // --set KEY=VALUE, in order
+};
+void add_scene_options(CLI::App* app, SceneArgs& args);
+// --threads K, "HELP (default: all cores)"; --quiet, "No progress WHAT on stderr".
+void add_threads_option(CLI::App* app, int& threads, const std::string& help);
+void add_quiet_flag(CLI::App* app, bool& quiet, const std::string& what);
+
 // `base`, then the scene file (if any), then each --set KEY=VALUE in order, validated;
 // throws InputError naming the key.
 SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams base);
+inline SceneParams resolve_scene(const SceneArgs& args, SceneParams base) {
+  return resolve_scene(args.scene_file, args.sets, std::move(base));
+}
 
 struct FrameSize {
   int width = 0, height = 0;
@@ -21,8 +35,7 @@ struct FrameSize {
 FrameSize parse_size(const std::string& text, const FrameSize& smallest, int largest);
 
 struct RunArgs {
-  std::string scene_file;
-  std::vector<std::string> sets;
+  SceneArgs scene;
   std::string out_dir;
   int threads = 0;
   bool quiet = false;
@@ -62,8 +75,7 @@ void add_analyze(CLI::App& app, AnalyzeArgs& args);
 int do_analyze(const AnalyzeArgs& args);
 
 struct RenderArgs {
-  std::string scene_file;
-  std::vector<std::string> sets;
+  SceneArgs scene;
   std::string frames_dir, video_path;
   std::string size = "1280x720";
   int fps = 30;
@@ -83,8 +95,7 @@ void add_render(CLI::App& app, RenderArgs& args);
 int do_render(const RenderArgs& args);
 
 struct ViewArgs {
-  std::string scene_file;
-  std::vector<std::string> sets;
+  SceneArgs scene;
   std::string size = "1280x720";
   std::string script;
   unsigned long long exit_after_frames = 0;

@@ -1,4 +1,4 @@
-// Arguments the subcommands share: the scene from a file and --set, and a frame size.
+// Arguments the subcommands share: the scene from a file and --set, threads, quiet, a frame size.
 #include <cstdio>
 #include <string>
 
@@ -6,6 +6,19 @@
 #include "core/measure/scene_file.hpp"
 
 namespace vp::cli {
+
+void add_scene_options(CLI::App* app, SceneArgs& args) {
+  app->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
+  app->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
+}
+
+void add_threads_option(CLI::App* app, int& threads, const std::string& help) {
+  app->add_option("--threads", threads, help + " (default: all cores)")->check(CLI::Range(0, 4096));
+}
+
+void add_quiet_flag(CLI::App* app, bool& quiet, const std::string& what) {
+  app->add_flag("--quiet", quiet, "No progress " + what + " on stderr");
+}
 
 SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
   if (!scene_file.empty()) load_scene_file(scene, scene_file);

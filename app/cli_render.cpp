@@ -20,8 +20,7 @@ namespace fs = std::filesystem;
 
 void add_render(CLI::App& app, RenderArgs& args) {
   auto* render = app.add_subcommand("render", "Draw a movie of the piston's motion: PNG frames or MP4 (H.264)");
-  render->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
-  render->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
+  add_scene_options(render, args.scene);
   auto* frames = render->add_option("--frames", args.frames_dir, "Write frame_000000.png, ... into this directory");
   auto* video = render->add_option("--video", args.video_path, "Write an MP4 (H.264) file");
   frames->excludes(video);
@@ -46,12 +45,11 @@ void add_render(CLI::App& app, RenderArgs& args) {
       ->capture_default_str();
   render->add_flag("--log-histogram", args.log_histogram, "Histogram of ell on a log scale (down to 1e-4)");
   render->add_option("--out", args.out_dir, "Also write the run's statistics files here (per panel: DIR/KEY=V)");
-  render->add_option("--threads", args.threads, "Threads per panel for its trajectories (default: all cores)")
-      ->check(CLI::Range(0, 4096));
+  add_threads_option(render, args.threads, "Threads per panel for its trajectories");
   render->add_option("--crf", args.crf, "H.264 quality, lower is better")
       ->check(CLI::Range(0, 51))
       ->capture_default_str();
-  render->add_flag("--quiet", args.quiet, "No progress bar on stderr");
+  add_quiet_flag(render, args.quiet, "bar");
 }
 
 #ifndef VIBROPISTON_HAVE_RENDER
@@ -97,7 +95,7 @@ int do_render(const RenderArgs& args) {
     SceneParams base;
     base.trajectories = 1;
     base.duration = std::max(1.0, args.seconds * args.tau_per_second);
-    base = resolve_scene(args.scene_file, args.sets, base);
+    base = resolve_scene(args.scene, base);
     if (!base.has_piston())
       throw InputError("key 'wall' = periodic: render draws a piston scene (sawtooth or thermal)");
     if (!base.dump.empty())

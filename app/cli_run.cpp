@@ -25,13 +25,11 @@ namespace fs = std::filesystem;
 
 void add_run(CLI::App& app, RunArgs& args) {
   auto* run = app.add_subcommand("run", "Headless statistics run of one scene; prints a table, writes files to --out");
-  run->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
-  run->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
+  add_scene_options(run, args.scene);
   run->add_option("--out", args.out_dir,
                   "Directory for summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv");
-  run->add_option("--threads", args.threads, "Worker threads for trajectories (default: all cores)")
-      ->check(CLI::Range(0, 4096));
-  run->add_flag("--quiet", args.quiet, "No progress line on stderr");
+  add_threads_option(run, args.threads, "Worker threads for trajectories");
+  add_quiet_flag(run, args.quiet, "line");
   run->add_option("--resume", args.resume_dir, "Continue the run whose checkpoint is in this directory");
   run->add_flag("--force", args.force, "Overwrite results or an unfinished run already in --out");
   run->add_option("--dump", args.dump,
@@ -52,7 +50,7 @@ namespace {
 // --dump, --dump-every and --target are the scene keys dump, dump_every and target, applied
 // after --set.
 std::vector<std::string> scene_sets(const RunArgs& args) {
-  std::vector<std::string> sets = args.sets;
+  std::vector<std::string> sets = args.scene.sets;
   if (!args.dump.empty()) sets.push_back("dump=" + args.dump);
   if (!args.dump_every.empty()) sets.push_back("dump_every=" + args.dump_every);
   if (!args.targets.empty()) {
@@ -67,10 +65,10 @@ std::vector<std::string> scene_sets(const RunArgs& args) {
 // must agree with it, and keeps its trajectory file); otherwise --scene and --set.
 SceneParams scene_of(const RunArgs& args) {
   const auto sets = scene_sets(args);
-  if (args.resume_dir.empty()) return resolve_scene(args.scene_file, sets, SceneParams{});
+  if (args.resume_dir.empty()) return resolve_scene(args.scene.scene_file, sets, SceneParams{});
   const SceneParams saved = checkpoint_scene(resumable_checkpoint(args.resume_dir, cli_output_words()));
-  if (args.scene_file.empty() && sets.empty()) return saved;
-  SceneParams scene = resolve_scene(args.scene_file, sets, SceneParams{});
+  if (args.scene.scene_file.empty() && sets.empty()) return saved;
+  SceneParams scene = resolve_scene(args.scene.scene_file, sets, SceneParams{});
   if (scene.dump.empty()) {
     scene.dump = saved.dump;
     scene.dump_every = saved.dump_every;

@@ -101,11 +101,10 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
   sweep->add_option("plan", args.plan_file, "Plan file")->required();
   sweep->add_option("--profile", args.profile, "Profile of the plan: smoke, quick or paper")->capture_default_str();
   sweep->add_option("--out", args.out_dir, "Sweep directory (default: sweeps/PLAN-PROFILE)");
-  sweep->add_option("--threads", args.threads, "Worker threads per point (default: all cores)")
-      ->check(CLI::Range(0, 4096));
+  add_threads_option(sweep, args.threads, "Worker threads per point");
   sweep->add_option("--shard", args.shard, "Run only shard I of N (1 <= I <= N), e.g. a job array's task");
   sweep->add_flag("--dry-run", args.dry_run, "List the points and the estimated CPU time; run nothing");
-  sweep->add_flag("--quiet", args.quiet, "No progress bar on stderr");
+  add_quiet_flag(sweep, args.quiet, "bar");
   sweep->add_option("--checkpoint-every", args.checkpoint_every, "Seconds between checkpoints of the point in flight")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();

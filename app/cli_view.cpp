@@ -19,8 +19,7 @@ namespace vp::cli {
 void add_view(CLI::App& app, ViewArgs& args) {
   auto* view =
       app.add_subcommand("view", "Interactive viewer: live controls over a running simulation (needs a display)");
-  view->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
-  view->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
+  add_scene_options(view, args.scene);
   view->add_option("--size", args.size, "Window size WxH")->capture_default_str();
   view->add_option("--script", args.script, "Scripted input: lines 'at FRAME ACTION [ARGS]'");
   view->add_option("--exit-after-frames", args.exit_after_frames, "Quit after this many frames (0: never)")
@@ -56,7 +55,7 @@ int do_view(const ViewArgs& args) {
   std::vector<ScriptAction> script;
   FrameSize size;
   try {
-    scene = resolve_scene(args.scene_file, args.sets, SceneParams{});
+    scene = resolve_scene(args.scene, SceneParams{});
     if (!scene.has_piston()) throw InputError("key 'wall' = periodic: the viewer shows a piston scene");
     size = parse_size(args.size, {320, 240}, 8192);
     if (!args.script.empty())

@@ -69,7 +69,7 @@ std::uint64_t Viewer::run() {
     advance_simulation();
     if (args_.validate) live_.engine().validate();  // throws EngineError: exit 3
     autoplay_lesson();  // (on the last frame's status: a done step is shown, and logged, once at least)
-    lesson_status_ = lessons_.status(live_);
+    if (lessons_.active()) lesson_status_ = lessons_.status(live_);
     const Snapshot snap = live_.snapshot();
     if (history_.tau.empty() || snap.tau > history_.tau.back()) history_.add(snap);
     draw_frame(snap);
@@ -80,7 +80,7 @@ std::uint64_t Viewer::run() {
       line["frame"] = frame_;
       line["column_top"] = column_top_.top();  // the whole-column view's height (its scale)
       line["piston_z"] = snap.piston_z;
-      if (lessons_.active()) line["lesson"] = lesson_status_;
+      if (lessons_.active()) line["lesson"] = lesson_status_json(lesson_status_);
       readouts_log_ << line.dump() << '\n' << std::flush;
     }
     ++frame_;
@@ -240,15 +240,15 @@ void Viewer::begin_lesson_step() {
   history_.restart_tau = live_.restart_tau();
   if (lessons_.current().speed > 0 && !args_.tau_per_second_given) tau_per_second_ = lessons_.current().speed;
   lesson_done_frames_ = 0;
-  lesson_status_ = lessons_.status(live_);
+  if (lessons_.active()) lesson_status_ = lessons_.status(live_);
 }
 
 // --lesson-autoplay: the next step once this one's answer has shown long enough; after the
 // last step, quit (a lesson played through, e.g. by a test).
 void Viewer::autoplay_lesson() {
-  if (!lessons_.active() || args_.lesson_autoplay < 0 || !lesson_status_["done"].get<bool>()) return;
+  if (!lessons_.active() || args_.lesson_autoplay < 0 || !lesson_status_.done) return;
   if (++lesson_done_frames_ < static_cast<std::uint64_t>(args_.lesson_autoplay * kFramesPerSecond)) return;
-  if (lesson_status_["step"] == lesson_status_["steps"]) {
+  if (lesson_status_.step == lesson_status_.steps) {
     quit_ = true;
     return;
   }
@@ -422,34 +422,30 @@ void Viewer::draw_help(const render::PanelLayout& panel) {
 // The lesson's step over the view: its text and question, the run's progress, then the
 // answer and its check, with Back / Next (the Left / Right keys).
 void Viewer::draw_lesson(const render::PanelLayout& panel) {
-  const nlohmann::json& s = lesson_status_;
+  const LessonStatus& s = lesson_status_;
   const float width = static_cast<float>(panel.view.w) * 0.42f;
   ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
-  const std::string title =
-      "Lesson " + std::to_string(s["lesson"].get<int>()) + ": " + s["title"].get<std::string>() + "###lesson";
+  const std::string title = "Lesson " + std::to_string(s.lesson) + ": " + s.title + "###lesson";
   ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize);
-  ImGui::Text("Step %d of %d", s["step"].get<int>(), s["steps"].get<int>());
-  ImGui::TextWrapped("%s", s["text"].get<std::string>().c_str());
+  ImGui::Text("Step %d of %d", s.step, s.steps);
+  ImGui::TextWrapped("%s", s.text.c_str());
   ImGui::Separator();
-  ImGui::TextWrapped("%s", s["question"].get<std::string>().c_str());
-  const std::string watched = "watch: " + s["watch"].get<std::string>();
-  ImGui::ProgressBar(static_cast<float>(s["progress"].get<double>()), ImVec2(-1, 0), watched.c_str());
-  if (s["done"].get<bool>()) {
-    ImGui::TextWrapped("%s", s["answer"].get<std::string>().c_str());
-    const nlohmann::json& c = s["check"];
-    if (c.contains("claim")) {
-      const std::string holds = c["holds"].is_null()     ? "no error yet"
-                                : c["holds"].get<bool>() ? "holds"
-                                                         : "does not hold";
-      ImGui::TextWrapped("Claim: %s: %s", c["claim"].get<std::string>().c_str(), holds.c_str());
+  ImGui::TextWrapped("%s", s.question.c_str());
+  const std::string watched = "watch: " + s.watch;
+  ImGui::ProgressBar(static_cast<float>(s.progress), ImVec2(-1, 0), watched.c_str());
+  if (s.done) {
+    ImGui::TextWrapped("%s", s.answer.c_str());
+    if (s.check.has_claim) {
+      const std::string holds = s.check.holds < 0 ? "no error yet" : s.check.holds ? "holds" : "does not hold";
+      ImGui::TextWrapped("Claim: %s: %s", s.check.claim.c_str(), holds.c_str());
     }
   } else {
     ImGui::TextDisabled("(the answer shows once the step has run)");
   }
-  if (ImGui::Button("Back (Left)")) perform(LiveCommand::lesson_back);
+  button(*live_action("left"), false);
   ImGui::SameLine();
-  if (ImGui::Button("Next (Right)")) perform(LiveCommand::lesson_next);
+  button(*live_action("right"), false);
   remember("lesson");
   ImGui::End();
 }

@@ -85,7 +85,7 @@ class Viewer {
   std::size_t next_action_ = 0;
   LiveSimulation live_;
   LessonPlayer lessons_;
-  nlohmann::json lesson_status_;          // the step being played (null when none), this frame's
+  LessonStatus lesson_status_;            // the step being played (while one is active), this frame's
   std::uint64_t lesson_done_frames_ = 0;  // frames since the step's answer showed (autoplay)
   std::ofstream readouts_log_;
   std::string preset_ = "default";  // the last preset applied (its paragraph is in the help)

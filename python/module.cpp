@@ -19,6 +19,10 @@
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/checkpoint.hpp"
 #include "core/measure/frame.hpp"
+#include "core/measure/live.hpp"
+#include "core/measure/live_controls.hpp"
+#include "core/measure/live_manifest.hpp"
+#include "core/measure/live_readouts.hpp"
 #include "core/measure/observables.hpp"
 #include "core/measure/output_dir.hpp"
 #include "core/measure/run.hpp"
@@ -357,6 +361,24 @@ PYBIND11_MODULE(_vibropiston, m) {
   m.def("run", &run, py::arg("scene"), py::arg("threads") = py::none(), py::arg("out") = py::none(),
         py::arg("progress") = true, py::arg("force") = false, py::arg("resume") = false);
 
+  // The live simulation of the viewer and the page (core/measure/live.hpp), for notebooks: its
+  // readouts are the live front ends' (the readouts table, core/measure/readouts.hpp).
+  py::class_<LiveSimulation>(m, "Live")
+      .def(py::init<const SceneParams&>(), py::arg("scene"))
+      .def(
+          "advance",
+          [](LiveSimulation& live, double tau) {
+            py::gil_scoped_release unlocked;
+            live.advance(tau);
+          },
+          py::arg("tau"))
+      .def("set", &LiveSimulation::set, py::arg("key"), py::arg("value"))
+      .def(
+          "preset", [](LiveSimulation& live, const std::string& name) { live.apply(live_preset(name, live.scene())); },
+          py::arg("name"))
+      .def("readouts", [](const LiveSimulation& live) { return live_readouts(live).dump(); })
+      .def_property_readonly("scene", &LiveSimulation::scene);
+  m.def("readout_table", [] { return live_manifest({})["readouts"].dump(); });
   py::class_<Simulation>(m, "Simulation")
       .def(py::init<const SceneParams&, const py::object&, std::uint64_t>(), py::arg("scene"),
            py::arg("seed") = py::none(), py::arg("stream") = 0)

@@ -6,6 +6,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/measure/density_profile.hpp"
 #include "render/bounded_queue.hpp"
 #include "render/column_view.hpp"
 #include "render/gl_context.hpp"
@@ -71,12 +72,21 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
         ro.frames = frames;
         ro.frame_tau = frame_tau;
         std::uint64_t k = 0;
-        double frame_dt = 0, t_prev = 0;
+        double frame_dt = 0, t_prev = 0, first_tau = 0;
+        DensityProfile profile;  // averaged over the frames so far, as the live front ends draw it
         ro.on_frame = [&](const FrameView& v) {
           // measured time since the first frame: k frame intervals (the frames are uniform)
           if (k == 1) frame_dt = v.time - t_prev;
           t_prev = v.time;
-          run->snapshots.push(make_snapshot(v, static_cast<double>(k) * frame_dt));
+          Snapshot snap = make_snapshot(v, static_cast<double>(k) * frame_dt);
+          if (k == 0) {
+            profile.restart(snap.piston_z);
+            first_tau = snap.tau;
+          }
+          for (float z : snap.z) profile.add(z);
+          profile.end_frame();
+          profile.fill(snap, run->scene, snap.tau - first_tau);
+          run->snapshots.push(std::move(snap));
           ++k;
         };
         run->output = run_scene(run->scene, ro);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/engine/constants.hpp"
+#include "core/measure/readouts.hpp"
 #include "render/panel_layout.hpp"
 
 namespace vp::render {
@@ -23,7 +24,7 @@ ImU32 colour_at(double t) {
 }
 
 std::string number(double v, const char* format = "%.4g") {
-  return readout_text(v, format);
+  return number_text(v, format);
 }
 
 // A "nice" length (1, 2 or 5 times a power of ten) close to `target`.
@@ -44,6 +45,24 @@ void flow(const std::vector<std::string>& fields) {
       if (k > 0) ImGui::SameLine(0, gap);
       ImGui::TextUnformatted(line[k].c_str());
     }
+}
+
+// The readouts table's rows of one kind on their overlay lines, "LABEL VALUE" each (the
+// overlay's font is ASCII); a movie's snapshot has no live-only estimates.
+void readout_lines(const Snapshot& s, ReadoutShown shown) {
+  const std::vector<ReadoutValue> values = readouts_of(s);
+  const auto& table = readout_table();
+  int last_line = 0;
+  for (const ReadoutRow& row : table) last_line = std::max(last_line, row.overlay_line);
+  for (int line = 1; line <= last_line; ++line) {
+    std::vector<std::string> fields;
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      const ReadoutRow& row = table[k];
+      if (row.overlay_line != line || row.shown != shown || (row.live_only && !s.live)) continue;
+      fields.push_back(std::string(row.ascii_label) + " " + readout_text(row, values[k], " +- "));
+    }
+    if (!fields.empty()) flow(fields);
+  }
 }
 
 void scale_bar(ImDrawList* dl, const ViewPlacement& v, double length, const std::string& label) {
@@ -101,16 +120,13 @@ void Overlay::panel(int index, const PanelOverlay& p) {
         s.wall == "thermal" ? std::string("thermal wall") : "v_W " + number(s.v_wall)});
   flow({"packing fraction", number(s.packing_fraction, "%.2e")});
   ImGui::Separator();
-  const ReadoutTexts r = readout_texts(readouts_of(s), " +- ");  // (the overlay's font is ASCII)
-  flow({"tau " + r.tau, "Z* " + r.z_star});
+  readout_lines(s, ReadoutShown::always);
   if (s.settling) {
     // statistics of the transient after a change would mislead: say so instead
     flow({"settling:", number(s.settling_left, "%.0f"), "collisions per particle to go"});
     flow({"(statistics start after", "the scene's transient)"});
   } else {
-    flow({"L* " + r.L_star, "sigma*_Z " + r.sigma_star});
-    flow({"<ell^3> " + r.ell3, "<ell^4> " + r.ell4});
-    flow({"T_P/T_L " + r.tp_over_tl});
+    readout_lines(s, ReadoutShown::measuring);
   }
   flow({p.rate_label, number(p.collisions_per_second, "%.3g")});
 

@@ -50,6 +50,8 @@ add_executable(vibropiston_tests
   test_target_rule.cpp
   test_method_check.cpp
   test_docs.cpp
+  test_live_manifest.cpp
+  test_readouts.cpp
 )
 target_link_libraries(vibropiston_tests PRIVATE vibropiston_research Catch2::Catch2)
 if(VIBROPISTON_HAVE_RENDER)

@@ -30,10 +30,10 @@ TEST_CASE("lessons: the four of assets/lessons, each from a preset, every readou
     CHECK_FALSE(l.steps.front().preset.empty());
     for (const LessonStep& s : l.steps) CHECK(s.run > 0);
   }
-  const nlohmann::json j = live_controls_json();
-  REQUIRE(j["lessons"].size() == all.size());
-  CHECK(j["lessons"][0]["steps"][0]["watch_label"] == "wall force / weight");
-  CHECK_FALSE(j["lessons"][0]["steps"][0].contains("answer"));  // (the answer comes once the step has run)
+  const nlohmann::json j = lessons_json();
+  REQUIRE(j.size() == all.size());
+  CHECK(j[0]["steps"][0]["watch_label"] == "wall force / weight");
+  CHECK_FALSE(j[0]["steps"][0].contains("answer"));  // (the answer comes once the step has run)
 }
 
 TEST_CASE("lessons: a bad file is refused naming the lesson, the step and the field", "[lessons]") {
@@ -44,7 +44,7 @@ TEST_CASE("lessons: a bad file is refused naming the lesson, the step and the fi
   CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "colour": 1)"), "x"),
                     Contains("lesson 'x': step 1: key 'colour' is unknown"));
   CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "watch": "T_P")"), "x"),
-                    Contains("'watch' = 'T_P' is not a readout (allowed: force_balance,"));
+                    Contains("'watch' = 'T_P' is not a readout (allowed: z_star, L_star,"));
   CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "set": {"n": 3})"), "x"),
                     Contains("'set.n' is not a live slider"));
   CHECK_THROWS_WITH(parse_lesson(lesson_text(R"(, "preset": "heavy", "set": {"alpha": 2})"), "x"),
@@ -68,7 +68,7 @@ TEST_CASE("lessons: the player applies a step's scene, links start from the less
   base.transient = 20;
   LiveSimulation live(base);
   LessonPlayer player;
-  CHECK(player.status(live).is_null());
+  CHECK_FALSE(player.active());
   CHECK_THROWS_WITH(player.start(live, 99, 0), Contains("lesson 100 does not exist (allowed: 1 to"));
   CHECK_THROWS_WITH(player.start(live, 0, 99), Contains("lesson 1 has no step 100"));
   // lesson 3, step 3 (alpha 0.8 after the default preset): the scene of steps 2 and 3
@@ -76,12 +76,17 @@ TEST_CASE("lessons: the player applies a step's scene, links start from the less
   CHECK(live.scene().alpha == 0.8);
   CHECK(live.scene().wall == WallKind::sawtooth);
   CHECK(live.scene().n == 60);  // (a preset keeps the base's size)
-  nlohmann::json s = player.status(live);
-  CHECK(s["lesson"] == 3);
-  CHECK(s["step"] == 3);
-  CHECK(s["done"] == false);
-  CHECK(s["answer"].is_null());
-  CHECK(s["check"]["holds"].is_null());  // no error yet
+  const LessonStatus s = player.status(live);
+  CHECK(s.lesson == 3);
+  CHECK(s.step == 3);
+  CHECK(s.done == false);
+  CHECK(s.answer.empty());
+  CHECK(s.check.holds == -1);  // no error yet
+  // the page's and the log's JSON of it
+  const nlohmann::json j = lesson_status_json(s);
+  CHECK(j["lesson"] == 3);
+  CHECK(j["answer"].is_null());
+  CHECK(j["check"]["holds"].is_null());
   player.back(live);
   CHECK(live.scene().wall == WallKind::sawtooth);
   CHECK(live.scene().alpha == 0.95);  // step 2's preset again
@@ -109,7 +114,7 @@ void play_through(int lesson) {
       live.advance(20);
       player.status(live);
     }
-    const nlohmann::json s = player.status(live);
+    const nlohmann::json s = lesson_status_json(player.status(live));
     INFO(lessons()[lesson].name << " step " << player.step() + 1 << ": " << s["check"].dump());
     REQUIRE(s["done"] == true);
     CHECK(s["answer"] == step.answer);

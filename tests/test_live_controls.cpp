@@ -82,14 +82,3 @@ TEST_CASE("actions: unique keys, help and buttons from one table", "[live]") {
   CHECK(live_help_lines().size() == live_actions().size() + 2);
   CHECK(live_key_names().size() == live_actions().size());
 }
-
-TEST_CASE("the page's copy of the tables", "[live]") {
-  const nlohmann::json j = live_controls_json();
-  CHECK(j["presets"].size() == live_presets().size());
-  CHECK(j["sliders"].size() == live_sliders().size());
-  CHECK(j["pace"]["max"] == kLivePace.max);
-  for (const auto& s : j["sliders"])
-    if (s["key"] == "v_wall") CHECK(s["walls"] == nlohmann::json::array({"sawtooth"}));
-  for (const auto& a : j["actions"]) CHECK(a["command"] != "quit");  // (the browser closes a page)
-  CHECK(j["actions"].size() == live_actions().size() - 2);
-}

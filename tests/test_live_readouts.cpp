@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/engine/tally.hpp"
-#include "core/measure/frame.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_readouts.hpp"
 #include "core/measure/observables.hpp"
@@ -32,58 +31,6 @@ TEST_CASE("piston_readouts: NaN where nothing can be estimated", "[readouts]") {
   t.layer_kx = 2;
   t.layer_kz = 2;
   CHECK(piston_readouts(t, 10, 60).T_L == 1);
-}
-
-TEST_CASE("readouts_of scales, and says nothing while settling", "[readouts]") {
-  Snapshot s;
-  s.unit_length = 2;
-  s.piston_z = 10;
-  s.L = 8;
-  s.sigma = 1;
-  s.ell3 = 0.1;
-  s.ell4 = 3;
-  s.T_P = 2;
-  s.T_L = 4;
-  Readouts r = readouts_of(s);
-  CHECK(r.z_star == 5);
-  CHECK(r.L_star == 4);
-  CHECK(r.sigma_star == 0.5);
-  CHECK(r.tp_over_tl == 0.5);
-  CHECK(std::isnan(r.tp_over_tl_error));
-  s.settling = true;
-  r = readouts_of(s);
-  CHECK(r.z_star == 5);  // the piston is shown; no statistic from before the transient
-  CHECK(std::isnan(r.L_star));
-  CHECK(std::isnan(r.tp_over_tl));
-  CHECK(readout_text(std::nan(""), "%.3f") == "n/a");
-  CHECK(readout_text(0.5, "%.3f") == "0.500");
-}
-
-TEST_CASE("readout_texts: estimates to their error's precision, n/a where none", "[readouts]") {
-  const double nan = std::nan("");
-  Readouts r{1234.56, 5.123456, 4.98765, 0.51234, 0.0123456, 3.00049, 0.8423,
-             0.1234,  nan,      nan,     1.0012,  0.0034,    nan,     nan};
-  ReadoutTexts t = readout_texts(r, " +- ");
-  CHECK(t.tau == "1234.6");
-  CHECK(t.z_star == "5.123");
-  CHECK(t.L_star == "4.988");
-  CHECK(t.sigma_star == "0.5123");
-  CHECK(t.force_balance == "1.0012 +- 0.0034");
-  CHECK(t.teff_over_tp == "n/a");
-  r.L_star_error = 0.0123;
-  r.teff_over_tp = 1.23456;
-  CHECK(readout_texts(r, " +- ").L_star == "4.988 +- 0.012");
-  CHECK(readout_texts(r, " +- ").teff_over_tp == "1.235");
-  CHECK(t.ell3 == "0.01235");
-  CHECK(t.ell4 == "3");
-  CHECK(t.tp_over_tl == "0.84 +- 0.12");
-  r.tp_over_tl_error = nan;
-  CHECK(readout_texts(r, " +- ").tp_over_tl == "0.8423");
-  r.L_star = nan;
-  r.tp_over_tl = nan;
-  t = readout_texts(r, " +- ");
-  CHECK(t.L_star == "n/a");
-  CHECK(t.tp_over_tl == "n/a");
 }
 
 TEST_CASE("live_readouts: null while settling, the scene typed by the table", "[readouts]") {

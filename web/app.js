@@ -172,8 +172,6 @@ function buildControls() {
     $('lesson').appendChild(option);
   });
   $('lesson').addEventListener('change', () => startLesson($('lesson').value));
-  $('lesson-next').addEventListener('click', () => COMMANDS.lesson_next());
-  $('lesson-back').addEventListener('click', () => COMMANDS.lesson_back());
   $('preset').addEventListener('change', () => applyPreset($('preset').value));
   $('view').addEventListener('change', () => {
     setView($('view').value);
@@ -191,17 +189,32 @@ function buildControls() {
     syncControls();
     updateUrl();
   });
-  $('pause').addEventListener('click', togglePause);
-  $('step').addEventListener('click', step);
-  $('reset').addEventListener('click', reset);
-  $('reseed').addEventListener('click', reseed);
-  $('screenshot').addEventListener('click', screenshot);
-  $('record').addEventListener('click', toggleRecording);
   $('copy-link').addEventListener('click', () => navigator.clipboard?.writeText(location.href));
   const help = $('help-keys');
   $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
   for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
   document.addEventListener('keydown', onKey);
+}
+
+// The actions table's buttons, each in its place ("run", "media", "lesson"), before what the
+// page's HTML already holds there; its label from the table, its key in its tooltip.
+function makeButtons() {
+  for (const a of page.controls.actions) {
+    if (!a.place) continue;
+    const button = document.createElement('button');
+    button.id = a.id;
+    button.title = a.label;
+    button.textContent = a.button;
+    button.addEventListener('click', () => COMMANDS[a.command]());
+    const box = $(`${a.place}-buttons`);
+    box.insertBefore(button, box.querySelector('.fixed'));
+  }
+}
+
+// A toggle's button label: the table's, or its label while on (pause: Resume).
+function buttonLabel(command, on) {
+  const a = page.controls.actions.find((x) => x.command === command);
+  return on && a.button_on ? a.button_on : a.button;
 }
 
 // Puts every control at the engine's current value.
@@ -219,7 +232,7 @@ function syncControls() {
   $('preset-text').textContent = page.controls.presets.find((p) => p.name === page.preset).description;
   $('view').value = page.view;
   $('log').checked = page.log;
-  $('pause').textContent = page.paused ? 'Resume' : 'Pause';
+  $('pause').textContent = buttonLabel('toggle_pause', page.paused);
   $('paused-mark').hidden = !page.paused;
 }
 
@@ -422,13 +435,13 @@ function toggleRecording() {
   recorder.onstop = () => {
     page.recorder = null;
     $('recording-mark').hidden = true;
-    $('record').textContent = 'Record WebM';
+    $('record').textContent = buttonLabel('toggle_recording', false);
     download(new Blob(chunks, { type: 'video/webm' }), `vibropiston-${page.preset}.webm`);
   };
   recorder.start();
   page.recorder = recorder;
   $('recording-mark').hidden = false;
-  $('record').textContent = 'Stop recording';
+  $('record').textContent = buttonLabel('toggle_recording', true);
 }
 
 // ---- readouts -------------------------------------------------------------------------
@@ -437,21 +450,10 @@ const fixed = (v, digits) => (v === null || v === undefined ? 'n/a' : v.toFixed(
 
 function showReadouts(r) {
   const t = r.text;  // the module's texts: each estimate to its error's precision, n/a where none
-  const rows = [
-    ['τ (collisions per particle)', t.tau],
-    ['Z*', t.z_star],
-  ];
+  // the readouts table's rows (the module's manifest); statistics wait for the transient
+  const rows = page.controls.readouts.filter((row) => row.shown === 'always').map((row) => [row.label, t[row.key]]);
   if (r.settling) rows.push(['settling', `${fixed(r.settling_left, 0)} collisions per particle to go`]);
-  else
-    rows.push(
-      ['L*', t.L_star],
-      ['σ*_Z', t.sigma_star],
-      ['⟨ℓ³⟩', t.ell3],
-      ['⟨ℓ⁴⟩', t.ell4],
-      ['T_P/T_L', t.tp_over_tl],
-      ['wall force / weight', t.force_balance],
-      ['T_eff/T_P (last two M/m)', t.teff_over_tp],
-    );
+  else for (const row of page.controls.readouts) if (row.shown === 'measuring') rows.push([row.label, t[row.key]]);
   rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
   $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');
   $('readouts').dataset.settling = r.settling ? '1' : '0';
@@ -551,6 +553,7 @@ async function main() {
   page.controls = JSON.parse(module.controls());
   page.speed = page.controls.pace.initial;
   page.demo = new module.Demo();
+  makeButtons();  // (before the query: a lesson in it shows its step, with its buttons)
   applyQuery();
   const [width, height] = page.size || [1280, 720];
   const error = page.demo.open_canvas(width, height);

@@ -24,13 +24,12 @@ EMSCRIPTEN_BINDINGS(vibropiston) {
       .function("lesson_stop", &Demo::lesson_stop)
       .function("lesson_status", &Demo::lesson_status)
       .function("layout", &Demo::layout);
-  // The controls' tables (presets, sliders, pace, actions; core/measure/live_controls.hpp)
-  // and the views, as JSON: the page builds its controls, help and URL keys from them.
+  // The page's manifest (core/measure/live_manifest.hpp): the controls', readouts' and
+  // lessons' tables and the views, from which the page builds its controls, help and URL keys.
   emscripten::function("controls", emscripten::optional_override([] {
-                         nlohmann::json j = vp::live_controls_json();
-                         j["views"] = nlohmann::json::array();
+                         std::vector<std::string> views;
                          for (vp::render::ViewMode m : vp::render::kViewModes)
-                           j["views"].push_back(vp::render::view_mode_name(m));
-                         return j.dump();
+                           views.push_back(vp::render::view_mode_name(m));
+                         return vp::live_manifest(views).dump();
                        }));
 }

@@ -19,6 +19,7 @@
 #include "core/measure/lessons.hpp"
 #include "core/measure/live.hpp"
 #include "core/measure/live_controls.hpp"
+#include "core/measure/live_manifest.hpp"
 #include "core/measure/live_readouts.hpp"
 #include "core/measure/run_output.hpp"
 #include "render/column_view.hpp"
@@ -151,7 +152,7 @@ class Demo {
   }
   void lesson_stop() { lessons_.stop(); }
   // The step being played (null when none): lessons.hpp's status.
-  std::string lesson_status() { return lessons_.status(live_).dump(); }
+  std::string lesson_status() { return lessons_.active() ? lesson_status_json(lessons_.status(live_)).dump() : "null"; }
 
   // The readouts as the movie's overlay has them (core/measure/live_readouts.hpp).
   std::string readouts() const { return live_readouts(live_).dump(); }

@@ -12,9 +12,12 @@ add_library(vibropiston_measure STATIC
   target_rule.cpp
   run_output.cpp
   frame.cpp
+  density_profile.cpp
   live.cpp
+  readouts.cpp
   live_readouts.cpp
   live_controls.cpp
+  live_manifest.cpp
   lessons.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/lessons_data.cpp
   output_dir.cpp

@@ -1,12 +1,10 @@
 #include "core/measure/frame.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
-#include "core/engine/format.hpp"
 #include "core/engine/periodic.hpp"
 #include "core/measure/observables.hpp"
 
@@ -80,52 +78,6 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
     for (auto& p : snap.hist_ell) p /= total * bw;
   }
   return snap;
-}
-
-std::string readout_text(double value, const char* format) {
-  if (!std::isfinite(value)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, value);
-  return buf;
-}
-
-Readouts readouts_of(const Snapshot& s) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto shown = [&](double v) { return s.settling ? nan : v; };  // nothing from before the transient
-  Readouts r;
-  r.tau = s.tau;
-  r.z_star = s.piston_z / s.unit_length;
-  r.L_star = shown(s.L / s.unit_length);
-  r.sigma_star = shown(s.sigma / s.unit_length);
-  r.ell3 = shown(s.ell3);
-  r.ell4 = shown(s.ell4);
-  r.tp_over_tl = shown(s.T_P / s.T_L);
-  r.tp_over_tl_error = shown(s.T_ratio_error);
-  r.L_star_error = shown(s.L_error / s.unit_length);
-  r.sigma_star_error = shown(s.sigma_error / s.unit_length);
-  r.force_balance = shown(s.force_balance);
-  r.force_balance_error = shown(s.force_balance_error);
-  r.teff_over_tp = shown(s.teff_over_tp);
-  r.teff_over_tp_error = shown(s.teff_over_tp_error);
-  return r;
-}
-
-ReadoutTexts readout_texts(const Readouts& r, const char* separator) {
-  const auto alone = [](double v) { return value_error_text(v, std::numeric_limits<double>::quiet_NaN()).value; };
-  const auto with_error = [&](double v, double e) {
-    return std::isfinite(v) && std::isfinite(e) ? format_value_error(v, e, separator) : alone(v);
-  };
-  ReadoutTexts t;
-  t.tau = readout_text(r.tau, "%.1f");  // a count of collisions, not an estimate
-  t.z_star = alone(r.z_star);
-  t.L_star = with_error(r.L_star, r.L_star_error);
-  t.sigma_star = with_error(r.sigma_star, r.sigma_star_error);
-  t.ell3 = alone(r.ell3);
-  t.ell4 = alone(r.ell4);
-  t.tp_over_tl = with_error(r.tp_over_tl, r.tp_over_tl_error);
-  t.force_balance = with_error(r.force_balance, r.force_balance_error);
-  t.teff_over_tp = with_error(r.teff_over_tp, r.teff_over_tp_error);
-  return t;
 }
 
 Snapshot still_snapshot(const Engine& engine) {

@@ -36,8 +36,10 @@ struct Snapshot {
   double unit_length = 1;  // v_W^2/g0 (sawtooth) or T_w/(m g0) (thermal)
   double speed_unit = 1;   // v_W (sawtooth) or sqrt(T_w/m) (thermal): the colour map's unit
   std::string speed_unit_name = "v_W";
-  // A live simulation running its transient after a change: no statistics yet (the
-  // collisions per particle still to run).
+  // A live simulation's snapshot (it has the live estimates below; readouts.hpp's live-only
+  // rows), and one running its transient after a change: no statistics yet (the collisions per
+  // particle still to run).
+  bool live = false;
   bool settling = false;
   double settling_left = 0;
   // the state at the frame time
@@ -70,23 +72,6 @@ struct Snapshot {
 
 Snapshot make_snapshot(const FrameView& view, double measured_time);
 
-// What every front end shows of a snapshot (the overlay, the viewer, the page, the readouts
-// log), in the scene's scaled units: NaN where nothing can be estimated yet (no time
-// measured, no spread, no layer sample, or settling after a change); screens print "n/a".
-struct Readouts {
-  double tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl, tp_over_tl_error;
-  double L_star_error, sigma_star_error, force_balance, force_balance_error, teff_over_tp, teff_over_tp_error;
-};
-Readouts readouts_of(const Snapshot& snapshot);
-// A readout as a screen shows it: printf `format`, or "n/a" where it is NaN.
-std::string readout_text(double value, const char* format);
-// The readouts as every screen writes them (format.hpp's rule): tau to a tenth, estimates
-// without an error to four significant digits, the others to their error's precision ("0.84
-// +- 0.12" with `separator` " +- "), "n/a" where nothing can be estimated.
-struct ReadoutTexts {
-  std::string tau, z_star, L_star, sigma_star, ell3, ell4, tp_over_tl, force_balance, teff_over_tp;
-};
-ReadoutTexts readout_texts(const Readouts& r, const char* separator);
 // The bodies at the engine's now(), without statistics (a still of a given state).
 Snapshot still_snapshot(const Engine& engine);
 

@@ -1,10 +1,10 @@
 #include "core/measure/lessons.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/engine/format.hpp"
 #include "core/measure/live_controls.hpp"
-#include "core/measure/live_readouts.hpp"
 #include "core/measure/run_output.hpp"
 
 namespace vp {
@@ -19,18 +19,6 @@ namespace {
 constexpr double kLessonSE = 3;
 // A step whose readout has no error yet waits for one, up to this many times its length.
 constexpr double kWaitForError = 10;
-
-const LessonReadout* find_readout(const std::string& key) {
-  for (const LessonReadout& r : lesson_readouts())
-    if (key == r.key) return &r;
-  return nullptr;
-}
-
-std::string readout_keys() {
-  std::string keys;
-  for (const LessonReadout& r : lesson_readouts()) keys += (keys.empty() ? "" : ", ") + std::string(r.key);
-  return keys;
-}
 
 bool needs_error(const LessonStep& s) {
   return s.expect.kind != LessonExpect::Kind::none || s.referenced;
@@ -87,8 +75,9 @@ LessonStep parse_step(const nlohmann::json& j, int index, const std::string& sou
   s.question = text_field(j, "question", where, true);
   s.answer = text_field(j, "answer", where, true);
   s.watch = text_field(j, "watch", where, true);
-  if (!find_readout(s.watch))
-    throw InputError(where + "'watch' = '" + s.watch + "' is not a readout (allowed: " + readout_keys() + ")");
+  const ReadoutRow* watched = find_readout(s.watch);
+  if (!watched || !watched->watchable)
+    throw InputError(where + "'watch' = '" + s.watch + "' is not a readout (allowed: " + readout_keys(true) + ")");
   s.preset = text_field(j, "preset", where, false);
   if (!s.preset.empty()) live_preset_description(s.preset);  // (InputError naming the presets)
   if (j.contains("set")) {
@@ -116,12 +105,9 @@ LessonStep parse_step(const nlohmann::json& j, int index, const std::string& sou
   return s;
 }
 
-// The watched readout's value and error in a readouts JSON (NaN where null).
-std::pair<double, double> readout_value(const nlohmann::json& readouts, const LessonReadout& r) {
-  const auto number = [&](const char* key) {
-    return *key && readouts.contains(key) && readouts[key].is_number() ? readouts[key].get<double>() : std::nan("");
-  };
-  return {number(r.key), number(r.error_key)};
+// The readout `key`'s place in the table (and so in readouts_of's values).
+std::size_t readout_index(const std::string& key) {
+  return static_cast<std::size_t>(find_readout(key) - readout_table().data());
 }
 
 }  // namespace
@@ -166,20 +152,6 @@ const std::vector<Lesson>& lessons() {
   return all;
 }
 
-const std::vector<LessonReadout>& lesson_readouts() {
-  static const std::vector<LessonReadout> readouts = {
-      {"force_balance", "wall force / weight", "force_balance_error"},
-      {"L_star", "L*", "L_star_error"},
-      {"sigma_star", "σ*_Z", "sigma_star_error"},
-      {"z_star", "Z*", ""},
-      {"ell3", "⟨ℓ³⟩", ""},
-      {"ell4", "⟨ℓ⁴⟩", ""},
-      {"tp_over_tl", "T_P/T_L", "tp_over_tl_error"},
-      {"teff_over_tp", "T_eff/T_P", "teff_over_tp_error"},
-  };
-  return readouts;
-}
-
 nlohmann::json lessons_json() {
   nlohmann::json all = nlohmann::json::array();
   for (const Lesson& l : lessons()) {
@@ -209,7 +181,7 @@ void LessonPlayer::start(LiveSimulation& live, int lesson, int step) {
     throw InputError("lesson " + std::to_string(lesson + 1) + " has no step " + std::to_string(step + 1) +
                      " (allowed: 1 to " + std::to_string(steps) + ")");
   lesson_ = lesson;
-  remembered_.assign(all[lesson].steps.size(), nlohmann::json());
+  remembered_.assign(all[lesson].steps.size(), {});
   // the scene of every step up to this one: from the last preset on, the changes in order
   int from = step;
   while (from > 0 && all[lesson].steps[from].preset.empty()) --from;
@@ -242,80 +214,114 @@ double LessonPlayer::measured(const LiveSimulation& live) const {
 }
 
 bool LessonPlayer::done(const LiveSimulation& live) const {
-  return active() && done(live, live_readouts(live));
+  return active() && done(live, readouts_of(live.snapshot()));
 }
 
-bool LessonPlayer::done(const LiveSimulation& live, const nlohmann::json& readouts) const {
+bool LessonPlayer::done(const LiveSimulation& live, const std::vector<ReadoutValue>& readouts) const {
   const LessonStep& s = current();
   const double m = measured(live);
   if (m < s.run) return false;
   if (!needs_error(s) || m >= kWaitForError * s.run) return true;
-  return std::isfinite(readout_value(readouts, *find_readout(s.watch)).second);
+  return std::isfinite(readouts[readout_index(s.watch)].error);
 }
 
-nlohmann::json LessonPlayer::status(const LiveSimulation& live) {
-  if (!active()) return nullptr;
-  const Lesson& l = lessons()[lesson_];
-  const LessonStep& s = current();
-  const LessonReadout& watched = *find_readout(s.watch);
-  const nlohmann::json readouts = live_readouts(live);
-  const bool is_done = done(live, readouts);
-  if (is_done) remembered_[step_] = readouts;
-  const double m = measured(live);
-  nlohmann::json j{{"lesson", lesson_ + 1}, {"lessons", lessons().size()},
-                   {"name", l.name},        {"title", l.title},
-                   {"step", step_ + 1},     {"steps", l.steps.size()},
-                   {"text", s.text},        {"question", s.question},
-                   {"watch", s.watch},      {"watch_label", watched.label},
-                   {"run", s.run},          {"speed", s.speed > 0 ? nlohmann::json(s.speed) : nlohmann::json()},
-                   {"measured", m},         {"progress", std::min(1.0, m / s.run)},
-                   {"done", is_done},       {"answer", is_done ? nlohmann::json(s.answer) : nlohmann::json()}};
+namespace {
 
-  // the claim, checked on the readout and its error
-  const auto [value, error] = readout_value(readouts, watched);
-  nlohmann::json check{{"value", finite_or_null(value)}, {"error", finite_or_null(error)}};
-  double reference = s.expect.value, reference_error = 0;
-  std::string claim;
+// The claim of a step's "expect", checked on the watched readout and its error against the
+// reference (a number, or the same readout at the end of an earlier step).
+LessonCheck check_claim(const LessonExpect& expect, const ReadoutValue& watched, const ReadoutValue& earlier) {
+  LessonCheck c;
+  c.watched = watched;
+  if (expect.kind == LessonExpect::Kind::none) return c;
+  c.has_claim = true;
+  c.reference = {expect.value, 0};
   bool beyond = false;  // the claim is that the value lies beyond 3 errors of the reference
-  switch (s.expect.kind) {
+  switch (expect.kind) {
     case LessonExpect::Kind::none:
       break;
     case LessonExpect::Kind::value:
-      claim = "within " + format_number(kLessonSE) + " errors of " + format_number(reference);
+      c.claim = "within " + format_number(kLessonSE) + " errors of " + format_number(expect.value);
       break;
     case LessonExpect::Kind::differs_from:
-      claim = "more than " + format_number(kLessonSE) + " errors from " + format_number(reference);
+      c.claim = "more than " + format_number(kLessonSE) + " errors from " + format_number(expect.value);
       beyond = true;
       break;
     case LessonExpect::Kind::below_step:
     case LessonExpect::Kind::above_step: {
-      const bool below = s.expect.kind == LessonExpect::Kind::below_step;
-      const auto [v, e] = remembered_[s.expect.step].is_null() ? std::pair<double, double>{std::nan(""), std::nan("")}
-                                                               : readout_value(remembered_[s.expect.step], watched);
-      reference = v, reference_error = e;
-      claim = std::string(below ? "below" : "above") + " step " + std::to_string(s.expect.step + 1) +
-              "'s value by more than " + format_number(kLessonSE) + " combined errors";
+      const bool below = expect.kind == LessonExpect::Kind::below_step;
+      c.reference = earlier;
+      c.claim = std::string(below ? "below" : "above") + " step " + std::to_string(expect.step + 1) +
+                "'s value by more than " + format_number(kLessonSE) + " combined errors";
       beyond = true;
       break;
     }
   }
-  if (s.expect.kind != LessonExpect::Kind::none) {
-    const double combined = std::hypot(error, reference_error);
-    const double deviation = (value - reference) / combined;  // NaN without errors
-    nlohmann::json holds = nullptr;
-    if (std::isfinite(deviation)) {
-      if (s.expect.kind == LessonExpect::Kind::below_step)
-        holds = deviation < -kLessonSE;
-      else if (s.expect.kind == LessonExpect::Kind::above_step)
-        holds = deviation > kLessonSE;
-      else
-        holds = beyond ? std::fabs(deviation) > kLessonSE : std::fabs(deviation) <= kLessonSE;
-    }
-    check["claim"] = claim;
-    check["reference"] = finite_or_null(reference);
-    check["reference_error"] = finite_or_null(reference_error);
-    check["deviation"] = finite_or_null(deviation);
-    check["holds"] = holds;
+  const double combined = std::hypot(watched.error, c.reference.error);
+  c.deviation = (watched.value - c.reference.value) / combined;  // NaN without errors
+  if (std::isfinite(c.deviation)) {
+    bool holds;
+    if (expect.kind == LessonExpect::Kind::below_step)
+      holds = c.deviation < -kLessonSE;
+    else if (expect.kind == LessonExpect::Kind::above_step)
+      holds = c.deviation > kLessonSE;
+    else
+      holds = beyond ? std::fabs(c.deviation) > kLessonSE : std::fabs(c.deviation) <= kLessonSE;
+    c.holds = holds ? 1 : 0;
+  }
+  return c;
+}
+
+}  // namespace
+
+LessonStatus LessonPlayer::status(const LiveSimulation& live) {
+  const Lesson& l = lessons().at(lesson_);
+  const LessonStep& s = current();
+  const std::vector<ReadoutValue> readouts = readouts_of(live.snapshot());
+  const bool is_done = done(live, readouts);
+  if (is_done) remembered_[step_] = readouts;
+  const std::size_t watched = readout_index(s.watch);
+  LessonStatus st;
+  st.lesson = lesson_ + 1;
+  st.lessons = static_cast<int>(lessons().size());
+  st.name = l.name;
+  st.title = l.title;
+  st.step = step_ + 1;
+  st.steps = static_cast<int>(l.steps.size());
+  st.text = s.text;
+  st.question = s.question;
+  st.watch = s.watch;
+  st.watch_label = readout_table()[watched].label;
+  st.run = s.run;
+  st.speed = s.speed;
+  st.measured = measured(live);
+  st.progress = std::min(1.0, st.measured / s.run);
+  st.done = is_done;
+  st.answer = is_done ? s.answer : "";
+  const bool refers =
+      s.expect.kind == LessonExpect::Kind::below_step || s.expect.kind == LessonExpect::Kind::above_step;
+  const ReadoutValue earlier =
+      refers && !remembered_[s.expect.step].empty() ? remembered_[s.expect.step][watched] : ReadoutValue{};
+  st.check = check_claim(s.expect, readouts[watched], earlier);
+  return st;
+}
+
+nlohmann::json lesson_status_json(const LessonStatus& st) {
+  nlohmann::json j{{"lesson", st.lesson},     {"lessons", st.lessons},
+                   {"name", st.name},         {"title", st.title},
+                   {"step", st.step},         {"steps", st.steps},
+                   {"text", st.text},         {"question", st.question},
+                   {"watch", st.watch},       {"watch_label", st.watch_label},
+                   {"run", st.run},           {"speed", st.speed > 0 ? nlohmann::json(st.speed) : nlohmann::json()},
+                   {"measured", st.measured}, {"progress", st.progress},
+                   {"done", st.done},         {"answer", st.done ? nlohmann::json(st.answer) : nlohmann::json()}};
+  const LessonCheck& c = st.check;
+  nlohmann::json check{{"value", finite_or_null(c.watched.value)}, {"error", finite_or_null(c.watched.error)}};
+  if (c.has_claim) {
+    check["claim"] = c.claim;
+    check["reference"] = finite_or_null(c.reference.value);
+    check["reference_error"] = finite_or_null(c.reference.error);
+    check["deviation"] = finite_or_null(c.deviation);
+    check["holds"] = c.holds < 0 ? nlohmann::json() : nlohmann::json(c.holds == 1);
   }
   j["check"] = check;
   return j;

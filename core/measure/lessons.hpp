@@ -6,18 +6,20 @@
 //
 // A step in JSON: {"text", "preset"?, "set"?: {slider key: value}, "run" (collisions per
 // particle measured before the answer shows), "speed"? (the pace it suggests, collisions per
-// particle per second), "watch" (a readout key, lesson_readouts()), "question", "answer",
+// particle per second), "watch" (a watchable readout's key, readouts.hpp), "question", "answer",
 // "expect"?: {"value": X} (within 3 errors of X) | {"differs_from": X} (beyond 3 errors) |
 // {"below_step": K} | {"above_step": K} (the same readout at the end of step K, 1-based, by
 // more than 3 combined errors)}.
 #pragma once
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/measure/live.hpp"
+#include "core/measure/readouts.hpp"
 
 namespace vp {
 
@@ -49,17 +51,38 @@ struct Lesson {
 Lesson parse_lesson(const std::string& json_text, const std::string& source);
 // The lessons of assets/lessons/, in their files' order.
 const std::vector<Lesson>& lessons();
-// The readouts a step may watch: the live readouts' keys (live_readouts.hpp) with an error
-// key beside them or none, and how screens label them.
-struct LessonReadout {
-  const char* key;
-  const char* label;
-  const char* error_key;  // "" where the readout has no error
-};
-const std::vector<LessonReadout>& lesson_readouts();
 // Every lesson as JSON for the page: [{name, title, summary, steps: [{text, preset ("" for
 // none), question, watch, watch_label, run, speed}]}] (the answers come with the player's status).
 nlohmann::json lessons_json();
+
+// Where a lesson stands, for the front ends (typed; JSON only at the page's and the log's
+// edge, lesson_status_json).
+struct LessonCheck {
+  bool has_claim = false;           // the step makes a claim (its "expect")
+  std::string claim;                // "within 3 errors of 1", ...
+  ReadoutValue watched;             // the watched readout now
+  ReadoutValue reference;           // what it is compared with (a number has no error: 0)
+  double deviation = std::nan("");  // (value - reference) / combined error, NaN without errors
+  int holds = -1;                   // 1 holds, 0 does not hold, -1 cannot tell yet (no error)
+};
+
+struct LessonStatus {
+  int lesson = 0, lessons = 0;  // 1-based, and how many there are
+  std::string name, title;
+  int step = 0, steps = 0;  // 1-based
+  std::string text, question, watch, watch_label;
+  double run = 0, speed = 0;  // speed 0: none suggested
+  double measured = 0, progress = 0;
+  bool done = false;
+  std::string answer;  // "" until done
+  LessonCheck check;
+};
+
+// {lesson, lessons, name, title, step, steps, text, question, watch, watch_label, run,
+//  speed (null for none), measured, progress (0..1), done, answer (null until done), check:
+//  {value, error, and for a claim: claim, reference, reference_error, deviation, holds (true,
+//  false, or null without an error)}}.
+nlohmann::json lesson_status_json(const LessonStatus& status);
 
 // Plays a lesson on a live simulation: applies each step's scene when it begins, and reports
 // the step's progress, its answer once the step has run, and the check of its claim.
@@ -80,18 +103,16 @@ class LessonPlayer {
   // The step has run its length and its watched readout has an error where its claim (or a
   // later step's comparison with it) needs one, or has run 10 times its length without one.
   bool done(const LiveSimulation& live) const;
-  // {lesson, lessons, name, title, step, steps, text, question, watch, watch_label, run,
-  //  speed, measured, progress (0..1), done, answer (null until done), check: {kind, text,
-  //  value, error, reference, reference_error, holds (true/false, null without an error)}}.
-  // Remembers the watched readouts of the step while it is done (below_step compares with them).
-  nlohmann::json status(const LiveSimulation& live);
+  // The current step's status (call only while active()). Remembers the readouts of the step
+  // while it is done (below_step compares with them).
+  LessonStatus status(const LiveSimulation& live);
 
  private:
   void apply(LiveSimulation& live, int step);
-  bool done(const LiveSimulation& live, const nlohmann::json& readouts) const;  // (readouts: live_readouts)
+  bool done(const LiveSimulation& live, const std::vector<ReadoutValue>& readouts) const;
   int lesson_ = -1, step_ = 0;
   double step_start_tau_ = 0;
-  std::vector<nlohmann::json> remembered_;  // each step's readouts when last seen done
+  std::vector<std::vector<ReadoutValue>> remembered_;  // each step's readouts when last seen done (empty: never)
 };
 
 }  // namespace vp

@@ -5,7 +5,6 @@
 #include <map>
 
 #include "core/engine/format.hpp"
-#include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/observables.hpp"
 #include "core/measure/pooling.hpp"
@@ -103,10 +102,7 @@ void LiveSimulation::restart_statistics() {
   block_start_tau_ = restart_tau_;
   slowest_tau_bins_ = 0.5;
   error_shown_ = false;
-  profile_bin_ = std::max(1e-9, z_ref_ / kProfileBins);
-  profile_counts_.assign(kProfileBins, 0.0);
-  profile_samples_ = 0;
-  profile_exact_.clear();
+  profile_.restart(z_ref_);
 }
 
 void LiveSimulation::close_block() {
@@ -210,11 +206,9 @@ void LiveSimulation::advance(double tau) {
     e.disk_at(i, local, x, z, vx, vz);
     add_layer_sample(t, zp, z, scene_.mass * vx * vx, scene_.mass * vz * vz, scene_.layer);
     momentum += scene_.mass * vz;
-    const auto bin = static_cast<std::size_t>(std::max(0.0, z / profile_bin_));
-    if (bin >= profile_counts_.size()) profile_counts_.resize(bin + 1, 0.0);
-    profile_counts_[bin] += 1;
+    profile_.add(z);
   }
-  profile_samples_ += 1;
+  profile_.end_frame();
   t.samples += 1;
   t.momentum_samples += momentum;
   t.momentum2_samples += momentum * momentum;
@@ -229,6 +223,7 @@ Snapshot LiveSimulation::snapshot() const {
   const double local = frame_abs_ - e.time_offset();
   Snapshot snap = make_snapshot(FrameView{e, local, frame_, true, e.tally(), dwell_, z_ref_}, measured_time_);
   snap.tau = tau();
+  snap.live = true;
   snap.settling = settling();
   snap.settling_left = settling_left();
   snap.L_error = mean_height().error;
@@ -239,12 +234,7 @@ Snapshot LiveSimulation::snapshot() const {
   snap.force_balance_error = force.error;
   snap.teff_over_tp = teff.value;
   snap.teff_over_tp_error = teff.error;
-  if (!settling() && profile_samples_ > 0) {
-    snap.profile_bin = profile_bin_;
-    snap.profile_tau = tau() - restart_tau_;
-    for (double c : profile_counts_) snap.profile.push_back(c / profile_samples_ / profile_bin_);
-    snap.profile_exact = exact_profile(static_cast<int>(snap.profile.size()));
-  }
+  if (!settling()) profile_.fill(snap, scene_, tau() - restart_tau_);
   return snap;
 }
 
@@ -326,16 +316,6 @@ IntervalTemperature interval_so_far(const LiveSimulation& live) {
 }
 
 }  // namespace
-
-std::vector<double> LiveSimulation::exact_profile(int bins) const {
-  const SceneParams& s = scene_;
-  if (s.wall != WallKind::thermal || s.alpha != 1 || s.alpha_p != 1) return {};
-  if (static_cast<int>(profile_exact_.size()) != bins)  // (computed once per restart and size)
-    profile_exact_ = exact::equilibrium_density_profile(s.n, s.mass_ratio, s.wall_temperature, s.mass,
-                                                        s.effective_gravity(), s.diameter / 2,
-                                                        exact::hard_disk_b2(s.diameter) / s.width, profile_bin_, bins);
-  return profile_exact_;
-}
 
 LiveEstimate LiveSimulation::effective_temperature() const {
   return interval_so_far(*this).teff;

@@ -18,6 +18,7 @@
 
 #include "core/engine/engine.hpp"
 #include "core/engine/scene.hpp"
+#include "core/measure/density_profile.hpp"
 #include "core/measure/frame.hpp"
 #include "core/measure/statistics.hpp"
 
@@ -93,8 +94,7 @@ class LiveSimulation {
   void settle_step();
   void restart_statistics();
   void close_block();
-  LiveEstimate blocked(const Estimator& f) const;     // f of the running tally, error over blocks
-  std::vector<double> exact_profile(int bins) const;  // equilibrium's density profile, or empty
+  LiveEstimate blocked(const Estimator& f) const;  // f of the running tally, error over blocks
   SceneParams scene_;
   std::unique_ptr<Engine> engine_;
   std::uint64_t rebuilds_ = 0;
@@ -114,12 +114,7 @@ class LiveSimulation {
   double block_start_tau_ = 0;
   double slowest_tau_bins_ = 0.5;  // the largest correlation time estimated since the restart, in bins
   bool error_shown_ = false;       // kMinBlocks blocks have existed since the restart
-  // the gas's density profile since the restart: disks counted at each frame in bins of
-  // profile_bin_ (kProfileBins of them span the piston's height at the restart)
-  static constexpr int kProfileBins = 64;
-  std::vector<double> profile_counts_;
-  double profile_bin_ = 1, profile_samples_ = 0;
-  mutable std::vector<double> profile_exact_;  // in equilibrium (else empty), for as many bins
+  DensityProfile profile_;         // the gas's density profile since the restart
 };
 
 }  // namespace vp

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "core/measure/lessons.hpp"
-
 namespace vp {
 
 namespace {
@@ -101,22 +99,27 @@ double LivePace::clamp(double tau_per_second) const {
 
 const std::vector<LiveAction>& live_actions() {
   static const std::vector<LiveAction> actions = {
-      {"space", LiveCommand::toggle_pause, "toggle_pause", "pause / resume", "Pause", "Resume", "pause", " ", false},
-      {"s", LiveCommand::step, "step", "single step", "Step", "", "step", "s", false},
-      {"r", LiveCommand::reset, "reset", "reset", "Reset", "", "reset", "r", false},
-      {"n", LiveCommand::reseed, "reseed", "reseed", "Reseed", "", "reseed", "n", false},
-      {"plus", LiveCommand::faster, "faster", "faster", "", "", "", "+=", false},
-      {"minus", LiveCommand::slower, "slower", "slower", "", "", "", "-", false},
-      {"v", LiveCommand::cycle_view, "cycle_view", "cycle views", "", "", "", "v", false},
-      {"l", LiveCommand::toggle_log_histogram, "toggle_log_histogram", "log-scale histogram", "", "", "", "l", false},
-      {"p", LiveCommand::screenshot, "screenshot", "screenshot (PNG)", "Screenshot", "", "screenshot", "p", false},
+      {"space", LiveCommand::toggle_pause, "toggle_pause", "pause / resume", "Pause", "Resume", "pause", " ", false,
+       "run"},
+      {"s", LiveCommand::step, "step", "single step", "Step", "", "step", "s", false, "run"},
+      {"r", LiveCommand::reset, "reset", "reset", "Reset", "", "reset", "r", false, "run"},
+      {"n", LiveCommand::reseed, "reseed", "reseed", "Reseed", "", "reseed", "n", false, "run"},
+      {"plus", LiveCommand::faster, "faster", "faster", "", "", "", "+=", false, ""},
+      {"minus", LiveCommand::slower, "slower", "slower", "", "", "", "-", false, ""},
+      {"v", LiveCommand::cycle_view, "cycle_view", "cycle views", "", "", "", "v", false, ""},
+      {"l", LiveCommand::toggle_log_histogram, "toggle_log_histogram", "log-scale histogram", "", "", "", "l", false,
+       ""},
+      {"p", LiveCommand::screenshot, "screenshot", "screenshot (PNG)", "Screenshot", "", "screenshot", "p", false,
+       "media"},
       {"m", LiveCommand::toggle_recording, "toggle_recording", "start / stop recording (MP4; WebM in a browser)",
-       "Record MP4", "Stop recording", "record", "m", false},
-      {"h", LiveCommand::toggle_help, "toggle_help", "this help", "", "", "", "h", false},
-      {"right", LiveCommand::lesson_next, "lesson_next", "lesson: next step", "", "", "", "ArrowRight", false},
-      {"left", LiveCommand::lesson_back, "lesson_back", "lesson: step back", "", "", "", "ArrowLeft", false},
-      {"q", LiveCommand::quit, "quit", "quit", "", "", "", "", true},
-      {"escape", LiveCommand::quit, "quit", "quit", "", "", "", "", true},
+       "Record video", "Stop recording", "record", "m", false, "media"},
+      {"h", LiveCommand::toggle_help, "toggle_help", "this help", "", "", "", "h", false, ""},
+      {"right", LiveCommand::lesson_next, "lesson_next", "lesson: next step", "Next", "", "lesson-next", "ArrowRight",
+       false, "lesson"},
+      {"left", LiveCommand::lesson_back, "lesson_back", "lesson: step back", "Back", "", "lesson-back", "ArrowLeft",
+       false, "lesson"},
+      {"q", LiveCommand::quit, "quit", "quit", "", "", "", "", true, ""},
+      {"escape", LiveCommand::quit, "quit", "quit", "", "", "", "", true, ""},
   };
   return actions;
 }
@@ -157,39 +160,6 @@ std::vector<std::string> live_help_lines() {
 std::string live_button_label(const LiveAction& action, bool on) {
   const std::string label = on && *action.button_on ? action.button_on : action.button;
   return label + " (" + key_label(action.key) + ")";
-}
-
-nlohmann::json live_controls_json() {
-  nlohmann::json j;
-  j["presets"] = nlohmann::json::array();
-  for (const auto& p : live_presets()) j["presets"].push_back({{"name", p.name}, {"description", p.description}});
-  j["sliders"] = nlohmann::json::array();
-  for (const auto& s : live_sliders()) {
-    nlohmann::json walls = nlohmann::json::array();
-    for (WallKind w : {WallKind::sawtooth, WallKind::thermal, WallKind::periodic})
-      if (scene_key_used(*find_scene_key(s.key), w)) walls.push_back(wall_name(w));
-    j["sliders"].push_back(
-        {{"key", s.key}, {"label", s.label}, {"min", s.min}, {"max", s.max}, {"log", s.logarithmic}, {"walls", walls}});
-  }
-  // the scene keys a demo starts from (a path has no use in a page): its URL takes them
-  j["scene_keys"] = nlohmann::json::array();
-  for (const SceneKey& key : scene_key_table()) {
-    if (key_type(key) == KeyType::text) continue;
-    j["scene_keys"].push_back({{"name", key.name}, {"allowed", range_text(key)}, {"meaning", key.meaning}});
-  }
-  j["pace"] = {
-      {"min", kLivePace.min}, {"max", kLivePace.max}, {"initial", kLivePace.initial}, {"step", kLivePace.step}};
-  j["actions"] = nlohmann::json::array();
-  for (const auto& a : live_actions()) {
-    if (a.desktop_only) continue;
-    j["actions"].push_back({{"key", a.key},
-                            {"label", key_label(a.key)},
-                            {"command", a.command_name},
-                            {"help", a.help},
-                            {"typed", a.typed}});
-  }
-  j["lessons"] = lessons_json();
-  return j;
 }
 
 }  // namespace vp

@@ -1,9 +1,8 @@
 // The live demos' controls, one table each for every front end (`vibropiston view` and the
-// browser page, which reads them from the module at load as live_controls_json()): the
+// browser page, which reads them from the module at load through live_manifest.hpp): the
 // presets, the sliders, the pace, and the actions behind keys, buttons, help and scripts.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -78,6 +77,8 @@ struct LiveAction {
   const char* layout_name;   // the button's name in --layout-file ("" if it has none)
   const char* typed;  // what a browser reports for it (KeyboardEvent.key): characters, each one key, or one key's name
   bool desktop_only;  // (quit: a page is closed by its browser)
+  const char* page_place;  // where the page puts its button: "run" (beside the sliders), "media" (below the
+                           // charts), "lesson" (the lesson panel), "" for none
 };
 
 const std::vector<LiveAction>& live_actions();
@@ -91,9 +92,5 @@ std::string key_label(const std::string& key);
 std::vector<std::string> live_help_lines();
 // A button's label with its key, as "Pause (space)".
 std::string live_button_label(const LiveAction& action, bool on);
-
-// Every table above as JSON, for the page: {"presets", "sliders", "scene_keys" (the scene
-// table's keys but paths: name, allowed, meaning), "pace", "actions", "lessons" (lessons.hpp)}.
-nlohmann::json live_controls_json();
 
 }  // namespace vp

@@ -1,7 +1,8 @@
 #include "core/measure/live_readouts.hpp"
 
-#include <utility>
+#include <vector>
 
+#include "core/measure/readouts.hpp"
 #include "core/measure/run_output.hpp"
 
 namespace vp {
@@ -20,38 +21,19 @@ nlohmann::json scene_values_json(const SceneParams& scene) {
 
 nlohmann::json live_readouts(const LiveSimulation& live) {
   const Snapshot s = live.snapshot();
-  const Readouts r = readouts_of(s);
+  const std::vector<ReadoutValue> values = readouts_of(s);
   nlohmann::json j;
-  j["tau"] = r.tau;
-  j["z_star"] = finite_or_null(r.z_star);
   j["settling"] = s.settling;
   j["settling_left"] = s.settling_left;
-  // the estimates, null where none can be shown
-  const std::pair<const char*, double> estimates[] = {
-      {"L_star", r.L_star},
-      {"sigma_star", r.sigma_star},
-      {"ell3", r.ell3},
-      {"ell4", r.ell4},
-      {"tp_over_tl", r.tp_over_tl},
-      {"tp_over_tl_error", r.tp_over_tl_error},
-      {"L_star_error", r.L_star_error},
-      {"sigma_star_error", r.sigma_star_error},
-      {"force_balance", r.force_balance},
-      {"force_balance_error", r.force_balance_error},
-      {"teff_over_tp", r.teff_over_tp},
-      {"teff_over_tp_error", r.teff_over_tp_error},
-  };
-  for (const auto& [key, value] : estimates) j[key] = finite_or_null(value);
-  const ReadoutTexts t = readout_texts(r, " \u00b1 ");
-  j["text"] = {{"tau", t.tau},
-               {"z_star", t.z_star},
-               {"L_star", t.L_star},
-               {"sigma_star", t.sigma_star},
-               {"ell3", t.ell3},
-               {"ell4", t.ell4},
-               {"tp_over_tl", t.tp_over_tl},
-               {"force_balance", t.force_balance},
-               {"teff_over_tp", t.teff_over_tp}};
+  // every readout of the table, and its error, null where none can be shown; the texts as
+  // screens write them
+  j["text"] = nlohmann::json::object();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const ReadoutRow& row = readout_table()[k];
+    j[row.key] = finite_or_null(values[k].value);
+    if (*row.error_key) j[row.error_key] = finite_or_null(values[k].error);
+    j["text"][row.key] = readout_text(row, values[k], " \u00b1 ");
+  }
   j["restart_tau"] = live.restart_tau();
   j["profile_tau"] = s.profile.empty() ? nlohmann::json() : nlohmann::json(s.profile_tau);
   j["hist_range"] = s.hist_range;

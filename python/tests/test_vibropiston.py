@@ -412,3 +412,28 @@ def test_sweep_and_analyze(tmp_path):
         vp.sweep(plan, profile="huge", out=tmp_path / "other")
     with pytest.raises(ValueError, match="no/such"):
         vp.analyze("/no/such/sweep")
+
+
+def test_live_readouts_are_the_tables():
+    """The live simulation's readouts carry every row of the readouts table (issue 38): none
+    while settling, every estimate once the transient has run, the texts as screens write them."""
+    table = vp.readout_table()
+    assert [r["key"] for r in table][:2] == ["tau", "z_star"]
+    live = vp.Live(vp.scene(n=60, width=12, transient=20))
+    r = live.readouts()
+    assert r["settling"] is True
+    for row in table:
+        assert row["key"] in r and row["key"] in r["text"]
+        if row["shown"] == "measuring":
+            assert r[row["key"]] is None
+    while live.readouts()["settling"]:
+        live.advance(5)
+    live.advance(40)
+    r = live.readouts()
+    assert r["L_star"] > 0 and r["text"]["L_star"] != "n/a"
+    live.set("mass_ratio", 120)
+    assert live.scene["mass_ratio"] == 120 and live.readouts()["settling"] is True
+    with pytest.raises(ValueError, match="n"):
+        live.set("n", 3)
+    with pytest.raises(ValueError, match="tau"):
+        live.advance(-1)

@@ -20,7 +20,8 @@ import numpy as np
 
 from . import _vibropiston as _native
 
-__all__ = ["Scene", "Result", "Simulation", "scene", "scene_from_file", "scene_keys", "run", "sweep", "analyze"]
+__all__ = ["Scene", "Result", "Simulation", "Live", "scene", "scene_from_file", "scene_keys", "readout_table", "run",
+           "sweep", "analyze"]
 
 Scene = _native.Scene
 Scene.__doc__ = """A scene: every key of a scene file or ``--set``, resolved and checked (immutable).
@@ -177,6 +178,55 @@ class Simulation(_native.Simulation):
     def checkpoint(self, path):
         """Writes the whole state (atomically) for Simulation.load."""
         super().checkpoint(str(path))
+
+
+def readout_table():
+    """The live readouts' table, as every live front end shows it: a dict per readout with its
+    ``key`` (in ``Live.readouts()``), ``label``, ``unit``, ``error_key`` ("" where it has no
+    error), ``shown`` ("always", or "measuring": none from the transient after a change),
+    ``live_only`` and ``watchable`` (a lesson may watch it)."""
+    return json.loads(_native.readout_table())
+
+
+class Live:
+    """The live simulation behind ``vibropiston view`` and the page, for a notebook: advanced in
+    collisions per particle, its sliders' keys changed while it runs (the statistics restart
+    after the scene's transient), its readouts those of the live front ends (``readout_table``).
+
+    ``Live(scene).advance(200).readouts()["L_star"]``; ``set("mass_ratio", 150)``; ``preset("heavy")``.
+    """
+
+    def __init__(self, scene):
+        if not isinstance(scene, Scene):
+            raise TypeError("Live: scene must be a vibropiston.Scene, not %s" % type(scene).__name__)
+        self._live = _native.Live(scene)
+
+    def advance(self, tau):
+        """Runs on by ``tau`` collisions per particle (the GIL released)."""
+        if isinstance(tau, bool) or not isinstance(tau, (int, float, np.integer, np.floating)) or not 0 < tau <= 1e9:
+            raise ValueError("advance: tau = %r is out of range: allowed a number in (0, 1e9]" % (tau,))
+        self._live.advance(float(tau))
+        return self
+
+    def set(self, key, value):
+        """A slider's key (alpha, alpha_p, mass_ratio, v_wall, gravity) to ``value``; ValueError otherwise."""
+        self._live.set(str(key), float(value))
+        return self
+
+    def preset(self, name):
+        """A fresh start of a preset (default, light, heavy, dense, equilibrium)."""
+        self._live.preset(str(name))
+        return self
+
+    def readouts(self):
+        """Every readout with its error (None where none can be estimated yet), the texts as
+        screens write them (``["text"]``), the histogram of ell and the scene: the page's and
+        ``--readouts-log``'s JSON as a dict."""
+        return json.loads(self._live.readouts())
+
+    @property
+    def scene(self):
+        return self._live.scene
 
 
 def sweep(plan, profile="quick", out=None, threads=None):

@@ -1,0 +1,103 @@
+// The readouts' table: each readout computed from a snapshot in scaled units, nothing from
+// the transient after a change, texts to the error's precision, and its copy in the docs.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/measure/readouts.hpp"
+
+using namespace vp;
+
+namespace {
+
+// Readout `key` of a snapshot.
+ReadoutValue readout(const Snapshot& s, const std::string& key) {
+  const ReadoutRow* row = find_readout(key);
+  REQUIRE(row);
+  return readouts_of(s)[static_cast<std::size_t>(row - readout_table().data())];
+}
+
+std::string text(const std::string& key, double value, double error) {
+  return readout_text(*find_readout(key), {value, error}, " +- ");
+}
+
+}  // namespace
+
+TEST_CASE("readouts_of scales, and says nothing while settling", "[readouts]") {
+  Snapshot s;
+  s.unit_length = 2;
+  s.piston_z = 10;
+  s.L = 8;
+  s.sigma = 1;
+  s.ell3 = 0.1;
+  s.ell4 = 3;
+  s.T_P = 2;
+  s.T_L = 4;
+  CHECK(readout(s, "z_star").value == 5);
+  CHECK(readout(s, "L_star").value == 4);
+  CHECK(readout(s, "sigma_star").value == 0.5);
+  CHECK(readout(s, "tp_over_tl").value == 0.5);
+  CHECK(std::isnan(readout(s, "tp_over_tl").error));
+  s.settling = true;
+  CHECK(readout(s, "z_star").value == 5);  // the piston is shown; no statistic from before the transient
+  CHECK(std::isnan(readout(s, "L_star").value));
+  CHECK(std::isnan(readout(s, "tp_over_tl").value));
+  CHECK(number_text(std::nan(""), "%.3f") == "n/a");
+  CHECK(number_text(0.5, "%.3f") == "0.500");
+}
+
+TEST_CASE("readout_text: estimates to their error's precision, n/a where none", "[readouts]") {
+  const double nan = std::nan("");
+  CHECK(text("tau", 1234.56, nan) == "1234.6");
+  CHECK(text("z_star", 5.123456, nan) == "5.123");
+  CHECK(text("L_star", 4.98765, nan) == "4.988");
+  CHECK(text("sigma_star", 0.51234, nan) == "0.5123");
+  CHECK(text("force_balance", 1.0012, 0.0034) == "1.0012 +- 0.0034");
+  CHECK(text("teff_over_tp", nan, nan) == "n/a");
+  CHECK(text("L_star", 4.98765, 0.0123) == "4.988 +- 0.012");
+  CHECK(text("teff_over_tp", 1.23456, nan) == "1.235");
+  CHECK(text("ell3", 0.0123456, nan) == "0.01235");
+  CHECK(text("ell4", 3.00049, nan) == "3");
+  CHECK(text("tp_over_tl", 0.8423, 0.1234) == "0.84 +- 0.12");
+  CHECK(text("tp_over_tl", 0.8423, nan) == "0.8423");
+  CHECK(text("L_star", nan, 0.0123) == "n/a");
+  CHECK(text("tp_over_tl", nan, nan) == "n/a");
+}
+
+TEST_CASE("the readouts' table: unique keys, errors named, a lesson may watch every estimate", "[readouts]") {
+  std::set<std::string> keys;
+  for (const ReadoutRow& row : readout_table()) {
+    INFO(row.key);
+    CHECK(keys.insert(row.key).second);
+    if (*row.error_key) CHECK(keys.insert(row.error_key).second);
+    CHECK(*row.label);
+    CHECK(*row.how);
+    if (row.overlay_line > 0) CHECK(*row.ascii_label);
+    for (const char* c = row.ascii_label; *c; ++c) CHECK(static_cast<unsigned char>(*c) < 128);
+    if (row.shown == ReadoutShown::measuring) CHECK(row.watchable);
+  }
+  CHECK_FALSE(find_readout("tau")->watchable);
+  CHECK(find_readout("nope") == nullptr);
+}
+
+TEST_CASE("the readouts' table of docs/USAGE.md is the table's", "[readouts][docs]") {
+  std::ifstream file(std::filesystem::path(VIBROPISTON_SOURCE_DIR) / "docs" / "USAGE.md");
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string doc = text.str();
+  const std::string begin =
+      "<!-- readouts: begin (made from core/measure/readouts.cpp's table; tests/test_readouts.cpp) -->\n";
+  const std::string end = "<!-- readouts: end -->";
+  const auto a = doc.find(begin), b = doc.find(end);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  if (doc.substr(a + begin.size(), b - a - begin.size()) != readouts_markdown()) {
+    std::ofstream("USAGE.readouts.md") << readouts_markdown();
+    FAIL(
+        "docs/USAGE.md's readouts table differs from the table: the one to paste between its markers is in "
+        "USAGE.readouts.md (the test's working directory)");
+  }
+}
