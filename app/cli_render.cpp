@@ -54,10 +54,9 @@ void add_render(CLI::App& app, RenderArgs& args) {
 
 #ifndef VIBROPISTON_HAVE_RENDER
 int do_render(const RenderArgs&) {
-  std::fprintf(stderr,
-               "vibropiston: error: this build has no renderer (install libosmesa6-dev libimgui-dev "
-               "libpng-dev libavcodec-dev libavformat-dev libswscale-dev and rebuild)\n");
-  return 2;
+  return missing_from_build("renderer",
+                            "install libosmesa6-dev libimgui-dev libpng-dev libavcodec-dev libavformat-dev "
+                            "libswscale-dev and rebuild");
 }
 #else
 

@@ -43,10 +43,7 @@ void add_view(CLI::App& app, ViewArgs& args) {
 
 #ifndef VIBROPISTON_HAVE_VIEWER
 int do_view(const ViewArgs&) {
-  std::fprintf(stderr,
-               "vibropiston: error: this build has no viewer (needs SDL2 and the renderer); use `vibropiston render` "
-               "to make a movie\n");
-  return 2;
+  return missing_from_build("viewer", "needs SDL2 and the renderer; use `vibropiston render` to make a movie");
 }
 #else
 

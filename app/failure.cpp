@@ -41,4 +41,9 @@ int report_failure(bool progress_shown) {
   }
 }
 
+int missing_from_build(const char* what, const char* remedy) {
+  std::fprintf(stderr, "vibropiston: error: this build has no %s (%s)\n", what, remedy);
+  return 2;
+}
+
 }  // namespace vp::cli

@@ -10,4 +10,7 @@ namespace vp::cli {
 // rethrown.
 int report_failure(bool progress_shown);
 
+// A subcommand this build lacks: "vibropiston: error: this build has no WHAT (REMEDY)", exit 2.
+int missing_from_build(const char* what, const char* remedy);
+
 }  // namespace vp::cli

@@ -323,7 +323,7 @@ void Viewer::draw_frame(const Snapshot& snap) {
   po.layout = g_.scene->draw(snap, panel.view, view_, column_top, g_.width, g_.height);
   po.info = panel.info;
   po.history = &history_;
-  po.collisions_per_second = tau_per_second_ * snap.n / 2;
+  po.collisions_per_second = tau_per_second_ * snap.scene.n / 2;
   po.rate_label = "collisions/s (simulated)";
   g_.overlay->options().log_histogram = log_histogram_;
   layout_ = nlohmann::json::object();

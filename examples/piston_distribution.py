@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The piston's height distribution P(ell), ell = (Z - L)/sigma_Z, for three piston masses
-against the unit Gaussian (the research's figure 3): heavier pistons come closer to it.
+against the unit Gaussian (the research's Fig. 2): heavier pistons come closer to it.
 
     PYTHONPATH=build/python python3 examples/piston_distribution.py [--quick] [--out FILE.png]
 """

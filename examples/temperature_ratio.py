@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The piston's temperature against the gas's just below it, T_P/T_L, as the piston's mass
-grows (the research's figure 8): equipartition (T_P/T_L = 1) fails in a driven granular gas.
+grows (the research's Fig. 5): equipartition (T_P/T_L = 1) fails in a driven granular gas.
 
     PYTHONPATH=build/python python3 examples/temperature_ratio.py [--quick] [--out FILE.png]
 """

@@ -136,7 +136,7 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
         po.layout = scene_renderer.draw(s, panel.view, o.view, column_top, o.width, o.height);
         po.info = panel.info;
         po.history = &p.history;
-        po.collisions_per_second = o.tau_per_second * s.n / 2;
+        po.collisions_per_second = o.tau_per_second * s.scene.n / 2;
         po.rate_label = "collisions/s of movie";
         overlays.push_back(po);
       }

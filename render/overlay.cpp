@@ -115,9 +115,9 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   char name[32];
   std::snprintf(name, sizeof name, "##panel%d", index);
   ImGui::Begin(name, nullptr, flags);
-  flow({"alpha " + number(s.alpha), "alpha_P " + number(s.alpha_p), "M/m " + number(s.mass_ratio)});
-  flow({"N " + std::to_string(s.n), "W " + number(s.width) + " d",
-        s.wall == "thermal" ? std::string("thermal wall") : "v_W " + number(s.v_wall)});
+  flow({"alpha " + number(s.scene.alpha), "alpha_P " + number(s.scene.alpha_p), "M/m " + number(s.scene.mass_ratio)});
+  flow({"N " + std::to_string(s.scene.n), "W " + number(s.scene.width) + " d",
+        s.scene.wall == WallKind::thermal ? std::string("thermal wall") : "v_W " + number(s.scene.v_wall)});
   flow({"packing fraction", number(s.packing_fraction, "%.2e")});
   ImGui::Separator();
   readout_lines(s, ReadoutShown::always);
@@ -207,7 +207,7 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   // labels in the views: the piston's M/m and the scale bars
   ImDrawList* fg = ImGui::GetForegroundDrawList();
   char label[48];
-  std::snprintf(label, sizeof label, "M/m = %.4g", s.mass_ratio);
+  std::snprintf(label, sizeof label, "M/m = %.4g", s.scene.mass_ratio);
   if (p.layout.closeup.shown) {
     const ViewPlacement& v = p.layout.closeup;
     const float y = static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() - 10;
@@ -224,7 +224,7 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     const float x = static_cast<float>(pr.rect.x + pr.rect.w + 4);
     const float y1 = static_cast<float>(v.to_px_y(0)), y0 = static_cast<float>(v.to_px_y(unit * s.unit_length));
     fg->AddRectFilled(ImVec2(x, y0), ImVec2(x + 3, y1), IM_COL32(255, 255, 255, 230));
-    const std::string text = number(unit, "%g") + (s.wall == "thermal" ? " T_w/mg" : " v_W^2/g0");
+    const std::string text = number(unit, "%g") + (s.scene.wall == WallKind::thermal ? " T_w/mg" : " v_W^2/g0");
     fg->AddText(ImVec2(x + 6, y0), IM_COL32(255, 255, 255, 230), text.c_str());
     if (!p.layout.closeup.shown)
       fg->AddText(ImVec2(x + 6, static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() / 2),

@@ -42,9 +42,9 @@ SceneLayout scene_layout(const Snapshot& s, const PixelRect& area, const ViewOpt
   const int margin = kLayoutMargin;
   const int floor_room = kFloorPixels + 4;
   PixelRect column_rect, closeup_rect;
-  const double top = std::max(column_top, s.piston_z * 1.05 + s.diameter);
+  const double top = std::max(column_top, s.piston_z * 1.05 + s.scene.diameter);
   ViewMode mode = o.mode;
-  if (mode == ViewMode::automatic) mode = top > kStretchAspect * s.width ? ViewMode::stretched : ViewMode::both;
+  if (mode == ViewMode::automatic) mode = top > kStretchAspect * s.scene.width ? ViewMode::stretched : ViewMode::both;
   layout.mode = mode;
   if (mode == ViewMode::stretched) {
     ViewPlacement& v = layout.stretched;
@@ -53,7 +53,7 @@ SceneLayout scene_layout(const Snapshot& s, const PixelRect& area, const ViewOpt
     const double zpx = top / std::max(1, v.rect.h - floor_room);  // world z per pixel
     v.pixels_per_unit = 1 / zpx;                                  // (in z)
     v.x0 = 0;
-    v.x1 = s.width;
+    v.x1 = s.scene.width;
     v.z0 = -floor_room * zpx;
     v.z1 = v.z0 + v.rect.h * zpx;
     return layout;
@@ -65,8 +65,8 @@ SceneLayout scene_layout(const Snapshot& s, const PixelRect& area, const ViewOpt
     const int h = area.h - 2 * margin;
     const int max_w = mode == ViewMode::column ? area.w - 2 * margin - kProfilePixels - margin
                                                : std::max(4, area.w / 4 - kProfilePixels - margin);
-    const double ppu = std::min((h - floor_room) / top, max_w / s.width);
-    const int w = std::max(3, static_cast<int>(std::lround(s.width * ppu)));
+    const double ppu = std::min((h - floor_room) / top, max_w / s.scene.width);
+    const int w = std::max(3, static_cast<int>(std::lround(s.scene.width * ppu)));
     ViewPlacement& c = layout.column;
     c.shown = true;
     c.rect = {area.x + margin, area.y + margin, w, h};
@@ -80,7 +80,7 @@ SceneLayout scene_layout(const Snapshot& s, const PixelRect& area, const ViewOpt
     p.rect.x = c.rect.x + w + margin / 2;
     p.rect.w = kProfilePixels;
     p.x0 = 0;
-    p.x1 = s.width;  // stretched in x: a profile, not a picture
+    p.x1 = s.scene.width;  // stretched in x: a profile, not a picture
     column_rect = c.rect;
     column_rect.w = w + margin / 2 + kProfilePixels;
   }
@@ -90,14 +90,14 @@ SceneLayout scene_layout(const Snapshot& s, const PixelRect& area, const ViewOpt
     ViewPlacement& c = layout.closeup;
     c.shown = true;
     c.rect = closeup_rect;
-    const double world_w = s.width / std::max(o.closeup_zoom, 1e-3);
+    const double world_w = s.scene.width / std::max(o.closeup_zoom, 1e-3);
     c.pixels_per_unit = closeup_rect.w / world_w;
     const double world_h = closeup_rect.h / c.pixels_per_unit;
     // follow the piston: its face at 80% of the window's height (but never below the floor)
     // (the viewer's pan moves the window off that, in world units)
     c.z0 = std::max(-kFloorPixels * 2 / c.pixels_per_unit, s.piston_z - 0.8 * world_h + o.pan_z);
     c.z1 = c.z0 + world_h;
-    c.x0 = 0.5 * (s.width - world_w) + o.pan_x;
+    c.x0 = 0.5 * (s.scene.width - world_w) + o.pan_x;
     c.x1 = c.x0 + world_w;
   }
   return layout;

@@ -184,17 +184,17 @@ void SceneRenderer::draw_disks(const ViewPlacement& v, double radius, double pix
 void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, double speed_top, int fw, int fh) {
   scissor(v.rect, fh);
   const double zpx = (v.z1 - v.z0) / v.rect.h;  // world z per pixel
-  rect(0, 0, s.width, s.piston_z, kColumn);
+  rect(0, 0, s.scene.width, s.piston_z, kColumn);
   // the density profile under the dots: averaged over the measurement where the snapshot has
   // one (live), else this instant's in bands 12 pixels high
   const double xpx = (v.x1 - v.x0) / v.rect.w;
-  if (!add_average_profile(s, 0, s.width, xpx, zpx, kProfileShade))
-    add_profile(s, 0, s.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
-  add_floor(s.width, kFloorPixels * zpx, s.width / 40);
+  if (!add_average_profile(s, 0, s.scene.width, xpx, zpx, kProfileShade))
+    add_profile(s, 0, s.scene.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
+  add_floor(s.scene.width, kFloorPixels * zpx, s.scene.width / 40);
   // the piston's running mean L and its band L +- sigma_Z (once there are statistics)
   if (std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0) {
-    rect(0, s.L - s.sigma, s.width, s.L + s.sigma, kSigmaBand);
-    rect(0, s.L - 1.5 * zpx, s.width, s.L + 1.5 * zpx, kMeanLine);  // 3 pixels
+    rect(0, s.L - s.sigma, s.scene.width, s.L + s.sigma, kSigmaBand);
+    rect(0, s.L - 1.5 * zpx, s.scene.width, s.L + 1.5 * zpx, kMeanLine);  // 3 pixels
   }
   flush_solids(v, fw, fh);
 
@@ -206,12 +206,12 @@ void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, do
   pixels.z1 = v.rect.h;
   disk_vertices_.clear();
   const double to_x = v.rect.w / (v.x1 - v.x0), to_z = v.rect.h / (v.z1 - v.z0);
-  for (int i = 0; i < s.n; ++i)
+  for (int i = 0; i < s.scene.n; ++i)
     add_disk_quad(static_cast<float>((s.x[i] - v.x0) * to_x), static_cast<float>((s.z[i] - v.z0) * to_z), s.speed[i]);
   draw_disks(pixels, kDotPixels, 1, speed_top, fw, fh);
 
   // the piston: a bar kPistonPixels thick from its face up
-  rect(0, s.piston_z, s.width, s.piston_z + kPistonPixels * zpx, kPiston);
+  rect(0, s.piston_z, s.scene.width, s.piston_z + kPistonPixels * zpx, kPiston);
   flush_solids(v, fw, fh);
 }
 
@@ -243,30 +243,30 @@ void SceneRenderer::draw_view(const Snapshot& s, const ViewPlacement& v, double 
   scissor(v.rect, fh);
   const double px = 1 / v.pixels_per_unit;  // world units per pixel
   // column interior
-  rect(0, 0, s.width, s.piston_z, kColumn);
+  rect(0, 0, s.scene.width, s.piston_z, kColumn);
   const double floor_h = kFloorPixels * px;
-  add_floor(s.width, floor_h, std::max(floor_h, s.width / 40));
+  add_floor(s.scene.width, floor_h, std::max(floor_h, s.scene.width / 40));
   flush_solids(v, fw, fh);
 
   // Each disk a quad of two triangles (corner, centre, speed per vertex), and its periodic
   // images at -W and +W where they reach into the view. (Not instanced: software WebGL runs
   // an instanced draw as one draw per instance, 25 ms a frame for the column's images.)
   disk_vertices_.clear();
-  const double drawn = std::max(s.diameter / 2, 0.75 * px);
+  const double drawn = std::max(s.scene.diameter / 2, 0.75 * px);
   const double reach = drawn + 2 * px;  // with the anti-aliased rim
-  for (int i = 0; i < s.n; ++i) {
-    if (s.z[i] + s.diameter < v.z0 || s.z[i] - s.diameter > v.z1) continue;
-    for (double image : {-s.width, 0.0, s.width}) {
+  for (int i = 0; i < s.scene.n; ++i) {
+    if (s.z[i] + s.scene.diameter < v.z0 || s.z[i] - s.scene.diameter > v.z1) continue;
+    for (double image : {-s.scene.width, 0.0, s.scene.width}) {
       const float x = s.x[i] + static_cast<float>(image);
       if (x + reach < v.x0 || x - reach > v.x1) continue;
       add_disk_quad(x, s.z[i], s.speed[i]);
     }
   }
-  draw_disks(v, s.diameter / 2, px, speed_top, fw, fh);
+  draw_disks(v, s.scene.diameter / 2, px, speed_top, fw, fh);
 
   // the piston: a bar from its face up, at least kPistonPixels thick
-  const double thick = std::max(s.diameter, kPistonPixels * px);
-  rect(0, s.piston_z, s.width, s.piston_z + thick, kPiston);
+  const double thick = std::max(s.scene.diameter, kPistonPixels * px);
+  rect(0, s.piston_z, s.scene.width, s.piston_z + thick, kPiston);
   flush_solids(v, fw, fh);
 }
 

@@ -39,13 +39,13 @@ fs::path fresh(const std::string& name) {
 // A hand-made snapshot: three disks at known places, piston at z = 30, in a 40 d wide box.
 Snapshot known_snapshot() {
   Snapshot s;
-  s.n = 3;
-  s.width = 40;
-  s.diameter = 4;
-  s.v_wall = 10;
+  s.scene.n = 3;
+  s.scene.width = 40;
+  s.scene.diameter = 4;
+  s.scene.v_wall = 10;
   s.speed_unit = 10;  // v_W: the colour map's unit at the sawtooth
-  s.mass_ratio = 60;
-  s.wall = "sawtooth";
+  s.scene.mass_ratio = 60;
+  s.scene.wall = WallKind::sawtooth;
   s.unit_length = 100;
   s.piston_z = 30;
   s.x = {10, 20, 30};
@@ -255,7 +255,7 @@ namespace {
 // A tall column (the research's kind: 10 widths high) with statistics, for the stretched view.
 Snapshot tall_snapshot() {
   Snapshot s = known_snapshot();
-  s.width = 40;
+  s.scene.width = 40;
   s.piston_z = 400;
   s.x = {10, 20, 30};
   s.z = {50, 200, 350};

@@ -9,8 +9,8 @@ using namespace vp::render;
 namespace {
 Snapshot column(double width, double piston_z) {
   Snapshot s;
-  s.width = width;
-  s.diameter = 1;
+  s.scene.width = width;
+  s.scene.diameter = 1;
   s.piston_z = piston_z;
   s.speed_unit = 2;
   return s;

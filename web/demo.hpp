@@ -170,8 +170,8 @@ class Demo {
     nlohmann::json disks = nlohmann::json::array();
     for (std::size_t i = 0; i < s.x.size() && i < 64; ++i) disks.push_back({s.x[i], s.z[i]});
     j["disks"] = disks;
-    j["diameter"] = s.diameter;
-    j["width"] = s.width;
+    j["diameter"] = s.scene.diameter;
+    j["width"] = s.scene.width;
     return j.dump();
   }
 

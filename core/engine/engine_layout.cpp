@@ -1,9 +1,12 @@
-// The engine's start (random placement, Maxwellian velocities) and the layout of its cell
-// grid: full-width rows, 2D cells under a piston, or the bulk box's cells, sized from the
-// density the disks see.
+// The engine's start (random placement, Maxwellian velocities), the layout of its cell grid
+// (full-width rows, 2D cells under a piston, or the bulk box's cells, sized from the density
+// the disks see) and the disks' memory order (renumbering along the cells' curve).
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
+#include "core/engine/cell_order.hpp"
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/periodic.hpp"
@@ -225,6 +228,56 @@ std::vector<double> Engine::equal_count_rows(double per_row, double nominal) con
   const double top = 1.5 * piston_.z + nominal;
   while (lo.back() + nominal < top) lo.push_back(lo.back() + nominal);
   return lo;
+}
+
+// The disks' records into the cells' curve order, cell by cell and each cell's members in
+// their slots' order, and every index that names a disk renamed with them: the per-disk
+// arrays, the partners of the predictions, the cells' members, the calendar's slots, the ids.
+// Nothing moves and no prediction changes; only ties in the calendar (to the lower slot) may
+// pop in another order.
+void Engine::renumber() {
+  const int n = scene_.n;
+  if (cell_curve_.empty()) cell_curve_ = cells_in_curve_order(grid_.shape().nx, grid_.shape().nz);
+  std::vector<int> old_of_new;
+  old_of_new.reserve(static_cast<std::size_t>(n));
+  for (int c : cell_curve_)
+    for (int i : grid_.members(c)) old_of_new.push_back(i);
+  std::vector<int> new_of_old(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) new_of_old[static_cast<std::size_t>(old_of_new[k])] = k;
+  auto permute = [&old_of_new](auto& per_disk) {
+    std::remove_reference_t<decltype(per_disk)> out(per_disk.size());
+    for (std::size_t k = 0; k < old_of_new.size(); ++k) out[k] = per_disk[static_cast<std::size_t>(old_of_new[k])];
+    for (std::size_t k = old_of_new.size(); k < per_disk.size(); ++k) out[k] = per_disk[k];  // the piston's slot
+    per_disk.swap(out);
+  };
+  permute(disk_);
+  permute(external_id_);
+  permute(events_);
+  permute(best_pair_);
+  const auto rename = [&new_of_old](Event& e) {
+    if (e.partner >= 0) e.partner = new_of_old[static_cast<std::size_t>(e.partner)];
+  };
+  for (Event& e : events_) rename(e);
+  for (Event& e : best_pair_) rename(e);
+  rename(last_event_);
+  if (last_event_body_ >= 0 && last_event_body_ < n)
+    last_event_body_ = new_of_old[static_cast<std::size_t>(last_event_body_)];
+  index_ids();
+  grid_.renumber(new_of_old);
+  queue_.renumber(old_of_new);
+  events_since_renumber_ = 0;
+  ++renumberings_;
+}
+
+bool Engine::index_ids() {
+  const int n = scene_.n;
+  internal_index_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const int id = external_id_[static_cast<std::size_t>(i)];
+    if (id < 0 || id >= n || internal_index_[static_cast<std::size_t>(id)] != -1) return false;
+    internal_index_[static_cast<std::size_t>(id)] = i;
+  }
+  return true;
 }
 
 }  // namespace vp

@@ -18,16 +18,7 @@ Snapshot make_snapshot(const FrameView& view, double measured_time) {
   const Engine& e = view.engine;
   const SceneParams& s = e.scene();
   Snapshot snap;
-  snap.n = s.n;
-  snap.width = s.width;
-  snap.diameter = s.diameter;
-  snap.mass = s.mass;
-  snap.mass_ratio = s.mass_ratio;
-  snap.gravity = s.gravity;
-  snap.v_wall = s.v_wall;
-  snap.alpha = s.alpha;
-  snap.alpha_p = s.alpha_p;
-  snap.wall = wall_name(s.wall);
+  snap.scene = s;
   const ScaledUnits units = scaled_units(s);
   snap.unit_length = units.length;
   snap.speed_unit = std::sqrt(units.temperature / s.mass);

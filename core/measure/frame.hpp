@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/engine/scene.hpp"
 #include "core/engine/tally.hpp"
 
 namespace vp {
@@ -28,11 +29,7 @@ struct FrameView {
 using FrameHook = std::function<void(const FrameView&)>;
 
 struct Snapshot {
-  // the scene
-  int n = 0;
-  double width = 1, diameter = 1, mass = 1, mass_ratio = 1, gravity = 1, v_wall = 0;
-  double alpha = 1, alpha_p = 1;
-  std::string wall;
+  SceneParams scene;       // the scene the trajectory runs
   double unit_length = 1;  // v_W^2/g0 (sawtooth) or T_w/(m g0) (thermal)
   double speed_unit = 1;   // v_W (sawtooth) or sqrt(T_w/m) (thermal): the colour map's unit
   std::string speed_unit_name = "v_W";
