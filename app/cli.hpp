@@ -89,6 +89,7 @@ struct RenderArgs {
   int threads = 0;
   int crf = 23;
   bool quiet = false;
+  bool force = false;  // replace the frames in --frames, or the file --video names
 };
 
 void add_render(CLI::App& app, RenderArgs& args);

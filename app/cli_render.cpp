@@ -50,6 +50,7 @@ void add_render(CLI::App& app, RenderArgs& args) {
       ->check(CLI::Range(0, 51))
       ->capture_default_str();
   add_quiet_flag(render, args.quiet, "bar");
+  render->add_flag("--force", args.force, "Replace the frames already in --frames DIR, or the file --video names");
 }
 
 #ifndef VIBROPISTON_HAVE_RENDER
@@ -61,6 +62,23 @@ int do_render(const RenderArgs&) {
 #else
 
 namespace {
+
+// The frames of an earlier movie in `dir`: they would mix with this one's (a shorter movie
+// leaves the rest in place), so they are refused unless forced, and then removed once every
+// other check has passed.
+std::vector<fs::path> earlier_frames(const std::string& dir, bool force) {
+  std::error_code ec;
+  std::vector<fs::path> frames;
+  if (fs::is_directory(dir, ec))
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") frames.push_back(entry.path());
+    }
+  if (!frames.empty() && !force)
+    throw OutputError("--frames '" + dir + "' already holds " + std::to_string(frames.size()) +
+                      " frames of a movie: use --force to replace them, or another directory");
+  return frames;
+}
 
 // Frame sizes for the H.264 encoder, which needs even sides (YUV 4:2:0).
 void parse_video_size(const std::string& text, int& w, int& h) {
@@ -76,6 +94,7 @@ int do_render(const RenderArgs& args) {
   std::vector<SceneParams> scenes;
   std::vector<std::string> panel_names;
   render::MovieOptions o;
+  std::vector<fs::path> stale_frames;  // an earlier movie's, replaced with --force
   try {
     if (args.frames_dir.empty() && args.video_path.empty())
       throw InputError("render needs --frames DIR or --video FILE.mp4");
@@ -127,6 +146,7 @@ int do_render(const RenderArgs& args) {
     }
     if (!args.frames_dir.empty()) {
       check_output_dir(args.frames_dir);
+      stale_frames = earlier_frames(args.frames_dir, args.force);
       o.frames_dir = args.frames_dir;
       o.png_threads = 2;  // compression overlaps drawing
     } else {
@@ -134,6 +154,8 @@ int do_render(const RenderArgs& args) {
       if (!fs::is_directory(parent))
         throw OutputError("--video '" + args.video_path + "': no directory " + parent.string());
       check_output_dir(parent.string());
+      if (fs::exists(args.video_path) && !args.force)
+        throw OutputError("--video '" + args.video_path + "' exists: use --force to replace it, or another name");
       o.video_path = args.video_path;
     }
     if (!args.out_dir.empty()) check_output_dir(args.out_dir);
@@ -153,6 +175,8 @@ int do_render(const RenderArgs& args) {
       std::fflush(stderr);
     };
   }
+  std::error_code removed;
+  for (const auto& f : stale_frames) fs::remove(f, removed);
   render::MovieResult result;
   try {
     result = render::render_movie(scenes, o);

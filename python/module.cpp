@@ -45,10 +45,19 @@ std::string key_text(const std::string& key, const py::handle& handle) {
   const auto value = py::reinterpret_borrow<py::object>(handle);
   if (py::isinstance<py::bool_>(value))
     throw InputError("key '" + key + "': expected a number or a string, not a bool");
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::isinstance<py::int_>(value) || py::hasattr(value, "__index__")) return py::str(py::int_(value));
-  if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__"))
-    return format_number(py::float_(value).cast<double>());
+  if (py::isinstance<py::str>(value)) {
+    check_key_value_type(key, true, value.cast<std::string>());  // typed as a scene file is
+    return value.cast<std::string>();
+  }
+  std::string text;
+  if (py::isinstance<py::int_>(value) || py::hasattr(value, "__index__"))
+    text = py::str(py::int_(value));
+  else if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__"))
+    text = format_number(py::float_(value).cast<double>());
+  if (!text.empty()) {
+    check_key_value_type(key, false, text);
+    return text;
+  }
   throw InputError("key '" + key + "': expected a number or a string, got " +
                    py::str(py::type::of(value).attr("__name__")).cast<std::string>());
 }

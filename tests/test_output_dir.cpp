@@ -43,9 +43,16 @@ TEST_CASE("results and unfinished runs are refused in each front end's words", "
   std::ofstream(dir / "summary.json") << "{\"complete\": true}";
   const SceneParams s;
   CHECK_THAT(error_of([&] { claim_run_dir(dir.string(), s, false, false, cli_output_words()); }),
-             Contains("--out '" + dir.string() + "' already holds results: use --resume") && Contains("--force"));
+             Contains("--out '" + dir.string() +
+                      "' already holds results: use --force to replace them, or another "
+                      "--out"));
+  // (no advice to resume a finished run: issue 41)
+  CHECK_THAT(error_of([&] { claim_run_dir(dir.string(), s, false, false, cli_output_words()); }),
+             !Contains("--resume"));
   CHECK_THAT(error_of([&] { claim_run_dir(dir.string(), s, true, false, cli_output_words()); }),
-             Contains("--resume '" + dir.string() + "': the run there is already complete"));
+             Contains("--resume '" + dir.string() +
+                      "': the run there is already complete (--force with --out runs it "
+                      "again from the start)"));
   CHECK_NOTHROW(claim_run_dir(dir.string(), s, false, true, cli_output_words()));
 
   const fs::path run = scratch("unfinished");

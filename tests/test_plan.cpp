@@ -96,6 +96,8 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
       {"figure = \"5\"\n[grid]\nalpha = []\n", "non-empty array"},
       {"figure = \"5\"\n[grid]\nalpha = [0.9, 0.9]\n", "repeats"},
       {"figure = \"5\"\n[base]\nwarp = 3\n", "warp"},
+      {"figure = \"5\"\n[base]\nn = \"30\"\n", "key 'n' takes a number, not the string"},
+      {"figure = \"5\"\n[grid]\nalpha = [\"0.9\", \"0.95\"]\n", "key 'alpha' takes a number"},
       {"figure = \"5\"\n[base]\nv_wall = 3\n[dilute]\nv_wall = 40\n", "also sets v_wall"},
       {"figure = \"5\"\n[dilute]\nmax_packing_fraction = 2\n", "dilute.max_packing_fraction"},
       {"figure = \"5\"\n[grid\n", "line 2"},

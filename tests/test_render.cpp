@@ -211,6 +211,33 @@ TEST_CASE("render statistics equal run statistics, and frames are byte-identical
   CHECK(fs::exists(a / "frame_000019.png"));
 }
 
+TEST_CASE("render never replaces frames or a video silently: --force does", "[render][cli]") {
+  const fs::path dir = fresh("replace");
+  fs::create_directories(dir / "frames");
+  for (int k = 0; k < 30; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    std::ofstream(dir / "frames" / name) << "an earlier movie's frame";
+  }
+  std::ofstream(dir / "frames" / "notes.txt") << "not a frame";
+  const std::string quick = " --size 320x180 --fps 10 --duration 0.3 --set n=60 --set width=20 --quiet";
+  Result r = vibropiston("render --frames " + (dir / "frames").string() + quick);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("already holds 30 frames of a movie: use --force"));
+  CHECK(bytes(dir / "frames" / "frame_000029.png") == "an earlier movie's frame");  // untouched
+  r = vibropiston("render --force --frames " + (dir / "frames").string() + quick);
+  REQUIRE(r.code == 0);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir / "frames")) frames += e.path().extension() == ".png";
+  CHECK(frames == 3);  // this movie's alone: no frame of the earlier one left in place
+  CHECK(fs::exists(dir / "frames" / "notes.txt"));
+  std::ofstream(dir / "m.mp4") << "an earlier video";
+  r = vibropiston("render --video " + (dir / "m.mp4").string() + quick);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("exists: use --force to replace it"));
+  CHECK(bytes(dir / "m.mp4") == "an earlier video");
+}
+
 TEST_CASE("a shader compile error names the file and the line", "[render]") {
   OffscreenContext ctx(16, 16);
   try {

@@ -29,6 +29,13 @@ TEST_CASE("scene files: flat keys, errors with file and line", "[scene_file]") {
   CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("unknown", "n = 3\nfoo = 2\n")); }), Contains("'foo'"));
   CHECK_THAT(error_of([&] { load_scene_file(s, write_temp("table", "[scene]\nn = 3\n")); }), Contains("flat"));
   CHECK_THAT(error_of([&] { load_scene_file(s, "does/not/exist.toml"); }), Contains("does/not/exist.toml"));
+  // typed as the command line is: a number in quotes or a wall without them is refused (issue 41)
+  CHECK_THAT(error_of([&] { load_scene_text(s, "alpha = 0.9\nn = \"420\"\n", "typed.toml"); }),
+             Contains("scene file 'typed.toml' line 2: key 'n' takes a number, not the string \"420\""));
+  CHECK_THAT(error_of([&] { load_scene_text(s, "wall = 3\n", "typed.toml"); }),
+             Contains("key 'wall' takes a wall's name in quotes"));
+  CHECK_THAT(error_of([&] { load_scene_text(s, "target = 0.5\n", "typed.toml"); }), Contains("takes a string"));
+  CHECK_NOTHROW(load_scene_text(s, "target = \"piston.L=1%\"\nalpha = 1\n", "typed.toml"));
   for (const char* name : {"good", "bad", "unknown", "table"})
     std::remove(("scene_test_" + std::string(name) + ".toml").c_str());
 }

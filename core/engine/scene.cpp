@@ -268,6 +268,18 @@ const SceneKey* find_scene_key(const std::string& name) {
   return it == keys.end() ? nullptr : &*it;
 }
 
+void check_key_value_type(const std::string& key, bool given_as_string, const std::string& text) {
+  const SceneKey* k = find_scene_key(key);
+  if (!k) return;  // (set_scene_key names an unknown key)
+  const KeyType type = key_type(*k);
+  const bool numeric = type == KeyType::integer || type == KeyType::real;
+  if (numeric && given_as_string)
+    throw InputError("key '" + key + "' takes a number, not the string \"" + text + "\" (write it without quotes)");
+  if (!numeric && !given_as_string)
+    throw InputError("key '" + key + "' takes " + (type == KeyType::wall ? "a wall's name" : "a string") +
+                     " in quotes, not " + text);
+}
+
 KeyType key_type(const SceneKey& key) {
   return std::visit(
       [](auto member) {

@@ -110,6 +110,11 @@ std::string walls_text(unsigned walls);
 // Every key name, in the table's order.
 const std::vector<std::string>& scene_keys();
 
+// A typed file (a TOML scene file, a plan) gives a key a string where the key takes a number,
+// or a number where it takes a name: InputError "key 'n' takes a number, not the string "420"".
+// (The command line's --set has no types: its text is parsed as the key's type.)
+void check_key_value_type(const std::string& key, bool given_as_string, const std::string& text);
+
 // Applies KEY=VALUE (VALUE as text) to the scene; throws InputError naming the key.
 void set_scene_key(SceneParams& scene, const std::string& key, const std::string& value);
 // The same from one "KEY=VALUE" text (`--set`, the tools); without an '=' after a key, InputError

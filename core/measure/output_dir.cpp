@@ -21,7 +21,9 @@ OutputWords python_output_words() {
 
 std::string resumable_checkpoint(const std::string& dir, const OutputWords& words) {
   const std::string checkpoint = (fs::path(dir) / "checkpoint.bin").string();
-  if (holds_complete_summary(dir)) throw InputError(words.resume + " '" + dir + "': the run there is already complete");
+  if (holds_complete_summary(dir))
+    throw InputError(words.resume + " '" + dir + "': the run there is already complete (" + words.force + " with " +
+                     words.out + " runs it again from the start)");
   if (!fs::exists(checkpoint)) throw InputError(words.resume + " '" + dir + "': no checkpoint.bin there");
   return checkpoint;
 }
@@ -39,10 +41,13 @@ RunDir claim_run_dir(const std::string& dir, const SceneParams& scene, bool resu
   run.checkpoint = (fs::path(dir) / "checkpoint.bin").string();
   const bool results = holds_complete_summary(dir);
   const bool unfinished = fs::exists(run.checkpoint);
-  if ((results || unfinished) && !force)
-    throw OutputError(words.out + " '" + dir + "' already holds " + (results ? "results" : "an unfinished run") +
-                      ": use " + words.resume + " to continue it, " + words.force + " to overwrite, or another " +
-                      words.out);
+  // (a finished run has nothing to continue: only an unfinished one is offered resume)
+  if (results && !force)
+    throw OutputError(words.out + " '" + dir + "' already holds results: use " + words.force +
+                      " to replace them, or another " + words.out);
+  if (unfinished && !force)
+    throw OutputError(words.out + " '" + dir + "' already holds an unfinished run: use " + words.resume +
+                      " to continue it, " + words.force + " to overwrite, or another " + words.out);
   check_dump_target(scene, "", force);
   if (unfinished) fs::remove(run.checkpoint);
   return run;

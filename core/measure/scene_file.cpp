@@ -42,6 +42,11 @@ void load_scene_text(SceneParams& s, const std::string& text, const std::string&
     else
       throw InputError("scene file '" + path + "' key '" + key +
                        "': expected a number or a string (scene files are flat: no tables or arrays)");
+    try {
+      check_key_value_type(key, node.is_string(), text);
+    } catch (const InputError& e) {
+      throw InputError("scene file '" + path + "' line " + std::to_string(node.source().begin.line) + ": " + e.what());
+    }
     set_scene_key(s, key, text);
   }
 }

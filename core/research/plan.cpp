@@ -46,6 +46,7 @@ std::vector<std::pair<std::string, std::string>> scene_table(const std::string& 
     if (text.empty()) fail(path, &v, "'" + table_name + "." + key + "' must be a number or a string");
     SceneParams probe;
     try {
+      check_key_value_type(key, v.is_string(), text);
       set_scene_key(probe, key, text);
     } catch (const InputError& e) {
       fail(path, &v, "[" + table_name + "] " + e.what());
@@ -70,6 +71,7 @@ PlanGrid grid_table(const std::string& path, const toml::node* g, const std::str
       SceneParams probe;
       try {
         if (text.empty()) throw InputError("key '" + key + "': values must be numbers or strings");
+        check_key_value_type(key, item.is_string(), text);
         set_scene_key(probe, key, text);
       } catch (const InputError& e) {
         fail(path, &v, "[" + table_name + "] " + e.what());

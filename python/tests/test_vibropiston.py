@@ -75,6 +75,8 @@ def test_out_writes_the_command_lines_files_and_keeps_results(tmp_path, cli_shor
     ({"trajectories": True}, "key 'trajectories'"),
     ({"alpha": [1]}, "key 'alpha': expected a number or a string"),
     ({"dump_every": 5}, "key 'dump_every'"),
+    ({"n": "420"}, "key 'n' takes a number, not the string"),
+    ({"wall": 2}, "key 'wall' takes a wall's name"),
 ])
 def test_bad_keys_raise_value_error_naming_the_key(keys, named):
     with pytest.raises(ValueError) as e:
