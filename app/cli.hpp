@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/engine/scene.hpp"
+#include "core/research/plan.hpp"
 
 namespace vp::cli {
 
@@ -26,6 +27,9 @@ SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::
 inline SceneParams resolve_scene(const SceneArgs& args, SceneParams base) {
   return resolve_scene(args.scene_file, args.sets, std::move(base));
 }
+
+// The plan a sweep names: a file, or a bundled plan by its name (`sweep fig8_Teff`).
+Plan load_plan_argument(const std::string& argument);
 
 struct FrameSize {
   int width = 0, height = 0;

@@ -2,13 +2,15 @@
 #include <cstdio>
 #include <string>
 
+#include "app/bundled.hpp"
 #include "app/cli.hpp"
 #include "core/measure/scene_file.hpp"
 
 namespace vp::cli {
 
 void add_scene_options(CLI::App* app, SceneArgs& args) {
-  app->add_option("--scene", args.scene_file, "Scene file (flat TOML keys)");
+  app->add_option("--scene", args.scene_file,
+                  "Scene file (flat TOML keys), or a bundled scene by name (e.g. equilibrium)");
   app->add_option("--set", args.sets, "Override a scene key: --set KEY=VALUE (repeatable)")->take_all();
 }
 
@@ -21,11 +23,21 @@ void add_quiet_flag(CLI::App* app, bool& quiet, const std::string& what) {
 }
 
 SceneParams resolve_scene(const std::string& scene_file, const std::vector<std::string>& sets, SceneParams scene) {
-  if (!scene_file.empty()) load_scene_file(scene, scene_file);
+  if (!scene_file.empty()) {
+    if (const auto b = bundled(scene_file, "scenes"))
+      load_scene_text(scene, std::string(b->contents), "scene '" + b->name + "' (bundled)");
+    else
+      load_scene_file(scene, scene_file);
+  }
   for (const auto& kv : sets) set_scene_assignment(scene, kv, "--set ");
   validate_scene(scene);
   for (const auto& line : scene_warnings(scene)) std::fprintf(stderr, "vibropiston: warning: %s\n", line.c_str());
   return scene;
+}
+
+Plan load_plan_argument(const std::string& argument) {
+  if (const auto b = bundled(argument, "plans")) return parse_plan(std::string(b->contents), b->name + ".toml");
+  return load_plan(argument);
 }
 
 FrameSize parse_size(const std::string& text, const FrameSize& smallest, int largest) {

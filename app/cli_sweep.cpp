@@ -98,7 +98,7 @@ int dry_run(const Plan& plan, const SweepArgs& args, const SweepOptions& options
 
 void add_sweep(CLI::App& app, SweepArgs& args) {
   auto* sweep = app.add_subcommand("sweep", "Run every point of a plan (assets/plans/*.toml), resumably");
-  sweep->add_option("plan", args.plan_file, "Plan file")->required();
+  sweep->add_option("plan", args.plan_file, "Plan file, or a bundled plan by name (e.g. fig8_Teff)")->required();
   sweep->add_option("--profile", args.profile, "Profile of the plan: smoke, quick or paper")->capture_default_str();
   sweep->add_option("--out", args.out_dir, "Sweep directory (default: sweeps/PLAN-PROFILE)");
   add_threads_option(sweep, args.threads, "Worker threads per point");
@@ -118,7 +118,7 @@ int do_sweep(const SweepArgs& args) {
   SweepOptions options;
   std::vector<PlanPoint> points;
   try {
-    plan = load_plan(args.plan_file);
+    plan = load_plan_argument(args.plan_file);
     options.profile = args.profile;
     options.threads = args.threads;
     options.checkpoint_every = args.checkpoint_every;

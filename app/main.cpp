@@ -3,9 +3,11 @@
 #include <exception>
 
 #include "app/cli.hpp"
+#include "app/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vibropiston: event-driven simulation of a vibrated granular gas under a piston"};
+  app.set_version_flag("--version", vp::cli::version_text(), "Print the version, the commit and the build type");
   app.require_subcommand(1);
   vp::cli::RunArgs run_args;
   vp::cli::add_run(app, run_args);
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "vibropiston: error: %s (see vibropiston --help)\n", e.what());

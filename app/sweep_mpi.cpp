@@ -47,7 +47,7 @@ int do_sweep_mpi(const SweepArgs& args) {
   try {
     if (size < 2) throw InputError("an MPI sweep needs at least 2 ranks (rank 0 hands out the points)");
     if (!args.shard.empty()) throw InputError("--shard and an MPI job do not combine: use one or the other");
-    plan = load_plan(args.plan_file);
+    plan = load_plan_argument(args.plan_file);
     options.profile = args.profile;
     options.threads = args.threads;
     options.checkpoint_every = args.checkpoint_every;

@@ -390,3 +390,30 @@ TEST_CASE("a second signal exits at once, leaving no damaged file", "[cli][check
     CHECK_NOTHROW(in >> j);
   }
 }
+
+TEST_CASE("bundled scenes and plans by name from any folder; --version", "[cli]") {
+  // from a scratch folder, where no assets/ lies: only the bundled copies are found
+  const fs::path scratch = fs::temp_directory_path() / "vibropiston_cli_elsewhere";
+  fs::create_directories(scratch);
+  const fs::path before = fs::current_path();
+  fs::current_path(scratch);
+  REQUIRE_FALSE(fs::exists("assets/scenes/default.toml"));
+  Result r = vibropiston("run --scene equilibrium --set duration=50 --set transient=5 --set trajectories=1 --quiet",
+                         true);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("thermal wall, N = 100"));
+  r = vibropiston("run --scene assets/scenes/default.toml --set n=20 --set width=10 --set duration=20 --quiet", true);
+  CHECK(r.code == 0);
+  r = vibropiston("run --scene nope --quiet");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("scene file 'nope': no such file, nor a bundled scene of that name (bundled: ") &&
+                        Contains("default, equilibrium"));
+  CHECK(lines(r.err) == 1);
+  r = vibropiston("sweep fig5_sigma_over_L --profile smoke --dry-run", true);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("plan fig5_sigma_over_L (figure 5), profile smoke"));
+  r = vibropiston("--version", true);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("vibropiston 0.1.0 (commit ") && Contains(" build)"));
+  fs::current_path(before);
+}
