@@ -318,6 +318,7 @@ void Viewer::draw_frame(const Snapshot& snap) {
   const render::PanelLayout panel =
       render::panel_layout(0, g_.width, g_.height, kMinInfoWidth, std::min(g_.height / 2, kMaxControlsHeight));
   const double column_top = column_top_.update(snap, !paused_);  // (a paused view stays still)
+  render::clear_frame(g_.width, g_.height);
   render::PanelOverlay po;
   po.snapshot = &snap;
   po.layout = g_.scene->draw(snap, panel.view, view_, column_top, g_.width, g_.height);

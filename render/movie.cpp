@@ -123,6 +123,7 @@ MovieResult render_movie(const std::vector<SceneParams>& scenes, const MovieOpti
         }
         current[k] = std::move(*snap);
       }
+      clear_frame(o.width, o.height);
       std::vector<PanelOverlay> overlays;
       for (int k = 0; k < n_panels; ++k) {
         PanelRun& p = *panels[k];

@@ -189,7 +189,8 @@ void SceneRenderer::draw_stretched(const Snapshot& s, const ViewPlacement& v, do
   // one (live), else this instant's in bands 12 pixels high
   const double xpx = (v.x1 - v.x0) / v.rect.w;
   if (!add_average_profile(s, 0, s.scene.width, xpx, zpx, kProfileShade))
-    add_profile(s, 0, s.scene.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)), kProfileShade);
+    add_profile(s, 0, s.scene.width, 0, s.piston_z, std::max(1, static_cast<int>(s.piston_z / zpx / 12)),
+                kProfileShade);
   add_floor(s.scene.width, kFloorPixels * zpx, s.scene.width / 40);
   // the piston's running mean L and its band L +- sigma_Z (once there are statistics)
   if (std::isfinite(s.L) && std::isfinite(s.sigma) && s.sigma > 0) {
@@ -282,6 +283,13 @@ void SceneRenderer::draw_profile(const Snapshot& s, const ViewPlacement& v, int 
   rect(v.x0, s.piston_z, v.x1, s.piston_z + 2 * px, kPiston);
   rect(v.x0, -kFloorPixels * px, v.x1, 0, kFloor);
   flush_solids(v, fw, fh);
+}
+
+void clear_frame(int frame_width, int frame_height) {
+  glViewport(0, 0, frame_width, frame_height);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
 }
 
 SceneLayout SceneRenderer::draw(const Snapshot& s, const PixelRect& area, const ViewOptions& o, double column_top,

@@ -17,6 +17,11 @@
 
 namespace vp::render {
 
+// The whole frame cleared (to black, as a fresh buffer is) before its views and overlay are
+// drawn: the overlay's windows are translucent, and a frame drawn over the last one showed the
+// last one's text through them (issue 41's ghost digits).
+void clear_frame(int frame_width, int frame_height);
+
 class SceneRenderer {
  public:
   SceneRenderer();  // needs a current context

@@ -16,6 +16,8 @@
 #include "process.hpp"
 #include "render/gl_context.hpp"
 #include "render/movie.hpp"
+#include "render/overlay.hpp"
+#include "render/panel_layout.hpp"
 #include "render/png_writer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
@@ -236,6 +238,62 @@ TEST_CASE("render never replaces frames or a video silently: --force does", "[re
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Contains("exists: use --force to replace it"));
   CHECK(bytes(dir / "m.mp4") == "an earlier video");
+}
+
+namespace {
+
+// One frame as a movie composes it: cleared, the scene, the overlay; read back.
+Image compose(OffscreenContext& ctx, SceneRenderer& scenes, Overlay& overlay, const Snapshot& s, int w, int h) {
+  clear_frame(w, h);
+  const PanelLayout panel = panel_layout(0, w, h, 300, 0);
+  PanelHistory history;
+  history.add(s);
+  PanelOverlay po;
+  po.snapshot = &s;
+  po.layout = scenes.draw(s, panel.view, ViewOptions{}, 60, w, h);
+  po.info = panel.info;
+  po.history = &history;
+  overlay.draw({po}, 1.0 / 30);
+  Image img;
+  img.width = w;
+  img.height = h;
+  ctx.read_rgb(img.rgb);
+  return img;
+}
+
+}  // namespace
+
+// Issue 41: the overlay's windows are translucent, and each frame was drawn over the last one,
+// so earlier frames' digits showed through. A frame drawn after another must be the frame
+// drawn alone, pixel for pixel.
+TEST_CASE("the overlay is redrawn clean: no pixel of the frame before", "[render]") {
+  const int w = 960, h = 540;
+  Snapshot first = known_snapshot(), second = known_snapshot();
+  first.tau = 111.1;
+  first.L = 27;
+  first.sigma = 1.5;
+  second.tau = 987.6;
+  second.L = 24;
+  second.sigma = 0.25;
+  second.piston_z = 29;
+  Image after_first, alone;
+  {
+    OffscreenContext ctx(w, h);
+    SceneRenderer scenes;
+    Overlay overlay(w, h, OverlayOptions{});
+    compose(ctx, scenes, overlay, first, w, h);
+    after_first = compose(ctx, scenes, overlay, second, w, h);
+  }
+  {
+    OffscreenContext ctx(w, h);
+    SceneRenderer scenes;
+    Overlay overlay(w, h, OverlayOptions{});
+    alone = compose(ctx, scenes, overlay, second, w, h);
+  }
+  REQUIRE(after_first.rgb.size() == alone.rgb.size());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < alone.rgb.size(); ++k) differing += after_first.rgb[k] != alone.rgb[k];
+  CHECK(differing == 0);
 }
 
 TEST_CASE("a shader compile error names the file and the line", "[render]") {
