@@ -398,8 +398,8 @@ TEST_CASE("bundled scenes and plans by name from any folder; --version", "[cli]"
   const fs::path before = fs::current_path();
   fs::current_path(scratch);
   REQUIRE_FALSE(fs::exists("assets/scenes/default.toml"));
-  Result r = vibropiston("run --scene equilibrium --set duration=50 --set transient=5 --set trajectories=1 --quiet",
-                         true);
+  Result r =
+      vibropiston("run --scene equilibrium --set duration=50 --set transient=5 --set trajectories=1 --quiet", true);
   CHECK(r.code == 0);
   CHECK_THAT(r.err, Contains("thermal wall, N = 100"));
   r = vibropiston("run --scene assets/scenes/default.toml --set n=20 --set width=10 --set duration=20 --quiet", true);
@@ -416,4 +416,26 @@ TEST_CASE("bundled scenes and plans by name from any folder; --version", "[cli]"
   CHECK(r.code == 0);
   CHECK_THAT(r.err, Contains("vibropiston 0.1.0 (commit ") && Contains(" build)"));
   fs::current_path(before);
+}
+
+// Issue 41: a smoke report read as science ("does not hold" from 4 blocks a point).
+TEST_CASE("a profile too short to decide says so and gives no verdict", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_smoke_report";
+  fs::remove_all(dir);
+  Result r = vibropiston("sweep fig9_plateau --profile smoke --quiet --out " + (dir / "sweep").string());
+  REQUIRE(r.code == 0);
+  r = vibropiston("analyze " + (dir / "sweep").string() + " --out " + (dir / "report").string() +
+                  " --no-plots --quiet");
+  REQUIRE(r.code == 0);
+  std::ifstream in(dir / "report" / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), {});
+  CHECK_THAT(report, Contains("This profile checks the pipeline; it decides nothing"));
+  CHECK_THAT(report, !Contains("The research's conclusion"));
+  CHECK_THAT(report, !Contains("does not hold"));
+  CHECK_THAT(report, !Contains(": holds"));
+  CHECK_THAT(report, Contains("**What it looks at, and what the research found.**"));
+  nlohmann::json analysis;
+  std::ifstream(dir / "report" / "analysis.json") >> analysis;
+  CHECK(analysis["fig9"]["decides"] == false);
+  fs::remove_all(dir);
 }

@@ -293,6 +293,52 @@ void figure_TP_over_TL(const SweepData& d, FigureOutput& out) {
                  out.title);
 }
 
+// A profile too short to decide anything (issue 41): where a point's errors rest on fewer than
+// this many blocks, or its run was found not stationary, the report gives the numbers but no
+// conclusion, and says so (a smoke profile's 4 to 6 blocks made verdicts that read as science).
+constexpr int kMinBlocksToDecide = 32;
+
+bool decisive_point(const PointData& p) {
+  const nlohmann::json& s = p.summary;
+  const auto& errors = s.value("errors", nlohmann::json::object());
+  // (a summary without the count, synthetic or from before it was written, is judged on the rest)
+  if (errors.contains("blocks") && errors["blocks"].is_number() && errors["blocks"].get<double>() < kMinBlocksToDecide)
+    return false;
+  const auto& stationarity = s.value("stationarity", nlohmann::json::object());
+  return !stationarity.contains("stationary") || stationarity["stationary"] == true;
+}
+
+// A verdict's or a conclusion's line of a report section.
+bool verdict_line(const std::string& line) {
+  static const char* const kMarks[] = {"The research's conclusion",
+                                       "Fluctuation-dissipation check",
+                                       "Joint test",
+                                       "Method check",
+                                       ": holds",
+                                       "does not hold",
+                                       "undecided",
+                                       "**FAIL**",
+                                       "**pass**"};
+  for (const char* mark : kMarks)
+    if (line.find(mark) != std::string::npos) return true;
+  return false;
+}
+
+void mark_if_undecisive(const SweepData& d, FigureOutput& out) {
+  int weak = 0;
+  for (const auto& p : d.points) weak += !decisive_point(p);
+  out.numbers["decides"] = weak == 0;
+  if (weak == 0) return;
+  std::istringstream in(out.markdown);
+  std::string kept, line;
+  while (std::getline(in, line))
+    if (!verdict_line(line)) kept += line + "\n";
+  out.markdown = "**This profile checks the pipeline; it decides nothing:** " + std::to_string(weak) + " of " +
+                 std::to_string(d.points.size()) + " points have errors from fewer than " +
+                 std::to_string(kMinBlocksToDecide) +
+                 " blocks or were not stationary, so the numbers below are shown without any conclusion.\n\n" + kept;
+}
+
 // The table of figures: a plan's "figure" field names the function that draws it.
 struct FigureEntry {
   const char* figure;
@@ -332,6 +378,7 @@ FigureOutput analyze_sweep(const SweepData& d) {
       std::find_if(std::begin(kFigures), std::end(kFigures), [&](const FigureEntry& f) { return fig == f.figure; });
   if (entry == std::end(kFigures)) throw InputError("plan.json: unknown figure '" + fig + "'");
   entry->draw(d, out);
+  mark_if_undecisive(d, out);
   return out;
 }
 
