@@ -59,7 +59,7 @@ if(VIBROPISTON_HAVE_RENDER)
   target_link_libraries(vibropiston_tests PRIVATE vibropiston_render)
 endif()
 target_compile_definitions(vibropiston_tests PRIVATE VIBROPISTON_BINARY="$<TARGET_FILE:vibropiston>"
-  VIBROPISTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  VIBROPISTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VIBROPISTON_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(vibropiston_tests vibropiston)
 if(VIBROPISTON_SANITIZE)
   # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex>, which Catch2's

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -84,6 +85,35 @@ TEST_CASE("each verb's options in docs/USAGE.md are its --help", "[docs]") {
       std::ofstream(file) << expected;
       FAIL("docs/USAGE.md's options of `" + verb + "` differ from `vibropiston " + verb +
            " --help`: the block to paste between its markers is in " + file + " (the test's working directory)");
+    }
+  }
+}
+
+// Issue 41: every path the README gives exists after its first command (the build in build/,
+// this test's build directory; a part this build leaves out, the page or the Python module, is
+// not checked).
+TEST_CASE("every path the README names exists", "[docs]") {
+  const fs::path source = VIBROPISTON_SOURCE_DIR, build = VIBROPISTON_BUILD_DIR;
+  const std::string readme = read_text(source / "README.md");
+  REQUIRE(!readme.empty());
+  const std::regex path_re(
+      R"((?:^|[\s`(\[=])((?:assets|docs|bench|examples|web|python|core|render|app|tests|build|\.ci)/[A-Za-z0-9_./-]*))");
+  std::set<std::string> paths;
+  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), path_re); it != std::sregex_iterator(); ++it) {
+    std::string p = (*it)[1];
+    while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();  // (a sentence's end)
+    paths.insert(p);
+  }
+  CHECK(paths.size() > 15);
+  for (const std::string& p : paths) {
+    INFO("README.md names '" << p << "'");
+    if (p.rfind("build/", 0) == 0) {
+      const fs::path built = build / p.substr(6);
+      const bool part_left_out = (p.rfind("build/web/", 0) == 0 && !fs::exists(build / "web" / "site")) ||
+                                 (p.rfind("build/python", 0) == 0 && !fs::exists(build / "python"));
+      if (!part_left_out) CHECK(fs::exists(built));
+    } else {
+      CHECK(fs::exists(source / p));
     }
   }
 }
