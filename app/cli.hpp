@@ -30,6 +30,9 @@ inline SceneParams resolve_scene(const SceneArgs& args, SceneParams base) {
 
 // The plan a sweep names: a file, or a bundled plan by its name (`sweep fig8_Teff`).
 Plan load_plan_argument(const std::string& argument);
+// The profile a sweep runs: the one asked for, or without --profile "quick", or a plan's only
+// profile where it has no "quick" (a plan of one's own).
+std::string sweep_profile(const Plan& plan, const std::string& asked, bool given);
 
 struct FrameSize {
   int width = 0, height = 0;
@@ -57,6 +60,7 @@ int do_run(const RunArgs& args);  // exit code
 struct SweepArgs {
   std::string plan_file;
   std::string profile = "quick";
+  bool profile_given = false;
   std::string out_dir;
   int threads = 0;
   std::string shard;

@@ -97,7 +97,9 @@ int do_analyze(const AnalyzeArgs& args) {
                << " CPU-seconds)";
       report << ".\n\n";
       if (!s.plan.value("description", "").empty())
-        report << "**What it looks at, and what the research found.** " << s.plan.value("description", "") << "\n\n";
+        report << (s.plan.value("figure", "").empty() ? "**What it looks at.** "
+                                                      : "**What it looks at, and what the research found.** ")
+               << s.plan.value("description", "") << "\n\n";
       if (drawn)
         for (const auto& png : f.pngs) report << "![" << f.id << "](" << png << ")\n\n";
       report << "Data: `" << f.id << ".csv`, plot script: `" << f.gnuplot_script << "`.\n\n" << f.markdown << "\n";

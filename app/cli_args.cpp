@@ -40,6 +40,11 @@ Plan load_plan_argument(const std::string& argument) {
   return load_plan(argument);
 }
 
+std::string sweep_profile(const Plan& plan, const std::string& asked, bool given) {
+  if (given || plan.profiles.count(asked) || plan.profiles.size() != 1) return asked;
+  return plan.profiles.begin()->first;
+}
+
 FrameSize parse_size(const std::string& text, const FrameSize& smallest, int largest) {
   FrameSize size;
   const auto x = text.find('x');

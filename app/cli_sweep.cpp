@@ -56,8 +56,9 @@ void parse_shard(const std::string& text, int& index, int& count) {
 // run to a target, from its pilots (run here: the only way to know how long a target takes).
 int dry_run(const Plan& plan, const SweepArgs& args, const SweepOptions& options,
             const std::vector<PlanPoint>& points) {
-  std::cout << "plan " << plan.name << " (figure " << plan.figure << "), profile " << args.profile << ", shard "
-            << options.shard_index << "/" << options.shard_count << ": " << points.size() << " points\n";
+  std::cout << "plan " << plan.name << " (figure " << (plan.figure.empty() ? "none" : plan.figure) << "), profile "
+            << options.profile << ", shard " << options.shard_index << "/" << options.shard_count << ": "
+            << points.size() << " points\n";
   double cpu = 0, pilots_cpu = 0;
   int problems = 0;
   for (const auto& p : points) {
@@ -99,7 +100,13 @@ int dry_run(const Plan& plan, const SweepArgs& args, const SweepOptions& options
 void add_sweep(CLI::App& app, SweepArgs& args) {
   auto* sweep = app.add_subcommand("sweep", "Run every point of a plan (assets/plans/*.toml), resumably");
   sweep->add_option("plan", args.plan_file, "Plan file, or a bundled plan by name (e.g. fig8_Teff)")->required();
-  sweep->add_option("--profile", args.profile, "Profile of the plan: smoke, quick or paper")->capture_default_str();
+  sweep
+      ->add_option("--profile", args.profile,
+                   "Profile of the plan: the research's plans have smoke, quick and paper (fig8-10 and "
+                   "equilibrium_fdt also settle); a plan of one's own names its own (without --profile: quick, or "
+                   "the plan's only profile); an unknown one is refused naming the plan's")
+      ->capture_default_str()
+      ->each([&args](const std::string&) { args.profile_given = true; });
   sweep->add_option("--out", args.out_dir, "Sweep directory (default: sweeps/PLAN-PROFILE)");
   add_threads_option(sweep, args.threads, "Worker threads per point");
   sweep->add_option("--shard", args.shard, "Run only shard I of N (1 <= I <= N), e.g. a job array's task");
@@ -115,16 +122,18 @@ int do_sweep(const SweepArgs& args) {
   if (launched_by_mpi() && !args.dry_run) return do_sweep_mpi(args);
 #endif
   Plan plan;
+  std::string profile;
   SweepOptions options;
   std::vector<PlanPoint> points;
   try {
     plan = load_plan_argument(args.plan_file);
-    options.profile = args.profile;
+    profile = sweep_profile(plan, args.profile, args.profile_given);
+    options.profile = profile;
     options.threads = args.threads;
     options.checkpoint_every = args.checkpoint_every;
     if (!args.shard.empty()) parse_shard(args.shard, options.shard_index, options.shard_count);
-    options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + args.profile : args.out_dir;
-    points = shard_points(expand_plan(plan, args.profile), options.shard_index, options.shard_count);
+    options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + profile : args.out_dir;
+    points = shard_points(expand_plan(plan, profile), options.shard_index, options.shard_count);
     if (!args.dry_run) check_output_dir(options.out_dir);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
@@ -139,9 +148,8 @@ int do_sweep(const SweepArgs& args) {
   }
   if (!args.quiet) {
     // (a point run to a target costs what its pilots find: only --dry-run can say)
-    std::fprintf(stderr, "plan %s, profile %s: %zu points, %s %s of CPU time%s\n", plan.name.c_str(),
-                 args.profile.c_str(), points.size(), targets ? "at least" : "about",
-                 duration_text(cost / kCollisionsPerCpuSecond).c_str(),
+    std::fprintf(stderr, "plan %s, profile %s: %zu points, %s %s of CPU time%s\n", plan.name.c_str(), profile.c_str(),
+                 points.size(), targets ? "at least" : "about", duration_text(cost / kCollisionsPerCpuSecond).c_str(),
                  targets ? " (run to targets: --dry-run predicts it)" : "");
     options.progress = [](double fraction, double rate, double left, const std::string& name, int done, int count) {
       constexpr int kBar = 24;
@@ -168,7 +176,7 @@ int do_sweep(const SweepArgs& args) {
     return report_failure(true);
   }
   if (!args.quiet) std::fprintf(stderr, "\r%130s\r", "");
-  std::cout << "sweep " << plan.name << " (" << args.profile << "): " << r.points << " points in shard "
+  std::cout << "sweep " << plan.name << " (" << profile << "): " << r.points << " points in shard "
             << options.shard_index << "/" << options.shard_count << ", " << r.ran << " run, " << r.skipped
             << " already done; results in " << options.out_dir << "\n";
   return 0;

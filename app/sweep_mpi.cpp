@@ -48,11 +48,11 @@ int do_sweep_mpi(const SweepArgs& args) {
     if (size < 2) throw InputError("an MPI sweep needs at least 2 ranks (rank 0 hands out the points)");
     if (!args.shard.empty()) throw InputError("--shard and an MPI job do not combine: use one or the other");
     plan = load_plan_argument(args.plan_file);
-    options.profile = args.profile;
+    options.profile = sweep_profile(plan, args.profile, args.profile_given);
     options.threads = args.threads;
     options.checkpoint_every = args.checkpoint_every;
-    options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + args.profile : args.out_dir;
-    points = expand_plan(plan, args.profile);
+    options.out_dir = args.out_dir.empty() ? "sweeps/" + plan.name + "-" + options.profile : args.out_dir;
+    points = expand_plan(plan, options.profile);
   } catch (const std::runtime_error& e) {
     if (rank == 0) std::fprintf(stderr, "vibropiston: error: %s\n", e.what());
     return finish(2);
@@ -80,7 +80,7 @@ int do_sweep_mpi(const SweepArgs& args) {
     const int skipped = static_cast<int>(state.points.size() - todo.size());
     if (!args.quiet && code == 0)
       std::fprintf(stderr, "MPI sweep of plan %s (%s): %zu points, %d already done, %d worker ranks\n",
-                   plan.name.c_str(), args.profile.c_str(), state.points.size(), skipped, size - 1);
+                   plan.name.c_str(), options.profile.c_str(), state.points.size(), skipped, size - 1);
     const auto start = std::chrono::steady_clock::now();
     std::size_t next = 0;
     int running = 0, done = 0, failed = 0, stopped = 0;
@@ -125,7 +125,7 @@ int do_sweep_mpi(const SweepArgs& args) {
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (code == 0)
-      std::cout << "sweep " << plan.name << " (" << args.profile << ", MPI, " << size - 1
+      std::cout << "sweep " << plan.name << " (" << options.profile << ", MPI, " << size - 1
                 << " workers): " << state.points.size() << " points, " << done << " run, " << skipped
                 << " already done, in " << secs << " s; results in " << options.out_dir << "\n";
     (void)failed;

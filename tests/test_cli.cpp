@@ -439,3 +439,31 @@ TEST_CASE("a profile too short to decide says so and gives no verdict", "[cli]")
   CHECK(analysis["fig9"]["decides"] == false);
   fs::remove_all(dir);
 }
+
+// Issue 41: a plan of one's own (docs/PLANS.md's example) runs and is analyzed: every estimate
+// against each grid axis.
+TEST_CASE("the example plan of one's own: sweep and analyze", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_own_plan";
+  fs::remove_all(dir);
+  const std::string plan = std::string(VIBROPISTON_SOURCE_DIR) + "/examples/own_plan.toml";
+  Result r = vibropiston("sweep " + plan + " --dry-run", true);
+  CHECK(r.code == 2);  // no profile quick, two to choose from: named
+  CHECK_THAT(r.err, Contains("--profile 'quick': plan 'own_plan' has profiles precise, short"));
+  r = vibropiston("sweep " + plan + " --profile short --quiet --out " + (dir / "sweep").string());
+  REQUIRE(r.code == 0);
+  r = vibropiston("analyze " + (dir / "sweep").string() + " --out " + (dir / "report").string() +
+                  " --no-plots --quiet");
+  REQUIRE(r.code == 0);
+  std::ifstream in(dir / "report" / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), {});
+  CHECK_THAT(report, Contains("## own_plan: L*, sigma*_Z and the temperatures against alpha and M/m"));
+  CHECK_THAT(report, Contains("| piston.L |") && Contains("| scaled.L_star |"));
+  nlohmann::json analysis;
+  std::ifstream(dir / "report" / "analysis.json") >> analysis;
+  CHECK(analysis["own_plan"]["alpha=0.9_mass_ratio=40"]["scaled.L_star"]["value"].get<double>() > 0);
+  std::ifstream gp(dir / "report" / "own_plan.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), {});
+  CHECK_THAT(script,
+             Contains("own_plan_scaled_L_star_vs_alpha.png") && Contains("own_plan_scaled_L_star_vs_mass_ratio.png"));
+  fs::remove_all(dir);
+}

@@ -126,7 +126,12 @@ TEST_CASE("bad plans: one line naming the file, line and key", "[plan]") {
   CHECK(load_plan(good).law == "log_corrected");
   const std::string no_paper = write_plan("nopaper", "figure = \"5\"\n[profiles.smoke]\n[profiles.quick]\n");
   CHECK_THROWS_WITH(load_plan(no_paper), Contains("profile 'paper' is missing"));
-  CHECK_THROWS_WITH(load_plan(write_plan("noprofile", "[grid]\nalpha = [0.9]\n")), Contains("at least one profile"));
+  CHECK_THROWS_WITH(load_plan(write_plan("noprofile", "figure = \"5\"\n[grid]\nalpha = [0.9]\n")),
+                    Contains("at least one profile"));
+  // a plan of one's own may set its lengths in [base] alone: one profile, "default"
+  const Plan lengths_in_base = load_plan(write_plan("inbase", "[base]\nduration = 10\n[grid]\nalpha = [0.9]\n"));
+  CHECK(lengths_in_base.profiles.size() == 1);
+  CHECK(expand_plan(lengths_in_base, "default").front().scene.duration == 10);
   // a plan of one's own (no research figure): any profile names, no figure
   const std::string own = write_plan("own",
                                      "[base]\nn = 30\nwidth = 10\n[grid]\nalpha = [0.9, 0.95]\n"

@@ -14,6 +14,7 @@ add_library(vibropiston_research STATIC
   analysis.cpp
   analysis_teff.cpp
   analysis_fdt.cpp
+  analysis_own.cpp
   teff_figure_parts.cpp
 )
 target_link_libraries(vibropiston_research

@@ -350,6 +350,7 @@ constexpr FigureEntry kFigures[] = {
     {"4", figure_vwall},      {"5", figure_sigma_over_L}, {"6", figure_sigma_over_L_alpha_p},
     {"7", figure_TP_over_TL}, {"8", figure_teff},         {"9", figure_plateau},
     {"10", figure_kappa},     {"11", figure_joint},       {"fdt", figure_fdt},
+    {"", figure_own},  // a plan of one's own, with no research figure
 };
 
 }  // namespace
@@ -357,7 +358,7 @@ constexpr FigureEntry kFigures[] = {
 FigureOutput analyze_sweep(const SweepData& d) {
   FigureOutput out;
   const std::string fig = d.plan.value("figure", "");
-  out.id = fig == "fdt" ? "fdt" : fig == "3" ? "table3" : "fig" + fig;
+  out.id = fig.empty() ? d.plan.value("plan", "plan") : fig == "fdt" ? "fdt" : fig == "3" ? "table3" : "fig" + fig;
   out.title = d.plan.value("title", "");
   const double limit = d.plan.value("max_packing_fraction", 1.0);
   for (const auto& name : d.missing) out.warnings.push_back(out.id + ": point " + name + " has no result yet");

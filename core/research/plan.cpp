@@ -218,17 +218,21 @@ Plan parse_plan(const std::string& text, const std::string& path) {
       fail(path, a, "'analysis.derivative_window' must be at least derivative_degree + 1");
   }
   const toml::node* p = root.get("profiles");
-  if (!p || !p->as_table() || p->as_table()->empty())
+  // A plan of one's own may set its run lengths in [base] alone: one profile, "default".
+  if (!p && plan.figure.empty())
+    plan.profiles["default"] = {};
+  else if (!p || !p->as_table() || p->as_table()->empty())
     fail(path, p, "'profiles' (a table of at least one profile, [profiles.NAME]) is required");
-  for (const auto& [k, v] : *p->as_table()) {
-    const std::string name(k.str());
-    plan.profiles[name] = scene_table(path, &v, "profiles." + name);
-    if (const toml::node* g = v.as_table() ? v.as_table()->get("grid") : nullptr) {
-      // A profile's grid changes some of the plan's axes (a denser or wider mass grid) or adds
-      // axes of its own (issue 37: kappa at several alpha in the settle profile only).
-      plan.profile_grids[name] = grid_table(path, g, "profiles." + name + ".grid");
+  if (p && p->as_table())
+    for (const auto& [k, v] : *p->as_table()) {
+      const std::string name(k.str());
+      plan.profiles[name] = scene_table(path, &v, "profiles." + name);
+      if (const toml::node* g = v.as_table() ? v.as_table()->get("grid") : nullptr) {
+        // A profile's grid changes some of the plan's axes (a denser or wider mass grid) or adds
+        // axes of its own (issue 37: kappa at several alpha in the settle profile only).
+        plan.profile_grids[name] = grid_table(path, g, "profiles." + name + ".grid");
+      }
     }
-  }
   if (!plan.figure.empty())  // the research's plans all run in CI's smoke report and the quick one
     for (const char* needed : {"smoke", "quick", "paper"})
       if (!plan.profiles.count(needed)) fail(path, p, std::string("profile '") + needed + "' is missing");
