@@ -391,7 +391,7 @@ TEST_CASE("a second signal exits at once, leaving no damaged file", "[cli][check
   }
 }
 
-TEST_CASE("bundled scenes and plans by name from any folder; --version", "[cli]") {
+TEST_CASE("bundled scenes and plans by name from any folder, and --version", "[cli]") {
   // from a scratch folder, where no assets/ lies: only the bundled copies are found
   const fs::path scratch = fs::temp_directory_path() / "vibropiston_cli_elsewhere";
   fs::create_directories(scratch);

@@ -76,7 +76,8 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
     if (tg.ok) {
       std::string law = format_number(tg.fit.params[0], 10) + "*log(1+" + format_number(tg.fit.params[1], 10) + "/x)";
       if (tg.law == MassLaw::log_corrected) law += "*(1+" + format_number(tg.fit.params[2], 10) + "/x)";
-      pL.functions.push_back(law + " with lines dt 2 lc " + std::to_string(c) + " title 'fit'");
+      pL.functions.push_back(law + " with lines dt 2 lc " + std::to_string(c) + " title " +
+                             gp_quote("fit, " + tg.label));
     }
     if (rows.empty()) continue;
     for (SlopeMethod m : kSlopeMethods) {

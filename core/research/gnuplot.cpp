@@ -1,10 +1,46 @@
 #include "core/research/gnuplot.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <initializer_list>
 #include <iomanip>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/engine/format.hpp"
 
 namespace vp {
+
+namespace {
+
+// Ticks of a log axis that label it well over the data's range (axis 0: x, 1: y): every
+// decade's 1, 2 and 5, and 1.5, 3, 4, 6 and 8 too where that would leave fewer than four labels
+// (a mass grid of 36-150 had only 50 and 100).
+std::string log_ticks(const Plot& p, int axis) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const auto& s : p.series)
+    for (const auto& pt : s.points)
+      if (pt[axis] > 0) lo = std::min(lo, pt[axis]), hi = std::max(hi, pt[axis]);
+  if (!(lo <= hi)) return "(1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)";
+  const auto ticks = [&](std::initializer_list<double> mantissas) {
+    std::vector<double> out;
+    for (int e = static_cast<int>(std::floor(std::log10(lo))) - 1; e <= static_cast<int>(std::ceil(std::log10(hi)));
+         ++e)
+      for (double m : mantissas) {
+        const double t = m * std::pow(10.0, e);
+        if (t >= lo / 1.05 && t <= hi * 1.05) out.push_back(t);
+      }
+    return out;
+  };
+  std::vector<double> chosen = ticks({1, 2, 5});
+  if (chosen.size() < 4) chosen = ticks({1, 1.5, 2, 3, 4, 5, 6, 8});
+  std::string text = "(";
+  for (std::size_t k = 0; k < chosen.size(); ++k) text += (k ? ", " : "") + format_number(chosen[k], 6);
+  return text + ")";
+}
+
+}  // namespace
 
 std::string gp_quote(std::string s) {
   std::string out;
@@ -37,8 +73,8 @@ std::string gnuplot(std::vector<Plot> plots) {
     gp << "reset\nset terminal pngcairo size 960,680 enhanced font 'DejaVu Sans,12'\nset grid\nset key below\n";
     gp << "set output " << gp_quote(p.png) << "\nset title " << gp_quote(p.title) << "\nset xlabel "
        << gp_quote(p.xlabel) << "\nset ylabel " << gp_quote(p.ylabel) << "\n";
-    if (p.logx) gp << "set logscale x\nset xtics (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)\n";
-    if (p.logy) gp << "set logscale y\n";
+    if (p.logx) gp << "set logscale x\nset xtics " << log_ticks(p, 0) << "\nset mxtics 10\n";
+    if (p.logy) gp << "set logscale y\nset ytics " << log_ticks(p, 1) << "\nset mytics 10\n";
     gp << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, 0, 0\n" << p.extra;
     if (p.series.empty() && p.functions.empty()) {
       gp << "set label 'no data (fit failed or no finished points)' at graph 0.5,0.5 center\nplot NaN notitle\nunset "
