@@ -16,6 +16,8 @@ namespace vp::render {
 
 namespace {
 
+constexpr float kMinChartHeight = 40;  // pixels of the histogram and of the strip chart, at the least
+
 ImU32 colour_at(double t) {
   const auto& map = speed_colour_map();
   const int k = std::clamp(static_cast<int>(t * 255 + 0.5), 0, 255);
@@ -47,9 +49,9 @@ void flow(const std::vector<std::string>& fields) {
     }
 }
 
-// The readouts table's rows of one kind on their overlay lines, "LABEL VALUE" each (the
-// overlay's font is ASCII); a movie's snapshot has no live-only estimates.
-void readout_lines(const Snapshot& s, ReadoutShown shown) {
+// The readouts table's rows of one kind, a group of fields per overlay line, "LABEL VALUE"
+// each (the overlay's font is ASCII); a movie's snapshot has no live-only estimates.
+void add_readout_groups(std::vector<std::vector<std::string>>& groups, const Snapshot& s, ReadoutShown shown) {
   const std::vector<ReadoutValue> values = readouts_of(s);
   const auto& table = readout_table();
   int last_line = 0;
@@ -61,15 +63,28 @@ void readout_lines(const Snapshot& s, ReadoutShown shown) {
       if (row.overlay_line != line || row.shown != shown || (row.live_only && !s.live)) continue;
       fields.push_back(std::string(row.ascii_label) + " " + readout_text(row, values[k], " +- "));
     }
-    if (!fields.empty()) flow(fields);
+    if (!fields.empty()) groups.push_back(fields);
   }
 }
 
-void scale_bar(ImDrawList* dl, const ViewPlacement& v, double length, const std::string& label) {
+// How many lines the groups take at the window's current font, `width` wide.
+int text_lines(const std::vector<std::vector<std::string>>& groups, float width) {
+  const float gap = ImGui::CalcTextSize("  ").x;
+  const auto measure = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+  int lines = 0;
+  for (const auto& g : groups) lines += static_cast<int>(flow_lines(g, width, gap, measure).size());
+  return lines;
+}
+
+// A horizontal scale bar at the view's bottom left, its label above it; the label's rectangle.
+PixelRect scale_bar(ImDrawList* dl, const ViewPlacement& v, double length, const std::string& label) {
   const float px = static_cast<float>(length * v.pixels_per_unit);
   const float x0 = static_cast<float>(v.rect.x + 6), y = static_cast<float>(v.rect.y + v.rect.h - 16);
   dl->AddRectFilled(ImVec2(x0, y), ImVec2(x0 + px, y + 3), IM_COL32(255, 255, 255, 230));
-  dl->AddText(ImVec2(x0, y - ImGui::GetFontSize() - 1), IM_COL32(255, 255, 255, 230), label.c_str());
+  const ImVec2 at(x0, y - ImGui::GetFontSize() - 1), size = ImGui::CalcTextSize(label.c_str());
+  dl->AddText(at, IM_COL32(255, 255, 255, 230), label.c_str());
+  return {static_cast<int>(at.x), static_cast<int>(at.y), static_cast<int>(std::ceil(size.x)),
+          static_cast<int>(std::ceil(size.y))};
 }
 
 }  // namespace
@@ -106,7 +121,6 @@ Overlay::~Overlay() {
 
 void Overlay::panel(int index, const PanelOverlay& p) {
   const Snapshot& s = *p.snapshot;
-  const float line = ImGui::GetTextLineHeightWithSpacing();
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                  ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
@@ -115,25 +129,64 @@ void Overlay::panel(int index, const PanelOverlay& p) {
   char name[32];
   std::snprintf(name, sizeof name, "##panel%d", index);
   ImGui::Begin(name, nullptr, flags);
-  flow({"alpha " + number(s.scene.alpha), "alpha_P " + number(s.scene.alpha_p), "M/m " + number(s.scene.mass_ratio)});
-  flow({"N " + std::to_string(s.scene.n), "W " + number(s.scene.width) + " d",
-        s.scene.wall == WallKind::thermal ? std::string("thermal wall") : "v_W " + number(s.scene.v_wall)});
-  flow({"packing fraction", number(s.packing_fraction, "%.2e")});
-  ImGui::Separator();
-  readout_lines(s, ReadoutShown::always);
+  // the text: the scene, then the readouts (or the settling notice), then the rate
+  std::vector<std::vector<std::string>> scene_groups = {
+      {"alpha " + number(s.scene.alpha), "alpha_P " + number(s.scene.alpha_p), "M/m " + number(s.scene.mass_ratio)},
+      {"N " + std::to_string(s.scene.n), "W " + number(s.scene.width) + " d",
+       s.scene.wall == WallKind::thermal ? std::string("thermal wall") : "v_W " + number(s.scene.v_wall)},
+      {"packing fraction", number(s.packing_fraction, "%.2e")}};
+  std::vector<std::vector<std::string>> groups;
+  add_readout_groups(groups, s, ReadoutShown::always);
   if (s.settling) {
     // statistics of the transient after a change would mislead: say so instead
-    flow({"settling:", number(s.settling_left, "%.0f"), "collisions per particle to go"});
-    flow({"(statistics start after", "the scene's transient)"});
+    groups.push_back({"settling:", number(s.settling_left, "%.0f"), "collisions per particle to go"});
+    groups.push_back({"(statistics start after", "the scene's transient)"});
   } else {
-    readout_lines(s, ReadoutShown::measuring);
+    add_readout_groups(groups, s, ReadoutShown::measuring);
   }
-  flow({p.rate_label, number(p.collisions_per_second, "%.3g")});
+  groups.push_back({p.rate_label, number(p.collisions_per_second, "%.3g")});
+  // The largest font (down to 0.6 of the overlay's) at which the text and the charts fit the
+  // panel; below that, the text alone (issue 41: at 320x180 the text was cut after <ell^4>).
+  const float avail = ImGui::GetContentRegionAvail().y, text_width = ImGui::GetContentRegionAvail().x;
+  const auto text_height = [&](float scale) {
+    ImGui::SetWindowFontScale(scale);
+    const float h = (text_lines(scene_groups, text_width) + text_lines(groups, text_width) + 0.5f) *
+                    ImGui::GetTextLineHeightWithSpacing();
+    ImGui::SetWindowFontScale(1);
+    return h;
+  };
+  const float charts_height = 4.6f * ImGui::GetTextLineHeightWithSpacing() + 2 * kMinChartHeight;
+  float scale = 0;
+  bool charts = true;
+  for (float f : {1.0f, 0.9f, 0.8f, 0.7f})
+    if (scale == 0 && text_height(f) + charts_height * f <= avail) scale = f;
+  if (scale == 0) {
+    charts = false;
+    scale = 0.6f;
+    for (float f : {1.0f, 0.9f, 0.8f, 0.7f})
+      if (scale == 0.6f && text_height(f) <= avail) scale = f;
+  }
+  ImGui::SetWindowFontScale(scale);
+  for (const auto& g : scene_groups) flow(g);
+  ImGui::Separator();
+  for (const auto& g : groups) flow(g);
+  PanelOverlayLayout placed;
+  placed.font_scale = scale;
+  placed.charts = charts;
+  placed.text_bottom = ImGui::GetCursorScreenPos().y;
+  placed.panel_bottom = static_cast<float>(p.info.y + p.info.h);
+  if (!charts) {
+    ImGui::End();
+    view_labels(p, placed);
+    layouts_.push_back(placed);
+    return;
+  }
+  const float line = ImGui::GetTextLineHeightWithSpacing();
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float width = ImGui::GetContentRegionAvail().x;
   const float remaining = ImGui::GetContentRegionAvail().y;
-  const float chart_h = std::max(40.0f, (remaining - 3 * line) / 2 - line);
+  const float chart_h = std::max(kMinChartHeight * scale, (remaining - 3 * line) / 2 - line);
 
   // histogram of ell, time-weighted, with the unit Gaussian
   ImGui::Text(options_.log_histogram ? "P(ell), log scale" : "P(ell)");
@@ -203,8 +256,14 @@ void Overlay::panel(int index, const PanelOverlay& p) {
               top_text.c_str());
   ImGui::Dummy(ImVec2(width, bar_h + line));
   ImGui::End();
+  view_labels(p, placed);
+  layouts_.push_back(placed);
+}
 
-  // labels in the views: the piston's M/m and the scale bars
+// The labels in the views: the piston's M/m and the scale bars (each kept off the other views).
+void Overlay::view_labels(const PanelOverlay& p, PanelOverlayLayout& placed) {
+  const Snapshot& s = *p.snapshot;
+
   ImDrawList* fg = ImGui::GetForegroundDrawList();
   char label[48];
   std::snprintf(label, sizeof label, "M/m = %.4g", s.scene.mass_ratio);
@@ -214,7 +273,7 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     fg->AddText(ImVec2(static_cast<float>(v.rect.x + 6), std::max(y, static_cast<float>(v.rect.y))),
                 IM_COL32(240, 240, 240, 255), label);
     const double d10 = nice(0.25 * (v.x1 - v.x0));
-    scale_bar(fg, v, d10, number(d10, "%g") + " d");
+    placed.labels.push_back({scale_bar(fg, v, d10, number(d10, "%g") + " d"), true});
   }
   if (p.layout.column.shown) {
     const ViewPlacement& v = p.layout.column;
@@ -225,7 +284,28 @@ void Overlay::panel(int index, const PanelOverlay& p) {
     const float y1 = static_cast<float>(v.to_px_y(0)), y0 = static_cast<float>(v.to_px_y(unit * s.unit_length));
     fg->AddRectFilled(ImVec2(x, y0), ImVec2(x + 3, y1), IM_COL32(255, 255, 255, 230));
     const std::string text = number(unit, "%g") + (s.scene.wall == WallKind::thermal ? " T_w/mg" : " v_W^2/g0");
-    fg->AddText(ImVec2(x + 6, y0), IM_COL32(255, 255, 255, 230), text.c_str());
+    // beside the bar where it fits before the next view; else above the bar, ending at it,
+    // its font shrunk to the room between the column's left edge and the next view (to 60%), and
+    // at a tighter squeeze the number alone
+    const float next_view = p.layout.closeup.shown ? static_cast<float>(p.layout.closeup.rect.x) : 1e9f;
+    std::string shown = text;
+    float font = ImGui::GetFontSize();
+    ImVec2 size = ImGui::CalcTextSize(shown.c_str());
+    ImVec2 at(x + 6, y0);
+    if (at.x + size.x > next_view - 2) {
+      const float room = std::max(1.0f, next_view - 2 - static_cast<float>(v.rect.x));
+      if (size.x * 0.6f > room) shown = number(unit, "%g");
+      const ImVec2 full = ImGui::CalcTextSize(shown.c_str());
+      const float shrink = std::clamp(room / full.x, 0.6f, 1.0f);
+      font *= shrink;
+      size = ImVec2(full.x * shrink, full.y * shrink);
+      at = ImVec2(std::max(static_cast<float>(v.rect.x), std::min(x + 3, next_view - 2) - size.x),
+                  std::max(static_cast<float>(v.rect.y), y0 - size.y - 2));
+    }
+    fg->AddText(ImGui::GetFont(), font, at, IM_COL32(255, 255, 255, 230), shown.c_str());
+    placed.labels.push_back({{static_cast<int>(at.x), static_cast<int>(at.y), static_cast<int>(std::ceil(size.x)),
+                              static_cast<int>(std::ceil(size.y))},
+                             false});
     if (!p.layout.closeup.shown)
       fg->AddText(ImVec2(x + 6, static_cast<float>(v.to_px_y(s.piston_z)) - ImGui::GetFontSize() / 2),
                   IM_COL32(240, 240, 240, 255), label);
@@ -270,6 +350,7 @@ void Overlay::resize(int width, int height) {
 void Overlay::draw(const std::vector<PanelOverlay>& panels, double frame_seconds,
                    const std::function<void()>& controls) {
   ImGui::SetCurrentContext(context_);
+  layouts_.clear();
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DeltaTime = static_cast<float>(frame_seconds > 0 ? frame_seconds : 1.0 / 60);

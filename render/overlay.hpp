@@ -32,6 +32,19 @@ struct PanelOverlay {
   std::string rate_label = "collisions/s of movie";
 };
 
+// Where a panel's overlay went (for tests): the text's font scale and bottom, whether the
+// charts had room, and the labels drawn in the views.
+struct PanelOverlayLayout {
+  float font_scale = 1;
+  bool charts = true;
+  float text_bottom = 0, panel_bottom = 0;
+  struct Label {
+    PixelRect rect;
+    bool in_closeup;  // the close-up's label, else the whole column's (with its profile strip)
+  };
+  std::vector<Label> labels;
+};
+
 struct OverlayOptions {
   bool log_histogram = false;
   double font_scale = 1;
@@ -50,9 +63,12 @@ class Overlay {
   bool wants_mouse() const;  // the pointer is over an ImGui window
   void resize(int width, int height);
   OverlayOptions& options() { return options_; }
+  const std::vector<PanelOverlayLayout>& layouts() const { return layouts_; }  // of the last draw, per panel
 
  private:
   void panel(int index, const PanelOverlay& p);
+  void view_labels(const PanelOverlay& p, PanelOverlayLayout& placed);
+  std::vector<PanelOverlayLayout> layouts_;
   int width_, height_;
   OverlayOptions options_;
   ImGuiContext* context_ = nullptr;

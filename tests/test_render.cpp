@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/engine/engine.hpp"
 #include "core/measure/atomic_file.hpp"
 #include "process.hpp"
 #include "render/gl_context.hpp"
@@ -294,6 +295,62 @@ TEST_CASE("the overlay is redrawn clean: no pixel of the frame before", "[render
   std::size_t differing = 0;
   for (std::size_t k = 0; k < alone.rgb.size(); ++k) differing += after_first.rgb[k] != alone.rgb[k];
   CHECK(differing == 0);
+}
+
+// Issue 41: at 320x180 the overlay's text was cut after <ell^4> and the column's scale label lay
+// over the close-up. At every size the text ends inside its panel (its font shrunk, the charts
+// dropped where they cannot fit) and no label of a view lies over another view.
+TEST_CASE("the overlay fits its panel and its labels keep off the other views", "[render]") {
+  SceneParams scene;
+  scene.v_wall = 4;  // (the dense preset: a column of true aspect and a close-up side by side)
+  Engine engine(scene, 1);
+  engine.advance_events(20000);
+  Snapshot s = still_snapshot(engine);
+  s.L = s.piston_z;
+  s.sigma = 0.01 * s.piston_z;
+  s.ell3 = 0.1;
+  s.ell4 = 2.9;
+  s.T_P = s.T_L = 1;
+  for (const auto& [w, h] : {std::pair{320, 180}, std::pair{640, 360}, std::pair{1920, 1080}}) {
+    INFO(w << "x" << h);
+    OffscreenContext ctx(w, h);
+    SceneRenderer scenes;
+    OverlayOptions options;
+    options.font_scale = std::max(1.0, h / 720.0);  // (as a movie sets it)
+    Overlay overlay(w, h, options);
+    clear_frame(w, h);
+    const PanelLayout panel = panel_layout(0, w, h, 300, 0);
+    PanelHistory history;
+    history.add(s);
+    PanelOverlay po;
+    po.snapshot = &s;
+    po.layout = scenes.draw(s, panel.view, ViewOptions{}, s.piston_z * 1.2, w, h);
+    po.info = panel.info;
+    po.history = &history;
+    overlay.draw({po}, 1.0 / 30);
+    REQUIRE(overlay.layouts().size() == 1);
+    const PanelOverlayLayout& placed = overlay.layouts()[0];
+    CHECK(placed.text_bottom <= placed.panel_bottom);
+    CHECK(placed.font_scale >= 0.6f);
+    if (w >= 640) CHECK(placed.charts);
+    CHECK(placed.labels.size() >= 2);  // the close-up's scale and the column's
+    for (const auto& label : placed.labels) {
+      // clear of the other view: the close-up's label of the column and its profile strip, the
+      // column's of the close-up
+      std::vector<PixelRect> others;
+      if (label.in_closeup) {
+        if (po.layout.column.shown) others = {po.layout.column.rect, po.layout.profile.rect};
+      } else if (po.layout.closeup.shown) {
+        others = {po.layout.closeup.rect};
+      }
+      const PixelRect& r = label.rect;
+      INFO("label at " << r.x << "," << r.y << " " << r.w << "x" << r.h << (label.in_closeup ? " (close-up)" : ""));
+      for (const PixelRect& v : others) {
+        INFO("view at " << v.x << "," << v.y << " " << v.w << "x" << v.h);
+        CHECK((r.x + r.w <= v.x || r.x >= v.x + v.w || r.y + r.h <= v.y || r.y >= v.y + v.h));
+      }
+    }
+  }
 }
 
 TEST_CASE("a shader compile error names the file and the line", "[render]") {
