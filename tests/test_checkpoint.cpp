@@ -91,7 +91,7 @@ TEST_CASE("stopped twice and resumed: the same results as an uninterrupted run",
 TEST_CASE("a run to a target, stopped in its pilots and its measurement: the same results", "[checkpoint][target]") {
   SceneParams s = scene();
   s.pilot = 300;
-  s.target = "piston.L=0.3%";
+  s.target = "piston.L=0.15%";  // (beyond the pilots' reach: a measurement follows them)
   RunOptions plain;
   plain.threads = 2;
   const RunOutput reference = run_scene(s, plain);

@@ -184,15 +184,15 @@ TEST_CASE("run to a target: reaches it, records the stages, reports the measured
   s.transient = 300;
   s.trajectories = 3;
   s.pilot = 300;
-  s.target = "piston.L=0.3%, piston.ell3=0.5";
+  s.target = "piston.L=0.15%, piston.ell3=0.5";  // (tighter than the pilot reaches: a measurement follows)
   const RunOutput out = run(s);
   const auto& t = out.summary["target"];
   REQUIRE(t["targets"].size() == 2);
   const auto& L = t["targets"][0];
   CHECK(L["key"] == "piston.L");
-  CHECK(L["requested"] == "piston.L=0.3%");
+  CHECK(L["requested"] == "piston.L=0.15%");
   CHECK(L["met"] == true);
-  CHECK(L["wanted_error"].get<double>() == Approx(0.003 * out.summary["piston"]["L"]["value"].get<double>()));
+  CHECK(L["wanted_error"].get<double>() == Approx(0.0015 * out.summary["piston"]["L"]["value"].get<double>()));
   CHECK(L["error"] == out.summary["piston"]["L"]["error"]);
   CHECK(L["error"].get<double>() > 0.75 * L["wanted_error"].get<double>());
   CHECK(t["targets"][1]["met"] == true);  // looser: met on the way
@@ -200,16 +200,43 @@ TEST_CASE("run to a target: reaches it, records the stages, reports the measured
   const double actual = t["actual_duration"];
   CHECK(actual == t["planned_duration"].get<double>() + t["extension_duration"].get<double>());
   CHECK(out.summary["params"]["duration"] == actual);
-  CHECK(out.summary["params"]["target"] == "piston.L=0.3%, piston.ell3=0.5");
+  CHECK(out.summary["params"]["target"] == "piston.L=0.15%, piston.ell3=0.5");
+  CHECK(t["pilot_kept"] == false);
   // the last pilot rests on enough blocks, the earlier ones (if any) did not
   const auto& pilots = t["pilots"];
   REQUIRE(pilots.size() >= 1);
   CHECK(pilots.back()["blocks"].get<std::size_t>() >= kMinPilotBlocks);
   CHECK(pilots[0]["duration"] == 300.0);
-  CHECK_THAT(out.table, Catch::Matchers::Contains("target piston.L=0.3%: error") &&
+  CHECK_THAT(out.table, Catch::Matchers::Contains("target piston.L=0.15%: error") &&
                             Catch::Matchers::Contains("collisions per particle (planned"));
   // the counts include the pilots: more collisions than the measurement alone
   CHECK(out.summary["counts"]["collisions_per_particle"].get<double>() > actual + s.transient);
+}
+
+// Issue 41: a loose target cost more than the fixed run it replaced (the pilots were discarded,
+// and the measurement was never shorter than the last pilot). A pilot that already meets every
+// target is the measurement, and a pilot short of blocks runs on instead of starting afresh.
+TEST_CASE("run to a loose target: the pilot is the measurement, and costs no more than a fixed run", "[run][target]") {
+  SceneParams s;
+  s.n = 60;
+  s.width = 20;
+  s.v_wall = 10;
+  s.transient = 300;
+  s.trajectories = 2;
+  s.pilot = 300;
+  s.target = "scaled.L_star=2%";
+  const RunOutput out = run(s);
+  const auto& t = out.summary["target"];
+  CHECK(t["pilot_kept"] == true);
+  CHECK(t["all_met"] == true);
+  const double measured = t["actual_duration"];
+  CHECK(measured == t["pilots"].back()["duration"].get<double>());
+  CHECK(t["pilots_duration"].get<double>() == measured);  // (continued pilots: counted once)
+  if (t["pilots"].size() > 1) CHECK(t["pilots"][1]["continues"] == true);
+  // everything simulated: the transient and the one pilot, as a fixed run of that length
+  CHECK(out.summary["counts"]["collisions_per_particle"].get<double>() == Approx(s.transient + measured));
+  CHECK(out.summary["params"]["duration"] == measured);
+  CHECK_THAT(out.table, Catch::Matchers::Contains("the pilot met every target and is the measurement"));
 }
 
 TEST_CASE("run: same seed gives the same summary on 1 and 2 threads (perf aside)", "[run][determinism]") {

@@ -187,8 +187,10 @@ class TrajectoryRunner {
       total_pairs_ = pairs_done_.load() + std::ceil(next.stage_duration * scene_.n / 2) * scene_.trajectories;
       if (next.stage == TargetStage::extension) {
         for (auto& t : state_.trajectories) t->extend_measurement(next.stage_duration);
+      } else if (next.continues_pilot()) {  // a stationary pilot with too few blocks runs on
+        for (auto& t : state_.trajectories) t->extend_measurement(next.stage_duration - next.pilots.back().duration);
       } else {
-        start_measurements(next.stage_duration);  // a longer pilot, or the measurement: fresh sums
+        start_measurements(next.stage_duration);  // a pilot after a drift, or the measurement: fresh sums
       }
     }
   }
@@ -332,8 +334,8 @@ TargetForecast forecast_targets(const SceneParams& scene, const RunOptions& opti
   double pilots = 0;
   try {
     const TrajectoryRunner::Finished runs = TrajectoryRunner(scene, quiet, clock).run(targets, evaluate, true);
-    for (const auto& p : runs.targets.pilots) pilots += p.duration;
-    f.planned_duration = runs.targets.planned_duration;
+    pilots = runs.targets.pilots_duration();
+    f.planned_duration = runs.targets.pilot_kept() ? 0 : runs.targets.planned_duration;  // (a kept pilot is all)
     f.binding = targets[runs.targets.binding].key;
   } catch (const InputError& e) {  // a target beyond max_duration: reported, not thrown
     f.problem = e.what();

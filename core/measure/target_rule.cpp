@@ -97,6 +97,13 @@ std::vector<TargetCheck> check_targets(const std::vector<Target>& targets, const
   return checks;
 }
 
+double TargetProgress::pilots_duration() const {
+  double total = 0;
+  for (std::size_t k = 0; k < pilots.size(); ++k)
+    if (k + 1 == pilots.size() || !pilots[k].stationary) total += pilots[k].duration;  // (a continued one: at its end)
+  return total;
+}
+
 TargetProgress start_targets(const SceneParams& scene) {
   TargetProgress p;
   p.stage = TargetStage::pilot;
@@ -121,7 +128,7 @@ void advance_targets(const SceneParams& scene, const std::vector<Target>& target
         progress.stage_duration = longer;
         return;
       }
-      double planned = outcome.duration;
+      double planned = 0;
       for (std::size_t k = 0; k < targets.size(); ++k) {
         const TargetCheck& c = outcome.checks[k];
         if (!(std::isfinite(c.error) && c.error >= 0 && c.wanted > 0))
@@ -143,6 +150,15 @@ void advance_targets(const SceneParams& scene, const std::vector<Target>& target
                          format_value_error(c.value, c.error, " +- ") +
                          "), above max_duration = " + format_number(scene.max_duration, 4) +
                          "; raise max_duration, loosen the target or add trajectories");
+      }
+      if (planned <= outcome.duration) {
+        // The pilot already meets every target with the margin: it is kept as the measurement
+        // (issue 41: a loose target cost more than the fixed run it replaced). Its length was set
+        // by its blocks, not by its errors; only keeping it looks at them, and where that look
+        // could go either way the target is close and the fresh measurement below is the rule.
+        progress.planned_duration = outcome.duration;
+        progress.stage = TargetStage::finished;
+        return;
       }
       progress.planned_duration = planned;
       progress.stage = TargetStage::measurement;
@@ -186,16 +202,25 @@ nlohmann::json targets_json(const std::vector<Target>& targets, const TargetProg
   }
   j["targets"] = items;
   nlohmann::json pilots = nlohmann::json::array();
-  for (const auto& p : progress.pilots)
-    pilots.push_back({{"duration", p.duration}, {"blocks", p.blocks}, {"stationary", p.stationary}});
+  for (std::size_t k = 0; k < progress.pilots.size(); ++k) {
+    const StageOutcome& p = progress.pilots[k];
+    // (a pilot's duration counts from its start: one continued from the last is that pilot run on)
+    const bool continued = k > 0 && progress.pilots[k - 1].stationary;
+    pilots.push_back(
+        {{"duration", p.duration}, {"blocks", p.blocks}, {"stationary", p.stationary}, {"continues", continued}});
+  }
   j["pilots"] = pilots;
+  j["pilots_duration"] = progress.pilots_duration();
+  j["pilot_kept"] = progress.pilot_kept();
   j["binding"] = targets.empty() ? "" : targets[progress.binding].key;
   j["planned_duration"] = progress.planned_duration;
   j["extension_duration"] = progress.extension_duration;
   j["actual_duration"] = progress.planned_duration + progress.extension_duration;
   j["all_met"] = std::all_of(final_outcome.checks.begin(), final_outcome.checks.end(),
                              [](const TargetCheck& c) { return c.met(); });
-  j["rule"] = {{"method", "two-stage: pilot (discarded), measurement fixed from it, at most one extension"},
+  j["rule"] = {{"method",
+                "two-stage: pilot (kept if it meets every target, else discarded), measurement fixed from it, at "
+                "most one extension"},
                {"duration_margin", kTargetDurationMargin},
                {"min_pilot_blocks", kMinPilotBlocks},
                {"max_pilots", kMaxPilots}};
@@ -210,14 +235,16 @@ std::string targets_table(const std::vector<Target>& targets, const TargetProgre
     table += "  target " + targets[k].text() + ": error " + format_number(c.error, 2) + " (wanted " +
              format_number(c.wanted, 2) + ")" + (c.met() ? ", met" : ", NOT met") + "\n";
   }
-  double pilots = 0;
-  for (const auto& p : progress.pilots) pilots += p.duration;
   const auto whole = [](double tau) { return std::to_string(std::llround(tau)); };
-  table += "  measured " + whole(progress.planned_duration + progress.extension_duration) +
-           " collisions per particle (planned " + whole(progress.planned_duration) + " for " +
-           targets[progress.binding].key + (progress.extension_duration > 0 ? ", then extended once" : "") +
-           "), after " + std::to_string(progress.pilots.size()) + (progress.pilots.size() == 1 ? " pilot" : " pilots") +
-           " of " + whole(pilots) + " in all\n";
+  const std::string looks = std::to_string(progress.pilots.size()) + (progress.pilots.size() == 1 ? " look" : " looks");
+  if (progress.pilot_kept())
+    table += "  measured " + whole(progress.planned_duration) +
+             " collisions per particle: the pilot met every target and is the measurement (" + looks + ")\n";
+  else
+    table += "  measured " + whole(progress.planned_duration + progress.extension_duration) +
+             " collisions per particle (planned " + whole(progress.planned_duration) + " for " +
+             targets[progress.binding].key + (progress.extension_duration > 0 ? ", then extended once" : "") +
+             "), after pilots of " + whole(progress.pilots_duration()) + " in all (" + looks + ")\n";
   return table;
 }
 

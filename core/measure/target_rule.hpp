@@ -3,12 +3,14 @@
 //
 // Why two stages: stopping a run when its error first drops below the target biases the
 // estimate (an error that fluctuates low stops the run early, and errors correlate with values:
-// a low sigma_Z has a low error). Here a pilot measurement, discarded afterwards, measures each
-// target's error; the measurement's length is then fixed from it (errors fall as
-// 1/sqrt(duration)) with a margin, and run from fresh sums; if a target is still missed it is
-// extended once, by the length its own error asks for. The only look at the measurement's own
-// errors is that one extension. tests/test_targets.cpp checks the rule on AR(1) series, and
-// bench/target_bias.sh on the exact equilibrium.
+// a low sigma_Z has a low error). Here a pilot measurement measures each target's error: run on
+// (its sums kept) while its errors rest on too few blocks, afresh after a drift. If it already
+// meets every target with the margin it is kept as the measurement (a loose target costs no
+// more than the pilot); else it is discarded, the measurement's length is fixed from it (errors
+// fall as 1/sqrt(duration)) with a margin, and run from fresh sums; if a target is still missed
+// it is extended once, by the length its own error asks for. The only looks at the kept data's
+// own errors are keeping the pilot and that one extension (docs/OUTPUT.md, "Runs to a target"). tests/test_targets.cpp
+// checks the rule on AR(1) series, and bench/target_bias.sh on the exact equilibrium.
 //
 // The rule is pure (an outcome in, the next stage out): the runner (core/measure/run.cpp)
 // runs the stages, checkpoints TargetProgress, and a resumed run decides the same way.
@@ -70,6 +72,16 @@ struct TargetProgress {
   double planned_duration = 0;    // from the last pilot
   double extension_duration = 0;  // 0: not extended
   std::size_t binding = 0;        // the target that set the planned duration
+  // The pilot in flight continues the last one (which was stationary but had too few blocks:
+  // its sums are kept and it runs on), rather than starting afresh (after a drift).
+  bool continues_pilot() const { return stage == TargetStage::pilot && !pilots.empty() && pilots.back().stationary; }
+  // The last pilot was kept as the measurement (it met every target).
+  bool pilot_kept() const {
+    return stage == TargetStage::finished && !pilots.empty() && planned_duration == pilots.back().duration &&
+           extension_duration == 0;
+  }
+  // Collisions per particle the pilots measured: a continued pilot counts once, at its end.
+  double pilots_duration() const;
   template <class Archive>
   void serialize(Archive& a);
 };
