@@ -22,7 +22,17 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    const int code = app.exit(e);
+    // `sweep PLAN --help`: the plan's own profiles too
+    if (!sweep_args.plan_file.empty()) try {
+        const vp::Plan plan = vp::cli::load_plan_argument(sweep_args.plan_file);
+        std::string names;
+        for (const auto& [name, keys] : plan.profiles) names += (names.empty() ? "" : ", ") + name;
+        std::printf("\nPlan %s has the profiles: %s\n", plan.name.c_str(), names.c_str());
+      } catch (const std::exception&) {
+        // (a plan that does not load says so when swept)
+      }
+    return code;
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {

@@ -412,6 +412,9 @@ TEST_CASE("bundled scenes and plans by name from any folder, and --version", "[c
   r = vibropiston("sweep fig5_sigma_over_L --profile smoke --dry-run", true);
   CHECK(r.code == 0);
   CHECK_THAT(r.err, Contains("plan fig5_sigma_over_L (figure 5), profile smoke"));
+  r = vibropiston("sweep fig10_kappa --help", true);  // the plan's own profiles (issue 41)
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Contains("Plan fig10_kappa has the profiles: paper, quick, settle, smoke"));
   r = vibropiston("--version", true);
   CHECK(r.code == 0);
   CHECK_THAT(r.err, Contains("vibropiston 0.1.0 (commit ") && Contains(" build)"));
