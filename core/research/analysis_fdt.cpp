@@ -50,15 +50,41 @@ JointCheck joint_check(const TeffGroup& tg, const std::vector<PointNumbers>& row
 
 }  // namespace
 
+namespace {
+
+// fdt.csv: a row per mass; temperatures in units of T_w.
+struct FdtRow {
+  const TeffGroup& tg;
+  const PointNumbers& r;
+  const double* deviation;  // (T_eff/T_w - 1) in statistical errors, by method
+};
+const std::vector<CsvColumn<FdtRow>> kFdtColumns = {
+    {"alpha", "", [](const FdtRow& x) { return x.tg.alpha; }},
+    {"alpha_p", "", [](const FdtRow& x) { return x.tg.alpha_p; }},
+    {"mass_ratio", "", [](const FdtRow& x) { return x.r.t->mu; }},
+    {"Teff_over_Tw", "", [](const FdtRow& x) { return x.r.teff[0].v; }},
+    {"Teff_error", "", [](const FdtRow& x) { return x.r.teff[0].e; }},
+    {"TP_over_Tw", "", [](const FdtRow& x) { return x.r.t->TP.v; }},
+    {"TP_error", "", [](const FdtRow& x) { return x.r.t->TP.e; }},
+    {"TL_over_Tw", "", [](const FdtRow& x) { return x.r.t->TL.v; }},
+    {"TL_error", "", [](const FdtRow& x) { return x.r.t->TL.e; }},
+    {"deviation_se", "statistical errors", [](const FdtRow& x) { return x.deviation[0]; }},
+    {"Teff_over_Tw_model_free", "", [](const FdtRow& x) { return x.r.teff[1].v; }},
+    {"Teff_model_free_error", "", [](const FdtRow& x) { return x.r.teff[1].e; }},
+    {"deviation_se_model_free", "statistical errors", [](const FdtRow& x) { return x.deviation[1]; }},
+    {"Teff_systematic", "", [](const FdtRow& x) { return x.r.teff[0].s; }},
+    {"Teff_model_free_systematic", "", [](const FdtRow& x) { return x.r.teff[1].s; }},
+};
+
+}  // namespace
+
 void figure_fdt(const SweepData& d, FigureOutput& out) {
   Plot p("fdt_Teff.png", "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1; bars: stat, stat + sys)", "M/m",
          "temperature / T_w");
   p.logx = true;
   p.functions = {"1 with lines dt 2 lc rgb 'black' title 'T_w'"};
   std::ostringstream csv;
-  csv << "alpha,alpha_p,mass_ratio,Teff_over_Tw,Teff_error,TP_over_Tw,TP_error,TL_over_Tw,TL_error,deviation_se,"
-         "Teff_over_Tw_model_free,Teff_model_free_error,deviation_se_model_free,Teff_systematic,"
-         "Teff_model_free_systematic\n";
+  csv << csv_header(kFdtColumns);
   bool all_ok[2] = {true, true};
   bool decided[2] = {true, true};  // every point's total error known (the method check gives the systematic)
   std::string resting;             // which derivative the check rests on (the method check)
@@ -98,8 +124,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
       }
       sp.points.push_back({t.mu, t.TP.v, t.TP.e});
       sl.points.push_back({t.mu, t.TL.v, t.TL.e});
-      csv << csv_line({tg.alpha, tg.alpha_p, t.mu, r.teff[0].v, r.teff[0].e, t.TP.v, t.TP.e, t.TL.v, t.TL.e, dev[0],
-                       r.teff[1].v, r.teff[1].e, dev[1], r.teff[0].s, r.teff[1].s});
+      csv << csv_row(kFdtColumns, FdtRow{tg, r, dev});
       out.markdown += "| " + format_number(t.mu, 6) + cells + " | " + format_value_error(t.TP.v, t.TP.e) + " | " +
                       format_value_error(t.TL.v, t.TL.e) + " |\n";
       out.numbers[t.p->name] = {
@@ -145,6 +170,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
       verdict(0) + ", model-free " + verdict(1) + ". The check rests on" +
       (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
   add_plot_files(out, csv.str(), {p});
+  out.numbers["csv_columns"] = csv_columns_json(kFdtColumns);
 }
 
 }  // namespace vp

@@ -36,6 +36,47 @@ constexpr double kKappaExponent = -0.75;
 constexpr double kLineMargin = 0.05;
 }  // namespace
 
+namespace {
+
+// fig8.csv: a row per point of a group.
+struct TeffRow {
+  const TeffGroup& tg;
+  const PointNumbers& r;
+};
+const std::vector<CsvColumn<TeffRow>> kTeffColumns = {
+    {"alpha", "", [](const TeffRow& x) { return x.tg.alpha; }},
+    {"alpha_p", "", [](const TeffRow& x) { return x.tg.alpha_p; }},
+    {"mass_ratio", "", [](const TeffRow& x) { return x.r.t->mu; }},
+    {"L_star", "v_W^2/g0", [](const TeffRow& x) { return x.r.t->L_star.v; }},
+    {"L_star_error", "v_W^2/g0", [](const TeffRow& x) { return x.r.t->L_star.e; }},
+    {"dLstar_dmu", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[0].v; }},
+    {"dLstar_dmu_error", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[0].e; }},
+    {"Teff_star", "m v_W^2", [](const TeffRow& x) { return x.r.teff[0].v; }},
+    {"Teff_star_error", "m v_W^2", [](const TeffRow& x) { return x.r.teff[0].e; }},
+    {"Teff_over_TL", "", [](const TeffRow& x) { return x.r.over_TL[0].v; }},
+    {"Teff_over_TL_error", "", [](const TeffRow& x) { return x.r.over_TL[0].e; }},
+    {"Teff_over_TP", "", [](const TeffRow& x) { return x.r.over_TP[0].v; }},
+    {"Teff_over_TP_error", "", [](const TeffRow& x) { return x.r.over_TP[0].e; }},
+    {"dLstar_dmu_model_free", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[1].v; }},
+    {"dLstar_dmu_model_free_error", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[1].e; }},
+    {"Teff_star_model_free", "m v_W^2", [](const TeffRow& x) { return x.r.teff[1].v; }},
+    {"Teff_star_model_free_error", "m v_W^2", [](const TeffRow& x) { return x.r.teff[1].e; }},
+    {"Teff_over_TL_model_free", "", [](const TeffRow& x) { return x.r.over_TL[1].v; }},
+    {"Teff_over_TL_model_free_error", "", [](const TeffRow& x) { return x.r.over_TL[1].e; }},
+    {"Teff_over_TP_model_free", "", [](const TeffRow& x) { return x.r.over_TP[1].v; }},
+    {"Teff_over_TP_model_free_error", "", [](const TeffRow& x) { return x.r.over_TP[1].e; }},
+    {"dLstar_dmu_systematic", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[0].s; }},
+    {"Teff_star_systematic", "m v_W^2", [](const TeffRow& x) { return x.r.teff[0].s; }},
+    {"Teff_over_TL_systematic", "", [](const TeffRow& x) { return x.r.over_TL[0].s; }},
+    {"Teff_over_TP_systematic", "", [](const TeffRow& x) { return x.r.over_TP[0].s; }},
+    {"dLstar_dmu_model_free_systematic", "v_W^2/g0", [](const TeffRow& x) { return x.r.slope[1].s; }},
+    {"Teff_star_model_free_systematic", "m v_W^2", [](const TeffRow& x) { return x.r.teff[1].s; }},
+    {"Teff_over_TL_model_free_systematic", "", [](const TeffRow& x) { return x.r.over_TL[1].s; }},
+    {"Teff_over_TP_model_free_systematic", "", [](const TeffRow& x) { return x.r.over_TP[1].s; }},
+};
+
+}  // namespace
+
 void figure_teff(const SweepData& d, FigureOutput& out) {
   const double from = analysis_option(d, "plateau_mass_ratio", 60);
   Plot pL("fig8_fit.png", "L* and the fitted law", "M/m", "L*");
@@ -47,13 +88,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
            "T_{eff}/T_P");
   pTP.logx = true;
   std::ostringstream csv;
-  csv << "alpha,alpha_p,mass_ratio,L_star,L_star_error,dLstar_dmu,dLstar_dmu_error,Teff_star,Teff_star_error,"
-         "Teff_over_TL,Teff_over_TL_error,Teff_over_TP,Teff_over_TP_error,dLstar_dmu_model_free,"
-         "dLstar_dmu_model_free_error,Teff_star_model_free,Teff_star_model_free_error,Teff_over_TL_model_free,"
-         "Teff_over_TL_model_free_error,Teff_over_TP_model_free,Teff_over_TP_model_free_error,"
-         "dLstar_dmu_systematic,Teff_star_systematic,Teff_over_TL_systematic,Teff_over_TP_systematic,"
-         "dLstar_dmu_model_free_systematic,Teff_star_model_free_systematic,Teff_over_TL_model_free_systematic,"
-         "Teff_over_TP_model_free_systematic\n";
+  csv << csv_header(kTeffColumns);
   int c = 0;
   std::string conclusion;
   for (const TeffAnalysis& a : analyses_of(d, out)) {
@@ -99,11 +134,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
         "  |---|---|---|---|---|\n";
     for (const PointNumbers& r : rows) {
       const TeffPoint& t = *r.t;
-      csv << csv_line({tg.alpha,       tg.alpha_p,     t.mu,           t.L_star.v,     t.L_star.e,     r.slope[0].v,
-                       r.slope[0].e,   r.teff[0].v,    r.teff[0].e,    r.over_TL[0].v, r.over_TL[0].e, r.over_TP[0].v,
-                       r.over_TP[0].e, r.slope[1].v,   r.slope[1].e,   r.teff[1].v,    r.teff[1].e,    r.over_TL[1].v,
-                       r.over_TL[1].e, r.over_TP[1].v, r.over_TP[1].e, r.slope[0].s,   r.teff[0].s,    r.over_TL[0].s,
-                       r.over_TP[0].s, r.slope[1].s,   r.teff[1].s,    r.over_TL[1].s, r.over_TP[1].s});
+      csv << csv_row(kTeffColumns, TeffRow{tg, r});
       out.numbers[t.p->name] = {{"dLstar_dmu", both_json(r.slope[0], r.slope[1])},
                                 {"Teff_star", both_json(r.teff[0], r.teff[1])},
                                 {"Teff_over_TL", both_json(r.over_TL[0], r.over_TL[1])},
@@ -139,6 +170,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
                   ", as the research claims it for large M/m: the slope of T_eff/T_P against ln(M/m) within " +
                   format_number(kFlatMargin, 2) + " of 0 at two total errors):" + conclusion + "\n";
   add_plot_files(out, csv.str(), {pL, pTL, pTP});
+  out.numbers["csv_columns"] = csv_columns_json(kTeffColumns);
 }
 
 namespace {
@@ -203,11 +235,57 @@ std::string same_verdicts(const std::map<double, std::vector<VerdictKind>>& verd
 
 }  // namespace
 
+namespace {
+
+// fig9.csv: a row per group with a plateau.
+struct PlateauRow {
+  const TeffGroup& tg;
+  double one_minus_alpha2;
+  const std::array<Value, 2>& b;  // by method: fit, model-free
+};
+const std::vector<CsvColumn<PlateauRow>> kPlateauColumns = {
+    {"alpha", "", [](const PlateauRow& x) { return x.tg.alpha; }},
+    {"alpha_p", "", [](const PlateauRow& x) { return x.tg.alpha_p; }},
+    {"one_minus_alpha2", "", [](const PlateauRow& x) { return x.one_minus_alpha2; }},
+    {"b", "", [](const PlateauRow& x) { return x.b[0].v; }},
+    {"b_error", "", [](const PlateauRow& x) { return x.b[0].e; }},
+    {"b_model_free", "", [](const PlateauRow& x) { return x.b[1].v; }},
+    {"b_model_free_error", "", [](const PlateauRow& x) { return x.b[1].e; }},
+    {"b_systematic", "", [](const PlateauRow& x) { return x.b[0].s; }},
+    {"b_model_free_systematic", "", [](const PlateauRow& x) { return x.b[1].s; }},
+};
+
+// fig10.csv: a row per point of a group.
+struct KappaRow {
+  const TeffGroup& tg;
+  const PointNumbers& r;
+  const std::array<Value, 2>& scaled;  // sigma_Z^2 m g0/(L b T_P), by method
+  const std::array<Value, 2>& b;
+};
+const std::vector<CsvColumn<KappaRow>> kKappaColumns = {
+    {"alpha", "", [](const KappaRow& x) { return x.tg.alpha; }},
+    {"alpha_p", "", [](const KappaRow& x) { return x.tg.alpha_p; }},
+    {"mass_ratio", "", [](const KappaRow& x) { return x.r.t->mu; }},
+    {"kappa", "", [](const KappaRow& x) { return x.r.kappa[0].v; }},
+    {"kappa_error", "", [](const KappaRow& x) { return x.r.kappa[0].e; }},
+    {"scaled_variance", "", [](const KappaRow& x) { return x.scaled[0].v; }},
+    {"scaled_variance_error", "", [](const KappaRow& x) { return x.scaled[0].e; }},
+    {"b", "", [](const KappaRow& x) { return x.b[0].v; }},
+    {"kappa_model_free", "", [](const KappaRow& x) { return x.r.kappa[1].v; }},
+    {"kappa_model_free_error", "", [](const KappaRow& x) { return x.r.kappa[1].e; }},
+    {"scaled_variance_model_free", "", [](const KappaRow& x) { return x.scaled[1].v; }},
+    {"scaled_variance_model_free_error", "", [](const KappaRow& x) { return x.scaled[1].e; }},
+    {"b_model_free", "", [](const KappaRow& x) { return x.b[1].v; }},
+    {"kappa_systematic", "", [](const KappaRow& x) { return x.r.kappa[0].s; }},
+    {"kappa_model_free_systematic", "", [](const KappaRow& x) { return x.r.kappa[1].s; }},
+};
+
+}  // namespace
+
 void figure_plateau(const SweepData& d, FigureOutput& out) {
   const double from = analysis_option(d, "plateau_mass_ratio", 60);
   std::ostringstream csv;
-  csv << "alpha,alpha_p,one_minus_alpha2,b,b_error,b_model_free,b_model_free_error,b_systematic,"
-         "b_model_free_systematic\n";
+  csv << csv_header(kPlateauColumns);
   const std::vector<TeffAnalysis> analyses = analyses_of(d, out);
   std::map<double, std::vector<TeffAnalysis>> by_alpha_p;            // groups with a plateau, per alpha_P
   std::map<double, std::vector<std::array<Value, 2>>> b_by_alpha_p;  // and their b, by method
@@ -222,7 +300,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     b_by_alpha_p[tg.alpha_p].push_back(b);
     resting += " " + tg.label + ": " + resting_text(method_check_of(d, tg, out), &StandInCheck::plateau) + ".";
     const double x = 1 - tg.alpha * tg.alpha;
-    csv << csv_line({tg.alpha, tg.alpha_p, x, b[0].v, b[0].e, b[1].v, b[1].e, b[0].s, b[1].s});
+    csv << csv_row(kPlateauColumns, PlateauRow{tg, x, b});
     out.numbers["plateaus"].push_back({{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p}, {"b", both_json(b[0], b[1])}});
     out.markdown += "- " + tg.label + ": b = " + derived_text(b[0]) + " (fit), " + derived_text(b[1]) +
                     " (model-free), M/m >= " + format_number(from, 6) + "; " + fit_text(tg) + "\n";
@@ -279,6 +357,7 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
         "\n\nThe b's, and so their line, rest on:" + resting + same_verdicts(verdicts) + "\n";
   for (auto& [ap, line] : lines) out.numbers["line_fits"].push_back(line);
   add_plot_files(out, csv.str(), {p});
+  out.numbers["csv_columns"] = csv_columns_json(kPlateauColumns);
 }
 
 void figure_kappa(const SweepData& d, FigureOutput& out) {
@@ -291,9 +370,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
   pr.logx = true;
   pr.logy = true;
   std::ostringstream csv;
-  csv << "alpha,alpha_p,mass_ratio,kappa,kappa_error,scaled_variance,scaled_variance_error,b,kappa_model_free,"
-         "kappa_model_free_error,scaled_variance_model_free,scaled_variance_model_free_error,b_model_free,"
-         "kappa_systematic,kappa_model_free_systematic\n";
+  csv << csv_header(kKappaColumns);
   int c = 0;
   bool reference_drawn = false;
   std::string conclusion, checks;
@@ -359,8 +436,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const PointNumbers& r = rows[i];
       const TeffPoint& t = *r.t;
-      csv << csv_line({tg.alpha, tg.alpha_p, t.mu, r.kappa[0].v, r.kappa[0].e, scaled[i][0].v, scaled[i][0].e, b[0].v,
-                       r.kappa[1].v, r.kappa[1].e, scaled[i][1].v, scaled[i][1].e, b[1].v, r.kappa[0].s, r.kappa[1].s});
+      csv << csv_row(kKappaColumns, KappaRow{tg, r, scaled[i], b});
       out.numbers[t.p->name] = {{"kappa", both_json(r.kappa[0], r.kappa[1])},
                                 {"scaled_variance", {{"fit", ve(scaled[i][0])}, {"model_free", ve(scaled[i][1])}}}};
     }
@@ -380,6 +456,7 @@ void figure_kappa(const SweepData& d, FigureOutput& out) {
         format_number(kKappaMargin, 2) + " of -3/4 at two total errors):" + conclusion + "\n";
   if (!checks.empty()) out.markdown += "\n" + checks.substr(1) + "\n";
   add_plot_files(out, csv.str(), {pk, pr});
+  out.numbers["csv_columns"] = csv_columns_json(kKappaColumns);
 }
 
 }  // namespace vp
