@@ -104,10 +104,56 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
   out.markdown += md.str();
 }
 
+namespace {
+
+// The CSVs' columns, one list each (figures.hpp's CsvColumn).
+struct TraceRow {
+  double mass_ratio, tau, z_star;
+};
+const std::vector<CsvColumn<TraceRow>> kTraceColumns = {
+    {"mass_ratio", "", [](const TraceRow& x) { return x.mass_ratio; }},
+    {"tau", "collisions per particle", [](const TraceRow& x) { return x.tau; }},
+    {"Z_star", "v_W^2/g0", [](const TraceRow& x) { return x.z_star; }},
+};
+
+struct PdfRow {
+  double mass_ratio, ell, p, p_error;
+};
+const std::vector<CsvColumn<PdfRow>> kPdfColumns = {
+    {"mass_ratio", "", [](const PdfRow& x) { return x.mass_ratio; }},
+    {"ell", "", [](const PdfRow& x) { return x.ell; }},
+    {"p", "", [](const PdfRow& x) { return x.p; }},
+    {"p_error", "", [](const PdfRow& x) { return x.p_error; }},
+    {"gaussian", "", [](const PdfRow& x) { return std::exp(-0.5 * x.ell * x.ell) / std::sqrt(2 * kPi); }},
+};
+
+const std::vector<CsvColumn<PointData>> kMomentColumns = {
+    {"alpha", "", [](const PointData& p) { return p.param("alpha"); }},
+    {"alpha_p", "", [](const PointData& p) { return p.param("alpha_p"); }},
+    {"mass_ratio", "", [](const PointData& p) { return p.param("mass_ratio"); }},
+    {"ell3", "", [](const PointData& p) { return p.value("piston", "ell3"); }},
+    {"ell3_error", "", [](const PointData& p) { return p.error("piston", "ell3"); }},
+    {"ell4", "", [](const PointData& p) { return p.value("piston", "ell4"); }},
+    {"ell4_error", "", [](const PointData& p) { return p.error("piston", "ell4"); }},
+};
+
+// (scaled by each point's own v_W^2/g0)
+const std::vector<CsvColumn<PointData>> kVwallColumns = {
+    {"v_wall", "length/time", [](const PointData& p) { return p.param("v_wall"); }},
+    {"L_star", "v_W^2/g0", [](const PointData& p) { return p.value("piston", "L") / units_of(p).length; }},
+    {"L_star_error", "v_W^2/g0", [](const PointData& p) { return p.error("piston", "L") / units_of(p).length; }},
+    {"sigma_star", "v_W^2/g0", [](const PointData& p) { return p.value("piston", "sigma") / units_of(p).length; }},
+    {"sigma_star_error", "v_W^2/g0",
+     [](const PointData& p) { return p.error("piston", "sigma") / units_of(p).length; }},
+    {"max_packing_fraction", "", [](const PointData& p) { return p.value("gas", "max_packing_fraction"); }},
+};
+
+}  // namespace
+
 void figure_traces(const SweepData& d, FigureOutput& out) {
   Plot plot("fig1_traces.png", "Z*(τ) of the piston", "τ (collisions per particle)", "Z* = Z g_0/v_W^2");
   std::ostringstream csv;
-  csv << "mass_ratio,tau,Z_star\n";
+  csv << csv_header(kTraceColumns);
   for (const auto& p : d.points) {
     const ScaledUnits u = units_of(p);
     Plot::Series s{"M/m = " + p.param_text("mass_ratio"), {}};
@@ -120,7 +166,7 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
       const double tau = series.number(k, tau_column), z = series.number(k, z_column) / u.length;
       if (tau0 < 0) tau0 = tau;
       s.points.push_back({tau - tau0, z, -1});
-      csv << csv_line({p.param("mass_ratio"), tau - tau0, z});
+      csv << csv_row(kTraceColumns, TraceRow{p.param("mass_ratio"), tau - tau0, z});
     }
     plot.series.push_back(s);
     const Value L{p.value("piston", "L") / u.length, p.error("piston", "L") / u.length};
@@ -130,6 +176,7 @@ void figure_traces(const SweepData& d, FigureOutput& out) {
     out.numbers[p.name] = {{"L_star", ve(L)}, {"sigma_star", ve(sigma)}};
   }
   add_plot_files(out, csv.str(), {plot});
+  out.numbers["csv_columns"] = csv_columns_json(kTraceColumns);
 }
 
 void figure_pdf(const SweepData& d, FigureOutput& out) {
@@ -140,7 +187,7 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
   const std::string gauss = "exp(-x*x/2)/sqrt(2*pi) with lines dt 2 lc rgb 'black' title 'unit Gaussian'";
   lin.functions = log.functions = {gauss};
   std::ostringstream csv;
-  csv << "mass_ratio,ell,p,p_error,gaussian\n";
+  csv << csv_header(kPdfColumns);
   for (const auto& p : d.points) {
     Plot::Series s{"M/m = " + p.param_text("mass_ratio"), {}};
     const CsvTable hist = read_csv_table(p.dir + "/hist_ell.csv");
@@ -150,7 +197,7 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
       const double pe = hist.number(k, error_column);
       if (pr <= 0) continue;
       s.points.push_back({ell, pr, pe});
-      csv << csv_line({p.param("mass_ratio"), ell, pr, pe, std::exp(-0.5 * ell * ell) / std::sqrt(2 * kPi)});
+      csv << csv_row(kPdfColumns, PdfRow{p.param("mass_ratio"), ell, pr, pe});
     }
     lin.series.push_back(s);
     log.series.push_back(s);
@@ -161,11 +208,12 @@ void figure_pdf(const SweepData& d, FigureOutput& out) {
     out.numbers[p.name] = {{"ell3", ve(ell3)}, {"ell4", ve(ell4)}};
   }
   add_plot_files(out, csv.str(), {lin, log});
+  out.numbers["csv_columns"] = csv_columns_json(kPdfColumns);
 }
 
 void table_moments(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv, md;
-  csv << "alpha,alpha_p,mass_ratio,ell3,ell3_error,ell4,ell4_error\n";
+  csv << csv_header(kMomentColumns);
   md << "| α | α_P | M/m | <ℓ³> | <ℓ⁴> |\n|---|---|---|---|---|\n";
   Plot p3("table3_ell3.png", "<ℓ^3> against M/m", "M/m", "<ℓ^3>");
   p3.logx = true;
@@ -178,7 +226,7 @@ void table_moments(const SweepData& d, FigureOutput& out) {
     for (const auto* p : g) {
       const double e3 = p->value("piston", "ell3"), e3e = p->error("piston", "ell3");
       const double e4 = p->value("piston", "ell4"), e4e = p->error("piston", "ell4");
-      csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), e3, e3e, e4, e4e});
+      csv << csv_row(kMomentColumns, *p);
       md << "| " << p->param_text("alpha") << " | " << p->param_text("alpha_p") << " | " << p->param_text("mass_ratio")
          << " | " << format_value_error(e3, e3e) << " | " << format_value_error(e4, e4e) << " |\n";
       s3.points.push_back({p->param("mass_ratio"), e3, e3e});
@@ -189,12 +237,13 @@ void table_moments(const SweepData& d, FigureOutput& out) {
     p4.series.push_back(s4);
   }
   add_plot_files(out, csv.str(), {p3, p4});
+  out.numbers["csv_columns"] = csv_columns_json(kMomentColumns);
   out.markdown += md.str();
 }
 
 void figure_vwall(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv;
-  csv << "v_wall,L_star,L_star_error,sigma_star,sigma_star_error,max_packing_fraction\n";
+  csv << csv_header(kVwallColumns);
   Plot ps("fig4_sigma_star.png", "σ*_Z against v_W (dilute limit: constant)", "v_W", "σ*_Z = σ_Z g_0/v_W^2");
   ps.logx = true;
   Plot pl("fig4_L_star.png", "L* against v_W (dilute limit: constant)", "v_W", "L* = L g_0/v_W^2");
@@ -209,7 +258,7 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
     const ScaledUnits u = units_of(*p);
     const Value L{p->value("piston", "L") / u.length, p->error("piston", "L") / u.length};
     const Value s{p->value("piston", "sigma") / u.length, p->error("piston", "sigma") / u.length};
-    csv << csv_line({p->param("v_wall"), L.v, L.e, s.v, s.e, p->value("gas", "max_packing_fraction")});
+    csv << csv_row(kVwallColumns, *p);
     ss.points.push_back({p->param("v_wall"), s.v, s.e});
     sl.points.push_back({p->param("v_wall"), L.v, L.e});
     const bool has_errors = std::isfinite(s.e) && s.e > 0 && std::isfinite(L.e) && L.e > 0;
@@ -223,6 +272,7 @@ void figure_vwall(const SweepData& d, FigureOutput& out) {
   ps.series = {ss};
   pl.series = {sl};
   add_plot_files(out, csv.str(), {ps, pl});
+  out.numbers["csv_columns"] = csv_columns_json(kVwallColumns);
   if (ys.size() >= 2) {
     const auto ms = weighted_mean(ys, es), ml = weighted_mean(yl, el);
     const int dof = static_cast<int>(ys.size()) - 1;
