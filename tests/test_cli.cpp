@@ -421,17 +421,26 @@ TEST_CASE("bundled scenes and plans by name from any folder, and --version", "[c
   fs::current_path(before);
 }
 
-// Issue 41: a smoke report read as science ("does not hold" from 4 blocks a point).
-TEST_CASE("a profile too short to decide says so and gives no verdict", "[cli]") {
-  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_smoke_report";
-  fs::remove_all(dir);
-  Result r = vibropiston("sweep fig9_plateau --profile smoke --quiet --out " + (dir / "sweep").string());
+namespace {
+
+// `sweep PLAN_AND_PROFILE --out DIR/sweep`, then `analyze` it into DIR/report: its report.md.
+std::string sweep_and_analyze(const std::string& plan_and_profile, const fs::path& dir) {
+  Result r = vibropiston("sweep " + plan_and_profile + " --quiet --out " + (dir / "sweep").string());
   REQUIRE(r.code == 0);
   r = vibropiston("analyze " + (dir / "sweep").string() + " --out " + (dir / "report").string() +
                   " --no-plots --quiet");
   REQUIRE(r.code == 0);
   std::ifstream in(dir / "report" / "report.md");
-  const std::string report((std::istreambuf_iterator<char>(in)), {});
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+}  // namespace
+
+// Issue 41: a smoke report read as science ("does not hold" from 4 blocks a point).
+TEST_CASE("a profile too short to decide says so and gives no verdict", "[cli]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_cli_smoke_report";
+  fs::remove_all(dir);
+  const std::string report = sweep_and_analyze("fig9_plateau --profile smoke", dir);
   CHECK_THAT(report, Contains("This profile checks the pipeline; it decides nothing"));
   CHECK_THAT(report, !Contains("The research's conclusion"));
   CHECK_THAT(report, !Contains("does not hold"));
@@ -452,13 +461,7 @@ TEST_CASE("the example plan of one's own: sweep and analyze", "[cli]") {
   Result r = vibropiston("sweep " + plan + " --dry-run", true);
   CHECK(r.code == 2);  // no profile quick, two to choose from: named
   CHECK_THAT(r.err, Contains("--profile 'quick': plan 'own_plan' has profiles precise, short"));
-  r = vibropiston("sweep " + plan + " --profile short --quiet --out " + (dir / "sweep").string());
-  REQUIRE(r.code == 0);
-  r = vibropiston("analyze " + (dir / "sweep").string() + " --out " + (dir / "report").string() +
-                  " --no-plots --quiet");
-  REQUIRE(r.code == 0);
-  std::ifstream in(dir / "report" / "report.md");
-  const std::string report((std::istreambuf_iterator<char>(in)), {});
+  const std::string report = sweep_and_analyze(plan + " --profile short", dir);
   CHECK_THAT(report, Contains("## own_plan: L*, sigma*_Z and the temperatures against alpha and M/m"));
   CHECK_THAT(report, Contains("| piston.L |") && Contains("| scaled.L_star |"));
   nlohmann::json analysis;

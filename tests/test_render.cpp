@@ -243,18 +243,24 @@ TEST_CASE("render never replaces frames or a video silently: --force does", "[re
 
 namespace {
 
-// One frame as a movie composes it: cleared, the scene, the overlay; read back.
-Image compose(OffscreenContext& ctx, SceneRenderer& scenes, Overlay& overlay, const Snapshot& s, int w, int h) {
+// One frame as a movie composes it: cleared, the scene, the overlay; read back. `po_out`, if
+// given, receives the panel's overlay input (its views' layout).
+Image compose(OffscreenContext& ctx, SceneRenderer& scenes, Overlay& overlay, const Snapshot& s, int w, int h,
+              double column_top = 60, PanelOverlay* po_out = nullptr) {
   clear_frame(w, h);
   const PanelLayout panel = panel_layout(0, w, h, 300, 0);
   PanelHistory history;
   history.add(s);
   PanelOverlay po;
   po.snapshot = &s;
-  po.layout = scenes.draw(s, panel.view, ViewOptions{}, 60, w, h);
+  po.layout = scenes.draw(s, panel.view, ViewOptions{}, column_top, w, h);
   po.info = panel.info;
   po.history = &history;
   overlay.draw({po}, 1.0 / 30);
+  if (po_out) {
+    *po_out = po;
+    po_out->history = nullptr;  // (the history was this frame's)
+  }
   Image img;
   img.width = w;
   img.height = h;
@@ -318,16 +324,8 @@ TEST_CASE("the overlay fits its panel and its labels keep off the other views", 
     OverlayOptions options;
     options.font_scale = std::max(1.0, h / 720.0);  // (as a movie sets it)
     Overlay overlay(w, h, options);
-    clear_frame(w, h);
-    const PanelLayout panel = panel_layout(0, w, h, 300, 0);
-    PanelHistory history;
-    history.add(s);
     PanelOverlay po;
-    po.snapshot = &s;
-    po.layout = scenes.draw(s, panel.view, ViewOptions{}, s.piston_z * 1.2, w, h);
-    po.info = panel.info;
-    po.history = &history;
-    overlay.draw({po}, 1.0 / 30);
+    compose(ctx, scenes, overlay, s, w, h, s.piston_z * 1.2, &po);
     REQUIRE(overlay.layouts().size() == 1);
     const PanelOverlayLayout& placed = overlay.layouts()[0];
     CHECK(placed.text_bottom <= placed.panel_bottom);
