@@ -66,6 +66,15 @@ std::array<int, 3> colour_map_rgb(double t) {
           static_cast<int>(std::lround(m[3 * k + 2] * 255))};
 }
 
+// The frame drawn so far, read back.
+Image read_frame(OffscreenContext& ctx, int w, int h) {
+  Image img;
+  img.width = w;
+  img.height = h;
+  ctx.read_rgb(img.rgb);
+  return img;
+}
+
 Image draw_known(int w, int h, SceneLayout* layout = nullptr) {
   OffscreenContext ctx(w, h);
   SceneRenderer r;
@@ -73,11 +82,7 @@ Image draw_known(int w, int h, SceneLayout* layout = nullptr) {
   o.mode = ViewMode::closeup;
   const SceneLayout l = r.draw(known_snapshot(), PixelRect{0, 0, w, h}, o, 40, w, h);
   if (layout) *layout = l;
-  Image img;
-  img.width = w;
-  img.height = h;
-  ctx.read_rgb(img.rgb);
-  return img;
+  return read_frame(ctx, w, h);
 }
 
 SceneParams small_scene() {
@@ -261,11 +266,7 @@ Image compose(OffscreenContext& ctx, SceneRenderer& scenes, Overlay& overlay, co
     *po_out = po;
     po_out->history = nullptr;  // (the history was this frame's)
   }
-  Image img;
-  img.width = w;
-  img.height = h;
-  ctx.read_rgb(img.rgb);
-  return img;
+  return read_frame(ctx, w, h);
 }
 
 }  // namespace
@@ -410,11 +411,7 @@ Image draw_tall(int w, int h, ViewMode mode, SceneLayout* layout) {
   ViewOptions o;
   o.mode = mode;
   *layout = r.draw(tall_snapshot(), PixelRect{0, 0, w, h}, o, 420, w, h);
-  Image img;
-  img.width = w;
-  img.height = h;
-  ctx.read_rgb(img.rgb);
-  return img;
+  return read_frame(ctx, w, h);
 }
 
 }  // namespace
