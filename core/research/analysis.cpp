@@ -80,8 +80,17 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
                     const std::string& png, const std::string& title) {
   Plot plot(png, title, "M/m", ylabel);
   plot.logx = logx;
+  const std::vector<CsvColumn<PointData>> columns = {
+      {"alpha", "", [](const PointData& p) { return p.param("alpha"); }},
+      {"alpha_p", "", [](const PointData& p) { return p.param("alpha_p"); }},
+      {"mass_ratio", "", [](const PointData& p) { return p.param("mass_ratio"); }},
+      {"v_wall", "length/time", [](const PointData& p) { return p.param("v_wall"); }},
+      {key, "", [&](const PointData& p) { return p.value(group, key); }},
+      {key + "_error", "", [&](const PointData& p) { return p.error(group, key); }},
+      {"max_packing_fraction", "", [](const PointData& p) { return p.value("gas", "max_packing_fraction"); }},
+  };
   std::ostringstream csv;
-  csv << "alpha,alpha_p,mass_ratio,v_wall," << key << "," << key << "_error,max_packing_fraction\n";
+  csv << csv_header(columns);
   std::ostringstream md;
   md << "| point | " << ylabel << " |\n|---|---|\n";
   for (const auto& g : group_by(d, keys)) {
@@ -93,14 +102,14 @@ void scalar_vs_mass(const SweepData& d, FigureOutput& out, const std::vector<std
         continue;
       }
       s.points.push_back({p->param("mass_ratio"), p->value(group, key), p->error(group, key)});
-      csv << csv_line({p->param("alpha"), p->param("alpha_p"), p->param("mass_ratio"), p->param("v_wall"),
-                       p->value(group, key), p->error(group, key), p->value("gas", "max_packing_fraction")});
+      csv << csv_row(columns, *p);
       md << "| " << p->name << " | " << format_value_error(p->value(group, key), p->error(group, key)) << " |\n";
       out.numbers[p->name][key] = ve({p->value(group, key), p->error(group, key)});
     }
     plot.series.push_back(s);
   }
   add_plot_files(out, csv.str(), {plot});
+  out.numbers["csv_columns"] = csv_columns_json(columns);
   out.markdown += md.str();
 }
 

@@ -4,6 +4,7 @@
 // and analysis_own.cpp (a plan of one's own).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,15 +26,15 @@ std::string csv_line(const std::vector<double>& v);
 // read from a row.
 template <class Row>
 struct CsvColumn {
-  const char* name;
-  const char* unit;
-  double (*value)(const Row&);
+  std::string name;
+  std::string unit;
+  std::function<double(const Row&)> value;
 };
 
 template <class Row>
 std::string csv_header(const std::vector<CsvColumn<Row>>& columns) {
   std::string header;
-  for (const auto& c : columns) header += (header.empty() ? "" : ",") + std::string(c.name);
+  for (const auto& c : columns) header += (header.empty() ? "" : ",") + c.name;
   return header + "\n";
 }
 
