@@ -16,7 +16,7 @@ add_custom_target(vibropiston_version
   BYPRODUCTS ${version_cpp}
   COMMENT "The version's text"
   VERBATIM)
-add_executable(vibropiston main.cpp failure.cpp cli_args.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp
+add_executable(vibropiston main.cpp failure.cpp cli_args.cpp cli_run.cpp cli_sweep.cpp cli_analyze.cpp cli_render.cpp cli_view.cpp cli_lesson.cpp
   viewer_script.cpp signals.cpp bundled.cpp ${bundled_cpp} ${version_cpp})
 add_dependencies(vibropiston vibropiston_version)
 target_link_libraries(vibropiston PRIVATE vibropiston_research CLI11::CLI11)

@@ -112,13 +112,21 @@ struct ViewArgs {
   std::string layout_file;
   std::string readouts_log;
   bool validate = false;
-  int lesson = 0;                     // a lesson to play (1-based; 0: none)
+  std::string lesson;                 // a lesson to play: a built-in one's number (1-based), or a file; "": none
   int lesson_step = 1;                // its first step (1-based)
   double lesson_autoplay = -1;        // seconds an answer shows before the next step (< 0: wait for the user)
   bool tau_per_second_given = false;  // (then a lesson step's suggested pace does not replace it)
 };
 
 void add_view(CLI::App& app, ViewArgs& args);
+
+// `vibropiston lesson check FILE.json`: a lesson a teacher wrote, checked as the page and the
+// viewer check it (one line naming the lesson, step and field; exit 2).
+struct LessonArgs {
+  std::string file;
+};
+void add_lesson(CLI::App& app, LessonArgs& args);
+int do_lesson(const LessonArgs& args);
 int do_view(const ViewArgs& args);
 
 }  // namespace vp::cli

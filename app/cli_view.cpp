@@ -28,8 +28,9 @@ void add_view(CLI::App& app, ViewArgs& args) {
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str()
       ->each([&args](const std::string&) { args.tau_per_second_given = true; });
-  view->add_option("--lesson", args.lesson, "Play a guided lesson (1-based; assets/lessons): Right / Left step it")
-      ->check(CLI::Range(1, 1000));
+  view->add_option("--lesson", args.lesson,
+                   "Play a guided lesson: a built-in one's number (1-based; assets/lessons) or a lesson file "
+                   "(docs/LESSONS.md); Right / Left step it");
   view->add_option("--step", args.lesson_step, "The lesson's first step (1-based)")->check(CLI::Range(1, 1000));
   view->add_option("--lesson-autoplay", args.lesson_autoplay,
                    "Move to the next step by itself, this many seconds after a step's answer shows (kiosks, tests)")

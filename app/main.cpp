@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   vp::cli::add_render(app, render_args);
   vp::cli::ViewArgs view_args;
   vp::cli::add_view(app, view_args);
+  vp::cli::LessonArgs lesson_args;
+  vp::cli::add_lesson(app, lesson_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("analyze")) return vp::cli::do_analyze(analyze_args);
     if (app.got_subcommand("render")) return vp::cli::do_render(render_args);
     if (app.got_subcommand("view")) return vp::cli::do_view(view_args);
+    if (app.got_subcommand("lesson")) return vp::cli::do_lesson(lesson_args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibropiston: internal error: %s\n", e.what());
     return 1;

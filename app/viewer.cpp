@@ -51,8 +51,11 @@ Viewer::Viewer(const ViewArgs& args, const SceneParams& scene, std::vector<Scrip
     readouts_log_.open(args.readouts_log, std::ios::trunc);
     if (!readouts_log_) throw OutputError("--readouts-log: cannot write '" + args.readouts_log + "'");
   }
-  if (args.lesson > 0) {
-    lessons_.start(live_, args.lesson - 1, args.lesson_step - 1);  // (InputError naming the range)
+  if (!args.lesson.empty()) {  // (InputError naming the range, or the file, step and field)
+    if (args.lesson.find_first_not_of("0123456789") == std::string::npos)
+      lessons_.start(live_, std::stoi(args.lesson) - 1, args.lesson_step - 1);
+    else
+      lessons_.start(live_, load_lesson_file(args.lesson), args.lesson_step - 1);
     begin_lesson_step();
   }
 }

@@ -473,3 +473,21 @@ TEST_CASE("the example plan of one's own: sweep and analyze", "[cli]") {
              Contains("own_plan_scaled_L_star_vs_alpha.png") && Contains("own_plan_scaled_L_star_vs_mass_ratio.png"));
   fs::remove_all(dir);
 }
+
+// Issue 39: a lesson file checked from the command line, with the viewer's one-line errors.
+TEST_CASE("lesson check: a valid lesson file, and a bad one named by lesson, step and field", "[cli]") {
+  Result r =
+      vibropiston("lesson check " + std::string(VIBROPISTON_SOURCE_DIR) + "/assets/lessons/3_equipartition.json", true);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err,
+             Contains("lesson '3_equipartition': \"Equipartition fails when driven\", 3 steps") && Contains("valid"));
+  const fs::path bad = fs::temp_directory_path() / "vibropiston_bad_lesson.json";
+  std::ofstream(bad) << R"({"title": "t", "summary": "s", "steps": [{"text": "x", "preset": "heavy", "run": 10,
+    "watch": "L_star", "question": "q?", "answer": "a", "expect": {"above_step": 1}}]})";
+  r = vibropiston("lesson check " + bad.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err,
+             Contains("lesson 'vibropiston_bad_lesson': step 1: 'expect.above_step' = 1 must name an earlier step"));
+  CHECK(lines(r.err) == 1);
+  fs::remove(bad);
+}

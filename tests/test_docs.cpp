@@ -2,9 +2,9 @@
 // docs/ARCHITECTURE.md, and each verb's options in docs/USAGE.md are what its --help prints.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -70,7 +70,7 @@ TEST_CASE("every module of core/, render/, app/, web/ and python/ is in docs/ARC
 TEST_CASE("each verb's options in docs/USAGE.md are its --help", "[docs]") {
   const std::string doc = read_text(fs::path(VIBROPISTON_SOURCE_DIR) / "docs" / "USAGE.md");
   REQUIRE(!doc.empty());
-  for (const std::string verb : {"run", "sweep", "analyze", "render", "view"}) {
+  for (const std::string verb : {"run", "sweep", "analyze", "render", "view", "lesson"}) {
     INFO(verb);
     const std::string begin =
         "<!-- help: " + verb + " begin (`vibropiston " + verb + " --help`; tests/test_docs.cpp) -->\n";
@@ -96,13 +96,24 @@ TEST_CASE("every path the README names exists", "[docs]") {
   const fs::path source = VIBROPISTON_SOURCE_DIR, build = VIBROPISTON_BUILD_DIR;
   const std::string readme = read_text(source / "README.md");
   REQUIRE(!readme.empty());
-  const std::regex path_re(
-      R"((?:^|[\s`(\[=])((?:assets|docs|bench|examples|web|python|core|render|app|tests|build|\.ci)/[A-Za-z0-9_./-]*))");
+  // (scanned by hand: GCC 12 with the sanitizers warns inside <regex>)
   std::set<std::string> paths;
-  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), path_re); it != std::sregex_iterator(); ++it) {
-    std::string p = (*it)[1];
-    while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();  // (a sentence's end)
-    paths.insert(p);
+  const auto path_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '/' || c == '-';
+  };
+  for (const char* top : {"assets/", "docs/", "bench/", "examples/", "web/", "python/", "core/", "render/", "app/",
+                          "tests/", "build/", ".ci/"}) {
+    for (auto at = readme.find(top); at != std::string::npos; at = readme.find(top, at + 1)) {
+      const char before = at == 0 ? ' ' : readme[at - 1];
+      if (!(std::isspace(static_cast<unsigned char>(before)) || before == '`' || before == '(' || before == '[' ||
+            before == '='))
+        continue;  // (inside a longer path: build/web/site's web/)
+      std::size_t end = at;
+      while (end < readme.size() && path_char(readme[end])) ++end;
+      std::string p = readme.substr(at, end - at);
+      while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();  // (a sentence's end)
+      paths.insert(p);
+    }
   }
   CHECK(paths.size() > 15);
   for (const std::string& p : paths) {

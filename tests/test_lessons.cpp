@@ -3,6 +3,9 @@
 // simulation makes each of its claims come true within its errors.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "core/engine/format.hpp"
 #include "core/measure/lessons.hpp"
@@ -10,6 +13,7 @@
 
 using namespace vp;
 using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -138,4 +142,59 @@ TEST_CASE("lessons: lesson 3 played through, each claim holds within its errors"
 }
 TEST_CASE("lessons: lesson 4 played through, each claim holds within its errors", "[lessons][physics]") {
   play_through(3);
+}
+
+// Issue 39: a lesson a teacher wrote, from its file: checked as the built-in ones, and played.
+TEST_CASE("lessons: a lesson from a file is checked and played as a built-in one", "[lessons]") {
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_lesson_file";
+  fs::create_directories(dir);
+  std::ofstream(dir / "my_lesson.json") << R"({"title": "Mine", "summary": "A teacher's own.", "steps": [
+    {"text": "Look.", "preset": "heavy", "run": 20, "watch": "L_star", "question": "Where?", "answer": "There."},
+    {"text": "Lighter.", "set": {"mass_ratio": 30}, "run": 20, "watch": "sigma_star", "question": "And now?",
+     "answer": "Higher."}]})";
+  const Lesson lesson = load_lesson_file((dir / "my_lesson.json").string());
+  CHECK(lesson.name == "my_lesson");
+  CHECK(lesson.steps.size() == 2);
+  SceneParams base;
+  base.n = 60;
+  base.width = 12;
+  base.transient = 20;
+  LiveSimulation live(base);
+  LessonPlayer player;
+  player.start(live, lesson, 1);  // step 2: the heavy preset, then M/m 30
+  CHECK(player.active());
+  CHECK(player.lesson() == -1);
+  CHECK(live.scene().mass_ratio == 30);
+  const LessonStatus s = player.status(live);
+  CHECK(s.lesson == 0);  // (not a built-in one)
+  CHECK(s.title == "Mine");
+  CHECK(s.step == 2);
+  std::ofstream(dir / "bad.json") << R"({"title": "t", "summary": "s", "steps": [{"text": "x", "preset": "heavy",
+    "run": 10, "watch": "L_stra", "question": "q?", "answer": "a"}]})";
+  CHECK_THROWS_WITH(load_lesson_file((dir / "bad.json").string()),
+                    Contains("lesson 'bad': step 1: 'watch' = 'L_stra' is not a readout"));
+  CHECK_THROWS_WITH(load_lesson_file((dir / "none.json").string()), Contains("cannot read the file"));
+  CHECK_THROWS_WITH(player.start(live, lesson, 5), Contains("lesson 'my_lesson' has no step 6"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("lessons: docs/LESSONS.md names the readouts, presets and sliders of the tables", "[lessons][docs]") {
+  std::ifstream file(fs::path(VIBROPISTON_SOURCE_DIR) / "docs" / "LESSONS.md");
+  const std::string doc((std::istreambuf_iterator<char>(file)), {});
+  const std::string begin =
+      "<!-- lesson tables: begin (made from core/measure/lessons.cpp; tests/test_lessons.cpp) -->\n";
+  const std::string end = "<!-- lesson tables: end -->";
+  const auto a = doc.find(begin), b = doc.find(end);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  if (doc.substr(a + begin.size(), b - a - begin.size()) != lesson_reference_markdown()) {
+    std::ofstream("LESSONS.tables.md") << lesson_reference_markdown();
+    FAIL(
+        "docs/LESSONS.md's tables differ from the program's: the section to paste between its markers is in "
+        "LESSONS.tables.md (the test's working directory)");
+  }
+  // the document's example is a valid lesson
+  const auto start = doc.find("```json\n"), stop = doc.find("```", start + 8);
+  REQUIRE(start != std::string::npos);
+  CHECK_NOTHROW(parse_lesson(doc.substr(start + 8, stop - start - 8), "docs_example"));
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/engine/format.hpp"
 #include "core/measure/live_controls.hpp"
@@ -143,6 +146,14 @@ Lesson parse_lesson(const std::string& json_text, const std::string& source) {
   return l;
 }
 
+Lesson load_lesson_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("lesson '" + path + "': cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_lesson(text.str(), std::filesystem::path(path).stem().string());
+}
+
 const std::vector<Lesson>& lessons() {
   static const std::vector<Lesson> all = [] {
     std::vector<Lesson> out;
@@ -150,6 +161,21 @@ const std::vector<Lesson>& lessons() {
     return out;
   }();
   return all;
+}
+
+std::string lesson_reference_markdown() {
+  std::string md =
+      "Readouts a step may `watch`:\n\n| key | shown as | has an error (claims need one) |\n|---|---|---|\n";
+  for (const ReadoutRow& r : readout_table())
+    if (r.watchable)
+      md += "| `" + std::string(r.key) + "` | " + r.label + " | " + (*r.error_key ? "yes" : "no") + " |\n";
+  md += "\nPresets a step may start from (`preset`):\n\n| preset | what it shows |\n|---|---|\n";
+  for (const LivePreset& p : live_presets()) md += "| `" + std::string(p.name) + "` | " + p.description + " |\n";
+  md += "\nSliders a step may change (`set`):\n\n| key | label | from | to |\n|---|---|---|---|\n";
+  for (const LiveSlider& sl : live_sliders())
+    md += "| `" + std::string(sl.key) + "` | " + sl.label + " | " + format_number(sl.min) + " | " +
+          format_number(sl.max) + " |\n";
+  return md;
 }
 
 nlohmann::json lessons_json() {
@@ -176,20 +202,29 @@ void LessonPlayer::start(LiveSimulation& live, int lesson, int step) {
   if (lesson < 0 || lesson >= static_cast<int>(all.size()))
     throw InputError("lesson " + std::to_string(lesson + 1) + " does not exist (allowed: 1 to " +
                      std::to_string(all.size()) + ")");
-  const int steps = static_cast<int>(all[lesson].steps.size());
+  play(live, all[lesson], lesson, step);
+}
+
+void LessonPlayer::start(LiveSimulation& live, const Lesson& lesson, int step) {
+  play(live, lesson, -1, step);
+}
+
+void LessonPlayer::play(LiveSimulation& live, const Lesson& lesson, int index, int step) {
+  const int steps = static_cast<int>(lesson.steps.size());
   if (step < 0 || step >= steps)
-    throw InputError("lesson " + std::to_string(lesson + 1) + " has no step " + std::to_string(step + 1) +
-                     " (allowed: 1 to " + std::to_string(steps) + ")");
-  lesson_ = lesson;
-  remembered_.assign(all[lesson].steps.size(), {});
+    throw InputError("lesson " + (index >= 0 ? std::to_string(index + 1) : "'" + lesson.name + "'") + " has no step " +
+                     std::to_string(step + 1) + " (allowed: 1 to " + std::to_string(steps) + ")");
+  lesson_ = std::make_shared<const Lesson>(lesson);
+  index_ = index;
+  remembered_.assign(lesson.steps.size(), {});
   // the scene of every step up to this one: from the last preset on, the changes in order
   int from = step;
-  while (from > 0 && all[lesson].steps[from].preset.empty()) --from;
+  while (from > 0 && lesson.steps[from].preset.empty()) --from;
   for (int k = from; k <= step; ++k) apply(live, k);
 }
 
 void LessonPlayer::next(LiveSimulation& live) {
-  if (active() && step_ + 1 < static_cast<int>(lessons()[lesson_].steps.size())) apply(live, step_ + 1);
+  if (active() && step_ + 1 < static_cast<int>(lesson_->steps.size())) apply(live, step_ + 1);
 }
 
 void LessonPlayer::back(LiveSimulation& live) {
@@ -197,11 +232,11 @@ void LessonPlayer::back(LiveSimulation& live) {
 }
 
 const LessonStep& LessonPlayer::current() const {
-  return lessons().at(lesson_).steps.at(step_);
+  return lesson_->steps.at(step_);
 }
 
 void LessonPlayer::apply(LiveSimulation& live, int step) {
-  const LessonStep& s = lessons()[lesson_].steps[step];
+  const LessonStep& s = lesson_->steps[step];
   if (!s.preset.empty()) live.apply(live_preset(s.preset, live.scene()));
   for (const auto& [key, value] : s.set) live.set(key, value);
   step_ = step;
@@ -274,14 +309,14 @@ LessonCheck check_claim(const LessonExpect& expect, const ReadoutValue& watched,
 }  // namespace
 
 LessonStatus LessonPlayer::status(const LiveSimulation& live) {
-  const Lesson& l = lessons().at(lesson_);
+  const Lesson& l = *lesson_;
   const LessonStep& s = current();
   const std::vector<ReadoutValue> readouts = readouts_of(live.snapshot());
   const bool is_done = done(live, readouts);
   if (is_done) remembered_[step_] = readouts;
   const std::size_t watched = readout_index(s.watch);
   LessonStatus st;
-  st.lesson = lesson_ + 1;
+  st.lesson = index_ + 1;  // (0: a lesson from a file)
   st.lessons = static_cast<int>(lessons().size());
   st.name = l.name;
   st.title = l.title;

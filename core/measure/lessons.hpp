@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -49,8 +50,14 @@ struct Lesson {
 
 // A lesson from its JSON text; InputError "lesson 'SOURCE': step N: ..." naming the field.
 Lesson parse_lesson(const std::string& json_text, const std::string& source);
+// A lesson a teacher wrote, from its file (its name: the file's without .json); InputError
+// naming the file, or the lesson, step and field.
+Lesson load_lesson_file(const std::string& path);
 // The lessons of assets/lessons/, in their files' order.
 const std::vector<Lesson>& lessons();
+// The tables a lesson's author needs, in markdown for docs/LESSONS.md (a test compares the two):
+// the readouts a step may watch, the presets it may start from, the sliders it may set.
+std::string lesson_reference_markdown();
 // Every lesson as JSON for the page: [{name, title, summary, steps: [{text, preset ("" for
 // none), question, watch, watch_label, run, speed}]}] (the answers come with the player's status).
 nlohmann::json lessons_json();
@@ -91,11 +98,13 @@ class LessonPlayer {
   // Lesson `lesson` (0-based) at step `step` (0-based): the scene of every step up to it is
   // applied in order (a linked step starts from its lesson's scene). InputError on a bad index.
   void start(LiveSimulation& live, int lesson, int step);
+  // A lesson of one's own (load_lesson_file), from step `step` (0-based).
+  void start(LiveSimulation& live, const Lesson& lesson, int step);
   void next(LiveSimulation& live);  // (past the last step: stays)
   void back(LiveSimulation& live);  // re-applies the step before (its scene, from now)
-  void stop() { lesson_ = -1; }
-  bool active() const { return lesson_ >= 0; }
-  int lesson() const { return lesson_; }
+  void stop() { lesson_.reset(); }
+  bool active() const { return lesson_ != nullptr; }
+  int lesson() const { return index_; }  // 0-based among the built-in ones; -1 for a file's
   int step() const { return step_; }
   const LessonStep& current() const;
   // Collisions per particle measured in this step so far (0 while settling).
@@ -110,7 +119,9 @@ class LessonPlayer {
  private:
   void apply(LiveSimulation& live, int step);
   bool done(const LiveSimulation& live, const std::vector<ReadoutValue>& readouts) const;
-  int lesson_ = -1, step_ = 0;
+  void play(LiveSimulation& live, const Lesson& lesson, int index, int step);
+  std::shared_ptr<const Lesson> lesson_;  // the lesson being played (null: none)
+  int index_ = -1, step_ = 0;
   double step_start_tau_ = 0;
   std::vector<std::vector<ReadoutValue>> remembered_;  // each step's readouts when last seen done (empty: never)
 };
