@@ -172,6 +172,12 @@ function buildControls() {
     $('lesson').appendChild(option);
   });
   $('lesson').addEventListener('change', () => startLesson($('lesson').value));
+  $('lesson-file').addEventListener('change', () => loadLessonFile($('lesson-file').files[0]));
+  document.addEventListener('dragover', (e) => e.preventDefault());
+  document.addEventListener('drop', (e) => {
+    e.preventDefault();
+    loadLessonFile(e.dataTransfer?.files?.[0]);
+  });
   $('preset').addEventListener('change', () => applyPreset($('preset').value));
   $('view').addEventListener('change', () => {
     setView($('view').value);
@@ -277,16 +283,32 @@ function startLesson(value) {
   else beginLessonStep();
 }
 
+// A lesson a teacher wrote, from the file picker or dropped on the page (docs/LESSONS.md): the
+// module checks it as the built-in ones (a one-line error names the lesson, step and field).
+async function loadLessonFile(file) {
+  if (!file) return;
+  const result = JSON.parse(page.demo.lesson_load(await file.text(), file.name.replace(/\.json$/i, '')));
+  if (result.error) {
+    showMessages([result.error]);
+    return;
+  }
+  page.fileLesson = result.lesson;
+  $('lesson').value = '';
+  beginLessonStep();
+}
+
 // A step has begun: its scene is set (a preset is a new scene: the trace restarts), the pace it
 // suggests taken unless the URL fixed one, the URL says where the class is.
 function beginLessonStep() {
   const s = JSON.parse(page.demo.lesson_status());
   page.lesson = s;
   if (s.speed !== null && !page.speedPinned) page.speed = s.speed;
-  page.url.lesson = s.lesson;
-  page.url.step = s.step;
+  // (a lesson from a file has no link: its number is 0)
+  page.url.lesson = s.lesson > 0 ? s.lesson : undefined;
+  page.url.step = s.lesson > 0 ? s.step : undefined;
   // the preset the step's scene comes from: the last one at or before it
-  const steps = page.controls.lessons[s.lesson - 1].steps.slice(0, s.step);
+  const lesson = s.lesson > 0 ? page.controls.lessons[s.lesson - 1] : page.fileLesson;
+  const steps = lesson.steps.slice(0, s.step);
   page.preset = steps.map((k) => k.preset).filter((p) => p).pop() || page.preset;
   page.trace?.clear();
   page.dirty = true;
@@ -299,9 +321,9 @@ function beginLessonStep() {
 
 function showLesson(s) {
   $('lesson-panel').hidden = !s;
-  $('lesson').value = s ? String(s.lesson) : '';
+  $('lesson').value = s && s.lesson > 0 ? String(s.lesson) : '';
   if (!s) return;
-  $('lesson-title').textContent = `Lesson ${s.lesson}: ${s.title}`;
+  $('lesson-title').textContent = s.lesson > 0 ? `Lesson ${s.lesson}: ${s.title}` : `Lesson: ${s.title}`;
   $('lesson-count').textContent = `Step ${s.step} of ${s.steps}`;
   $('lesson-text').textContent = s.text;
   $('lesson-question').textContent = s.question;

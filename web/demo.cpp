@@ -19,6 +19,7 @@ EMSCRIPTEN_BINDINGS(vibropiston) {
       .function("reseed", &Demo::reseed)
       .function("readouts", &Demo::readouts)
       .function("lesson_start", &Demo::lesson_start)
+      .function("lesson_load", &Demo::lesson_load)
       .function("lesson_next", &Demo::lesson_next)
       .function("lesson_back", &Demo::lesson_back)
       .function("lesson_stop", &Demo::lesson_stop)

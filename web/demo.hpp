@@ -142,6 +142,19 @@ class Demo {
       column_.reset();
     });
   }
+  // A lesson a teacher wrote (its JSON text and its file's name): started from step 1.
+  // {"lesson": lesson_json} or {"error": the one-line message naming the lesson, step and field}.
+  std::string lesson_load(const std::string& json_text, const std::string& name) {
+    nlohmann::json out;
+    const std::string error = guarded([&] {
+      const Lesson lesson = parse_lesson(json_text, name);
+      lessons_.start(live_, lesson, 0);
+      column_.reset();
+      out["lesson"] = lesson_json(lesson);
+    });
+    if (!error.empty()) out = {{"error", error}};
+    return out.dump();
+  }
   void lesson_next() {
     lessons_.next(live_);
     column_.reset();

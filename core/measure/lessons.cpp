@@ -178,20 +178,22 @@ std::string lesson_reference_markdown() {
   return md;
 }
 
+nlohmann::json lesson_json(const Lesson& l) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const LessonStep& s : l.steps)
+    steps.push_back({{"text", s.text},
+                     {"preset", s.preset},
+                     {"question", s.question},
+                     {"watch", s.watch},
+                     {"watch_label", find_readout(s.watch)->label},
+                     {"run", s.run},
+                     {"speed", s.speed > 0 ? nlohmann::json(s.speed) : nlohmann::json()}});
+  return {{"name", l.name}, {"title", l.title}, {"summary", l.summary}, {"steps", steps}};
+}
+
 nlohmann::json lessons_json() {
   nlohmann::json all = nlohmann::json::array();
-  for (const Lesson& l : lessons()) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const LessonStep& s : l.steps)
-      steps.push_back({{"text", s.text},
-                       {"preset", s.preset},
-                       {"question", s.question},
-                       {"watch", s.watch},
-                       {"watch_label", find_readout(s.watch)->label},
-                       {"run", s.run},
-                       {"speed", s.speed > 0 ? nlohmann::json(s.speed) : nlohmann::json()}});
-    all.push_back({{"name", l.name}, {"title", l.title}, {"summary", l.summary}, {"steps", steps}});
-  }
+  for (const Lesson& l : lessons()) all.push_back(lesson_json(l));
   return all;
 }
 

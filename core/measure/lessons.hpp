@@ -61,6 +61,7 @@ std::string lesson_reference_markdown();
 // Every lesson as JSON for the page: [{name, title, summary, steps: [{text, preset ("" for
 // none), question, watch, watch_label, run, speed}]}] (the answers come with the player's status).
 nlohmann::json lessons_json();
+nlohmann::json lesson_json(const Lesson& lesson);  // one of them (a teacher's file, for the page)
 
 // Where a lesson stands, for the front ends (typed; JSON only at the page's and the log's
 // edge, lesson_status_json).

@@ -100,6 +100,31 @@ try {
     check('a lesson that does not exist is named with the range', /lesson 9 does not exist \(allowed: 1 to 4\)/.test(message), message);
     await page.close();
   }
+  // a lesson a teacher wrote, from the file picker (issue 39): it plays; a bad one is named
+  {
+    const fs = await import('node:fs');
+    const os = await import('node:os');
+    const path = await import('node:path');
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'vibropiston-lesson-'));
+    const good = path.join(dir, 'my_lesson.json'), bad = path.join(dir, 'bad_lesson.json');
+    const step = { text: 'Look at the piston.', preset: 'heavy', run: 20, watch: 'L_star', question: 'Where is it?', answer: 'Low.' };
+    fs.writeFileSync(good, JSON.stringify({ title: 'A teacher\'s own', summary: 'From a file.', steps: [step] }));
+    fs.writeFileSync(bad, JSON.stringify({ title: 't', summary: 's', steps: [{ ...step, watch: 'L_stra' }] }));
+    const page = await browser.newPage();
+    await page.goto(`${url}?size=320x180`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    await (await page.$('#lesson-file')).uploadFile(good);
+    await page.waitForFunction(() => !document.getElementById('lesson-panel').hidden, { timeout: 20000 });
+    const title = await page.$eval('#lesson-title', (e) => e.textContent);
+    const scene = await page.evaluate(() => JSON.parse(vibropiston.demo.readouts()).scene);
+    check('a lesson file from the picker plays: its title shows and its preset applies', title === 'Lesson: A teacher\'s own' && scene.mass_ratio === 150, `${title}, M/m ${scene.mass_ratio}`);
+    await (await page.$('#lesson-file')).uploadFile(bad);
+    await page.waitForFunction(() => !document.getElementById('message').hidden, { timeout: 20000 });
+    const message = await page.$eval('#message', (m) => m.textContent);
+    check('a bad lesson file is named by lesson, step and field', /lesson 'bad_lesson': step 1: 'watch' = 'L_stra' is not a readout/.test(message), message);
+    await page.close();
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
 } catch (e) {
   check('the test ran to its end', false, e.stack || String(e));
 } finally {
