@@ -25,7 +25,9 @@ std::vector<SummaryEstimate> shared_estimates(const SweepData& d) {
   const nlohmann::json& first = d.points.front().summary;
   for (const char* group : {"piston", "gas", "balance", "scaled", "zv"}) {
     if (!first.contains(group) || !first[group].is_object()) continue;
-    for (const auto& [key, v] : first[group].items()) {
+    for (const auto& item : first[group].items()) {
+      const std::string key = item.key();  // (a lambda may not capture a structured binding in C++17)
+      const nlohmann::json& v = item.value();
       if (!v.is_object() || !v.contains("value") || !v.contains("error")) continue;
       const bool everywhere = std::all_of(d.points.begin(), d.points.end(), [&](const PointData& p) {
         return p.has(group, key) && p.summary[group][key].contains("value");
