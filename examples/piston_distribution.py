@@ -4,20 +4,15 @@ against the unit Gaussian (the research's Fig. 2): heavier pistons come closer t
 
     PYTHONPATH=build/python python3 examples/piston_distribution.py [--quick] [--out FILE.png]
 """
-import argparse
-
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import vibropiston as vp  # noqa: E402
+from example_args import arguments  # noqa: E402  (beside this script)
 
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--quick", action="store_true", help="short runs (seconds, rough histograms)")
-parser.add_argument("--out", default="piston_distribution.png", help="the figure (PNG)")
-parser.add_argument("--threads", type=int, default=None, help="worker threads (default: all cores)")
-args = parser.parse_args()
+args = arguments(__doc__, "piston_distribution.png", "short runs (seconds, rough histograms)")
 
 lengths = dict(transient=300, duration=3000, trajectories=2) if args.quick else dict(duration=50000)
 fig, ax = plt.subplots(figsize=(6, 4.2))

@@ -6,8 +6,6 @@ percent of 1 at these masses; at alpha = 0.8 it is two to four times 1, and grow
 
     PYTHONPATH=build/python python3 examples/temperature_ratio.py [--quick] [--out FILE.png]
 """
-import argparse
-
 import matplotlib
 import matplotlib.ticker
 
@@ -15,12 +13,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import vibropiston as vp  # noqa: E402
+from example_args import arguments  # noqa: E402  (beside this script)
 
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--quick", action="store_true", help="short runs (seconds, rough error bars)")
-parser.add_argument("--out", default="temperature_ratio.png", help="the figure (PNG)")
-parser.add_argument("--threads", type=int, default=None, help="worker threads (default: all cores)")
-args = parser.parse_args()
+args = arguments(__doc__, "temperature_ratio.png", "short runs (seconds, rough error bars)")
 
 lengths = dict(transient=300, duration=3000, trajectories=2) if args.quick else dict(duration=50000)
 mass_ratios = (15, 30, 60) if args.quick else (10, 15, 20, 30, 45, 60, 90, 120, 150)
