@@ -4,7 +4,8 @@
 // straight line (~ 1/mu for heavy pistons, slowly bending for light ones), where a polynomial
 // of L* itself is not. The research fitted L* = A ln(1 + B/mu) only to smooth a noisy
 // numerical derivative; where that law does not fit (chi2/dof of 5 to 100 at the quick
-// profile's precision) its derivative carries a model error that its errors do not include.
+// profile's precision, 68 to 2560 at the settle profile's fig10 grid) its derivative carries a
+// model error that its errors do not include.
 //
 // To first order in the errors (0.1-1% here) the estimate at every point is a linear
 // combination of the points' L*, so its covariance follows from theirs (independent runs):
