@@ -10,6 +10,7 @@
 #include "core/engine/format.hpp"
 #include "core/measure/lessons.hpp"
 #include "core/measure/live_controls.hpp"
+#include "doc_section.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
@@ -22,6 +23,19 @@ const char* kStep = R"({"text": "t", "run": 10, "watch": "L_star", "question": "
 std::string lesson_text(const std::string& first_step_extra, const std::string& more_steps = "") {
   return std::string(R"({"title": "T", "summary": "S", "steps": [)") + kStep + first_step_extra + "}" + more_steps +
          "]}";
+}
+
+}  // namespace
+
+namespace {
+
+// A small scene for the player's tests (its runs are short; its physics is not under test).
+SceneParams small_live_scene() {
+  SceneParams base;
+  base.n = 60;
+  base.width = 12;
+  base.transient = 20;
+  return base;
 }
 
 }  // namespace
@@ -66,11 +80,7 @@ TEST_CASE("lessons: a bad file is refused naming the lesson, the step and the fi
 
 TEST_CASE("lessons: the player applies a step's scene, links start from the lesson's, ranges are checked",
           "[lessons]") {
-  SceneParams base;
-  base.n = 60;
-  base.width = 12;
-  base.transient = 20;
-  LiveSimulation live(base);
+  LiveSimulation live(small_live_scene());
   LessonPlayer player;
   CHECK_FALSE(player.active());
   CHECK_THROWS_WITH(player.start(live, 99, 0), Contains("lesson 100 does not exist (allowed: 1 to"));
@@ -155,11 +165,7 @@ TEST_CASE("lessons: a lesson from a file is checked and played as a built-in one
   const Lesson lesson = load_lesson_file((dir / "my_lesson.json").string());
   CHECK(lesson.name == "my_lesson");
   CHECK(lesson.steps.size() == 2);
-  SceneParams base;
-  base.n = 60;
-  base.width = 12;
-  base.transient = 20;
-  LiveSimulation live(base);
+  LiveSimulation live(small_live_scene());
   LessonPlayer player;
   player.start(live, lesson, 1);  // step 2: the heavy preset, then M/m 30
   CHECK(player.active());
@@ -179,20 +185,12 @@ TEST_CASE("lessons: a lesson from a file is checked and played as a built-in one
 }
 
 TEST_CASE("lessons: docs/LESSONS.md names the readouts, presets and sliders of the tables", "[lessons][docs]") {
-  std::ifstream file(fs::path(VIBROPISTON_SOURCE_DIR) / "docs" / "LESSONS.md");
-  const std::string doc((std::istreambuf_iterator<char>(file)), {});
   const std::string begin =
       "<!-- lesson tables: begin (made from core/measure/lessons.cpp; tests/test_lessons.cpp) -->\n";
-  const std::string end = "<!-- lesson tables: end -->";
-  const auto a = doc.find(begin), b = doc.find(end);
-  REQUIRE(a != std::string::npos);
-  REQUIRE(b != std::string::npos);
-  if (doc.substr(a + begin.size(), b - a - begin.size()) != lesson_reference_markdown()) {
-    std::ofstream("LESSONS.tables.md") << lesson_reference_markdown();
-    FAIL(
-        "docs/LESSONS.md's tables differ from the program's: the section to paste between its markers is in "
-        "LESSONS.tables.md (the test's working directory)");
-  }
+  vp::test::check_doc_section("docs/LESSONS.md", begin, "<!-- lesson tables: end -->", lesson_reference_markdown(),
+                              "LESSONS.tables.md");
+  std::ifstream file(fs::path(VIBROPISTON_SOURCE_DIR) / "docs" / "LESSONS.md");
+  const std::string doc((std::istreambuf_iterator<char>(file)), {});
   // the document's example is a valid lesson
   const auto start = doc.find("```json\n"), stop = doc.find("```", start + 8);
   REQUIRE(start != std::string::npos);

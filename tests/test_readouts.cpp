@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/measure/readouts.hpp"
+#include "doc_section.hpp"
 
 using namespace vp;
 
@@ -84,20 +85,8 @@ TEST_CASE("the readouts' table: unique keys, errors named, a lesson may watch ev
 }
 
 TEST_CASE("the readouts' table of docs/USAGE.md is the table's", "[readouts][docs]") {
-  std::ifstream file(std::filesystem::path(VIBROPISTON_SOURCE_DIR) / "docs" / "USAGE.md");
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string doc = text.str();
-  const std::string begin =
-      "<!-- readouts: begin (made from core/measure/readouts.cpp's table; tests/test_readouts.cpp) -->\n";
-  const std::string end = "<!-- readouts: end -->";
-  const auto a = doc.find(begin), b = doc.find(end);
-  REQUIRE(a != std::string::npos);
-  REQUIRE(b != std::string::npos);
-  if (doc.substr(a + begin.size(), b - a - begin.size()) != readouts_markdown()) {
-    std::ofstream("USAGE.readouts.md") << readouts_markdown();
-    FAIL(
-        "docs/USAGE.md's readouts table differs from the table: the one to paste between its markers is in "
-        "USAGE.readouts.md (the test's working directory)");
-  }
+  vp::test::check_doc_section(
+      "docs/USAGE.md",
+      "<!-- readouts: begin (made from core/measure/readouts.cpp's table; tests/test_readouts.cpp) -->\n",
+      "<!-- readouts: end -->", readouts_markdown(), "USAGE.readouts.md");
 }
