@@ -8,25 +8,12 @@
 namespace vp::render {
 
 ViewMode view_mode_named(const std::string& name, const std::string& key) {
-  for (ViewMode m : kViewModes)
-    if (name == view_mode_name(m)) return m;
-  throw InputError(key + " '" + name + "' is not one of auto, stretched, column, closeup, both");
+  if (const NamedValue<ViewMode>* row = find_named(kViewModeNames, name)) return row->value;
+  throw InputError(key + " '" + name + "' is not one of " + names_list(kViewModeNames));
 }
 
 const char* view_mode_name(ViewMode mode) {
-  switch (mode) {
-    case ViewMode::automatic:
-      return "auto";
-    case ViewMode::stretched:
-      return "stretched";
-    case ViewMode::column:
-      return "column";
-    case ViewMode::closeup:
-      return "closeup";
-    case ViewMode::both:
-      return "both";
-  }
-  return "both";
+  return name_of(kViewModeNames, mode);
 }
 
 ViewMode next_view_mode(ViewMode mode) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/engine/named_values.hpp"
 #include "core/measure/frame.hpp"
 
 namespace vp::render {
@@ -18,6 +19,11 @@ struct PixelRect {
 // density profile, the piston against its running mean and +-sigma_Z. column, closeup, both:
 // at true aspect (the whole column with its profile strip, the window under the piston).
 enum class ViewMode { automatic, stretched, column, closeup, both };
+constexpr std::array<NamedValue<ViewMode>, 5> kViewModeNames{{{ViewMode::automatic, "auto"},
+                                                              {ViewMode::stretched, "stretched"},
+                                                              {ViewMode::column, "column"},
+                                                              {ViewMode::closeup, "closeup"},
+                                                              {ViewMode::both, "both"}}};
 constexpr double kStretchAspect = 3;
 // Names as the command line, the viewer and the page spell them: auto, stretched, column,
 // closeup, both; InputError naming the allowed ones otherwise.

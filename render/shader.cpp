@@ -52,14 +52,19 @@ std::string name_lines(const std::string& log, const std::string& file_name) {
 }  // namespace
 
 namespace {
-// The info log of a shader or a program (glGetShaderiv + glGetShaderInfoLog, or the Program pair).
+// Empty when the shader's or program's status (GL_COMPILE_STATUS, GL_LINK_STATUS) is set; else
+// its info log ("failed without a log" if the driver wrote none). The getters are glGetShaderiv +
+// glGetShaderInfoLog, or the Program pair.
 template <class GetParameter, class GetLog>
-std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) {
+std::string failure_log(GLuint object, GLenum status, GetParameter get_parameter, GetLog get_log) {
+  GLint ok = 0;
+  get_parameter(object, status, &ok);
+  if (ok) return {};
   GLint size = 0;
   get_parameter(object, GL_INFO_LOG_LENGTH, &size);
   std::vector<char> log(static_cast<std::size_t>(std::max(size, 1)), '\0');
   get_log(object, size, nullptr, log.data());
-  return log.data();
+  return log[0] ? std::string(log.data()) : std::string("failed without a log");
 }
 }  // namespace
 
@@ -69,10 +74,8 @@ GLuint compile_shader(GLenum stage, const std::string& file_name, const std::str
   const GLint length = static_cast<GLint>(source.size());
   glShaderSource(shader, 1, &text, &length);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    const std::string log = info_log(shader, glGetShaderiv, glGetShaderInfoLog);
+  const std::string log = failure_log(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog);
+  if (!log.empty()) {
     glDeleteShader(shader);
     throw RenderError("shader compile error: " + name_lines(log, "shaders/" + file_name));
   }
@@ -94,10 +97,8 @@ Program::Program(const std::string& vertex_file, const std::string& fragment_fil
   glLinkProgram(id_);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    const std::string log = info_log(id_, glGetProgramiv, glGetProgramInfoLog);
+  const std::string log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog);
+  if (!log.empty()) {
     glDeleteProgram(id_);
     throw RenderError("shader link error (shaders/" + vertex_file + " + shaders/" + fragment_file + "): " + log);
   }

@@ -185,9 +185,8 @@ long long parse_integer(const SceneKey& key, const std::string& text) {
 }
 
 WallKind parse_wall(const std::string& text) {
-  for (WallKind w : {WallKind::sawtooth, WallKind::thermal, WallKind::periodic})
-    if (text == wall_name(w)) return w;
-  throw InputError("key 'wall': '" + text + "' is not one of sawtooth, thermal, periodic");
+  if (const NamedValue<WallKind>* row = find_named(kWallNames, text)) return row->value;
+  throw InputError("key 'wall': '" + text + "' is not one of " + names_list(kWallNames));
 }
 
 }  // namespace
@@ -247,15 +246,7 @@ void validate_relations(const SceneParams& s) {
 }  // namespace
 
 const char* wall_name(WallKind w) {
-  switch (w) {
-    case WallKind::sawtooth:
-      return "sawtooth";
-    case WallKind::thermal:
-      return "thermal";
-    case WallKind::periodic:
-      return "periodic";
-  }
-  return "?";
+  return name_of(kWallNames, w);
 }
 
 const std::vector<SceneKey>& scene_key_table() {

@@ -3,6 +3,7 @@
 // `--set KEY=VALUE`).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -11,9 +12,13 @@
 #include <variant>
 #include <vector>
 
+#include "core/engine/named_values.hpp"
+
 namespace vp {
 
 enum class WallKind { sawtooth, thermal, periodic };
+constexpr std::array<NamedValue<WallKind>, 3> kWallNames{
+    {{WallKind::sawtooth, "sawtooth"}, {WallKind::thermal, "thermal"}, {WallKind::periodic, "periodic"}}};
 
 struct SceneParams {
   int n = 420;               // number of disks N

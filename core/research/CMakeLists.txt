@@ -13,6 +13,8 @@ add_library(vibropiston_research STATIC
   method_check.cpp
   analysis.cpp
   analysis_teff.cpp
+  analysis_plateau.cpp
+  analysis_kappa.cpp
   analysis_fdt.cpp
   analysis_own.cpp
   teff_figure_parts.cpp

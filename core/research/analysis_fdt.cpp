@@ -78,85 +78,135 @@ const std::vector<CsvColumn<FdtRow>> kFdtColumns = {
 
 }  // namespace
 
-void figure_fdt(const SweepData& d, FigureOutput& out) {
+namespace {
+
+// One point's deviation of T_eff/T_w from 1, by method.
+struct FdtDeviation {
+  double in_stat[2];   // (T_eff/T_w - 1) in statistical errors
+  double in_total[2];  // in total errors
+  bool pass[2];        // within 3 total errors, with a statistical error under 5% (false for NaN)
+};
+
+// The equilibrium check's numbers for one group: each point's deviation, the joint test, and
+// the method check.
+struct FdtGroup : AnalysedGroup {
+  std::vector<FdtDeviation> deviations;
+  JointCheck joint[2];
+  MethodBias check;
+};
+
+FdtDeviation fdt_deviation(const PointNumbers& r) {
+  FdtDeviation dev;
+  for (SlopeMethod m : kSlopeMethods) {
+    const int k = method_index(m);
+    const Value te = r.teff[k];
+    dev.in_stat[k] = (te.v - 1) / te.e;
+    dev.in_total[k] = (te.v - 1) / te.total();
+    dev.pass[k] = std::abs(dev.in_total[k]) < 3 && te.e < 0.05;
+  }
+  return dev;
+}
+
+std::vector<FdtGroup> fdt_numbers(const SweepData& d, FigureOutput& out) {
+  return figure_groups<FdtGroup>(d, out, [&](FdtGroup& g) {
+    for (const PointNumbers& r : g.rows) g.deviations.push_back(fdt_deviation(r));
+    for (SlopeMethod m : kSlopeMethods) g.joint[method_index(m)] = joint_check(g.analysis.main, g.rows, m);
+    g.check = method_check_of(d, g.analysis.main, out);
+  });
+}
+
+// T_eff/T_w by both methods, T_P/T_w and T_L/T_w against M/m (the last group's; fdt_Teff.png).
+Plot fdt_plot(const std::vector<FdtGroup>& groups) {
   Plot p("fdt_Teff.png", "equilibrium: T_{eff}/T_w, T_P/T_w, T_L/T_w (all 1; bars: stat, stat + sys)", "M/m",
          "temperature / T_w");
   p.logx = true;
   p.functions = {"1 with lines dt 2 lc rgb 'black' title 'T_w'"};
+  for (const FdtGroup& g : groups) {
+    Plot::Series se[2] = {{"T_{eff}/T_w (fit)", {}}, {"T_{eff}/T_w (model-free)", {}}},
+                 st[2] = {{"T_{eff}/T_w (fit), stat + sys", {}, true},
+                          {"T_{eff}/T_w (model-free), stat + sys", {}, true}},
+                 sp{"T_P/T_w", {}}, sl{"T_L/T_w", {}};
+    for (const PointNumbers& r : g.rows) {
+      const TeffPoint& t = *r.t;
+      for (int k = 0; k < 2; ++k) {
+        const Value te = r.teff[k];
+        if (std::isfinite(te.v)) se[k].points.push_back({t.mu, te.v, te.e});
+        if (std::isfinite(te.total())) st[k].points.push_back({t.mu, te.v, te.total()});
+      }
+      sp.points.push_back({t.mu, t.TP.v, t.TP.e});
+      sl.points.push_back({t.mu, t.TL.v, t.TL.e});
+    }
+    p.series = {se[0], st[0], se[1], st[1], sp, sl};
+  }
+  return p;
+}
+
+// One group's table, CSV rows, JSON and joint tests.
+void write_fdt_group(const FdtGroup& g, std::ostringstream& csv, FigureOutput& out) {
+  const TeffGroup& tg = g.analysis.main;
+  out.markdown += "- " + fit_text(tg) + "\n";
+  out.numbers["fits"].push_back(fit_json(tg));
+  out.markdown +=
+      "\n| M/m | T_eff/T_w (fit) | dev/total | T_eff/T_w (model-free) | dev/total | T_P/T_w | T_L/T_w "
+      "|\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < g.rows.size(); ++i) {
+    const PointNumbers& r = g.rows[i];
+    const FdtDeviation& dev = g.deviations[i];
+    const TeffPoint& t = *r.t;
+    std::string cells;
+    for (int k = 0; k < 2; ++k) cells += " | " + derived_text(r.teff[k]) + " | " + format_number(dev.in_total[k], 2);
+    csv << csv_row(kFdtColumns, FdtRow{tg, r, dev.in_stat});
+    out.markdown += "| " + format_number(t.mu, 6) + cells + " | " + format_value_error(t.TP.v, t.TP.e) + " | " +
+                    format_value_error(t.TL.v, t.TL.e) + " |\n";
+    out.numbers[t.p->name] = {
+        {"Teff_over_Tw", both_json(r.teff[0], r.teff[1])},
+        {"deviation_se", {{"fit", finite_or_null(dev.in_stat[0])}, {"model_free", finite_or_null(dev.in_stat[1])}}},
+        {"deviation_total",
+         {{"fit", finite_or_null(dev.in_total[0])}, {"model_free", finite_or_null(dev.in_total[1])}}},
+        {"TP_over_Tw", ve(t.TP)},
+        {"TL_over_Tw", ve(t.TL)},
+        {"pass", {{"fit", dev.pass[0]}, {"model_free", dev.pass[1]}}}};
+  }
+  for (SlopeMethod m : kSlopeMethods) {
+    const JointCheck& j = g.joint[method_index(m)];
+    out.numbers["joint"].push_back({{"alpha", tg.alpha},
+                                    {"alpha_p", tg.alpha_p},
+                                    {"method", slope_method_key(m)},
+                                    {"chi2", finite_or_null(j.chi2)},
+                                    {"dof", j.dof},
+                                    {"limit_95", finite_or_null(j.limit)},
+                                    {"pass", j.pass}});
+    if (j.dof == 0)
+      out.markdown += std::string("\nJoint test, ") + slope_method_label(m) +
+                      ": n/a (no mass with a known systematic error; the method check needs 5 or more masses)\n";
+    else
+      out.markdown +=
+          std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
+          std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
+          ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
+  }
+  out.markdown += "\n" + teff_bias_text(g.check) + "\n";
+}
+
+}  // namespace
+
+void figure_fdt(const SweepData& d, FigureOutput& out) {
+  const std::vector<FdtGroup> groups = fdt_numbers(d, out);
   std::ostringstream csv;
   csv << csv_header(kFdtColumns);
   bool all_ok[2] = {true, true};
   bool decided[2] = {true, true};  // every point's total error known (the method check gives the systematic)
   std::string resting;             // which derivative the check rests on (the method check)
-  for (const TeffAnalysis& a : analyses_of(d, out)) {
-    const TeffGroup& tg = a.main;
-    const std::vector<PointNumbers> rows = point_numbers(a);
-    const JointCheck joint[2] = {joint_check(tg, rows, SlopeMethod::fit),
-                                 joint_check(tg, rows, SlopeMethod::model_free)};
-
-    // writing
-    out.markdown += "- " + fit_text(tg) + "\n";
-    out.numbers["fits"].push_back(fit_json(tg));
-    for (SlopeMethod m : kSlopeMethods) all_ok[method_index(m)] &= tg.has(m) && joint[method_index(m)].pass;
-    Plot::Series se[2] = {{"T_{eff}/T_w (fit)", {}}, {"T_{eff}/T_w (model-free)", {}}},
-                 st[2] = {{"T_{eff}/T_w (fit), stat + sys", {}, true},
-                          {"T_{eff}/T_w (model-free), stat + sys", {}, true}},
-                 sp{"T_P/T_w", {}}, sl{"T_L/T_w", {}};
-    out.markdown +=
-        "\n| M/m | T_eff/T_w (fit) | dev/total | T_eff/T_w (model-free) | dev/total | T_P/T_w | T_L/T_w "
-        "|\n|---|---|---|---|---|---|---|\n";
-    for (const PointNumbers& r : rows) {
-      const TeffPoint& t = *r.t;
-      double dev[2], dev_total[2];
-      bool ok[2];
-      std::string cells;
-      for (SlopeMethod m : kSlopeMethods) {
-        const int k = method_index(m);
-        const Value te = r.teff[k];
-        dev[k] = (te.v - 1) / te.e;
-        dev_total[k] = (te.v - 1) / te.total();
-        ok[k] = std::abs(dev_total[k]) < 3 && te.e < 0.05;  // (false for NaN)
-        all_ok[k] = all_ok[k] && ok[k];
-        decided[k] = decided[k] && std::isfinite(te.total());
-        if (std::isfinite(te.v)) se[k].points.push_back({t.mu, te.v, te.e});
-        if (std::isfinite(te.total())) st[k].points.push_back({t.mu, te.v, te.total()});
-        cells += " | " + derived_text(te) + " | " + format_number(dev_total[k], 2);
+  for (const FdtGroup& g : groups) {
+    write_fdt_group(g, csv, out);
+    for (int k = 0; k < 2; ++k) {
+      all_ok[k] &= g.analysis.main.has(kSlopeMethods[k]) && g.joint[k].pass;
+      for (std::size_t i = 0; i < g.rows.size(); ++i) {
+        all_ok[k] = all_ok[k] && g.deviations[i].pass[k];
+        decided[k] = decided[k] && std::isfinite(g.rows[i].teff[k].total());
       }
-      sp.points.push_back({t.mu, t.TP.v, t.TP.e});
-      sl.points.push_back({t.mu, t.TL.v, t.TL.e});
-      csv << csv_row(kFdtColumns, FdtRow{tg, r, dev});
-      out.markdown += "| " + format_number(t.mu, 6) + cells + " | " + format_value_error(t.TP.v, t.TP.e) + " | " +
-                      format_value_error(t.TL.v, t.TL.e) + " |\n";
-      out.numbers[t.p->name] = {
-          {"Teff_over_Tw", both_json(r.teff[0], r.teff[1])},
-          {"deviation_se", {{"fit", finite_or_null(dev[0])}, {"model_free", finite_or_null(dev[1])}}},
-          {"deviation_total", {{"fit", finite_or_null(dev_total[0])}, {"model_free", finite_or_null(dev_total[1])}}},
-          {"TP_over_Tw", ve(t.TP)},
-          {"TL_over_Tw", ve(t.TL)},
-          {"pass", {{"fit", ok[0]}, {"model_free", ok[1]}}}};
     }
-    for (SlopeMethod m : kSlopeMethods) {
-      const JointCheck& j = joint[method_index(m)];
-      out.numbers["joint"].push_back({{"alpha", tg.alpha},
-                                      {"alpha_p", tg.alpha_p},
-                                      {"method", slope_method_key(m)},
-                                      {"chi2", finite_or_null(j.chi2)},
-                                      {"dof", j.dof},
-                                      {"limit_95", finite_or_null(j.limit)},
-                                      {"pass", j.pass}});
-      if (j.dof == 0)
-        out.markdown += std::string("\nJoint test, ") + slope_method_label(m) +
-                        ": n/a (no mass with a known systematic error; the method check needs 5 or more masses)\n";
-      else
-        out.markdown +=
-            std::string("\nJoint test, ") + slope_method_label(m) + ": chi2 = " + format_number(j.chi2, 3) + " over " +
-            std::to_string(j.dof) + " masses (95% limit " + format_number(j.limit, 3) +
-            ", statistical covariance plus the systematic errors as one shift): " + (j.pass ? "pass" : "FAIL") + "\n";
-    }
-    p.series = {se[0], st[0], se[1], st[1], sp, sl};
-    const MethodBias check = method_check_of(d, tg, out);
-    out.markdown += "\n" + teff_bias_text(check) + "\n";
-    resting += " " + tg.label + ": " + teff_resting_text(check) + ".";
+    resting += " " + g.analysis.main.label + ": " + teff_resting_text(g.check) + ".";
   }
   out.numbers["pass"] = {{"fit", all_ok[0]}, {"model_free", all_ok[1]}};
   out.numbers["decided"] = {{"fit", decided[0]}, {"model_free", decided[1]}};
@@ -169,7 +219,7 @@ void figure_fdt(const SweepData& d, FigureOutput& out) {
       "and the joint test): fit-based " +
       verdict(0) + ", model-free " + verdict(1) + ". The check rests on" +
       (resting.empty() ? " neither derivative (no group)." : resting) + "\n";
-  add_plot_files(out, csv.str(), {p});
+  add_plot_files(out, csv.str(), {fdt_plot(groups)});
   out.numbers["csv_columns"] = csv_columns_json(kFdtColumns);
 }
 

@@ -1,7 +1,7 @@
 // The figures of `analyze` (analysis.cpp's table names them), for the files that draw them:
-// analysis.cpp (traces, distributions, moments, v_W, the joint histogram, scalar curves) and
-// analysis_teff.cpp (the effective temperature's figures), analysis_fdt.cpp (the equilibrium check)
-// and analysis_own.cpp (a plan of one's own).
+// analysis.cpp (traces, distributions, moments, v_W, the joint histogram, scalar curves),
+// analysis_teff.cpp, analysis_plateau.cpp and analysis_kappa.cpp (fig8-10), analysis_fdt.cpp
+// (the equilibrium check) and analysis_own.cpp (a plan of one's own).
 #pragma once
 
 #include <functional>

@@ -1,7 +1,7 @@
-// What the effective temperature's figures share (analysis_teff.cpp: fig8-10;
-// analysis_fdt.cpp: the equilibrium check): each group's analysis with the plan's options,
-// the method check recorded in the figure, each point's derived numbers with systematic
-// errors, and the claims' group quantities.
+// What the effective temperature's figures share (fig8-10: analysis_teff.cpp,
+// analysis_plateau.cpp, analysis_kappa.cpp; analysis_fdt.cpp: the equilibrium check): each
+// group's analysis with the plan's options, the method check recorded in the figure, each
+// point's derived numbers with systematic errors, and the claims' group quantities.
 #pragma once
 
 #include <array>
@@ -39,6 +39,32 @@ struct PointNumbers {
   std::array<Value, 2> slope, teff, over_TL, over_TP, kappa;
 };
 std::vector<PointNumbers> point_numbers(const TeffAnalysis& a);
+
+// A group's analysis and its points' derived numbers: what each figure's numbers per group
+// start from. Not copyable, since the rows point into the analysis.
+struct AnalysedGroup {
+  TeffAnalysis analysis;
+  std::vector<PointNumbers> rows;
+
+  AnalysedGroup() = default;
+  AnalysedGroup(AnalysedGroup&&) = default;
+  AnalysedGroup(const AnalysedGroup&) = delete;
+};
+
+// Every group of the sweep as a figure's G (an AnalysedGroup with the figure's own numbers),
+// which `fill(G&)` computes once the analysis and rows are in place.
+template <class G, class Fill>
+std::vector<G> figure_groups(const SweepData& d, FigureOutput& out, Fill fill) {
+  std::vector<TeffAnalysis> analyses = analyses_of(d, out);
+  std::vector<G> groups(analyses.size());
+  for (std::size_t i = 0; i < analyses.size(); ++i) {
+    G& g = groups[i];
+    g.analysis = std::move(analyses[i]);
+    g.rows = point_numbers(g.analysis);
+    fill(g);
+  }
+  return groups;
+}
 
 // The claims' group quantities, with systematic errors.
 Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);

@@ -29,14 +29,7 @@ Verdict judge(double value, double statistical, double systematic, double claime
 }
 
 const char* verdict_key(VerdictKind k) {
-  switch (k) {
-    case VerdictKind::holds:
-      return "holds";
-    case VerdictKind::does_not_hold:
-      return "does_not_hold";
-    default:
-      return "undecided";
-  }
+  return name_of(kVerdictKeys, k);
 }
 
 std::string verdict_text(const Verdict& v) {

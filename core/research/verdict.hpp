@@ -13,9 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/engine/named_values.hpp"
+
 namespace vp {
 
 enum class VerdictKind { holds, does_not_hold, undecided };
+constexpr std::array<NamedValue<VerdictKind>, 3> kVerdictKeys{{{VerdictKind::holds, "holds"},
+                                                               {VerdictKind::does_not_hold, "does_not_hold"},
+                                                               {VerdictKind::undecided, "undecided"}}};
 
 constexpr double kVerdictCoverage = 2;  // total errors on each side of the value
 
