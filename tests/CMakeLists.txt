@@ -20,6 +20,7 @@ add_executable(vibropiston_tests
   test_observables.cpp
   test_parallel.cpp
   test_derived.cpp
+  test_systematic.cpp
   test_derivative.cpp
   test_golden.cpp
   test_run.cpp

@@ -56,9 +56,7 @@ const std::vector<CsvColumn<KappaRow>> kKappaColumns = {
 
 // fig10's numbers for one group: its points' kappa and scaled variance, its plateau b, the
 // log-log slope of kappa with the power law's fit and the verdict, by method; the method check.
-struct KappaFigureGroup {
-  TeffAnalysis analysis;
-  std::vector<PointNumbers> rows;            // (pointing into analysis: a group is not copied once made)
+struct KappaFigureGroup : AnalysedGroup {
   std::vector<std::array<Value, 2>> scaled;  // sigma_Z^2 m g0/(L b T_P) per row, by method (stat errors)
   std::array<Value, 2> b, slope;
   std::array<FitResult, 2> power_law;

@@ -84,7 +84,6 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
   tg.law = law;
   tg.alpha = g.front()->param("alpha");
   tg.alpha_p = g.front()->param("alpha_p");
-  std::vector<double> mu, y, e;
   for (const auto* p : g) {
     const ScaledUnits u = units_of(*p);
     TeffPoint t{p, p->param("mass_ratio"), {}, {}, {}, {}, {}, {}};
@@ -97,10 +96,25 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
                             " left out: L* or sigma* has no error (too few blocks; run it longer)");
       continue;
     }
+    tg.points.push_back(t);
+  }
+  derive_slopes(tg, local);
+  return tg;
+}
+
+void derive_slopes(TeffGroup& tg, LocalSlopeMethod local) {
+  const MassLaw law = tg.law;
+  const std::string& label = tg.label;
+  tg.fit = {};
+  tg.ok = false;
+  tg.local = {};
+  for (auto& c : tg.slope_covariance) c.clear();
+  std::vector<double> mu, y, e;
+  for (TeffPoint& t : tg.points) {
+    t.fit = t.model_free = Derived{};
     mu.push_back(t.mu);
     y.push_back(t.L_star.v);
     e.push_back(t.L_star.e);
-    tg.points.push_back(t);
   }
   const std::size_t n = tg.points.size(), params = mass_law_params(law).size();
   if (n >= std::max<std::size_t>(3, params)) {
@@ -155,7 +169,6 @@ TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& 
                             format_value_error(t.model_free.teff.v, t.model_free.teff.e) + ") differ by " +
                             format_number(apart, 3) + " combined SE");
   }
-  return tg;
 }
 
 std::string fit_text(const TeffGroup& g) {

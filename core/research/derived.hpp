@@ -74,6 +74,9 @@ constexpr double kMethodsApartSe = 2;
 
 TeffGroup teff_group(const std::vector<const PointData*>& g, const std::string& label, MassLaw law = MassLaw::log,
                      LocalSlopeMethod local = {});
+// The group's fit, local slopes and derived numbers (again) from its points' L*, sigma*, T_P and
+// T_L as they now are (the systematic errors move them one at a time), appending warnings.
+void derive_slopes(TeffGroup& tg, LocalSlopeMethod local);
 std::string fit_text(const TeffGroup& g);  // the fit's parameters, correlation and chi2/dof, as a line
 nlohmann::json fit_json(const TeffGroup& g);
 nlohmann::json ve(Value v);  // {"value": ..., "error": ...}; null where not finite

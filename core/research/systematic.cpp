@@ -10,14 +10,53 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The largest excess over the alternatives that give a number; NaN if none does.
-double largest_excess(Value main, const std::vector<Value>& alternatives) {
-  double worst = kNaN;
-  for (const Value& alt : alternatives) {
-    const double x = excess_difference(main, alt);
-    if (std::isfinite(x)) worst = std::isfinite(worst) ? std::max(worst, x) : x;
+// The inputs of a point that every estimate is a function of.
+constexpr Value TeffPoint::*kInputs[] = {&TeffPoint::L_star, &TeffPoint::sigma_star, &TeffPoint::TP, &TeffPoint::TL};
+
+// An alternative to a method's number: the `local`-th local variant (-1, or one past a group's
+// variants: its main group) by method `by`.
+struct Alternative {
+  int local;
+  SlopeMethod by;
+};
+
+const TeffGroup& variant(const GroupVariants& g, int local) {
+  return local < 0 || local >= static_cast<int>(g.local.size()) ? g.main : g.local[static_cast<std::size_t>(local)];
+}
+
+// The alternatives for method m (see systematic.hpp): for the fit, the model-free default; for
+// the model-free slopes, the `locals` neighbouring local fits and the law where it fits.
+std::vector<Alternative> alternatives_for(SlopeMethod m, std::size_t locals, bool model_free_exists, bool fit_ok) {
+  std::vector<Alternative> out;
+  if (m == SlopeMethod::fit) {
+    if (model_free_exists) out.push_back({-1, SlopeMethod::model_free});
+    return out;
   }
-  return worst;
+  for (std::size_t k = 0; k < locals; ++k) out.push_back({static_cast<int>(k), SlopeMethod::model_free});
+  if (fit_ok) out.push_back({-1, SlopeMethod::fit});
+  return out;
+}
+
+// The largest of two bounds that are finite; NaN if neither is.
+double larger(double worst, double x) {
+  if (!std::isfinite(x)) return worst;
+  return std::isfinite(worst) ? std::max(worst, x) : x;
+}
+
+// The variants with one input of one point moved by `by` of its error, their slopes derived again.
+GroupVariants moved(const GroupVariants& v, LocalSlopeMethod main_method, const std::vector<LocalSlopeMethod>& methods,
+                    std::size_t point, Value TeffPoint::*input, double by) {
+  const auto move = [&](TeffGroup g, LocalSlopeMethod method) {
+    Value& x = g.points[point].*input;
+    x.v += by * x.e;
+    g.warnings.clear();
+    derive_slopes(g, method);
+    return g;
+  };
+  GroupVariants out;
+  out.main = move(v.main, main_method);
+  for (std::size_t k = 0; k < v.local.size(); ++k) out.local.push_back(move(v.local[k], methods[k]));
+  return out;
 }
 
 }  // namespace
@@ -44,55 +83,81 @@ TeffAnalysis teff_analysis(const std::vector<const PointData*>& g, const std::st
                            LocalSlopeMethod local) {
   TeffAnalysis a;
   a.main = teff_group(g, label, law, local);
+  std::vector<LocalSlopeMethod> methods;  // of the alternatives kept
   for (const LocalSlopeMethod& m : neighbouring_methods(local, static_cast<int>(a.main.points.size()))) {
     TeffGroup alt = teff_group(g, label, law, m);
-    if (alt.local.ok) a.local.push_back(std::move(alt));
+    if (!alt.local.ok) continue;
+    a.local.push_back(std::move(alt));
+    methods.push_back(m);
   }
+  for (std::size_t i = 0; i < a.main.points.size(); ++i)
+    for (Value TeffPoint::*input : kInputs) {
+      const double error = (a.main.points[i].*input).e;
+      if (!(std::isfinite(error) && error > 0)) continue;  // (T_L where the gas has none)
+      a.shifted.push_back(
+          {moved(a, local, methods, i, input, -kInputShift), moved(a, local, methods, i, input, kInputShift)});
+    }
   return a;
 }
 
-double excess_difference(Value a, Value b) {
-  if (!(std::isfinite(a.v) && std::isfinite(b.v) && std::isfinite(a.e) && std::isfinite(b.e))) return kNaN;
-  const double d = a.v - b.v;
-  return std::sqrt(std::max(0.0, d * d - std::fabs(a.e * a.e - b.e * b.e)));
+double bounded_difference(double d, double variance) {
+  if (!(std::isfinite(d) && std::isfinite(variance))) return kNaN;
+  return std::sqrt(d * d + variance);
+}
+
+std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q) {
+  std::vector<Difference> out;
+  if (!(a.main.has(m) && std::isfinite(q(a.main, m).v))) return out;
+  for (const Alternative& alt :
+       alternatives_for(m, a.local.size(), a.main.has(SlopeMethod::model_free), a.fit_acceptable())) {
+    const auto difference = [&](const GroupVariants& g) { return q(g.main, m).v - q(variant(g, alt.local), alt.by).v; };
+    double variance = 0;
+    for (const auto& [down, up] : a.shifted)
+      variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
+    out.push_back({difference(a), variance});
+  }
+  return out;
 }
 
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q) {
   Value v = a.main.has(m) ? q(a.main, m) : Value{kNaN, kNaN};
-  std::vector<Value> alternatives;
-  if (m == SlopeMethod::fit) {
-    if (a.main.has(SlopeMethod::model_free)) alternatives.push_back(q(a.main, SlopeMethod::model_free));
-  } else {
-    for (const TeffGroup& alt : a.local) alternatives.push_back(q(alt, SlopeMethod::model_free));
-    if (a.fit_acceptable()) alternatives.push_back(q(a.main, SlopeMethod::fit));
-  }
-  v.s = std::isfinite(v.v) ? largest_excess(v, alternatives) : kNaN;
+  v.s = kNaN;
+  for (const Difference& x : differences(a, m, q)) v.s = larger(v.s, bounded_difference(x.d, x.variance));
   return v;
 }
 
 Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const GroupsQuantity& q) {
-  std::vector<const TeffGroup*> main;
+  std::vector<const GroupVariants*> views;
   bool all_have = !a.empty(), all_fit = !a.empty();
   std::size_t variants = 0;
   for (const TeffAnalysis& x : a) {
-    main.push_back(&x.main);
+    views.push_back(&x);
     all_have = all_have && x.main.has(m);
     all_fit = all_fit && x.fit_acceptable();
     variants = std::max(variants, x.local.size());
   }
-  Value v = all_have ? q(main, m) : Value{kNaN, kNaN};
-  std::vector<Value> alternatives;
-  if (m == SlopeMethod::fit) {
-    alternatives.push_back(q(main, SlopeMethod::model_free));
-  } else {
-    for (std::size_t k = 0; k < variants; ++k) {
-      std::vector<const TeffGroup*> alt;
-      for (const TeffAnalysis& x : a) alt.push_back(k < x.local.size() ? &x.local[k] : &x.main);
-      alternatives.push_back(q(alt, SlopeMethod::model_free));
-    }
-    if (all_fit) alternatives.push_back(q(main, SlopeMethod::fit));
+  const auto groups = [](const std::vector<const GroupVariants*>& vs, int local) {
+    std::vector<const TeffGroup*> out;
+    for (const GroupVariants* g : vs) out.push_back(&variant(*g, local));
+    return out;
+  };
+  Value v = all_have ? q(groups(views, -1), m) : Value{kNaN, kNaN};
+  v.s = kNaN;
+  if (!std::isfinite(v.v)) return v;
+  for (const Alternative& alt : alternatives_for(m, variants, true, all_fit)) {
+    const auto difference = [&](const std::vector<const GroupVariants*>& vs) {
+      return q(groups(vs, -1), m).v - q(groups(vs, alt.local), alt.by).v;
+    };
+    double variance = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (const auto& pair : a[i].shifted) {
+        std::vector<const GroupVariants*> down = views, up = views;
+        down[i] = &pair[0];
+        up[i] = &pair[1];
+        variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
+      }
+    v.s = larger(v.s, bounded_difference(difference(views), variance));
   }
-  v.s = std::isfinite(v.v) ? largest_excess(v, alternatives) : kNaN;
   return v;
 }
 

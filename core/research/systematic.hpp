@@ -1,16 +1,22 @@
 // Systematic errors of the derived quantities: what the data can tell about the error of
-// each derivative dL*/dmu beyond its statistics. Each method's number is compared with
-// alternatives computed from the same points:
+// each derivative dL*/dmu beyond its statistics. Each method's number q_a is compared with
+// alternatives q_b computed from the same points:
 //   the model-free slopes with the neighbouring windows and degrees of the local fits, and the
 //     fitted law where that law fits (chi2 within its 95% quantile; a law the data reject is
 //     no reference);
 //   the fitted law against the model-free slopes (its model error where it fits poorly).
-// The systematic error is the largest of the differences beyond what their statistics
-// explain: sqrt(max(0, d^2 - |e_a^2 - e_b^2|)), the variance of a difference of two estimators
-// of the same data being at least |e_a^2 - e_b^2| (equality when one is efficient, Hausman's
-// result), so the part above it cannot be noise. NaN where no alternative gives a number.
+// For each alternative, d = q_a - q_b differs from the two estimators' bias difference by
+// noise of a variance var(d) that is computed, not assumed: both estimators are maps of the
+// same inputs (each point's L*, sigma*, T_P, T_L), so var(d) is the sum over inputs of
+// (dd/dinput x its error)^2, the derivatives from each input moved by +-kInputShift of its
+// error (for the local fits, linear in the L*, exactly their stored weights). The systematic
+// error is the largest sqrt(d^2 + var(d)): E[d^2] = bias^2 + var(d), so it bounds the bias
+// difference on average whether the observed d is a fluctuation or not, and is never 0 (an
+// alternative whose difference is within its noise leaves the noise's size as the bound).
+// NaN where no alternative gives a number.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,11 +25,20 @@
 
 namespace vp {
 
-// One (alpha, alpha_P) group's derivatives, with the alternatives its systematic errors come from.
-struct TeffAnalysis {
+// An input moved by this many of its errors to find an estimate's derivative on it.
+constexpr double kInputShift = 0.25;
+
+// A group's main analysis and its alternatives, with the local method each was made with.
+struct GroupVariants {
   TeffGroup main;                // the plan's law and local-slope method
   std::vector<TeffGroup> local;  // model-free with the neighbouring windows and degrees
-  bool fit_acceptable() const;   // the law converged and chi2 is within its 95% quantile
+};
+
+// One (alpha, alpha_P) group's derivatives, with the alternatives its systematic errors come
+// from, and the same with each input of each point moved down and up (for var(d)).
+struct TeffAnalysis : GroupVariants {
+  std::vector<std::array<GroupVariants, 2>> shifted;  // per (point, input): moved by -h, +h
+  bool fit_acceptable() const;                        // the law converged and chi2 is within its 95% quantile
 };
 
 // The local-slope methods next to `m`: one degree fewer with one point fewer, one point more,
@@ -33,18 +48,25 @@ std::vector<LocalSlopeMethod> neighbouring_methods(LocalSlopeMethod m, int point
 TeffAnalysis teff_analysis(const std::vector<const PointData*>& g, const std::string& label, MassLaw law,
                            LocalSlopeMethod local);
 
-// The part of the difference of two estimates of the same data that their statistics cannot
-// explain (see above); NaN if either is not finite.
-double excess_difference(Value a, Value b);
-
 // A quantity computed from a group by one method (a point's T_eff, the plateau b, ...).
 using GroupQuantity = std::function<Value(const TeffGroup&, SlopeMethod)>;
 // The quantity by method m on the main group, with its systematic error (Value::s).
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q);
 
+// One alternative's difference d = q_main - q_alternative and the variance of its noise.
+struct Difference {
+  double d, variance;
+};
+// Every alternative's, in order: the neighbouring local fits, then the law (model-free m); the
+// model-free default (fit m). Empty where the main group has no number by m.
+std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q);
+
 // The same for a quantity built from several groups at once (b's line across alpha): `q`
 // gets one group per analysis, the main ones or the k-th alternative of each.
 using GroupsQuantity = std::function<Value(const std::vector<const TeffGroup*>&, SlopeMethod)>;
 Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const GroupsQuantity& q);
+
+// sqrt(d^2 + var(d)) for one difference and its noise's variance; NaN if either is not finite.
+double bounded_difference(double d, double variance);
 
 }  // namespace vp
