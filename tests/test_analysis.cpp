@@ -300,7 +300,7 @@ double total(const nlohmann::json& j) {
 
 }  // namespace
 
-TEST_CASE("systematic errors: on a law the fit misses, the total error covers the truth, no verdict contradicts it",
+TEST_CASE("systematic errors: on a law the fit misses, the total error covers the truth, in every claim too",
           "[analysis][systematic]") {
   const std::vector<double> grid = {10, 15, 24, 36, 60, 90, 150, 240};  // fig10's
   const double teff = 0.4, b = 0.9;
@@ -340,16 +340,19 @@ TEST_CASE("systematic errors: on a law the fit misses, the total error covers th
           beyond_stat_alone += std::abs(value(k) - kappa_true) > 3 * error(k);
           ++points;
         }
-        // verdicts: never against the truth (kappa's slope is far from -3/4 +- 0.1 or inside it;
-        // T_eff/T_P is exactly flat)
+        // the claims' numbers cover the truth: kappa's exponent over the grid within 3 of its
+        // total errors of the true one; T_eff/T_P is exactly flat, so its slope within 3 total
+        // errors of 0 (fixed seeds: a sharp test at 95% would reject a true claim once in 20)
         const double truth = true_kappa_slope(c);
-        const auto& kv = f10.numbers.at("kappa_slopes")[0].at("verdict").at(method);
-        const std::string kappa_verdict = kv.at("verdict").get<std::string>();
-        INFO("kappa slope " << kv << ", true " << truth);
-        CHECK(kappa_verdict != (std::abs(truth + 0.75) < 0.1 ? "does_not_hold" : "holds"));
-        const auto& tv = f8.numbers.at("trends")[0].at("verdict").at(method);
-        INFO("T_eff/T_P trend " << tv);
-        CHECK(tv.at("verdict") != "does_not_hold");
+        const auto& ks = f10.numbers.at("kappa_slopes")[0];
+        const auto& slope = ks.at("slope").at(method);
+        INFO("kappa slope " << ks << ", true " << truth);
+        CHECK(std::abs(value(slope) - truth) <= 3 * total(slope));
+        const std::string kappa_verdict = ks.at("exponent_test").at(method).at("verdict").get<std::string>();
+        CHECK(kappa_verdict != "undecided");
+        const auto& trend = f8.numbers.at("trends")[0].at("slope").at(method);
+        INFO("T_eff/T_P trend " << trend);
+        CHECK(std::abs(value(trend)) <= 3 * total(trend));
         decided += kappa_verdict != "undecided";
       }
     }

@@ -316,7 +316,10 @@ duration = 100000
     ++checked;
   }
   CHECK(checked == 5);
-  for (const auto& j : f.numbers.at("joint")) CHECK(j.at("pass").get<bool>());  // the joint tests, with covariance
+  for (const auto& j : f.numbers.at("joint")) {
+    INFO(j.dump());
+    CHECK(j.at("pass").get<bool>());  // the joint tests, with covariance
+  }
   CHECK(f.numbers.at("decided").at("model_free").get<bool>());
   CHECK(f.numbers.at("pass").at("model_free").get<bool>());
 }

@@ -387,7 +387,10 @@ void mark_if_undecisive(const SweepData& d, FigureOutput& out) {
   int weak = 0;
   for (const auto& p : d.points) weak += !decisive_point(p);
   out.numbers["decides"] = weak == 0;
-  if (weak == 0) return;
+  if (weak == 0) {
+    out.markdown += out.claims;
+    return;
+  }
   std::istringstream in(out.markdown);
   std::string kept, line;
   while (std::getline(in, line))

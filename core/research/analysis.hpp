@@ -20,6 +20,9 @@ struct FigureOutput {
   std::string gnuplot_script;                              // name of the script among files
   std::vector<std::string> pngs;                           // what the script draws
   std::string markdown;                                    // report section: numbers, tables
+  // The research's claims measured: the section's last part, left out (with every verdict)
+  // where the points cannot decide (analysis.cpp, mark_if_undecisive).
+  std::string claims;
   nlohmann::json numbers;
   std::vector<std::string> warnings;
 };

@@ -23,15 +23,16 @@ namespace vp {
 
 namespace {
 
-// The research's claim: b "linear" in 1 - alpha^2. Its margin (docs/OUTPUT.md, "Verdicts"):
-// the parabola through the b's departing from its chord by under 5% of the mean b.
-constexpr double kLineMargin = 0.05;
+// The research's claim (its Fig. 8): b against 1 - alpha^2 "with a straight-line fit". Tested as
+// stated for each plateau threshold (b moves with it): the b's on a line, its curvature 0.
 
 // b's straight line and its curvature for one alpha_P and method, from the groups' b.
 struct PlateauLine {
   Value intercept, slope, curvature;  // curvature: the parabola's largest departure from its chord / mean b
   FitResult line;                     // (main groups)
-  Verdict verdict;
+  Verdict verdict;                    // curvature = 0, on the total error
+  Verdict line_test;                  // the b's on a line: chi-square with each b's total error
+  int alphas = 0;
 };
 
 // b = c0 + c1 x (x = 1 - alpha^2) and, with three or more alphas, the parabola's departure.
@@ -70,19 +71,23 @@ PlateauLine plateau_line(const std::vector<TeffAnalysis>& groups, SlopeMethod m,
   for (const TeffAnalysis& a : groups) main.push_back(&a.main);
   std::vector<double> x, y, e;
   if (points(main, m, x, y, e)) out.line = inflated(fit_line(x, y, e));
-  out.verdict = judge(out.curvature.v, out.curvature.e, out.curvature.s, 0, kLineMargin);
+  out.alphas = static_cast<int>(x.size());
+  out.verdict = test_value(out.curvature.v, out.curvature.e, out.curvature.s, 0);
+  // the line through the b's with their total errors (statistical and systematic)
+  std::vector<double> xt, yt, et;
+  for (const TeffAnalysis& a : groups) {
+    const Value b = plateau_of(a, m, from);
+    xt.push_back(1 - a.main.alpha * a.main.alpha), yt.push_back(b.v), et.push_back(b.total());
+  }
+  const bool known = std::all_of(et.begin(), et.end(), [](double v) { return std::isfinite(v) && v > 0; }) &&
+                     std::all_of(yt.begin(), yt.end(), [](double v) { return std::isfinite(v); });
+  if (known && xt.size() >= 3) {
+    const FitResult f = fit_line(xt, yt, et);
+    out.line_test = test_form(f.chi2, f.dof);
+  } else {
+    out.line_test = test_form(std::nan(""), 0);
+  }
   return out;
-}
-
-// " The verdict is the same with both derivatives (α_P = ...)." where it is: then it rests on
-// neither alone, checked or not.
-std::string same_verdicts(const std::map<double, std::vector<VerdictKind>>& verdicts) {
-  std::string same;
-  for (const auto& [ap, kinds] : verdicts)
-    if (kinds.size() == 2 && kinds[0] == kinds[1])
-      same += (same.empty() ? "" : ", ") + std::string("α_P = ") + format_number(ap, 6) + ": " + verdict_key(kinds[0]);
-  return same.empty() ? ""
-                      : " The verdict is the same with both derivatives (" + same + "), so it rests on neither alone.";
 }
 
 // fig9.csv: a row per group with a plateau.
@@ -114,6 +119,8 @@ struct PlateauFigure {
   std::map<double, std::vector<TeffAnalysis>> by_alpha_p;            // groups with a plateau
   std::map<double, std::vector<std::array<Value, 2>>> b_by_alpha_p;  // and their b
   std::map<double, std::array<PlateauLine, 2>> lines;                // per alpha_P, by method
+  // The same lines with the plateau over M/m >= each threshold of kThresholds.
+  std::vector<std::pair<double, std::map<double, std::array<PlateauLine, 2>>>> lines_by_threshold;
   std::string resting;  // which derivative each group's b rests on (the method check)
 
   PlateauFigure() = default;
@@ -136,6 +143,12 @@ PlateauFigure plateau_figure_numbers(const SweepData& d, double from, FigureOutp
   }
   for (const auto& [ap, groups] : f.by_alpha_p)
     for (SlopeMethod m : kSlopeMethods) f.lines[ap][method_index(m)] = plateau_line(groups, m, from);
+  for (double threshold : kThresholds) {
+    std::map<double, std::array<PlateauLine, 2>> lines;
+    for (const auto& [ap, groups] : f.by_alpha_p)
+      for (SlopeMethod m : kSlopeMethods) lines[ap][method_index(m)] = plateau_line(groups, m, threshold);
+    f.lines_by_threshold.push_back({threshold, lines});
+  }
   return f;
 }
 
@@ -167,35 +180,68 @@ Plot plateau_plot(const PlateauFigure& f) {
   return p;
 }
 
-// The lines' report lines and JSON; their part of the conclusion and verdicts.
-void write_plateau_lines(const PlateauFigure& f, std::string& conclusion,
-                         std::map<double, std::vector<VerdictKind>>& verdicts, FigureOutput& out) {
-  std::map<double, nlohmann::json> lines;  // per alpha_P
+nlohmann::json line_json(double ap, const std::array<PlateauLine, 2>& by_method) {
+  nlohmann::json line = {{"alpha_p", ap}};
   for (SlopeMethod m : kSlopeMethods) {
+    const PlateauLine& pl = by_method[method_index(m)];
+    if (!pl.line.converged) continue;
+    const char* key = slope_method_key(m);
+    line["intercept"][key] = vst(pl.intercept);
+    line["slope"][key] = vst(pl.slope);
+    line["covariance"][key] = pl.line.covariance;
+    line["chi2"][key] = pl.line.chi2;
+    line["dof"][key] = pl.line.dof;
+    line["curvature"][key] = vst(pl.curvature);
+    line["verdict"][key] = verdict_json(pl.verdict);
+    line["line_test"][key] = verdict_json(pl.line_test);
+  }
+  return line;
+}
+
+// The lines' report lines and JSON.
+void write_plateau_lines(const PlateauFigure& f, FigureOutput& out) {
+  for (SlopeMethod m : kSlopeMethods)
     for (const auto& [ap, by_method] : f.lines) {
       const PlateauLine& pl = by_method[method_index(m)];
       if (!pl.line.converged) continue;
-      const FitResult& fit = pl.line;
-      out.markdown += "- straight line, α_P = " + format_number(ap, 6) + ", " + slope_method_label(m) +
-                      ": b = c0 + c1 (1 - α²) with c0 = " + derived_text(pl.intercept) +
-                      ", c1 = " + derived_text(pl.slope) + ", chi2/dof = " + format_number(fit.chi2, 4) + "/" +
-                      std::to_string(fit.dof) +
-                      "; the parabola's departure from it / mean b = " + derived_text(pl.curvature) + "\n";
-      nlohmann::json& line = lines[ap];
-      const char* key = slope_method_key(m);
-      line["alpha_p"] = ap;
-      line["intercept"][key] = vst(pl.intercept);
-      line["slope"][key] = vst(pl.slope);
-      line["covariance"][key] = fit.covariance;
-      line["chi2"][key] = fit.chi2;
-      line["dof"][key] = fit.dof;
-      line["curvature"][key] = vst(pl.curvature);
-      line["verdict"][key] = verdict_json(pl.verdict);
-      conclusion += verdict_line("α_P = " + format_number(ap, 6), m, pl.curvature, pl.verdict);
-      verdicts[ap].push_back(pl.verdict.kind);
+      out.markdown +=
+          "- straight line, α_P = " + format_number(ap, 6) + ", " + slope_method_label(m) +
+          ": b = c0 + c1 (1 - α²) with c0 = " + derived_text(pl.intercept) + ", c1 = " + derived_text(pl.slope) +
+          ", chi2/dof = " + format_number(pl.line.chi2, 4) + "/" + std::to_string(pl.line.dof) +
+          " (statistical errors); the parabola's departure from it / mean b = " + derived_text(pl.curvature) + "\n";
     }
-  }
-  for (auto& [ap, line] : lines) out.numbers["line_fits"].push_back(line);
+  for (const auto& [ap, by_method] : f.lines) out.numbers["line_fits"].push_back(line_json(ap, by_method));
+  for (const auto& [threshold, lines] : f.lines_by_threshold)
+    for (const auto& [ap, by_method] : lines) {
+      nlohmann::json j = line_json(ap, by_method);
+      j["from_mass_ratio"] = threshold;
+      out.numbers["line_fits_by_threshold"].push_back(j);
+    }
+}
+
+// The claim measured: per alpha_P, derivative and threshold, the line, its chi-square and its
+// curvature's test against 0.
+std::string plateau_claims(const PlateauFigure& f) {
+  std::string table;
+  for (const auto& [ap, groups] : f.by_alpha_p)
+    for (SlopeMethod m : kSlopeMethods)
+      for (const auto& [threshold, lines] : f.lines_by_threshold) {
+        const PlateauLine& pl = lines.at(ap)[method_index(m)];
+        if (!pl.line.converged) continue;
+        table += "| " + format_number(ap, 6) + " | " + slope_method_label(m) + " | " + format_number(threshold, 6) +
+                 " | " + std::to_string(pl.alphas) + " | " + derived_text(pl.intercept) + " | " +
+                 derived_text(pl.slope) + " | " + verdict_text(pl.line_test) + " | " + derived_text(pl.curvature) +
+                 ": " + verdict_text(pl.verdict) + " |\n";
+      }
+  if (table.empty()) return "";
+  return "\n**The research's claim, b linear in 1 - α²** (its Fig. 8, b against 1 - α² \"with a straight-line "
+         "fit\"). Tested as stated, at 95%, for each plateau threshold M/m >= 30, 60, 90, 150 (b moves with it): "
+         "the b's on a straight line b = c0 + c1 (1 - α²) (its chi-square with each b's total error), and the "
+         "parabola's departure from the line (its largest departure from its chord, relative to the mean b) equal "
+         "to 0 (on the total error).\n\n"
+         "| α_P | derivative | M/m >= | α's | c0 | c1 | a straight line | curvature / mean b, and = 0 |\n"
+         "|---|---|---|---|---|---|---|---|\n" +
+         table + "\nThe b's, and so their line, rest on:" + f.resting + "\n";
 }
 
 }  // namespace
@@ -213,16 +259,10 @@ void figure_plateau(const SweepData& d, FigureOutput& out) {
     out.markdown += "- " + tg.label + ": b = " + derived_text(g.b[0]) + " (fit), " + derived_text(g.b[1]) +
                     " (model-free), M/m >= " + format_number(from, 6) + "; " + fit_text(tg) + "\n";
   }
-  std::string conclusion;
-  std::map<double, std::vector<VerdictKind>> verdicts;  // per alpha_P, by method
-  write_plateau_lines(f, conclusion, verdicts, out);
-  if (!conclusion.empty())
-    out.markdown +=
-        "\n**The research's conclusion, b linear in 1 - α²** (the parabola through the b's departs from "
-        "its chord by less than " +
-        format_number(100 * kLineMargin, 2) + "% of the mean b, at two total errors):" + conclusion +
-        "\n\nThe b's, and so their line, rest on:" + f.resting + same_verdicts(verdicts) + "\n";
+  write_plateau_lines(f, out);
+  out.claims = plateau_claims(f);
   add_plot_files(out, csv.str(), {plateau_plot(f)});
   out.numbers["csv_columns"] = csv_columns_json(kPlateauColumns);
 }
+
 }  // namespace vp

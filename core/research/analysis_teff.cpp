@@ -1,7 +1,8 @@
 // fig8 (the research's Figs. 6 and 7): each group's T_eff by both derivatives of L*(M/m)
 // with statistical and systematic errors (core/research/systematic.hpp), against T_L and T_P,
-// and the trend of T_eff/T_P at large M/m. It first computes its numbers
-// (teff_figure_numbers), then writes them (CSV, report, JSON, plots).
+// and the research's plateau of T_eff/T_P at large M/m measured: for each threshold, a
+// constant's chi-square, the slope against ln(M/m) and the curvature relative to the plateau.
+// It first computes its numbers (teff_figure_numbers), then writes them (CSV, report, JSON, plots).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,10 +25,9 @@ namespace vp {
 
 namespace {
 
-// The research's claim: T_eff/T_P "independent of M/m" for large M/m. Its margin
-// (docs/OUTPUT.md, "Verdicts"): the slope against ln(M/m) under 0.05 (5% per factor e of M/m).
-constexpr double kFlatMargin = 0.05;
-
+// The research's claim (its Figs. 6 and 7): T_eff/T_P reaches a plateau b at large M/m, which
+// says no more than where "large" begins; so at every threshold of kThresholds it is tested as
+// stated (a constant over M/m >= threshold, a slope of 0), and how the answer moves is the result.
 // fig8.csv: a row per point of a group.
 struct TeffRow {
   const TeffGroup& tg;
@@ -71,19 +71,82 @@ namespace {
 
 // fig8's numbers for one group: its points' derived values, the trend of T_eff/T_P above the
 // plateau's threshold with its verdict, by method, and the method check.
-struct TeffFigureGroup : AnalysedGroup {
-  std::array<Value, 2> trend;
-  std::array<Verdict, 2> verdict;
-  MethodBias check;  // (only for a group with points)
+// T_eff/T_P over M/m >= a threshold, by method.
+struct Constancy {
+  double from;
+  std::array<int, 2> points;
+  std::array<Value, 2> plateau, slope;  // slope against ln(M/m)
+  std::array<Value, 2> curvature;       // the parabola's largest departure from its chord, over b
+  std::array<Verdict, 2> constant;      // a constant's chi-square (statistical covariance + systematic errors)
+  std::array<Verdict, 2> flat;          // slope = 0 on the total error
 };
+
+struct TeffFigureGroup : AnalysedGroup {
+  std::array<Value, 2> trend;  // at the plan's plateau threshold
+  std::array<Verdict, 2> verdict;
+  std::vector<Constancy> constancy;  // per threshold of kThresholds
+  MethodBias check;                  // (only for a group with points)
+};
+
+// T_eff/T_P in ln(M/m) over M/m >= from: the quadratic term of a parabola (weights from the
+// statistical variances), as the parabola's largest departure from its chord over the mean.
+Value curvature_of(const TeffGroup& g, SlopeMethod k, double from) {
+  if (!g.has(k)) return kNoValue;
+  const TeffOverTp p = teff_over_tp_points(g, k, from);
+  if (p.idx.size() < 4) return kNoValue;  // (one degree of freedom left)
+  std::vector<double> x, err;
+  double mean = 0;
+  for (std::size_t a = 0; a < p.idx.size(); ++a) {
+    x.push_back(std::log(g.points[p.idx[a]].mu));
+    err.push_back(std::sqrt(p.cov[a][a]));
+    mean += p.r[a] / static_cast<double>(p.idx.size());
+  }
+  const FitResult f = fit_parabola(x, p.r, err);
+  if (!f.converged) return kNoValue;
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  const double span2 = (*hi - *lo) * (*hi - *lo) / 4;
+  return {f.params[2] * span2 / std::abs(mean), f.error(2) * span2 / std::abs(mean)};
+}
+
+// A constant through T_eff/T_P over M/m >= from: the chi-square about the generalised mean with
+// the statistical covariance and, on the diagonal, each point's systematic error.
+Verdict constant_test(const TeffFigureGroup& g, SlopeMethod m, double from) {
+  const TeffGroup& tg = g.analysis.main;
+  if (!tg.has(m)) return test_form(std::nan(""), 0);
+  TeffOverTp p = teff_over_tp_points(tg, m, from);
+  if (p.idx.size() < 2) return test_form(std::nan(""), 0);
+  for (std::size_t a = 0; a < p.idx.size(); ++a)
+    p.cov[a][a] += std::pow(g.rows[p.idx[a]].over_TP[method_index(m)].s, 2);
+  for (const auto& row : p.cov)
+    for (double c : row)
+      if (!std::isfinite(c)) return test_form(std::nan(""), 0);
+  return test_form(correlated_mean(p.r, p.cov)[2], static_cast<int>(p.idx.size()) - 1);
+}
+
+Constancy constancy_of(const TeffFigureGroup& g, double from) {
+  Constancy c{from, {}, {}, {}, {}, {}, {}};
+  for (SlopeMethod m : kSlopeMethods) {
+    const int k = method_index(m);
+    c.points[k] =
+        g.analysis.main.has(m) ? static_cast<int>(teff_over_tp_points(g.analysis.main, m, from).idx.size()) : 0;
+    c.plateau[k] = plateau_of(g.analysis, m, from);
+    c.slope[k] = trend_of(g.analysis, m, from);
+    c.curvature[k] = with_systematic(g.analysis, m,
+                                     [from](const TeffGroup& tg, SlopeMethod x) { return curvature_of(tg, x, from); });
+    c.constant[k] = constant_test(g, m, from);
+    c.flat[k] = test_value(c.slope[k].v, c.slope[k].e, c.slope[k].s, 0);
+  }
+  return c;
+}
 
 std::vector<TeffFigureGroup> teff_figure_numbers(const SweepData& d, double from, FigureOutput& out) {
   return figure_groups<TeffFigureGroup>(d, out, [&](TeffFigureGroup& g) {
     g.trend = by_method([&](SlopeMethod m) { return trend_of(g.analysis, m, from); });
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
-      g.verdict[k] = judge(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0, kFlatMargin);
+      g.verdict[k] = test_value(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0);
     }
+    for (double threshold : kThresholds) g.constancy.push_back(constancy_of(g, threshold));
     if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
   });
 }
@@ -130,9 +193,27 @@ std::vector<Plot> teff_plots(const std::vector<TeffFigureGroup>& groups) {
   return {pL, pTL, pTP};
 }
 
-// One group's lines of the report, its CSV rows and JSON; its part of the conclusion.
-void write_teff_group(const TeffFigureGroup& g, double from, std::ostringstream& csv, std::string& conclusion,
-                      FigureOutput& out) {
+nlohmann::json constancy_json(const TeffFigureGroup& g) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const Constancy& c : g.constancy) {
+    nlohmann::json j = {{"from_mass_ratio", c.from}};
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      const char* key = slope_method_key(m);
+      j["points"][key] = c.points[k];
+      j["plateau"][key] = vst(c.plateau[k]);
+      j["slope"][key] = vst(c.slope[k]);
+      j["curvature_over_plateau"][key] = vst(c.curvature[k]);
+      j["constant_test"][key] = verdict_json(c.constant[k]);
+      j["zero_slope_test"][key] = verdict_json(c.flat[k]);
+    }
+    all.push_back(j);
+  }
+  return all;
+}
+
+// One group's lines of the report, its CSV rows and JSON.
+void write_teff_group(const TeffFigureGroup& g, double from, std::ostringstream& csv, FigureOutput& out) {
   const TeffGroup& tg = g.analysis.main;
   out.markdown += "- " + tg.label + ": " + fit_text(tg) + "\n";
   out.numbers["fits"].push_back(fit_json(tg));
@@ -153,25 +234,51 @@ void write_teff_group(const TeffFigureGroup& g, double from, std::ostringstream&
   }
   out.markdown += "\n";
   nlohmann::json trend_json = {{"alpha", tg.alpha}, {"alpha_p", tg.alpha_p}, {"from_mass_ratio", from}};
-  std::string line = "  - T_eff/T_P against ln(M/m), M/m >= " + format_number(from, 6) + " (the research: flat):";
   for (SlopeMethod m : kSlopeMethods) {
     const int k = method_index(m);
     if (!std::isfinite(g.trend[k].v)) continue;
     const char* key = slope_method_key(m);
     trend_json["slope"][key] = vst(g.trend[k]);
-    trend_json["deviation_se"][key] = g.trend[k].v / g.trend[k].e;
+    trend_json["deviation_total"][key] = finite_or_null(g.trend[k].v / g.trend[k].total());
     trend_json["verdict"][key] = verdict_json(g.verdict[k]);
-    line += std::string(" ") + slope_method_label(m) + " slope " + derived_text(g.trend[k]) + ": " +
-            verdict_text(g.verdict[k]) + ";";
-    conclusion += verdict_line(tg.label, m, g.trend[k], g.verdict[k]);
   }
-  if (trend_json.contains("slope")) {
-    out.numbers["trends"].push_back(trend_json);
-    out.markdown += line + "\n";
-  }
+  trend_json["thresholds"] = constancy_json(g);
+  if (trend_json.contains("slope")) out.numbers["trends"].push_back(trend_json);
   out.markdown += "  - " + teff_bias_text(g.check) + "\n";
-  if (trend_json.contains("slope"))
-    conclusion += " " + tg.label + ": the result rests on " + resting_text(g.check, &StandInCheck::trend) + ".";
+}
+
+// The claim measured: per group, derivative and threshold, the plateau, a constant's test,
+// the slope (and its test against 0) and the curvature, both relative to the plateau.
+std::string teff_claims(const std::vector<TeffFigureGroup>& groups) {
+  std::string table, resting;
+  for (const TeffFigureGroup& g : groups) {
+    const TeffGroup& tg = g.analysis.main;
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      if (!tg.has(m)) continue;
+      for (const Constancy& c : g.constancy) {
+        if (c.points[k] < 2) continue;
+        const Value rel_slope = {c.slope[k].v / c.plateau[k].v, c.slope[k].e / c.plateau[k].v,
+                                 c.slope[k].s / c.plateau[k].v};
+        table += "| " + tg.label + " | " + slope_method_label(m) + " | " + format_number(c.from, 6) + " | " +
+                 std::to_string(c.points[k]) + " | " + derived_text(c.plateau[k]) + " | " +
+                 verdict_text(c.constant[k]) + " | " + derived_text(rel_slope) + ": " + verdict_text(c.flat[k]) +
+                 " | " + (std::isfinite(c.curvature[k].v) ? derived_text(c.curvature[k]) : std::string("n/a")) + " |\n";
+      }
+    }
+    if (!g.rows.empty())
+      resting += "- " + tg.label + ": the result rests on " + resting_text(g.check, &StandInCheck::trend) + ".\n";
+  }
+  if (table.empty()) return "";
+  return "\n**The research's claim, T_eff/T_P reaches a plateau b at large M/m** (its Figs. 6 and 7). The research "
+         "does not say where \"large\" begins, so each threshold below is tested as stated, at 95%: a constant "
+         "through T_eff/T_P over M/m >= threshold (its chi-square with the statistical covariance and each point's "
+         "systematic error), and a slope of 0 against ln(M/m) (on the total error). The plateau b, the slope "
+         "(per unit of ln(M/m), relative to b) and the curvature (the parabola's largest departure from its chord, "
+         "relative to b) are the measurement.\n\n"
+         "| group | derivative | M/m >= | points | plateau b | a constant | slope / b, and slope = 0 | curvature / b "
+         "|\n|---|---|---|---|---|---|---|---|\n" +
+         table + "\n" + resting;
 }
 
 }  // namespace
@@ -181,12 +288,10 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
   const std::vector<TeffFigureGroup> groups = teff_figure_numbers(d, from, out);
   std::ostringstream csv;
   csv << csv_header(kTeffColumns);
-  std::string conclusion;
-  for (const TeffFigureGroup& g : groups) write_teff_group(g, from, csv, conclusion, out);
-  out.markdown += "\n**The research's conclusion, T_eff/T_P flat in M/m** (for M/m >= " + format_number(from, 6) +
-                  ", as the research claims it for large M/m: the slope of T_eff/T_P against ln(M/m) within " +
-                  format_number(kFlatMargin, 2) + " of 0 at two total errors):" + conclusion + "\n";
+  for (const TeffFigureGroup& g : groups) write_teff_group(g, from, csv, out);
+  out.claims = teff_claims(groups);
   add_plot_files(out, csv.str(), teff_plots(groups));
   out.numbers["csv_columns"] = csv_columns_json(kTeffColumns);
 }
+
 }  // namespace vp

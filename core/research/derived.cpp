@@ -243,6 +243,13 @@ void teff_over_tp(const TeffGroup& tg, SlopeMethod m, const std::vector<std::siz
 
 }  // namespace
 
+TeffOverTp teff_over_tp_points(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio) {
+  TeffOverTp out;
+  out.idx = with_temperature(tg, m, from_mass_ratio);
+  teff_over_tp(tg, m, out.idx, out.r, out.cov);
+  return out;
+}
+
 std::vector<std::vector<double>> teff_covariance(const TeffGroup& tg, SlopeMethod m) {
   const std::size_t n = tg.points.size();
   std::vector<std::vector<double>> cov(n, std::vector<double>(n, kNaN));
@@ -290,17 +297,30 @@ double chi2_quantile_95(int dof) {
   return k * std::pow(1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k)), 3);
 }
 
-FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m) {
-  const std::vector<std::size_t> idx = with_temperature(tg, m, 0);
+std::vector<std::size_t> kappa_points(const TeffGroup& tg, SlopeMethod m, double from, double to) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i : with_temperature(tg, m, from))
+    if (tg.points[i].mu <= to) idx.push_back(i);
+  return idx;
+}
+
+std::vector<std::vector<double>> ln_kappa_covariance(const TeffGroup& tg, SlopeMethod m,
+                                                     const std::vector<std::size_t>& idx) {
+  std::vector<std::vector<double>> cov(idx.size(), std::vector<double>(idx.size()));
+  for (std::size_t a = 0; a < idx.size(); ++a)
+    for (std::size_t b = 0; b < idx.size(); ++b) cov[a][b] = ln_kappa_covariance(tg, m, idx[a], idx[b]);
+  return cov;
+}
+
+FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m, double from, double to) {
+  const std::vector<std::size_t> idx = kappa_points(tg, m, from, to);
   if (idx.size() < 2) return {};
   std::vector<double> x, y;
-  std::vector<std::vector<double>> cov(idx.size(), std::vector<double>(idx.size()));
-  for (std::size_t a = 0; a < idx.size(); ++a) {
-    x.push_back(std::log(tg.points[idx[a]].mu));
-    y.push_back(std::log(tg.points[idx[a]].by(m).kappa.v));
-    for (std::size_t b = 0; b < idx.size(); ++b) cov[a][b] = ln_kappa_covariance(tg, m, idx[a], idx[b]);
+  for (std::size_t i : idx) {
+    x.push_back(std::log(tg.points[i].mu));
+    y.push_back(std::log(tg.points[i].by(m).kappa.v));
   }
-  return fit_line_equal_weights(x, y, cov);
+  return fit_line_equal_weights(x, y, ln_kappa_covariance(tg, m, idx));
 }
 
 }  // namespace vp

@@ -97,19 +97,35 @@ Value plateau(const TeffGroup& tg, double from_mass_ratio, SlopeMethod m);
 // two methods would estimate different slopes of a curve that is no straight line.
 // Not converged with fewer than three points.
 FitResult teff_over_tp_trend(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio = 0);
+// T_eff/T_P at the points of M/m >= from where method m gives a temperature: their indices,
+// values and statistical covariance (the slope term shared between points, the sigma* and T_P
+// terms each point's own).
+struct TeffOverTp {
+  std::vector<std::size_t> idx;
+  std::vector<double> r;
+  std::vector<std::vector<double>> cov;
+};
+TeffOverTp teff_over_tp_points(const TeffGroup& tg, SlopeMethod m, double from_mass_ratio);
 // The statistical covariance of the points' T_eff by method m (the slopes' covariance and each
 // point's own sigma*); NaN where the method gives none.
 std::vector<std::vector<double>> teff_covariance(const TeffGroup& tg, SlopeMethod m);
 // The 95% quantile of chi-square with `dof` degrees of freedom (Wilson-Hilferty, within 1%).
 double chi2_quantile_95(int dof);
-// ln kappa = a + s ln(M/m) by equal-weight least squares over the group's masses (the
-// research: s = -3/4), errors from the method's covariance of ln kappa; not converged with
-// fewer than two points. Kappa is no exact power law (chi2 well above its dof at the quick
-// profile's precision), so its "slope" depends on how the masses are weighted: generalised
-// least squares weighted them by each method's own covariance, and the two methods then
-// estimated different slopes (-0.737 and -0.660 on the quick profile's fig10, where the same
-// weights give both about -0.68: core/research/method_check.hpp). Equal weights make it one
-// quantity, the mean log-log slope over the plan's masses.
-FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m);
+// ln kappa = a + s ln(M/m) by equal-weight least squares over the group's masses in
+// [from, to] (the research: s = -3/4), errors from the method's covariance of ln kappa; not
+// converged with fewer than two points. Kappa is no exact power law (chi2 far above its dof
+// at the settle profile's precision), so its "slope" depends on how the masses are weighted:
+// generalised least squares weighted them by each method's own covariance, and the two
+// methods then estimated different slopes (-0.737 and -0.660 on the quick profile's fig10,
+// where the same weights give both about -0.68: core/research/method_check.hpp). Equal
+// weights make it one quantity, the mean log-log slope over the masses; over two neighbouring
+// masses it is the local exponent between them.
+FitResult kappa_power_law(const TeffGroup& tg, SlopeMethod m, double from = 0,
+                          double to = std::numeric_limits<double>::infinity());
+// The masses kappa_power_law uses over [from, to], and the statistical covariance of their ln kappa.
+std::vector<std::size_t> kappa_points(const TeffGroup& tg, SlopeMethod m, double from = 0,
+                                      double to = std::numeric_limits<double>::infinity());
+std::vector<std::vector<double>> ln_kappa_covariance(const TeffGroup& tg, SlopeMethod m,
+                                                     const std::vector<std::size_t>& idx);
 
 }  // namespace vp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <unsupported/Eigen/LevenbergMarquardt>
+#include <unsupported/Eigen/SpecialFunctions>
 
 namespace vp {
 
@@ -347,6 +348,11 @@ std::array<double, 3> weighted_mean(const std::vector<double>& y, const std::vec
   double chi2 = 0;
   for (std::size_t k = 0; k < y.size(); ++k) chi2 += std::pow((y[k] - mean) / err[k], 2);
   return {mean, 1 / std::sqrt(sw), chi2};
+}
+
+double chi2_p_value(double chi2, int dof) {
+  if (dof < 1 || !(chi2 >= 0)) return std::numeric_limits<double>::quiet_NaN();
+  return Eigen::numext::igammac(0.5 * dof, 0.5 * chi2);
 }
 
 }  // namespace vp

@@ -78,6 +78,10 @@ FitResult inflated(FitResult f);
 // the rank of C (the chi-square's degrees of freedom).
 std::pair<double, int> chi2_correlated(const std::vector<double>& r, const std::vector<std::vector<double>>& cov);
 
+// P(a chi-square with `dof` degrees of freedom exceeds chi2): the complemented incomplete gamma
+// function Q(dof/2, chi2/2) (Eigen's); NaN for dof < 1 or a chi2 that is not a number >= 0.
+double chi2_p_value(double chi2, int dof);
+
 // Inverse-variance weighted mean {value, error, chi2 about it}.
 std::array<double, 3> weighted_mean(const std::vector<double>& y, const std::vector<double>& err);
 // The generalised least-squares mean of correlated values {value, error, chi2 about it}.

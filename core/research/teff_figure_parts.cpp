@@ -129,18 +129,14 @@ Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from) {
   return with_systematic(
       a, m, [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNoValue; });
 }
-Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m) {
-  return with_systematic(
-      a, m, [](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? slope_param(kappa_power_law(g, k)) : kNoValue; });
+Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+  return with_systematic(a, m, [from, to](const TeffGroup& g, SlopeMethod k) {
+    return g.has(k) ? slope_param(kappa_power_law(g, k, from, to)) : kNoValue;
+  });
 }
 
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
   return {f(SlopeMethod::fit), f(SlopeMethod::model_free)};
-}
-
-// "α = 0.9, α_P = 0.99, model-free: 0.010 ± 0.030 (stat) ± 0.012 (sys): holds;"
-std::string verdict_line(const std::string& label, SlopeMethod m, Value x, const Verdict& v) {
-  return " " + label + ", " + slope_method_label(m) + ": " + derived_text(x) + ": " + verdict_text(v) + ";";
 }
 
 }  // namespace vp

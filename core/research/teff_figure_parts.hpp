@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@
 namespace vp {
 
 inline const Value kNoValue{std::nan(""), std::nan("")};
+
+// The plateau thresholds the claims are measured at (M/m >= each): the research says only
+// "large M/m", so how a result moves across these is part of it.
+constexpr double kThresholds[] = {30, 60, 90, 150};
 
 // The plan's `[analysis] key`, or `fallback`.
 double analysis_option(const SweepData& d, const std::string& key, double fallback);
@@ -69,9 +74,9 @@ std::vector<G> figure_groups(const SweepData& d, FigureOutput& out, Fill fill) {
 // The claims' group quantities, with systematic errors.
 Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);
 Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from);
-Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m);
+// kappa's log-log slope over the masses in [from, to] (kappa_power_law).
+Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from = 0,
+                     double to = std::numeric_limits<double>::infinity());
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
-// "α = 0.9, α_P = 0.99, model-free: 0.010 ± 0.030 (stat) ± 0.012 (sys): holds;"
-std::string verdict_line(const std::string& label, SlopeMethod m, Value x, const Verdict& v);
 
 }  // namespace vp

@@ -4,27 +4,36 @@
 #include <limits>
 
 #include "core/engine/format.hpp"
+#include "core/research/fit.hpp"
 
 namespace vp {
 
-Verdict judge(double value, double statistical, double systematic, double claimed, double margin) {
+namespace {
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+Verdict test_value(double value, double statistical, double systematic, double claimed) {
   Verdict v;
   v.value = value;
   v.statistical = statistical;
   v.systematic = systematic;
   v.claimed = claimed;
-  v.margin = margin;
   v.total = std::hypot(statistical, systematic);  // NaN if either is
-  v.systematic_dominates = systematic > statistical;
-  v.needed_total = std::numeric_limits<double>::quiet_NaN();
-  if (!std::isfinite(value) || !std::isfinite(v.total)) return v;
-  const double distance = std::fabs(value - claimed), reach = kVerdictCoverage * v.total;
-  if (distance + reach < margin)
-    v.kind = VerdictKind::holds;
-  else if (distance - reach > margin)
-    v.kind = VerdictKind::does_not_hold;
-  else if (distance != margin)  // (exactly on the margin no precision decides)
-    v.needed_total = std::fabs(margin - distance) / kVerdictCoverage;
+  v.distance = (value - claimed) / v.total;
+  if (std::isfinite(v.distance))
+    v.kind = std::fabs(v.distance) <= kExclusionZ ? VerdictKind::holds : VerdictKind::does_not_hold;
+  return v;
+}
+
+Verdict test_form(double chi2, int dof) {
+  Verdict v;
+  v.form = true;
+  v.chi2 = chi2;
+  v.dof = dof;
+  v.p = chi2_p_value(chi2, dof);
+  if (std::isfinite(v.p)) v.kind = v.p >= 1 - kExclusionLevel ? VerdictKind::holds : VerdictKind::does_not_hold;
   return v;
 }
 
@@ -33,33 +42,24 @@ const char* verdict_key(VerdictKind k) {
 }
 
 std::string verdict_text(const Verdict& v) {
-  switch (v.kind) {
-    case VerdictKind::holds:
-      return "holds";
-    case VerdictKind::does_not_hold:
-      return "does not hold";
-    default:
-      break;
+  const bool form = v.form;
+  if (v.kind == VerdictKind::undecided) {
+    if (form) return "undecided (no chi-square)";
+    if (!std::isfinite(v.value)) return "undecided (no value)";
+    return "undecided (the systematic error cannot be estimated)";
   }
-  if (!std::isfinite(v.value)) return "undecided (no value)";
-  if (!std::isfinite(v.total)) return "undecided (the systematic error cannot be estimated)";
-  std::string s = "undecided at this precision (";
-  s += std::isfinite(v.needed_total) ? "needs a total error below " + format_number(v.needed_total, 2) + "; "
-                                     : std::string("on the margin; ");
-  return s + (v.systematic_dominates ? "the systematic error dominates)" : "the statistical error dominates)");
+  const std::string how = v.kind == VerdictKind::holds ? "holds (" : "excluded at 95% (";
+  if (form)
+    return how + "chi2 " + format_number(v.chi2, 3) + " over " + std::to_string(v.dof) + ", p " +
+           (v.p > 0 ? "= " + format_number(v.p, 2) : std::string("< 1e-300")) + ")";
+  return how + format_number(std::fabs(v.distance), 2) + " total errors from " + format_number(v.claimed, 6) + ")";
 }
 
 nlohmann::json verdict_json(const Verdict& v) {
-  const auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-  return {{"verdict", verdict_key(v.kind)},
-          {"value", number(v.value)},
-          {"statistical", number(v.statistical)},
-          {"systematic", number(v.systematic)},
-          {"total", number(v.total)},
-          {"claimed", v.claimed},
-          {"margin", v.margin},
-          {"needed_total", number(v.needed_total)},
-          {"dominant", v.systematic_dominates ? "systematic" : "statistical"}};
+  if (v.form) return {{"verdict", verdict_key(v.kind)}, {"chi2", number(v.chi2)}, {"dof", v.dof}, {"p", number(v.p)}};
+  return {{"verdict", verdict_key(v.kind)},      {"value", number(v.value)}, {"statistical", number(v.statistical)},
+          {"systematic", number(v.systematic)},  {"total", number(v.total)}, {"claimed", v.claimed},
+          {"distance_total", number(v.distance)}};
 }
 
 }  // namespace vp
