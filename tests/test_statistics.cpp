@@ -80,3 +80,41 @@ TEST_CASE("blocks: remainder joins the last block, a short trajectory is one blo
   CHECK(blocks[1].time == 15);
   CHECK(blocks[2].time == 3);
 }
+
+TEST_CASE("an estimate's own correlation time and effective samples, from its error", "[statistics]") {
+  // AR(1) bins, blocks of 10 tau: the estimate's tau_int is (1 + phi) / (2 (1 - phi)) bins, up to
+  // the noise of the blocked variance (relative standard error sqrt(2 / blocks)) and its
+  // blocking bias (about -1/10): within 3 of those standard errors plus the bias.
+  Rng rng(3, 0);
+  for (double phi : {0.0, 0.8}) {
+    std::vector<std::vector<Tally>> bins(4);
+    for (auto& traj : bins)
+      for (double x : ar1(rng, phi, 20000)) {
+        Tally t;
+        t.time = 1;
+        t.z1 = x;
+        traj.push_back(t);
+      }
+    const double expected = (1 + phi) / (2 * (1 - phi));
+    const int length = static_cast<int>(std::ceil(10 * expected));
+    const auto blocks = make_blocks(bins, length);
+    std::vector<Tally> pooled, per_traj(4);
+    for (int j = 0; j < 4; ++j)
+      for (const auto& b : bins[j]) {
+        per_traj[j] += b;
+        pooled.push_back(b);
+      }
+    const Estimator mean = [](const Tally& t) { return t.z1 / t.time; };
+    Estimate e = estimate(blocks, per_traj, mean);
+    add_correlation(e, pooled, mean);
+    const double se = expected * std::sqrt(2.0 / static_cast<double>(blocks.size()));
+    INFO("phi " << phi << ": tau_int " << e.tau_int_bins << ", expected " << expected << " +- " << se);
+    CHECK(std::fabs(e.tau_int_bins - expected) < 3 * se + 0.1 * expected);
+    CHECK(e.effective_samples == Approx(80000 / (2 * e.tau_int_bins)));
+  }
+  // no error, no correlation time: unknown, not 0
+  Estimate none;
+  add_correlation(none, {Tally{}, Tally{}}, [](const Tally&) { return 1.0; });
+  CHECK(std::isnan(none.tau_int_bins));
+  CHECK(std::isnan(none.effective_samples));
+}

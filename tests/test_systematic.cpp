@@ -109,3 +109,28 @@ TEST_CASE("systematic: unknown, not 0, where no alternative gives a number", "[s
   };
   CHECK(std::isnan(with_systematic(a, SlopeMethod::model_free, only_main).s));
 }
+
+TEST_CASE("systematic: the excluded volume's length in a point's scaled units, unknown without the disks",
+          "[systematic]") {
+  std::vector<PointData> points = points_on([](double x) { return 0.5 - 0.6 * x; }, 0);
+  PointData& p = points.front();
+  p.summary["params"]["n"] = 420;
+  p.summary["params"]["width"] = 70;
+  p.summary["params"]["diameter"] = 1.0;
+  // d + N pi d^2 / (2 W) = 1 + 420 pi / 140, over the unit length v_W^2 / g0 = 1600
+  CHECK_THAT(excluded_length_star(p), WithinRel((1 + 420 * 3.14159265358979323846 / 140) / 1600, 1e-12));
+  CHECK(std::isnan(excluded_length_star(points.back())));  // (no n, width, diameter)
+  // with every point's disks given, the analysis carries the line: a shift of every L* moves
+  // the slopes, so the systematic error is at least the difference it makes
+  for (PointData& q : points) {
+    q.summary["params"]["n"] = 420;
+    q.summary["params"]["width"] = 70;
+    q.summary["params"]["diameter"] = 1.0;
+  }
+  const TeffAnalysis a = analysis_of(points);
+  REQUIRE_FALSE(a.ideal.points.empty());
+  const std::vector<Difference> diffs = differences(a, SlopeMethod::model_free, slope_at(4));
+  REQUIRE(!diffs.empty());
+  CHECK(diffs.back().variance == 0);
+  CHECK(with_systematic(a, SlopeMethod::model_free, slope_at(4)).s >= std::fabs(diffs.back().d));
+}

@@ -11,6 +11,7 @@ namespace vp {
 
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kZvBins = 24;       // bins of ell and of u per axis of the joint histogram
 constexpr double kZvRange = 4.0;  // the joint histogram covers [-4, 4] in ell and in u
 
@@ -18,6 +19,7 @@ constexpr double kZvRange = 4.0;  // the joint histogram covers [-4, 4] in ell a
 // height and V^2, wall momentum, the layer's population and energy; the virial in the bulk).
 struct Blocked {
   std::vector<Tally> blocks;
+  std::vector<Tally> bins;  // every trajectory's, pooled (each estimate's correlation time)
   std::vector<Tally> per_trajectory;
   Blocking blocking;
 };
@@ -35,6 +37,7 @@ Blocked block_bins(const SceneParams& scene, const std::vector<TrajectoryResult>
   Blocking& b = out.blocking;
   b.block_length = block_length_bins(tau_bins);
   out.blocks = make_blocks(bins, b.block_length);
+  for (const auto& traj : bins) out.bins.insert(out.bins.end(), traj.begin(), traj.end());
   b.bins = static_cast<std::uint64_t>(bins.empty() ? 0 : bins[0].size()) * n_traj;
   b.blocks = out.blocks.size();
   b.correlation_time_bins = tau_bins;
@@ -44,7 +47,11 @@ Blocked block_bins(const SceneParams& scene, const std::vector<TrajectoryResult>
 
 // The piston's observables, the layer's temperature, the balances and the scaled quantities.
 void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z_ref, RunEstimates& out) {
-  auto est = [&](const Estimator& f) { return estimate(blocked.blocks, blocked.per_trajectory, f); };
+  auto est = [&](const Estimator& f) {
+    Estimate e = estimate(blocked.blocks, blocked.per_trajectory, f);
+    add_correlation(e, blocked.bins, f);
+    return e;
+  };
   const double M = scene.piston_mass();
   auto L = [=](const Tally& t) { return piston_mean_height(t, z_ref); };
   auto sigma = [](const Tally& t) { return piston_height_sigma(t); };
@@ -90,6 +97,7 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
   BalanceEstimates& balance = out.balance;
   balance.wall_force_over_weight = est([=](const Tally& t) { return time_mean(t.wall_momentum, t) / weight; });
   balance.wall_force_over_weight.error = boundary_error(all.momentum_samples, all.momentum2_samples, weight * all.time);
+  balance.wall_force_over_weight.tau_int_bins = balance.wall_force_over_weight.effective_samples = kNaN;
   if (scene.wall != WallKind::sawtooth) return;
 
   ScaledEstimates& scaled = out.scaled;
@@ -105,14 +113,16 @@ void piston_estimates(const SceneParams& scene, const Blocked& blocked, double z
     balance.power_in_over_dissipated =
         est([](const Tally& t) { return t.wall_energy / (t.loss_pair + t.loss_piston); });
     balance.power_in_over_dissipated.error = boundary_error(all.energy_samples, all.energy2_samples, dissipated);
+    balance.power_in_over_dissipated.tau_int_bins = balance.power_in_over_dissipated.effective_samples = kNaN;
   }
 }
 
 // The periodic box's compressibility factor, and Henderson's equation of state to compare.
 void bulk_estimates(const SceneParams& scene, const Blocked& blocked, RunEstimates& out) {
   const int n = scene.n;
-  out.bulk.compressibility_factor =
-      estimate(blocked.blocks, blocked.per_trajectory, [n](const Tally& t) { return compressibility_factor(t, n); });
+  const Estimator z = [n](const Tally& t) { return compressibility_factor(t, n); };
+  out.bulk.compressibility_factor = estimate(blocked.blocks, blocked.per_trajectory, z);
+  add_correlation(out.bulk.compressibility_factor, blocked.bins, z);
   const double phi = scene.n * kPi * scene.diameter * scene.diameter / 4 / (scene.width * scene.height);
   out.bulk.packing_fraction = phi;
   out.bulk.henderson = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));

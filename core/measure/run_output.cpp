@@ -15,7 +15,9 @@ namespace {
 nlohmann::json value_error(const Estimate& e) {
   return {{"value", finite_or_null(e.value)},
           {"error", finite_or_null(e.error)},
-          {"error_trajectories", finite_or_null(e.error_trajectories)}};
+          {"error_trajectories", finite_or_null(e.error_trajectories)},
+          {"tau_int_bins", finite_or_null(e.tau_int_bins)},
+          {"effective_samples", finite_or_null(e.effective_samples)}};
 }
 
 }  // namespace

@@ -92,4 +92,24 @@ Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& pe
   return e;
 }
 
+void add_correlation(Estimate& e, const std::vector<Tally>& bins, const Estimator& f) {
+  const std::size_t n = bins.size();
+  if (n < 2 || !(e.error > 0)) return;
+  Tally total, rest;
+  for (const auto& b : bins) total += b;
+  std::vector<double> leave(n);
+  double mean = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    rest = total;  // (copy-assigned: the histograms' storage is reused)
+    rest -= bins[k];
+    mean += (leave[k] = f(rest)) / static_cast<double>(n);
+  }
+  double ss = 0;
+  for (double v : leave) ss += (v - mean) * (v - mean);
+  const double independent = std::sqrt((n - 1.0) / n * ss);
+  if (!(independent > 0)) return;
+  e.tau_int_bins = 0.5 * (e.error / independent) * (e.error / independent);
+  e.effective_samples = static_cast<double>(n) / (2 * e.tau_int_bins);
+}
+
 }  // namespace vp

@@ -19,6 +19,10 @@ struct Estimate {
   double value = 0;
   double error = std::numeric_limits<double>::quiet_NaN();  // jackknife over blocks long against the correlation time
   double error_trajectories = std::numeric_limits<double>::quiet_NaN();  // spread of per-trajectory values / sqrt(n)
+  // The estimate's own integrated autocorrelation time, in bins, and its effective number of
+  // independent samples (add_correlation); NaN where the error does not come from blocks.
+  double tau_int_bins = std::numeric_limits<double>::quiet_NaN();
+  double effective_samples = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Integrated autocorrelation time (in units of the series' spacing), tau = 1/2 + sum rho(k),
@@ -43,5 +47,12 @@ using Estimator = std::function<double(const Tally&)>;
 // Value from the sum of all blocks; error by delete-one jackknife over blocks; trajectory
 // spread from per-trajectory sums.
 Estimate estimate(const std::vector<Tally>& blocks, const std::vector<Tally>& per_trajectory, const Estimator& f);
+
+// The estimate's integrated autocorrelation time and effective sample count, from its error
+// against the error it would have if the bins were independent (a delete-one jackknife over
+// single bins): var = 2 tau var_independent, so tau = (error / error_independent)^2 / 2 and
+// n_eff = bins / (2 tau). Noisy like the error itself; below 1/2 where the blocks' error
+// comes out below the independent one.
+void add_correlation(Estimate& e, const std::vector<Tally>& bins, const Estimator& f);
 
 }  // namespace vp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/research/sweep_data.hpp"
+
 namespace vp {
 
 namespace {
@@ -61,6 +63,14 @@ GroupVariants moved(const GroupVariants& v, LocalSlopeMethod main_method, const 
 
 }  // namespace
 
+double excluded_length_star(const PointData& p) {
+  const nlohmann::json& params = p.summary.at("params");
+  if (!(params.contains("n") && params.contains("width") && params.contains("diameter"))) return kNaN;
+  const double n = p.param("n"), w = p.param("width"), d = p.param("diameter");
+  constexpr double kPi = 3.14159265358979323846;
+  return (d + n * kPi * d * d / 2 / w) / units_of(p).length;
+}
+
 bool TeffAnalysis::fit_acceptable() const {
   return main.ok && main.fit.dof > 0 && main.fit.chi2 <= chi2_quantile_95(main.fit.dof);
 }
@@ -90,6 +100,18 @@ TeffAnalysis teff_analysis(const std::vector<const PointData*>& g, const std::st
     a.local.push_back(std::move(alt));
     methods.push_back(m);
   }
+  a.ideal = a.main;
+  a.ideal.warnings.clear();
+  bool known = !a.ideal.points.empty();
+  for (TeffPoint& t : a.ideal.points) {
+    const double shift = excluded_length_star(*t.p);
+    known = known && std::isfinite(shift);
+    if (std::isfinite(shift)) t.L_star.v -= shift;
+  }
+  if (known)
+    derive_slopes(a.ideal, local);
+  else
+    a.ideal = TeffGroup{};  // (no points: no number)
   for (std::size_t i = 0; i < a.main.points.size(); ++i)
     for (Value TeffPoint::*input : kInputs) {
       const double error = (a.main.points[i].*input).e;
@@ -116,6 +138,7 @@ std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const 
       variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
     out.push_back({difference(a), variance});
   }
+  if (!a.ideal.points.empty() && a.ideal.has(m)) out.push_back({q(a.main, m).v - q(a.ideal, m).v, 0.0});
   return out;
 }
 
@@ -158,6 +181,10 @@ Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const G
       }
     v.s = larger(v.s, bounded_difference(difference(views), variance));
   }
+  std::vector<const TeffGroup*> ideal;
+  for (const TeffAnalysis& x : a)
+    if (!x.ideal.points.empty() && x.ideal.has(m)) ideal.push_back(&x.ideal);
+  if (ideal.size() == a.size()) v.s = larger(v.s, std::fabs(v.v - q(ideal, m).v));
   return v;
 }
 

@@ -13,6 +13,10 @@
 // error is the largest sqrt(d^2 + var(d)): E[d^2] = bias^2 + var(d), so it bounds the bias
 // difference on average whether the observed d is a fluctuation or not, and is never 0 (an
 // alternative whose difference is within its noise leaves the noise's size as the bound).
+// One more alternative is no estimator's: the disks' excluded volume shifts L by d + N B2/W
+// (B2 = pi d^2/2) to first order in density, a different share of each point's scaled L* since
+// each point has its own v_W; the numbers computed again from L* without it differ by d, carried
+// as a line of the budget (its noise is the same in both: var(d) = 0).
 // NaN where no alternative gives a number.
 #pragma once
 
@@ -38,7 +42,8 @@ struct GroupVariants {
 // from, and the same with each input of each point moved down and up (for var(d)).
 struct TeffAnalysis : GroupVariants {
   std::vector<std::array<GroupVariants, 2>> shifted;  // per (point, input): moved by -h, +h
-  bool fit_acceptable() const;                        // the law converged and chi2 is within its 95% quantile
+  TeffGroup ideal;              // the main group from L* without the excluded volume (if the summaries give N, W, d)
+  bool fit_acceptable() const;  // the law converged and chi2 is within its 95% quantile
 };
 
 // The local-slope methods next to `m`: one degree fewer with one point fewer, one point more,
@@ -53,12 +58,17 @@ using GroupQuantity = std::function<Value(const TeffGroup&, SlopeMethod)>;
 // The quantity by method m on the main group, with its systematic error (Value::s).
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q);
 
+// The excluded-volume length d + N B2/W of a point, in its scaled units; NaN where its summary
+// does not give the disks (n, width, diameter).
+double excluded_length_star(const PointData& p);
+
 // One alternative's difference d = q_main - q_alternative and the variance of its noise.
 struct Difference {
   double d, variance;
 };
 // Every alternative's, in order: the neighbouring local fits, then the law (model-free m); the
-// model-free default (fit m). Empty where the main group has no number by m.
+// model-free default (fit m); last the excluded volume's (both). Empty where the main group has
+// no number by m.
 std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q);
 
 // The same for a quantity built from several groups at once (b's line across alpha): `q`
