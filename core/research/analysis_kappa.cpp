@@ -111,6 +111,8 @@ struct KappaFigureGroup : AnalysedGroup {
   std::array<Verdict, 2> power_law_test;  // one power law over every mass
   std::vector<ExponentSpan> local;        // between neighbouring masses
   std::vector<ExponentSpan> decades;
+  std::array<std::vector<Difference>, 2> budget;            // the exponent's, by method
+  std::array<Value, 2> without_lightest, without_heaviest;  // the exponent with one end mass fewer
   MethodBias check;
 };
 
@@ -161,6 +163,13 @@ std::vector<KappaFigureGroup> kappa_figure_numbers(const SweepData& d, double fr
     for (std::size_t i = 0; i + 1 < masses.size(); ++i) neighbours.push_back({masses[i], masses[i + 1]});
     g.local = spans_of(g.analysis, neighbours);
     g.decades = spans_of(g.analysis, decades_of(masses));
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      g.budget[k] = differences(g.analysis, m, kappa_slope_quantity());
+      if (masses.size() < 4) continue;
+      g.without_lightest[k] = kappa_slope_of(g.analysis, m, masses[1]);
+      g.without_heaviest[k] = kappa_slope_of(g.analysis, m, 0, masses[masses.size() - 2]);
+    }
     g.scaled.assign(g.rows.size(), {kNoValue, kNoValue});
     for (std::size_t r = 0; r < g.rows.size(); ++r)
       for (int k = 0; k < 2; ++k)
@@ -295,7 +304,7 @@ std::string spans_text(const std::vector<ExponentSpan>& spans, int k) {
 // The claim measured: per group and derivative, the exponent over every mass, its test against
 // -3/4, one power law's chi-square, the exponents the data allow; the exponent per decade.
 std::string kappa_claims(const std::vector<KappaFigureGroup>& groups) {
-  std::string table, decades;
+  std::string table, decades, budget;
   for (const KappaFigureGroup& g : groups) {
     const TeffGroup& tg = g.analysis.main;
     for (SlopeMethod m : kSlopeMethods) {
@@ -309,6 +318,10 @@ std::string kappa_claims(const std::vector<KappaFigureGroup>& groups) {
                format_number(tg.points.back().mu, 6) + " | " + derived_text(x) + " | " +
                verdict_text(g.exponent_test[k]) + " | " + verdict_text(g.power_law_test[k]) + " | " + allowed + " |\n";
       decades += "- " + method_title(tg.label, m) + ": " + spans_text(g.decades, k) + "\n";
+      budget += "- " + method_title(tg.label, m) + ": " + budget_text(x, g.budget[k]) +
+                ". The choice of masses: " + "without M/m " + format_number(tg.points.front().mu, 6) + " " +
+                derived_text(g.without_lightest[k]) + ", without M/m " + format_number(tg.points.back().mu, 6) + " " +
+                derived_text(g.without_heaviest[k]) + "\n";
     }
     decades += "- " + tg.label + ": the result rests on " + resting_text(g.check, &StandInCheck::kappa_slope) + ".\n";
   }
@@ -321,7 +334,11 @@ std::string kappa_claims(const std::vector<KappaFigureGroup>& groups) {
          "below, and between neighbouring masses in fig10_exponent.png (data: fig10_exponent.csv).\n\n"
          "| group | derivative | masses M/m | exponent | exponent = -3/4 | one power law | exponents the data allow "
          "(95%) |\n|---|---|---|---|---|---|---|\n" +
-         table + "\nThe exponent over each decade of the grid (κ ∝ (M/m)^s fitted over the decade):\n\n" + decades;
+         table + "\nThe exponent over each decade of the grid (κ ∝ (M/m)^s fitted over the decade):\n\n" + decades +
+         "\nThe exponent's error budget over every mass (each line the bound on the bias it names, "
+         "docs/OUTPUT.md \"Systematic errors\"; the systematic error is the largest), and how it moves with the "
+         "masses chosen (a choice, not an error: not added):\n\n" +
+         budget;
 }
 
 }  // namespace

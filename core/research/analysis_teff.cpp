@@ -85,7 +85,9 @@ struct TeffFigureGroup : AnalysedGroup {
   std::array<Value, 2> trend;  // at the plan's plateau threshold
   std::array<Verdict, 2> verdict;
   std::vector<Constancy> constancy;  // per threshold of kThresholds
-  MethodBias check;                  // (only for a group with points)
+  std::array<Value, 2> plateau;      // b at the plan's threshold
+  std::array<std::vector<Difference>, 2> plateau_budget;
+  MethodBias check;  // (only for a group with points)
 };
 
 // T_eff/T_P in ln(M/m) over M/m >= from: the quadratic term of a parabola (weights from the
@@ -147,6 +149,10 @@ std::vector<TeffFigureGroup> teff_figure_numbers(const SweepData& d, double from
       g.verdict[k] = test_value(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0);
     }
     for (double threshold : kThresholds) g.constancy.push_back(constancy_of(g, threshold));
+    for (SlopeMethod m : kSlopeMethods) {
+      g.plateau[method_index(m)] = plateau_of(g.analysis, m, from);
+      g.plateau_budget[method_index(m)] = differences(g.analysis, m, plateau_quantity(from));
+    }
     if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
   });
 }
@@ -249,8 +255,8 @@ void write_teff_group(const TeffFigureGroup& g, double from, std::ostringstream&
 
 // The claim measured: per group, derivative and threshold, the plateau, a constant's test,
 // the slope (and its test against 0) and the curvature, both relative to the plateau.
-std::string teff_claims(const std::vector<TeffFigureGroup>& groups) {
-  std::string table, resting;
+std::string teff_claims(const std::vector<TeffFigureGroup>& groups, double from) {
+  std::string table, resting, budget;
   for (const TeffFigureGroup& g : groups) {
     const TeffGroup& tg = g.analysis.main;
     for (SlopeMethod m : kSlopeMethods) {
@@ -266,6 +272,10 @@ std::string teff_claims(const std::vector<TeffFigureGroup>& groups) {
                  " | " + (std::isfinite(c.curvature[k].v) ? derived_text(c.curvature[k]) : std::string("n/a")) + " |\n";
       }
     }
+    for (SlopeMethod m : kSlopeMethods)
+      if (tg.has(m) && std::isfinite(g.plateau[method_index(m)].v))
+        budget += "- " + method_title(tg.label, m) + ": b = " + derived_text(g.plateau[method_index(m)]) + "; " +
+                  budget_text(g.plateau[method_index(m)], g.plateau_budget[method_index(m)]) + "\n";
     if (!g.rows.empty())
       resting += "- " + tg.label + ": the result rests on " + resting_text(g.check, &StandInCheck::trend) + ".\n";
   }
@@ -278,7 +288,10 @@ std::string teff_claims(const std::vector<TeffFigureGroup>& groups) {
          "relative to b) are the measurement.\n\n"
          "| group | derivative | M/m >= | points | plateau b | a constant | slope / b, and slope = 0 | curvature / b "
          "|\n|---|---|---|---|---|---|---|---|\n" +
-         table + "\n" + resting;
+         table + "\nThe plateau's error budget at M/m >= " + format_number(from, 6) +
+         " (each line the bound on the bias it names; the systematic error is the largest; the threshold's "
+         "effect is the table's):\n\n" +
+         budget + "\n" + resting;
 }
 
 }  // namespace
@@ -289,7 +302,7 @@ void figure_teff(const SweepData& d, FigureOutput& out) {
   std::ostringstream csv;
   csv << csv_header(kTeffColumns);
   for (const TeffFigureGroup& g : groups) write_teff_group(g, from, csv, out);
-  out.claims = teff_claims(groups);
+  out.claims = teff_claims(groups, from);
   add_plot_files(out, csv.str(), teff_plots(groups));
   out.numbers["csv_columns"] = csv_columns_json(kTeffColumns);
 }

@@ -39,6 +39,14 @@ std::vector<Alternative> alternatives_for(SlopeMethod m, std::size_t locals, boo
   return out;
 }
 
+// What an alternative is, for the error budget.
+std::string source_of(const TeffGroup& g, const Alternative& alt) {
+  if (alt.by == SlopeMethod::fit) return "the fitted law";
+  if (alt.local < 0) return "the model-free default";
+  return "local fits of degree " + std::to_string(g.local.degree) + " over " +
+         (g.local.window == 0 ? std::string("all") : std::to_string(g.local.window)) + " masses";
+}
+
 // The largest of two bounds that are finite; NaN if neither is.
 double larger(double worst, double x) {
   if (!std::isfinite(x)) return worst;
@@ -136,16 +144,17 @@ std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const 
     double variance = 0;
     for (const auto& [down, up] : a.shifted)
       variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
-    out.push_back({difference(a), variance});
+    out.push_back({difference(a), variance, source_of(variant(a, alt.local), alt)});
   }
-  if (!a.ideal.points.empty() && a.ideal.has(m)) out.push_back({q(a.main, m).v - q(a.ideal, m).v, 0.0});
+  if (!a.ideal.points.empty() && a.ideal.has(m))
+    out.push_back({q(a.main, m).v - q(a.ideal, m).v, 0.0, "the excluded volume"});
   return out;
 }
 
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q) {
   Value v = a.main.has(m) ? q(a.main, m) : Value{kNaN, kNaN};
   v.s = kNaN;
-  for (const Difference& x : differences(a, m, q)) v.s = larger(v.s, bounded_difference(x.d, x.variance));
+  for (const Difference& x : differences(a, m, q)) v.s = larger(v.s, x.bound());
   return v;
 }
 

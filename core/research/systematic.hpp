@@ -58,6 +58,9 @@ using GroupQuantity = std::function<Value(const TeffGroup&, SlopeMethod)>;
 // The quantity by method m on the main group, with its systematic error (Value::s).
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q);
 
+// sqrt(d^2 + var(d)) for one difference and its noise's variance; NaN if either is not finite.
+double bounded_difference(double d, double variance);
+
 // The excluded-volume length d + N B2/W of a point, in its scaled units; NaN where its summary
 // does not give the disks (n, width, diameter).
 double excluded_length_star(const PointData& p);
@@ -65,6 +68,8 @@ double excluded_length_star(const PointData& p);
 // One alternative's difference d = q_main - q_alternative and the variance of its noise.
 struct Difference {
   double d, variance;
+  std::string source;  // "local fits of degree 2 over 5 masses", "the fitted law", "the excluded volume", ...
+  double bound() const { return bounded_difference(d, variance); }
 };
 // Every alternative's, in order: the neighbouring local fits, then the law (model-free m); the
 // model-free default (fit m); last the excluded volume's (both). Empty where the main group has
@@ -75,8 +80,5 @@ std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const 
 // gets one group per analysis, the main ones or the k-th alternative of each.
 using GroupsQuantity = std::function<Value(const std::vector<const TeffGroup*>&, SlopeMethod)>;
 Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const GroupsQuantity& q);
-
-// sqrt(d^2 + var(d)) for one difference and its noise's variance; NaN if either is not finite.
-double bounded_difference(double d, double variance);
 
 }  // namespace vp

@@ -125,18 +125,30 @@ Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from) {
     return g.has(k) ? slope_param(teff_over_tp_trend(g, k, from)) : kNoValue;
   });
 }
+GroupQuantity plateau_quantity(double from) {
+  return [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNoValue; };
+}
 Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from) {
-  return with_systematic(
-      a, m, [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNoValue; });
+  return with_systematic(a, m, plateau_quantity(from));
+}
+GroupQuantity kappa_slope_quantity(double from, double to) {
+  return [from, to](const TeffGroup& g, SlopeMethod k) {
+    return g.has(k) ? slope_param(kappa_power_law(g, k, from, to)) : kNoValue;
+  };
 }
 Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
-  return with_systematic(a, m, [from, to](const TeffGroup& g, SlopeMethod k) {
-    return g.has(k) ? slope_param(kappa_power_law(g, k, from, to)) : kNoValue;
-  });
+  return with_systematic(a, m, kappa_slope_quantity(from, to));
 }
 
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
   return {f(SlopeMethod::fit), f(SlopeMethod::model_free)};
+}
+
+std::string budget_text(Value v, const std::vector<Difference>& lines) {
+  const auto error = [](double x) { return std::isfinite(x) ? format_number(x, 2) : std::string("n/a"); };
+  std::string text = "statistical " + error(v.e);
+  for (const Difference& line : lines) text += "; " + line.source + " " + error(line.bound());
+  return text + "; systematic (the largest) " + error(v.s);
 }
 
 }  // namespace vp

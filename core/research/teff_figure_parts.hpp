@@ -74,9 +74,17 @@ std::vector<G> figure_groups(const SweepData& d, FigureOutput& out, Fill fill) {
 // The claims' group quantities, with systematic errors.
 Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);
 Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from);
-// kappa's log-log slope over the masses in [from, to] (kappa_power_law).
+GroupQuantity plateau_quantity(double from);  // the plateau b over M/m >= from, by a group's method
+// kappa's log-log slope over the masses in [from, to] (kappa_power_law), as a quantity and
+// with its systematic error.
+GroupQuantity kappa_slope_quantity(double from = 0, double to = std::numeric_limits<double>::infinity());
 Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from = 0,
                      double to = std::numeric_limits<double>::infinity());
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
+
+// A number's error budget as a line: "statistical 0.0017; local fits of degree 2 over 5 masses
+// 0.0031; ...; the excluded volume 0.0004; systematic (the largest) 0.0068", each line the
+// bound on the bias it names (systematic.hpp), each to two significant digits.
+std::string budget_text(Value v, const std::vector<Difference>& lines);
 
 }  // namespace vp
