@@ -63,7 +63,7 @@ function applyQuery() {
   // every other scene key (n, width, wall, ...) starts the demo from a scene with it
   const sceneKeys = page.controls.scene_keys.map((k) => k.name).filter((k) => k !== 'seed' && !sliderKeys.includes(k));
   const rules = pageKeys(page.controls);
-  const known = ['preset', 'seed', 'lesson', 'step', ...sceneKeys, ...sliderKeys, ...Object.keys(rules)];
+  const known = ['preset', 'seed', 'lesson', 'step', 'lesson_url', ...sceneKeys, ...sliderKeys, ...Object.keys(rules)];
   const { entries, messages } = readQuery(location.search, known);
   const get = (key) => entries.filter(([k]) => k === key).map(([, v]) => v).pop();
   const preset = get('preset');
@@ -112,6 +112,7 @@ function applyQuery() {
     }
     if (key === 'view') setView(v.value);
     if (key === 'log') page.log = v.value === '1';
+    if (key === 'embed') document.body.classList.toggle('embed', v.value === '1');
     if (key === 'size') page.size = v.value;
   }
   // a lesson last: its first step sets the scene (?lesson=2&step=3, both 1-based)
@@ -124,6 +125,9 @@ function applyQuery() {
     if (error) messages.push(n.message || k.message ? error : `URL: ${error}; no lesson started`);
     else beginLessonStep();
   }
+  // or a lesson a teacher wrote, from a link (?lesson_url=https://.../my_lesson.json)
+  const lessonUrl = get('lesson_url');
+  if (lessonUrl !== undefined) loadLessonUrl(lessonUrl);
   if (messages.length) showMessages(messages);
 }
 
@@ -280,21 +284,48 @@ function startLesson(value) {
   }
   const error = page.demo.lesson_start(Number(value), 1);
   if (error) showMessages([error]);
-  else beginLessonStep();
+  else {
+    page.url.lesson_url = undefined;
+    beginLessonStep();
+  }
 }
 
 // A lesson a teacher wrote, from the file picker or dropped on the page (docs/LESSONS.md): the
 // module checks it as the built-in ones (a one-line error names the lesson, step and field).
 async function loadLessonFile(file) {
   if (!file) return;
-  const result = JSON.parse(page.demo.lesson_load(await file.text(), file.name.replace(/\.json$/i, '')));
+  if (loadLessonText(await file.text(), file.name)) page.url.lesson_url = undefined;
+}
+
+// The same from a link, where the browser allows the fetch: a page served over http(s) and a
+// lesson on its server or one that allows others (CORS); a page opened from disk fetches nothing.
+async function loadLessonUrl(address) {
+  let text;
+  try {
+    const response = await fetch(address);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    text = await response.text();
+  } catch (e) {
+    showMessages([`URL key 'lesson_url' = '${address}': the lesson could not be fetched (${e.message}); no lesson started`]);
+    return;
+  }
+  if (loadLessonText(text, address.split(/[?#]/)[0].split('/').pop())) {
+    page.url.lesson_url = address;  // (the link keeps it)
+    updateUrl();
+  }
+}
+
+// A lesson's JSON text, named after its file; true once it plays.
+function loadLessonText(text, fileName) {
+  const result = JSON.parse(page.demo.lesson_load(text, fileName.replace(/\.json$/i, '') || 'lesson'));
   if (result.error) {
     showMessages([result.error]);
-    return;
+    return false;
   }
   page.fileLesson = result.lesson;
   $('lesson').value = '';
   beginLessonStep();
+  return true;
 }
 
 // A step has begun: its scene is set (a preset is a new scene: the trace restarts), the pace it

@@ -122,6 +122,22 @@ try {
     await page.waitForFunction(() => !document.getElementById('message').hidden, { timeout: 20000 });
     const message = await page.$eval('#message', (m) => m.textContent);
     check('a bad lesson file is named by lesson, step and field', /lesson 'bad_lesson': step 1: 'watch' = 'L_stra' is not a readout/.test(message), message);
+    // the same lesson from a link (?lesson_url=), served beside the page; a missing one is named
+    const served = path.join(site, 'lesson_url_test.json');
+    fs.copyFileSync(good, served);
+    try {
+      await page.goto(`${url}?lesson_url=lesson_url_test.json&size=320x180`);
+      await page.waitForFunction(() => !document.getElementById('lesson-panel').hidden, { timeout: 60000 });
+      const linked = await page.$eval('#lesson-title', (e) => e.textContent);
+      const search = await page.evaluate(() => location.search);
+      check('?lesson_url= plays a lesson from a link, and the link keeps it', linked === 'Lesson: A teacher\'s own' && search.includes('lesson_url=lesson_url_test.json'), `${linked}; ${search}`);
+      await page.goto(`${url}?lesson_url=no_such_lesson.json`);
+      await page.waitForFunction(() => !document.getElementById('message').hidden, { timeout: 60000 });
+      const missing = await page.$eval('#message', (m) => m.textContent);
+      check('a lesson_url that cannot be fetched is named, with why', /URL key 'lesson_url' = 'no_such_lesson.json': the lesson could not be fetched \(HTTP 404\)/.test(missing), missing);
+    } finally {
+      fs.rmSync(served, { force: true });
+    }
     await page.close();
     fs.rmSync(dir, { recursive: true, force: true });
   }

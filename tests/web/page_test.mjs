@@ -214,6 +214,18 @@ try {
     await page.close();
   }
   {
+    // embedded in a course page: the column, the run buttons and the readouts only
+    const { page } = await open('?embed=1');
+    const shown = await page.evaluate(() => {
+      const visible = (q) => { const e = document.querySelector(q); return !!e && e.getClientRects().length > 0; };
+      return { header: visible('header'), sliders: visible('#sliders'), preset: visible('#preset'), charts: visible('#hist-chart'),
+        canvas: visible('#scene'), run: visible('#run-buttons'), readouts: visible('#readouts') };
+    });
+    check('?embed=1: the column, the run buttons and the readouts, without title, sliders, presets or charts',
+      !shown.header && !shown.sliders && !shown.preset && !shown.charts && shown.canvas && shown.run && shown.readouts, JSON.stringify(shown));
+    await page.close();
+  }
+  {
     // every scene key of the table is a URL key (n here), checked by the table's ranges (width)
     const { page } = await open('?n=200&width=1');
     const text = await page.$eval('#message', (e) => (e.hidden ? '' : e.textContent));
