@@ -101,9 +101,7 @@ struct FdtRow {
   const PointNumbers& r;
   const double* deviation;  // (T_eff/T_w - 1) in statistical errors, by method
 };
-const std::vector<CsvColumn<FdtRow>> kFdtColumns = {
-    {"alpha", "", [](const FdtRow& x) { return x.tg.alpha; }},
-    {"alpha_p", "", [](const FdtRow& x) { return x.tg.alpha_p; }},
+const std::vector<CsvColumn<FdtRow>> kFdtColumns = with_group_columns<FdtRow>({
     {"mass_ratio", "", [](const FdtRow& x) { return x.r.t->mu; }},
     {"Teff_over_Tw", "", [](const FdtRow& x) { return x.r.teff[0].v; }},
     {"Teff_error", "", [](const FdtRow& x) { return x.r.teff[0].e; }},
@@ -117,7 +115,7 @@ const std::vector<CsvColumn<FdtRow>> kFdtColumns = {
     {"deviation_se_model_free", "statistical errors", [](const FdtRow& x) { return x.deviation[1]; }},
     {"Teff_systematic", "", [](const FdtRow& x) { return x.r.teff[0].s; }},
     {"Teff_model_free_systematic", "", [](const FdtRow& x) { return x.r.teff[1].s; }},
-};
+});
 
 }  // namespace
 

@@ -58,9 +58,7 @@ struct SpanRow {
   const TeffGroup& tg;
   const ExponentSpan& span;
 };
-const std::vector<CsvColumn<SpanRow>> kSpanColumns = {
-    {"alpha", "", [](const SpanRow& x) { return x.tg.alpha; }},
-    {"alpha_p", "", [](const SpanRow& x) { return x.tg.alpha_p; }},
+const std::vector<CsvColumn<SpanRow>> kSpanColumns = with_group_columns<SpanRow>({
     {"mass_from", "", [](const SpanRow& x) { return x.span.from; }},
     {"mass_to", "", [](const SpanRow& x) { return x.span.to; }},
     {"mass_ratio", "geometric mean", [](const SpanRow& x) { return std::sqrt(x.span.from * x.span.to); }},
@@ -70,7 +68,7 @@ const std::vector<CsvColumn<SpanRow>> kSpanColumns = {
     {"exponent_model_free", "", [](const SpanRow& x) { return x.span.exponent[1].v; }},
     {"exponent_model_free_error", "", [](const SpanRow& x) { return x.span.exponent[1].e; }},
     {"exponent_model_free_systematic", "", [](const SpanRow& x) { return x.span.exponent[1].s; }},
-};
+});
 
 nlohmann::json span_json(const ExponentSpan& s) {
   return {{"from_mass_ratio", s.from}, {"to_mass_ratio", s.to}, {"exponent", both_json(s.exponent[0], s.exponent[1])}};
@@ -83,9 +81,7 @@ struct KappaRow {
   const std::array<Value, 2>& scaled;  // sigma_Z^2 m g0/(L b T_P), by method
   const std::array<Value, 2>& b;
 };
-const std::vector<CsvColumn<KappaRow>> kKappaColumns = {
-    {"alpha", "", [](const KappaRow& x) { return x.tg.alpha; }},
-    {"alpha_p", "", [](const KappaRow& x) { return x.tg.alpha_p; }},
+const std::vector<CsvColumn<KappaRow>> kKappaColumns = with_group_columns<KappaRow>({
     {"mass_ratio", "", [](const KappaRow& x) { return x.r.t->mu; }},
     {"kappa", "", [](const KappaRow& x) { return x.r.kappa[0].v; }},
     {"kappa_error", "", [](const KappaRow& x) { return x.r.kappa[0].e; }},
@@ -99,7 +95,7 @@ const std::vector<CsvColumn<KappaRow>> kKappaColumns = {
     {"b_model_free", "", [](const KappaRow& x) { return x.b[1].v; }},
     {"kappa_systematic", "", [](const KappaRow& x) { return x.r.kappa[0].s; }},
     {"kappa_model_free_systematic", "", [](const KappaRow& x) { return x.r.kappa[1].s; }},
-};
+});
 
 // fig10's numbers for one group: its points' kappa and scaled variance, its plateau b, the
 // log-log slope of kappa with the power law's fit and the verdict, by method; the method check.

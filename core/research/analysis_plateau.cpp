@@ -96,9 +96,7 @@ struct PlateauRow {
   double one_minus_alpha2;
   const std::array<Value, 2>& b;  // by method: fit, model-free
 };
-const std::vector<CsvColumn<PlateauRow>> kPlateauColumns = {
-    {"alpha", "", [](const PlateauRow& x) { return x.tg.alpha; }},
-    {"alpha_p", "", [](const PlateauRow& x) { return x.tg.alpha_p; }},
+const std::vector<CsvColumn<PlateauRow>> kPlateauColumns = with_group_columns<PlateauRow>({
     {"one_minus_alpha2", "", [](const PlateauRow& x) { return x.one_minus_alpha2; }},
     {"b", "", [](const PlateauRow& x) { return x.b[0].v; }},
     {"b_error", "", [](const PlateauRow& x) { return x.b[0].e; }},
@@ -106,7 +104,7 @@ const std::vector<CsvColumn<PlateauRow>> kPlateauColumns = {
     {"b_model_free_error", "", [](const PlateauRow& x) { return x.b[1].e; }},
     {"b_systematic", "", [](const PlateauRow& x) { return x.b[0].s; }},
     {"b_model_free_systematic", "", [](const PlateauRow& x) { return x.b[1].s; }},
-};
+});
 // fig9's numbers: each group's plateau b by method, the groups with one per alpha_P, and per
 // alpha_P b's straight line by method.
 struct PlateauFigure {

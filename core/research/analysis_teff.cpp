@@ -33,9 +33,7 @@ struct TeffRow {
   const TeffGroup& tg;
   const PointNumbers& r;
 };
-const std::vector<CsvColumn<TeffRow>> kTeffColumns = {
-    {"alpha", "", [](const TeffRow& x) { return x.tg.alpha; }},
-    {"alpha_p", "", [](const TeffRow& x) { return x.tg.alpha_p; }},
+const std::vector<CsvColumn<TeffRow>> kTeffColumns = with_group_columns<TeffRow>({
     {"mass_ratio", "", [](const TeffRow& x) { return x.r.t->mu; }},
     {"L_star", "v_W^2/g0", [](const TeffRow& x) { return x.r.t->L_star.v; }},
     {"L_star_error", "v_W^2/g0", [](const TeffRow& x) { return x.r.t->L_star.e; }},
@@ -63,7 +61,7 @@ const std::vector<CsvColumn<TeffRow>> kTeffColumns = {
     {"Teff_star_model_free_systematic", "m v_W^2", [](const TeffRow& x) { return x.r.teff[1].s; }},
     {"Teff_over_TL_model_free_systematic", "", [](const TeffRow& x) { return x.r.over_TL[1].s; }},
     {"Teff_over_TP_model_free_systematic", "", [](const TeffRow& x) { return x.r.over_TP[1].s; }},
-};
+});
 
 }  // namespace
 

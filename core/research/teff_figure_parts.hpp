@@ -13,6 +13,7 @@
 
 #include "core/research/analysis.hpp"
 #include "core/research/derived.hpp"
+#include "core/research/figures.hpp"
 #include "core/research/method_check.hpp"
 #include "core/research/sweep_data.hpp"
 #include "core/research/systematic.hpp"
@@ -44,6 +45,16 @@ struct PointNumbers {
   std::array<Value, 2> slope, teff, over_TL, over_TP, kappa;
 };
 std::vector<PointNumbers> point_numbers(const TeffAnalysis& a);
+
+// A table's columns after the group's own two (alpha, alpha_P), which every CSV of the
+// effective temperature's figures starts with; `Row` has the group as `tg`.
+template <class Row>
+std::vector<CsvColumn<Row>> with_group_columns(const std::vector<CsvColumn<Row>>& rest) {
+  std::vector<CsvColumn<Row>> all = {{"alpha", "", [](const Row& x) { return x.tg.alpha; }},
+                                     {"alpha_p", "", [](const Row& x) { return x.tg.alpha_p; }}};
+  all.insert(all.end(), rest.begin(), rest.end());
+  return all;
+}
 
 // A group's analysis and its points' derived numbers: what each figure's numbers per group
 // start from. Not copyable, since the rows point into the analysis.
