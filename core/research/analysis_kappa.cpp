@@ -170,14 +170,15 @@ std::vector<KappaFigureGroup> kappa_figure_numbers(const SweepData& d, double fr
     for (std::size_t r = 0; r < g.rows.size(); ++r)
       for (int k = 0; k < 2; ++k)
         if (std::isfinite(g.rows[r].kappa[k].v)) g.scaled[r][k] = scaled_variance(*g.rows[r].t, g.b[k]);
+    g.check = method_check_of(d, g.analysis.main, out);
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
+      add_stand_in_biases(g.check, &StandInCheck::kappa_slope, k, g.slope[k], g.budget[k]);
       if (!g.analysis.main.has(m)) continue;
       g.power_law[k] = kappa_power_law(g.analysis.main, m);
       g.exponent_test[k] = test_value(g.slope[k].v, g.slope[k].e, g.slope[k].s, kKappaExponent);
       g.power_law_test[k] = power_law_test(g, m);
     }
-    g.check = method_check_of(d, g.analysis.main, out);
   });
 }
 

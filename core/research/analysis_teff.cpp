@@ -147,11 +147,16 @@ std::vector<TeffFigureGroup> teff_figure_numbers(const SweepData& d, double from
       g.verdict[k] = test_value(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0);
     }
     for (double threshold : kThresholds) g.constancy.push_back(constancy_of(g, threshold));
-    for (SlopeMethod m : kSlopeMethods) {
-      g.plateau[method_index(m)] = plateau_of(g.analysis, m, from);
-      g.plateau_budget[method_index(m)] = differences(g.analysis, m, plateau_quantity(from));
-    }
     if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      g.plateau[k] = plateau_of(g.analysis, m, from);
+      g.plateau_budget[k] = differences(g.analysis, m, plateau_quantity(from));
+      add_stand_in_biases(g.check, &StandInCheck::plateau, k, g.plateau[k], g.plateau_budget[k]);
+      // (the thresholds' table carries the same line at the plan's threshold)
+      for (Constancy& c : g.constancy)
+        if (c.from == from) c.plateau[k] = g.plateau[k];
+    }
   });
 }
 

@@ -144,6 +144,18 @@ std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
   return {f(SlopeMethod::fit), f(SlopeMethod::model_free)};
 }
 
+void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of, int k, Value& v,
+                         std::vector<Difference>& budget) {
+  for (std::size_t i = 0; i < check.checks.size(); ++i) {
+    const Value& bias = (check.checks[i].*of).bias[k];
+    if (!(std::isfinite(bias.v) && std::isfinite(bias.e))) continue;
+    const Difference line{bias.v, bias.e * bias.e,
+                          "the bias on stand-in law " + std::to_string(i + 1) + " (" + format_number(bias.v, 2) + ")"};
+    budget.push_back(line);
+    if (std::isfinite(v.v)) v.s = std::isfinite(v.s) ? std::max(v.s, line.bound()) : line.bound();
+  }
+}
+
 std::string budget_text(Value v, const std::vector<Difference>& lines) {
   const auto error = [](double x) { return std::isfinite(x) ? format_number(x, 2) : std::string("n/a"); };
   std::string text = "statistical " + error(v.e);

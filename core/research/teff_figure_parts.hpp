@@ -93,6 +93,14 @@ Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from = 0,
                      double to = std::numeric_limits<double>::infinity());
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
 
+// The method check's signed bias of one number (`of`, by method k) on each stand-in law that
+// fits, as lines of its budget: the bias with the standard error of its mean over the draws
+// ("the bias on stand-in law 2, -0.0012"), each also a candidate for the number's systematic
+// error (the largest line), so a bias the estimators share on a law they cannot represent is
+// carried, not only used to choose between them.
+void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of, int k, Value& v,
+                         std::vector<Difference>& budget);
+
 // A number's error budget as a line: "statistical 0.0017; local fits of degree 2 over 5 masses
 // 0.0031; ...; the excluded volume 0.0004; systematic (the largest) 0.0068", each line the
 // bound on the bias it names (systematic.hpp), each to two significant digits.
