@@ -82,11 +82,11 @@ if(VIBROPISTON_HAVE_VIEWER)
   add_test(NAME viewer_presets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_presets_test.sh $<TARGET_FILE:vibropiston>)
   set_tests_properties(viewer_presets PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
   # every lesson played through, two tests so that they run in parallel
-  add_test(NAME viewer_lessons_1_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_lessons_test.sh
-           $<TARGET_FILE:vibropiston> 1 2)
+  add_test(NAME viewer_lessons_1_2_5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_lessons_test.sh
+           $<TARGET_FILE:vibropiston> 1 2 5)
   add_test(NAME viewer_lessons_3_4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/viewer_lessons_test.sh
            $<TARGET_FILE:vibropiston> 3 4)
-  set_tests_properties(viewer_lessons_1_2 viewer_lessons_3_4 PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(viewer_lessons_1_2_5 viewer_lessons_3_4 PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 # MPI sweeps (label mpi): run when the MPI build is on, reported as skipped otherwise.
@@ -121,9 +121,9 @@ add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh ${VIBROPIS
                                $<TARGET_FILE:vibropiston_state_tool> ${render_state_tool})
 set_tests_properties(web_page PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 600)
 # every lesson played through in the page, two tests so that they run in parallel
-add_test(NAME web_lessons_1_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 1 2)
+add_test(NAME web_lessons_1_2_5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 1 2 5)
 add_test(NAME web_lessons_3_4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 3 4)
-set_tests_properties(web_lessons_1_2 web_lessons_3_4 PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(web_lessons_1_2_5 web_lessons_3_4 PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900)
 # the single file opened from disk in Firefox (in an Xvfb of its own)
 add_test(NAME web_single_firefox COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_firefox.sh ${VIBROPISTON_WEB_SITE}/../vibropiston.html)
 set_tests_properties(web_single_firefox PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 300)

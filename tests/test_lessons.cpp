@@ -153,6 +153,10 @@ TEST_CASE("lessons: lesson 3 played through, each claim holds within its errors"
 TEST_CASE("lessons: lesson 4 played through, each claim holds within its errors", "[lessons][physics]") {
   play_through(3);
 }
+// (written from docs/LESSONS.md alone, as a test of the document: issue 39)
+TEST_CASE("lessons: lesson 5 played through, each claim holds within its errors", "[lessons][physics]") {
+  play_through(4);
+}
 
 // Issue 39: a lesson a teacher wrote, from its file: checked as the built-in ones, and played.
 TEST_CASE("lessons: a lesson from a file is checked and played as a built-in one", "[lessons]") {

@@ -8,7 +8,7 @@ set -euo pipefail
 bin=$1
 shift
 lessons=("$@")
-[ ${#lessons[@]} -gt 0 ] || lessons=(1 2 3 4)
+[ ${#lessons[@]} -gt 0 ] || lessons=(1 2 3 4 5)
 for tool in Xvfb python3; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
 done

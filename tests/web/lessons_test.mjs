@@ -97,7 +97,7 @@ try {
     await page.goto(`${url}?lesson=9`);
     await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
     const message = await page.$eval('#message', (m) => (m.hidden ? '' : m.textContent));
-    check('a lesson that does not exist is named with the range', /lesson 9 does not exist \(allowed: 1 to 4\)/.test(message), message);
+    check('a lesson that does not exist is named with the range', /lesson 9 does not exist \(allowed: 1 to 5\)/.test(message), message);
     await page.close();
   }
   // a lesson a teacher wrote, from the file picker (issue 39): it plays; a bad one is named
