@@ -214,8 +214,16 @@ try {
     await page.close();
   }
   {
-    // embedded in a course page: the column, the run buttons and the readouts only
+    // embedded in a course page (an iframe of 640x480): the column, the run buttons and the
+    // readouts only, all inside the frame
     const { page } = await open('?embed=1');
+    await page.setViewport({ width: 640, height: 480 });
+    await new Promise((r) => setTimeout(r, 300));
+    const inside = await page.evaluate(() => ['#scene', '#run-buttons', '#readouts'].every((q) => {
+      const r = document.querySelector(q).getBoundingClientRect();
+      return r.left >= 0 && r.right <= 640 && r.width > 0;
+    }));
+    check('?embed=1 at 640x480: the column, run buttons and readouts fit the frame\'s width', inside);
     const shown = await page.evaluate(() => {
       const visible = (q) => { const e = document.querySelector(q); return !!e && e.getClientRects().length > 0; };
       return { header: visible('header'), sliders: visible('#sliders'), preset: visible('#preset'), charts: visible('#hist-chart'),
