@@ -188,11 +188,73 @@ bool QuantityBias::biased(int k) const {
   return std::fabs(v.v) > 3 * v.e && std::fabs(v.v) > yardstick();
 }
 
+namespace {
+
+// A law whose kappa's exponent drifts as the data's does: ln kappa a parabola in ln(M/m)
+// through the model-free kappa, L* = L0 exp(-integral of kappa dmu) from the first mass, L0 by
+// least squares. Neither estimator's family: the research's law has a nearly constant
+// exponent over a decade, and the local cubics of ln L* cannot follow the integral exactly.
+void add_drift_law(const std::vector<double>& mu, const std::vector<double>& y, const std::vector<double>& err,
+                   const std::vector<double>& kappa, std::vector<StandIn>& out, std::vector<std::string>& not_fitting) {
+  const std::string formula = "L* with kappa's exponent drifting as the data's (ln kappa a cubic in ln(M/m))";
+  std::vector<double> x, lk, le;
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    if (!(i < kappa.size() && kappa[i] > 0)) {
+      not_fitting.push_back(formula + " (no model-free kappa at every mass)");
+      return;
+    }
+    x.push_back(std::log(mu[i]));
+    lk.push_back(std::log(kappa[i]));
+    le.push_back(1.0);
+  }
+  const FitResult shape = fit_polynomial(x, lk, le, 3);
+  if (!shape.converged) {
+    not_fitting.push_back(formula + " (no parabola)");
+    return;
+  }
+  const auto kappa_at = [shape](double m) {
+    const double t = std::log(m);
+    return std::exp(shape.params[0] + t * (shape.params[1] + t * (shape.params[2] + t * shape.params[3])));
+  };
+  const double from = mu.front();
+  // integral of kappa dmu from the first mass, by Simpson's rule in ln mu
+  const auto decay = [kappa_at, from](double m) {
+    const int steps = 400;
+    const double a = std::log(from), h = (std::log(m) - a) / steps;
+    double sum = 0;
+    for (int i = 0; i <= steps; ++i) {
+      const double t = a + i * h, w = (i == 0 || i == steps) ? 1 : (i % 2 ? 4 : 2);
+      sum += w * kappa_at(std::exp(t)) * std::exp(t);
+    }
+    return std::exp(-sum * h / 3);
+  };
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    const double g = decay(mu[i]);
+    num += y[i] * g / (err[i] * err[i]);
+    den += g * g / (err[i] * err[i]);
+  }
+  const double L0 = num / den;
+  FitResult f;
+  f.converged = den > 0;
+  f.dof = static_cast<int>(mu.size()) - 5;  // the cubic's four and L0
+  for (std::size_t i = 0; i < mu.size(); ++i) f.chi2 += std::pow((y[i] - L0 * decay(mu[i])) / err[i], 2);
+  if (!fits(f)) {
+    not_fitting.push_back(formula + " (" + chi2_text(f) + ")");
+    return;
+  }
+  const auto L = [L0, decay](double m) { return L0 * decay(m); };
+  out.push_back({formula, f.chi2, f.dof, L, [L, kappa_at](double m) { return -kappa_at(m) * L(m); }});
+}
+
+}  // namespace
+
 std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
                                const std::vector<double>& err, std::vector<std::string>& not_fitting,
-                               const EquilibriumColumn& equilibrium) {
+                               const EquilibriumColumn& equilibrium, const std::vector<double>& kappa) {
   std::vector<StandIn> out;
   if (equilibrium.n > 0) add_equilibrium_law(equilibrium, mu, y, err, out, not_fitting);
+  if (!kappa.empty()) add_drift_law(mu, y, err, kappa, out, not_fitting);
   const FitResult corrected = fit_mass_law(MassLaw::log_corrected, mu, y, err);
   const std::string corrected_formula = mass_law_formula(MassLaw::log_corrected);
   if (fits(corrected))
@@ -247,7 +309,10 @@ MethodBias check_methods(const std::vector<const PointData*>& group, MassLaw law
     return out;
   }
   Rng rng(seed, 0);
-  for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting, equilibrium_column(group)))
+  std::vector<double> kappa;  // the data's model-free kappa, for the stand-in with its drift
+  if (real.local.ok)
+    for (const TeffPoint& t : real.points) kappa.push_back(t.model_free.kappa.v);
+  for (const StandIn& s : stand_ins(out.mu, y, e, out.not_fitting, equilibrium_column(group), kappa))
     out.checks.push_back(check_one(real, s, law, local, draws, trend_from, rng));
   return out;
 }
