@@ -4,6 +4,7 @@
 // the movie's own renderer. The readouts and charts come from the shared live simulation.
 import createVibropiston from './vibropiston.js';
 import { HistogramChart, TraceChart } from './charts.js';
+import { ClassData } from './class_data.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
 const FRAMES_PER_SECOND = 60;  // the pace's unit, as in `view`
@@ -200,6 +201,7 @@ function buildControls() {
     updateUrl();
   });
   $('copy-link').addEventListener('click', () => navigator.clipboard?.writeText(location.href));
+  $('download-data').addEventListener('click', () => downloadData());
   const help = $('help-keys');
   $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
   for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
@@ -267,6 +269,7 @@ function applyPreset(name) {
   const kept = Object.entries(page.url).filter(([k]) => !sliders.includes(k) && page.controls.scene_keys.some((s) => s.name === k));
   page.url = { preset: name === 'default' ? undefined : name, speed: page.url.speed, view: page.url.view, log: page.url.log, ...Object.fromEntries(kept) };
   page.trace.clear();
+  page.data?.clear();
   syncControls();
   updateUrl();
 }
@@ -397,6 +400,7 @@ function reset() {
   page.dirty = true;
   clearMessages();
   page.trace.clear();
+  page.data?.clear();
   syncControls();
 }
 
@@ -407,6 +411,7 @@ function reseed() {
   page.url.seed = r.scene.seed + 1;
   updateUrl();
   page.trace.clear();
+  page.data?.clear();
 }
 
 function onKey(event) {
@@ -466,6 +471,14 @@ function download(blob, name) {
   a.download = name;
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+// The readouts' time series and P(ell), two CSV files named after the scene and seed.
+function downloadData() {
+  const r = JSON.parse(page.demo.readouts());
+  const stem = ClassData.stem(page.preset, r);
+  download(new Blob([page.data.readoutsCsv()], { type: 'text/csv' }), `${stem}-readouts.csv`);
+  download(new Blob([ClassData.histogramCsv(r)], { type: 'text/csv' }), `${stem}-P_ell.csv`);
 }
 
 function screenshot() {
@@ -575,6 +588,7 @@ function tick(now) {
     const r = JSON.parse(page.demo.readouts());
     page.last = r;
     showReadouts(r);
+    page.data.add(r);
     if (page.lesson) {
       page.lesson = JSON.parse(page.demo.lesson_status());
       showLesson(page.lesson);
@@ -614,6 +628,7 @@ async function main() {
     fatal(error);
     return;
   }
+  page.data = new ClassData(page.controls.readouts);
   page.histogram = new HistogramChart($('hist-chart'), 370);
   page.trace = new TraceChart($('trace-chart'), 370);
   buildControls();

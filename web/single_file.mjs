@@ -20,6 +20,7 @@ const modules = [
   ['./vibropiston.js', read(engine)],
   ['./url_state.js', read(path.join(site, 'url_state.js'))],
   ['./charts.js', read(path.join(site, 'charts.js'))],
+  ['./class_data.js', read(path.join(site, 'class_data.js'))],
   ['./app.js', read(path.join(site, 'app.js'))],
 ];
 for (const [name, text] of modules) {

@@ -214,6 +214,41 @@ try {
     await page.close();
   }
   {
+    // the class's data: the CSV holds what the readouts showed (issue 39)
+    const { page } = await open('?speed=2000');
+    await new Promise((r) => setTimeout(r, 5000));
+    await page.evaluate(() => {
+      vibropiston.paused = true;
+    });
+    await new Promise((r) => setTimeout(r, 400));
+    const data = await page.evaluate(() => {
+      const csv = vibropiston.data.readoutsCsv().trim().split('\n').map((l) => l.split(','));
+      const cells = [...document.querySelectorAll('#readouts tr')].map((tr) => [...tr.children].map((td) => td.textContent));
+      const screen = Object.fromEntries(cells);
+      return { csv, screen, last: vibropiston.last };
+    });
+    const [header, ...rows] = data.csv;
+    const lastRow = Object.fromEntries(header.map((k, i) => [k, rows[rows.length - 1]?.[i]]));
+    const shownL = parseFloat((data.screen['L*'] || '').split('±')[0]);
+    const csvL = Number(lastRow.L_star);
+    const decimals = ((data.screen['L*'] || '').split('±')[0].trim().split('.')[1] || '').length;
+    check('Download data: the CSV has a column per readout and error, a row per update', header[0] === 'tau' && header.includes('L_star') && header.includes('L_star_error') && header.includes('tp_over_tl_error') && rows.length > 5,
+      `${header.length} columns, ${rows.length} rows`);
+    const pell = await page.evaluate(async () => {
+      const { ClassData } = await import('./class_data.js');
+      const r = JSON.parse(vibropiston.demo.readouts());
+      const lines = ClassData.histogramCsv(r).trim().split('\n');
+      const rows = lines.slice(1).map((l) => l.split(',').map(Number));
+      const width = rows.length > 1 ? rows[1][0] - rows[0][0] : NaN;
+      return { header: lines[0], bins: rows.length, n: r.hist_ell.length, mass: rows.reduce((a, row) => a + row[1] * width, 0) };
+    });
+    check('Download data: P(ell) a row per bin, its density summing to about 1 over the range', pell.header === 'ell,P_ell,gaussian' && pell.bins === pell.n && Math.abs(pell.mass - 1) < 0.02,
+      JSON.stringify(pell));
+    check('Download data: its last row is what the readouts show', Number(lastRow.tau) === data.last.tau && Number.isFinite(csvL) && Math.abs(csvL - shownL) <= 0.5 * 10 ** -decimals + 1e-12,
+      `CSV L* ${csvL}, on screen ${data.screen['L*']}`);
+    await page.close();
+  }
+  {
     // embedded in a course page (an iframe of 640x480): the column, the run buttons and the
     // readouts only, all inside the frame
     const { page } = await open('?embed=1');
