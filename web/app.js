@@ -5,6 +5,7 @@
 import createVibropiston from './vibropiston.js';
 import { HistogramChart, TraceChart } from './charts.js';
 import { ClassData } from './class_data.js';
+import { fetchLesson, showLesson } from './lesson_panel.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
 const FRAMES_PER_SECOND = 60;  // the pace's unit, as in `view`
@@ -300,16 +301,11 @@ async function loadLessonFile(file) {
   if (loadLessonText(await file.text(), file.name)) page.url.lesson_url = undefined;
 }
 
-// The same from a link, where the browser allows the fetch: a page served over http(s) and a
-// lesson on its server or one that allows others (CORS); a page opened from disk fetches nothing.
+// The same from a link (lesson_panel.js, fetchLesson).
 async function loadLessonUrl(address) {
-  let text;
-  try {
-    const response = await fetch(address);
-    if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    text = await response.text();
-  } catch (e) {
-    showMessages([`URL key 'lesson_url' = '${address}': the lesson could not be fetched (${e.message}); no lesson started`]);
+  const { text, message } = await fetchLesson(address);
+  if (message) {
+    showMessages([message]);
     return;
   }
   if (loadLessonText(text, address.split(/[?#]/)[0].split('/').pop())) {
@@ -353,28 +349,6 @@ function beginLessonStep() {
   showLesson(s);
 }
 
-function showLesson(s) {
-  $('lesson-panel').hidden = !s;
-  $('lesson').value = s && s.lesson > 0 ? String(s.lesson) : '';
-  if (!s) return;
-  $('lesson-title').textContent = s.lesson > 0 ? `Lesson ${s.lesson}: ${s.title}` : `Lesson: ${s.title}`;
-  $('lesson-count').textContent = `Step ${s.step} of ${s.steps}`;
-  $('lesson-text').textContent = s.text;
-  $('lesson-question').textContent = s.question;
-  $('lesson-progress').value = s.progress;
-  $('lesson-watch').textContent = `watch ${s.watch_label}`;
-  $('lesson-answer').hidden = !s.done;
-  $('lesson-answer').textContent = s.done ? s.answer : '';
-  const c = s.check;
-  let check = s.done ? '' : 'The answer shows once the step has run.';
-  if (s.done && c.claim) {
-    const verdict = c.holds === null ? 'no error yet' : c.holds ? 'holds' : 'does not hold';
-    check = `The claim, ${s.watch_label} ${c.claim}: ${verdict}.`;
-  }
-  $('lesson-check').textContent = check;
-  $('lesson-back').disabled = s.step === 1;
-  $('lesson-next').disabled = s.step === s.steps;
-}
 
 function setView(name) {
   const error = page.demo.set_view(name);

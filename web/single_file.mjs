@@ -21,6 +21,7 @@ const modules = [
   ['./url_state.js', read(path.join(site, 'url_state.js'))],
   ['./charts.js', read(path.join(site, 'charts.js'))],
   ['./class_data.js', read(path.join(site, 'class_data.js'))],
+  ['./lesson_panel.js', read(path.join(site, 'lesson_panel.js'))],
   ['./app.js', read(path.join(site, 'app.js'))],
 ];
 for (const [name, text] of modules) {
