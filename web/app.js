@@ -608,6 +608,12 @@ async function main() {
   buildControls();
   syncControls();
   updateUrl();
+  // a system that asks for reduced motion gets a still page until the user starts it
+  if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches && !page.lesson) {
+    page.paused = true;
+    syncControls();
+    showMessages(['Paused because this system asks for reduced motion: press Resume (or space) to run the simulation.']);
+  }
   page.rate.time = performance.now();
   page.ready = true;
   page.dirty = true;

@@ -249,6 +249,41 @@ try {
     await page.close();
   }
   {
+    // keyboard: every control is reached by Tab and shows its focus (issue 39)
+    const { page } = await open('');
+    const result = await page.evaluate(() => {
+      const controls = [...document.querySelectorAll('#side button, #side select, #side input')].filter((e) => e.getClientRects().length > 0);
+      return { count: controls.length, ids: controls.map((e) => e.id || e.textContent) };
+    });
+    const reached = new Set();
+    let outlined = 0;
+    for (let k = 0; k < result.count + 10; ++k) {
+      await page.keyboard.press('Tab');
+      const f = await page.evaluate(() => {
+        const e = document.activeElement;
+        return e && e !== document.body ? { id: e.id || e.textContent, outline: parseFloat(getComputedStyle(e).outlineWidth) } : null;
+      });
+      if (f && !reached.has(f.id)) {
+        reached.add(f.id);
+        outlined += f.outline > 0;
+      }
+    }
+    const missing = result.ids.filter((id) => !reached.has(id));
+    check('keyboard: Tab reaches every control of the side panel, each with a visible focus', missing.length === 0 && outlined >= result.count,
+      `${reached.size} reached of ${result.count}, ${outlined} outlined; missing: ${missing.join(', ')}`);
+    await page.close();
+  }
+  {
+    // a system that asks for reduced motion: the page starts still, and says how to run it
+    const pageRM = await browser.newPage();
+    await pageRM.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+    await pageRM.goto(url);
+    await pageRM.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const state = await pageRM.evaluate(() => ({ paused: vibropiston.paused, message: document.getElementById('message').textContent }));
+    check('prefers-reduced-motion: the page starts paused and says why', state.paused && /reduced motion/.test(state.message), JSON.stringify(state));
+    await pageRM.close();
+  }
+  {
     // embedded in a course page (an iframe of 640x480): the column, the run buttons and the
     // readouts only, all inside the frame
     const { page } = await open('?embed=1');
