@@ -9,6 +9,12 @@ import path from 'node:path';
 const here = path.dirname(new URL(import.meta.url).pathname);
 const root = path.resolve(here, '../..');
 
+// axe-core's browser script (the accessibility rules), from web/node_modules.
+export async function axeSource() {
+  const require = createRequire(path.join(root, 'web/package.json'));
+  return readFile(require.resolve('axe-core/axe.min.js'), 'utf8');
+}
+
 export async function puppeteer() {
   const require = createRequire(path.join(root, 'web/package.json'));
   return (await import(require.resolve('puppeteer-core'))).default;

@@ -5,7 +5,7 @@ import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { checkSingleFile, launch, serve } from './harness.mjs';
+import { axeSource, checkSingleFile, launch, serve } from './harness.mjs';
 
 const [site, stateTool, renderTool] = process.argv.slice(2);  // (renderTool: only with the native renderer)
 if (!site || !stateTool) {
@@ -247,6 +247,20 @@ try {
     check('Download data: its last row is what the readouts show', Number(lastRow.tau) === data.last.tau && Number.isFinite(csvL) && Math.abs(csvL - shownL) <= 0.5 * 10 ** -decimals + 1e-12,
       `CSV L* ${csvL}, on screen ${data.screen['L*']}`);
     await page.close();
+  }
+  {
+    // accessibility: axe-core's rules (WCAG 2 A and AA: labels, contrast, roles, ...) over the
+    // default page, a lesson, and the phone layout: no violation (issue 39)
+    const axe = await axeSource();
+    for (const [query, width, height, what] of [['', 1280, 800, 'the default page'], ['?lesson=2', 1280, 800, 'a lesson'], ['', 390, 844, 'the phone layout']]) {
+      const { page } = await open(query);
+      await page.setViewport({ width, height });
+      await page.evaluate(axe);
+      const violations = await page.evaluate(async () =>
+        (await axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] } })).violations.map((v) => `${v.id} (${v.nodes.length})`));
+      check(`axe-core: no accessibility violation in ${what}`, violations.length === 0, violations.join(', '));
+      await page.close();
+    }
   }
   {
     // keyboard: every control is reached by Tab and shows its focus (issue 39)
