@@ -5,6 +5,7 @@
 import createVibropiston from './vibropiston.js';
 import { HistogramChart, TraceChart } from './charts.js';
 import { ClassData } from './class_data.js';
+import { describeScene } from './describe.js';
 import { fetchLesson, showLesson } from './lesson_panel.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
@@ -206,6 +207,7 @@ function buildControls() {
   const help = $('help-keys');
   $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
   for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
+  help.insertAdjacentHTML('beforeend', '<tr><td>d</td><td>describe the scene (for a screen reader)</td></tr>');
   document.addEventListener('keydown', onKey);
 }
 
@@ -390,6 +392,10 @@ function reseed() {
 
 function onKey(event) {
   if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
+  if (event.key === 'd') {  // (the page's own key: the scene in words, now)
+    describe();
+    return;
+  }
   // (typed: characters, each one key, or one key's name such as ArrowRight)
   const action = page.controls.actions.find((a) => a.typed === event.key || (event.key.length === 1 && a.typed.includes(event.key)));
   if (!action) return;
@@ -453,6 +459,13 @@ function downloadData() {
   const stem = ClassData.stem(page.preset, r);
   download(new Blob([page.data.readoutsCsv()], { type: 'text/csv' }), `${stem}-readouts.csv`);
   download(new Blob([ClassData.histogramCsv(r)], { type: 'text/csv' }), `${stem}-P_ell.csv`);
+}
+
+// The scene in words into the polite live region (describe.js).
+function describe() {
+  page.describedAt = performance.now();
+  const r = page.last || JSON.parse(page.demo.readouts());
+  $('scene-description').textContent = describeScene(r, page.lesson);
 }
 
 function screenshot() {
@@ -564,9 +577,12 @@ function tick(now) {
     showReadouts(r);
     page.data.add(r);
     if (page.lesson) {
+      const wasDone = page.lesson.done;
       page.lesson = JSON.parse(page.demo.lesson_status());
       showLesson(page.lesson);
+      if (page.lesson.done && !wasDone) describe();  // (the step's answer, announced)
     }
+    if (now - (page.describedAt || 0) > 10000) describe();  // a calm pace for a screen reader
     if (page.frames % page.chartsEvery === 0 || !moving) {
       showViewCaption();
       page.histogram.setLog(page.log);

@@ -22,6 +22,7 @@ const modules = [
   ['./charts.js', read(path.join(site, 'charts.js'))],
   ['./class_data.js', read(path.join(site, 'class_data.js'))],
   ['./lesson_panel.js', read(path.join(site, 'lesson_panel.js'))],
+  ['./describe.js', read(path.join(site, 'describe.js'))],
   ['./app.js', read(path.join(site, 'app.js'))],
 ];
 for (const [name, text] of modules) {

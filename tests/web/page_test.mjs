@@ -288,6 +288,22 @@ try {
     await page.close();
   }
   {
+    // the scene in words for a screen reader: a polite live region, now on the d key
+    const { page } = await open('?speed=2000');
+    await new Promise((r) => setTimeout(r, 4000));
+    await page.evaluate(() => document.getElementById('scene-description').textContent = '');
+    await page.focus('#scene');
+    await page.keyboard.press('d');
+    const described = await page.evaluate(() => {
+      const e = document.getElementById('scene-description');
+      return { text: e.textContent, live: e.getAttribute('aria-live'), L: vibropiston.last.text.L_star };
+    });
+    check('d describes the scene in a polite live region: the height, L* with its error, the histogram in words',
+      described.live === 'polite' && /The piston is at height/.test(described.text) && described.text.includes(`L* is ${described.L}`) && /histogram of its excursions is/.test(described.text),
+      described.text.slice(0, 160));
+    await page.close();
+  }
+  {
     // a system that asks for reduced motion: the page starts still, and says how to run it
     const pageRM = await browser.newPage();
     await pageRM.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
