@@ -6,6 +6,7 @@ import createVibropiston from './vibropiston.js';
 import { HistogramChart, TraceChart } from './charts.js';
 import { ClassData } from './class_data.js';
 import { describeScene } from './describe.js';
+import { showReadouts, showViewCaption } from './readouts_panel.js';
 import { fetchLesson, showLesson } from './lesson_panel.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
@@ -499,44 +500,6 @@ function toggleRecording() {
 
 // ---- readouts -------------------------------------------------------------------------
 
-const fixed = (v, digits) => (v === null || v === undefined ? 'n/a' : v.toFixed(digits));  // (null: none can be estimated)
-
-function showReadouts(r) {
-  const t = r.text;  // the module's texts: each estimate to its error's precision, n/a where none
-  // the readouts table's rows (the module's manifest); statistics wait for the transient
-  const rows = page.controls.readouts.filter((row) => row.shown === 'always').map((row) => [row.label, t[row.key]]);
-  if (r.settling) rows.push(['settling', `${fixed(r.settling_left, 0)} collisions per particle to go`]);
-  else for (const row of page.controls.readouts) if (row.shown === 'measuring') rows.push([row.label, t[row.key]]);
-  rows.push(['speeds coloured in', `|v| / ${r.speed_unit_name}`]);
-  $('readouts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join('');
-  $('readouts').dataset.settling = r.settling ? '1' : '0';
-}
-
-// How the density profile is made (core/measure/frame.hpp's profile): averaged since the
-// statistics restarted, with the exact equilibrium profile beside it in equilibrium.
-function profileText() {
-  const r = page.last;
-  if (!r || r.settling || r.profile_tau === null) return ' (this instant\'s, while settling)';
-  const exact = r.scene.wall === 'thermal' && r.scene.alpha === 1 && r.scene.alpha_p === 1;
-  return ` (bars: averaged over the last ${Math.round(r.profile_tau)} collisions per particle` +
-    (exact ? '; light line: the exact equilibrium profile, point particles corrected to first order in density for the disks\' size)' : ')');
-}
-
-// What the canvas shows, in words (the movie's overlay labels its views; the page says it here).
-function showViewCaption() {
-  const layout = JSON.parse(page.demo.layout());
-  let text = '';
-  if (layout.mode === 'stretched') {
-    const v = layout.stretched;
-    const stretch = v.w / (v.x1 - v.x0) / v.pixels_per_unit;
-    text = `Stretched view: the whole column, x scaled up ${stretch.toFixed(1)} times, disks as dots over the gas's ` +
-      `density profile${profileText()}; orange: the piston's running mean L and the band L ± σ_Z. Press v for the true-aspect views.`;
-  } else if (layout.mode === 'both') text = `Left: the whole column at true aspect, its density profile${profileText()} and the close-up's window; right: the close-up under the piston.`;
-  else if (layout.mode === 'column') text = `The whole column at true aspect, with its density profile${profileText()}.`;
-  else text = 'The close-up under the piston, at true aspect.';
-  $('view-caption').textContent = text;
-}
-
 function updateRate(now) {
   const dt = (now - page.rate.time) / 1000;
   if (dt >= 1 && page.last) {
@@ -574,7 +537,7 @@ function tick(now) {
   if (page.frames % page.readoutsEvery === 0 || !moving) {
     const r = JSON.parse(page.demo.readouts());
     page.last = r;
-    showReadouts(r);
+    showReadouts(page.controls.readouts, r);
     page.data.add(r);
     if (page.lesson) {
       const wasDone = page.lesson.done;
@@ -584,7 +547,7 @@ function tick(now) {
     }
     if (now - (page.describedAt || 0) > 10000) describe();  // a calm pace for a screen reader
     if (page.frames % page.chartsEvery === 0 || !moving) {
-      showViewCaption();
+      showViewCaption(JSON.parse(page.demo.layout()), page.last);
       page.histogram.setLog(page.log);
       if (!r.settling) page.histogram.update(r.hist_range, r.hist_ell);
     }

@@ -23,6 +23,7 @@ const modules = [
   ['./class_data.js', read(path.join(site, 'class_data.js'))],
   ['./lesson_panel.js', read(path.join(site, 'lesson_panel.js'))],
   ['./describe.js', read(path.join(site, 'describe.js'))],
+  ['./readouts_panel.js', read(path.join(site, 'readouts_panel.js'))],
   ['./app.js', read(path.join(site, 'app.js'))],
 ];
 for (const [name, text] of modules) {
