@@ -111,6 +111,7 @@ struct ViewArgs {
   double tau_per_second = 50;
   std::string layout_file;
   std::string readouts_log;
+  std::string readouts_csv;
   bool validate = false;
   std::string lesson;                 // a lesson to play: a built-in one's number (1-based), or a file; "": none
   int lesson_step = 1;                // its first step (1-based)

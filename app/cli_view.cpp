@@ -38,6 +38,9 @@ void add_view(CLI::App& app, ViewArgs& args) {
   view->add_option("--layout-file", args.layout_file, "Write the controls' screen rectangles here as JSON (tests)");
   view->add_option("--readouts-log", args.readouts_log,
                    "Append the panel's readouts here, one JSON line a frame (core/measure/live_readouts.hpp)");
+  view->add_option(
+      "--readouts-csv", args.readouts_csv,
+      "Write the readouts' time series here as CSV, a row whenever the time moves (the page's Download data)");
   view->add_flag("--validate", args.validate,
                  "Check the engine's invariants after every frame; exit 3 if one fails (tests)");
 }

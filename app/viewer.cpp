@@ -13,6 +13,7 @@
 #include "core/measure/atomic_file.hpp"
 #include "core/measure/live_controls.hpp"
 #include "core/measure/live_readouts.hpp"
+#include "core/measure/readouts.hpp"
 
 namespace vp::cli {
 
@@ -51,6 +52,11 @@ Viewer::Viewer(const ViewArgs& args, const SceneParams& scene, std::vector<Scrip
     readouts_log_.open(args.readouts_log, std::ios::trunc);
     if (!readouts_log_) throw OutputError("--readouts-log: cannot write '" + args.readouts_log + "'");
   }
+  if (!args.readouts_csv.empty()) {
+    readouts_csv_.open(args.readouts_csv, std::ios::trunc);
+    if (!readouts_csv_) throw OutputError("--readouts-csv: cannot write '" + args.readouts_csv + "'");
+    readouts_csv_ << readouts_csv_header();
+  }
   if (!args.lesson.empty()) {  // (InputError naming the range, or the file, step and field)
     if (args.lesson.find_first_not_of("0123456789") == std::string::npos)
       lessons_.start(live_, std::stoi(args.lesson) - 1, args.lesson_step - 1);
@@ -85,6 +91,10 @@ std::uint64_t Viewer::run() {
       line["piston_z"] = snap.piston_z;
       if (lessons_.active()) line["lesson"] = lesson_status_json(lesson_status_);
       readouts_log_ << line.dump() << '\n' << std::flush;
+    }
+    if (readouts_csv_.is_open() && snap.tau != csv_tau_) {
+      readouts_csv_ << readouts_csv_row(snap) << std::flush;
+      csv_tau_ = snap.tau;
     }
     ++frame_;
     if (args_.exit_after_frames && frame_ >= args_.exit_after_frames) quit_ = true;

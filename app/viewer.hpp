@@ -88,6 +88,8 @@ class Viewer {
   LessonStatus lesson_status_;            // the step being played (while one is active), this frame's
   std::uint64_t lesson_done_frames_ = 0;  // frames since the step's answer showed (autoplay)
   std::ofstream readouts_log_;
+  std::ofstream readouts_csv_;
+  double csv_tau_ = -1;             // the last row's time
   std::string preset_ = "default";  // the last preset applied (its paragraph is in the help)
   Graphics g_;
   Mouse mouse_;

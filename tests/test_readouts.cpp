@@ -1,5 +1,6 @@
 // The readouts' table: each readout computed from a snapshot in scaled units, nothing from
 // the transient after a change, texts to the error's precision, and its copy in the docs.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -89,4 +90,30 @@ TEST_CASE("the readouts' table of docs/USAGE.md is the table's", "[readouts][doc
       "docs/USAGE.md",
       "<!-- readouts: begin (made from core/measure/readouts.cpp's table; tests/test_readouts.cpp) -->\n",
       "<!-- readouts: end -->", readouts_markdown(), "USAGE.readouts.md");
+}
+
+TEST_CASE("the readouts as CSV: tau, each readout and its error, full precision, unknown empty", "[readouts]") {
+  std::string expected;
+  for (const ReadoutRow& r : readout_table())
+    expected += (expected.empty() ? "" : ",") + std::string(r.key) +
+                (*r.error_key ? std::string(",") + r.error_key : std::string());
+  CHECK(expected.rfind("tau,", 0) == 0);  // (the table's first readout is the time)
+  CHECK(readouts_csv_header() == expected + "\n");
+  Snapshot s;
+  s.tau = 12.5;
+  s.unit_length = 3;
+  s.piston_z = 10;
+  s.L = 8;
+  s.sigma = 1;
+  s.settling = true;  // statistics unknown: empty cells
+  const std::string row = readouts_csv_row(s);
+  std::vector<std::string> cells;
+  std::stringstream in(row.substr(0, row.size() - 1));
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (row[row.size() - 2] == ',') cells.push_back("");  // (a trailing empty cell)
+  const std::size_t columns = static_cast<std::size_t>(std::count(expected.begin(), expected.end(), ',')) + 1;
+  REQUIRE(cells.size() == columns);
+  CHECK(cells[0] == "12.5");
+  CHECK(std::stod(cells[1]) == 10.0 / 3);  // z_star to full precision
+  CHECK(cells[2].empty());                 // L_star while settling
 }

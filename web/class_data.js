@@ -5,7 +5,7 @@
 
 export class ClassData {
   constructor(readoutTable) {
-    this.columns = ['tau'];
+    this.columns = [];  // (the table's first readout is tau)
     for (const row of readoutTable) {
       this.columns.push(row.key);
       if (row.error_key) this.columns.push(row.error_key);
@@ -17,7 +17,7 @@ export class ClassData {
   add(r) {
     const last = this.rows[this.rows.length - 1];
     if (last && last[0] === r.tau) return;
-    this.rows.push(this.columns.map((key) => (key === 'tau' ? r.tau : r[key])));
+    this.rows.push(this.columns.map((key) => r[key]));
   }
 
   clear() {

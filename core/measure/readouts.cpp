@@ -111,6 +111,26 @@ std::string readout_text(const ReadoutRow& row, const ReadoutValue& v, const cha
   return value_error_text(v.value, kNone).value;
 }
 
+std::string readouts_csv_header() {
+  std::string line;
+  for (const ReadoutRow& r : readout_table()) {
+    line += (line.empty() ? "" : ",") + std::string(r.key);
+    if (*r.error_key) line += std::string(",") + r.error_key;
+  }
+  return line + "\n";
+}
+
+std::string readouts_csv_row(const Snapshot& snapshot) {
+  const auto cell = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
+  const std::vector<ReadoutValue> values = readouts_of(snapshot);
+  std::string line;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    line += (k ? "," : "") + cell(values[k].value);
+    if (*readout_table()[k].error_key) line += "," + cell(values[k].error);
+  }
+  return line + "\n";
+}
+
 std::string readouts_markdown() {
   std::string md = "| key | label | overlay | unit | error | shown | how |\n|---|---|---|---|---|---|---|\n";
   for (const ReadoutRow& r : readout_table()) {

@@ -60,6 +60,12 @@ std::string readout_text(const ReadoutRow& row, const ReadoutValue& v, const cha
 // A number as a screen shows it: printf `format`, or "n/a" where it is NaN.
 std::string number_text(double value, const char* format);
 
+// The readouts as CSV: each row's key (the first is `tau`) and, where it has one, its error's
+// key (the page's "Download data" has the same columns, from the manifest); a row per
+// snapshot, full precision, an unknown number empty.
+std::string readouts_csv_header();
+std::string readouts_csv_row(const Snapshot& snapshot);
+
 // The table in markdown, for docs/USAGE.md (a test compares the two).
 std::string readouts_markdown();
 

@@ -29,10 +29,19 @@ at 206 key plus
 at 1100 quit
 SCRIPT
 "$bin" view --size 960x540 --tau-per-second 200 --script "$tmp/script.txt" --readouts-log "$tmp/readouts.jsonl" \
-  --exit-after-frames 3000 >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
-python3 - "$tmp/readouts.jsonl" <<'PY'
-import json, sys
+  --readouts-csv "$tmp/readouts.csv" --exit-after-frames 3000 >"$tmp/viewer.log" 2>&1 || { cat "$tmp/viewer.log"; exit 1; }
+python3 - "$tmp/readouts.jsonl" "$tmp/readouts.csv" <<'PY'
+import csv, json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
+# the CSV beside the log: a row whenever the time moved, the same numbers as the log's
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert rows and list(rows[0])[:3] == ["tau", "z_star", "L_star"], f"readouts CSV: columns {list(rows[0])[:3]}"
+last = rows[-1]
+logged = [l for l in lines if l["tau"] == float(last["tau"])][-1]
+for key in ("L_star", "L_star_error", "tp_over_tl", "tp_over_tl_error"):
+    csv_value = float(last[key]) if last[key] else None
+    assert csv_value == logged[key], f"readouts CSV: {key} {csv_value} against the log's {logged[key]}"
+print(f"readouts CSV: {len(rows)} rows, the last equal to the log's line at tau {logged['tau']:.0f}")
 heavy = [l for l in lines if 5 <= l["frame"] < 200]
 equilibrium = [l for l in lines if l["frame"] >= 200]
 assert heavy[0]["scene"]["mass_ratio"] == 150 and heavy[0]["settling"], "heavy: not settling after the preset"
