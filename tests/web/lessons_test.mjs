@@ -87,6 +87,47 @@ try {
     check(`lesson ${lesson}: no console error`, errors.length === 0, errors.join(' | '));
     await page.close();
   }
+  // a lesson played with the keyboard alone (no mouse event): Tab to the lesson menu, Down picks
+  // lesson 1, Shift+Tab back to the canvas, Right goes on once each step has run
+  {
+    const page = await browser.newPage();
+    await page.goto(`${url}?size=320x180`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    await page.evaluate(() => {
+      vibropiston.paused = true;
+      window.mouseEvents = 0;
+      for (const type of ['mousedown', 'mouseup', 'click', 'pointerdown']) document.addEventListener(type, (e) => { if (e.isTrusted) ++window.mouseEvents; }, true);
+    });
+    for (let k = 0; k < 40; ++k) {
+      await page.keyboard.press('Tab');
+      if (await page.evaluate(() => document.activeElement?.id === 'lesson')) break;
+    }
+    await page.keyboard.press('ArrowDown');
+    await page.waitForFunction(() => !document.getElementById('lesson-panel').hidden, { timeout: 20000 });
+    await page.keyboard.down('Shift');
+    await page.keyboard.press('Tab');
+    await page.keyboard.up('Shift');
+    const steps = await page.evaluate(() => vibropiston.controls.lessons[0].steps.length);
+    let reached = 0;
+    for (let step = 1; step <= steps; ++step) {
+      const done = await page.evaluate(async () => {
+        for (let tries = 0; tries < 20000; ++tries) {
+          for (let k = 0; k < 40; ++k) vibropiston.demo.frame(10);
+          if (JSON.parse(vibropiston.demo.lesson_status()).done) return true;
+          await new Promise((r) => setTimeout(r, 0));
+        }
+        return false;
+      });
+      if (!done) break;
+      reached = step;
+      if (step < steps) await page.keyboard.press('ArrowRight');
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    const end = await page.evaluate(() => ({ s: JSON.parse(vibropiston.demo.lesson_status()), mouse: window.mouseEvents, focus: document.activeElement?.id }));
+    check('a lesson played with the keyboard alone: picked with Tab and Down, every step reached with Right, no mouse event',
+      reached === steps && end.s.lesson === 1 && end.s.step === steps && end.s.done && end.mouse === 0, `${reached} of ${steps} steps, lesson ${end.s.lesson} step ${end.s.step}, ${end.mouse} mouse events, focus on ${end.focus}`);
+    await page.close();
+  }
   // a linked step starts from its lesson's scene: lesson 3, step 3 is the default scene at alpha 0.8
   {
     const page = await browser.newPage();
