@@ -7,6 +7,7 @@ import { HistogramChart, TraceChart } from './charts.js';
 import { ClassData } from './class_data.js';
 import { describeScene } from './describe.js';
 import { showReadouts, showViewCaption } from './readouts_panel.js';
+import { showWorksheet } from './worksheet.js';
 import { fetchLesson, showLesson } from './lesson_panel.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
@@ -132,6 +133,10 @@ function applyQuery() {
   // or a lesson a teacher wrote, from a link (?lesson_url=https://.../my_lesson.json)
   const lessonUrl = get('lesson_url');
   if (lessonUrl !== undefined) loadLessonUrl(lessonUrl);
+  if (get('print') === '1') {
+    if (page.lesson) worksheet();
+    else messages.push("URL key 'print' = 1 needs a lesson (?lesson=N or lesson_url=): no worksheet");
+  }
   if (messages.length) showMessages(messages);
 }
 
@@ -205,6 +210,10 @@ function buildControls() {
   });
   $('copy-link').addEventListener('click', () => navigator.clipboard?.writeText(location.href));
   $('download-data').addEventListener('click', () => downloadData());
+  $('worksheet-button').addEventListener('click', () => {
+    worksheet();
+    window.print();
+  });
   const help = $('help-keys');
   $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
   for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
@@ -460,6 +469,12 @@ function downloadData() {
   const stem = ClassData.stem(page.preset, r);
   download(new Blob([page.data.readoutsCsv()], { type: 'text/csv' }), `${stem}-readouts.csv`);
   download(new Blob([ClassData.histogramCsv(r)], { type: 'text/csv' }), `${stem}-P_ell.csv`);
+}
+
+// The running lesson's worksheet in place of the page (worksheet.js).
+function worksheet() {
+  const s = page.lesson;
+  showWorksheet(s.lesson > 0 ? page.controls.lessons[s.lesson - 1] : page.fileLesson, s.lesson);
 }
 
 // The scene in words into the polite live region (describe.js).

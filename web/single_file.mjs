@@ -24,6 +24,7 @@ const modules = [
   ['./lesson_panel.js', read(path.join(site, 'lesson_panel.js'))],
   ['./describe.js', read(path.join(site, 'describe.js'))],
   ['./readouts_panel.js', read(path.join(site, 'readouts_panel.js'))],
+  ['./worksheet.js', read(path.join(site, 'worksheet.js'))],
   ['./app.js', read(path.join(site, 'app.js'))],
 ];
 for (const [name, text] of modules) {

@@ -10,6 +10,7 @@ export function pageKeys(controls) {
     view: { values: controls.views },
     log: { values: ['0', '1'] },
     embed: { values: ['0', '1'] },
+    print: { values: ['0', '1'] },
     size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
   };
 }

@@ -180,14 +180,18 @@ std::string lesson_reference_markdown() {
 
 nlohmann::json lesson_json(const Lesson& l) {
   nlohmann::json steps = nlohmann::json::array();
-  for (const LessonStep& s : l.steps)
+  for (const LessonStep& s : l.steps) {
+    nlohmann::json set = nlohmann::json::array();  // [[key, value], ...] in order
+    for (const auto& [key, value] : s.set) set.push_back({key, value});
     steps.push_back({{"text", s.text},
                      {"preset", s.preset},
+                     {"set", set},
                      {"question", s.question},
                      {"watch", s.watch},
                      {"watch_label", find_readout(s.watch)->label},
                      {"run", s.run},
                      {"speed", s.speed > 0 ? nlohmann::json(s.speed) : nlohmann::json()}});
+  }
   return {{"name", l.name}, {"title", l.title}, {"summary", l.summary}, {"steps", steps}};
 }
 

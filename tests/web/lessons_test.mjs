@@ -128,6 +128,32 @@ try {
       reached === steps && end.s.lesson === 1 && end.s.step === steps && end.s.done && end.mouse === 0, `${reached} of ${steps} steps, lesson ${end.s.lesson} step ${end.s.step}, ${end.mouse} mouse events, focus on ${end.focus}`);
     await page.close();
   }
+  // a lesson's worksheet (?print=1): its questions, settings, blanks and links, printed to PDF
+  {
+    const page = await browser.newPage();
+    await page.goto(`${url}?lesson=2&print=1`);
+    await page.waitForFunction(() => window.vibropiston?.ready, { timeout: 60000 });
+    const sheet = await page.evaluate(() => {
+      const e = document.getElementById('worksheet');
+      const lesson = vibropiston.controls.lessons[1];
+      return {
+        shown: !e.hidden && e.getClientRects().length > 0,
+        mainHidden: document.querySelector('main').getClientRects().length === 0,
+        steps: e.querySelectorAll('.sheet-step').length,
+        expected: lesson.steps.length,
+        questions: lesson.steps.every((s) => e.textContent.includes(s.question)),
+        links: [...e.querySelectorAll('.sheet-link a')].map((a) => a.getAttribute('href')),
+      };
+    });
+    check('?print=1: the lesson\'s worksheet alone, a question per step with its settings, blanks and link back',
+      sheet.shown && sheet.mainHidden && sheet.steps === sheet.expected && sheet.questions && sheet.links.length === sheet.expected &&
+        sheet.links.every((l, k) => l.endsWith(`?lesson=2&step=${k + 1}`)), JSON.stringify({ ...sheet, links: sheet.links.length }));
+    const pdf = await page.pdf({ format: 'A4', printBackground: true });
+    const pages = (Buffer.from(pdf).toString('latin1').match(/\/Type\s*\/Page[^s]/g) || []).length;
+    check('the worksheet prints to PDF: one or two A4 pages', pages >= 1 && pages <= 2, `${pages} pages, ${pdf.length} bytes`);
+    if (process.env.VIBROPISTON_WORKSHEET_PDF) (await import('node:fs')).writeFileSync(process.env.VIBROPISTON_WORKSHEET_PDF, pdf);
+    await page.close();
+  }
   // a linked step starts from its lesson's scene: lesson 3, step 3 is the default scene at alpha 0.8
   {
     const page = await browser.newPage();
