@@ -27,21 +27,14 @@ import subprocess
 import sys
 import tempfile
 
+from equilibrium_coverage import digamma  # (bench/, beside this script)
+
 MASSES = [10, 15, 24, 36, 60, 90, 150, 240, 400]
 # the settle profile's relative errors at alpha 0.95 (bench/results/settle/fig10_kappa)
 L_REL = 0.00076
 SIGMA_REL = {10: 0.0061, 15: 0.0059, 24: 0.0063, 36: 0.0070, 60: 0.0080, 90: 0.0085, 150: 0.0105, 240: 0.0110, 400: 0.0123}
 TP_STAR, B_TRUE, PLATEAU_FROM = 0.3, 0.6, 60
 UNIT = 1600.0  # v_W = 40, g0 = 1, m = 1: lengths and temperatures in units of 1600
-
-
-def digamma(x):
-    result = 0.0
-    while x < 6:
-        result -= 1 / x
-        x += 1
-    f = 1 / (x * x)
-    return result + math.log(x) - 0.5 / x - f * (1 / 12 - f * (1 / 120 - f * (1 / 252 - f * (1 / 240 - f / 132))))
 
 
 def drift_law(settle_analysis):

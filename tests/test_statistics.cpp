@@ -14,6 +14,18 @@ std::vector<double> ar1(Rng& rng, double phi, int n) {
   for (int k = 0; k < n; ++k) x[k] = v = phi * v + rng.normal();
   return x;
 }
+// `trajectories` series of `n` AR(1) bins each, as bins of the piston's height (z1, time 1).
+std::vector<std::vector<Tally>> ar1_bins(Rng& rng, double phi, int trajectories, int n) {
+  std::vector<std::vector<Tally>> bins(trajectories);
+  for (auto& traj : bins)
+    for (double x : ar1(rng, phi, n)) {
+      Tally t;
+      t.time = 1;
+      t.z1 = x;
+      traj.push_back(t);
+    }
+  return bins;
+}
 }  // namespace
 
 TEST_CASE("integrated autocorrelation time of AR(1) series", "[statistics]") {
@@ -41,14 +53,7 @@ TEST_CASE("jackknife errors over blocks cover the truth at the stated rate", "[s
   int covered = 0;
   const int sets = 400;
   for (int k = 0; k < sets; ++k) {
-    std::vector<std::vector<Tally>> bins(2);
-    for (auto& traj : bins)
-      for (double x : ar1(rng, phi, 2000)) {
-        Tally t;
-        t.time = 1;
-        t.z1 = x;
-        traj.push_back(t);
-      }
+    const std::vector<std::vector<Tally>> bins = ar1_bins(rng, phi, 2, 2000);
     const int length = static_cast<int>(std::ceil(10 * (1 + phi) / (2 * (1 - phi))));
     const auto blocks = make_blocks(bins, length);
     std::vector<Tally> per_traj(2);
@@ -87,14 +92,7 @@ TEST_CASE("an estimate's own correlation time and effective samples, from its er
   // blocking bias (about -1/10): within 3 of those standard errors plus the bias.
   Rng rng(3, 0);
   for (double phi : {0.0, 0.8}) {
-    std::vector<std::vector<Tally>> bins(4);
-    for (auto& traj : bins)
-      for (double x : ar1(rng, phi, 20000)) {
-        Tally t;
-        t.time = 1;
-        t.z1 = x;
-        traj.push_back(t);
-      }
+    const std::vector<std::vector<Tally>> bins = ar1_bins(rng, phi, 4, 20000);
     const double expected = (1 + phi) / (2 * (1 - phi));
     const int length = static_cast<int>(std::ceil(10 * expected));
     const auto blocks = make_blocks(bins, length);

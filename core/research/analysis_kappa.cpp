@@ -135,8 +135,10 @@ Verdict power_law_test(const KappaFigureGroup& g, SlopeMethod m) {
 // The exponent over each span, by method.
 std::vector<ExponentSpan> spans_of(const TeffAnalysis& a, const std::vector<std::pair<double, double>>& spans) {
   std::vector<ExponentSpan> out;
-  for (const auto& [from, to] : spans)
+  for (const std::pair<double, double>& span : spans) {
+    const double from = span.first, to = span.second;  // (no structured binding: clang 14 captures none)
     out.push_back({from, to, by_method([&](SlopeMethod m) { return kappa_slope_of(a, m, from, to); })});
+  }
   return out;
 }
 
