@@ -25,13 +25,17 @@ printf 'at 1200 screenshot %s\nat 1201 quit\n' "$tmp/viewer.png" > "$tmp/script.
   { cat "$tmp/viewer.log"; exit 1; }
 cp "$tmp/viewer.png" "$out/viewer.png"
 # the page, 30 s after it opened (the density profile averaged by then); at a projector's
-# 1024x768 and a phone's 390x844 (the whole page); a lesson's step with its answer shown
+# 1024x768 and a phone's 390x844 (the whole page); a lesson's step with its answer shown; the
+# embedded page at 640x480 and a worksheet
 if [ -f "$build/web/site/vibropiston.wasm" ]; then
   node bench/web_screenshot.mjs "$build/web/site" "$out/web.png" 30
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_projector.png" 30 1024x768
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_phone.png" 30 390x844
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_lesson.png" 40 1280x900 '?lesson=1'
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_equilibrium.png" 40 1280x900 '?preset=equilibrium&speed=400&view=stretched'
+  # embedded in a course page's iframe, and a lesson's worksheet (issue 39)
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_embed.png" 20 640x480 '?embed=1'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_worksheet.png" 5 1280x900 '?lesson=2&print=1'
 else
   echo "screenshots: the page is not built ($build/web/site): web.png left as it is" >&2
 fi

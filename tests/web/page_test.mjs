@@ -321,9 +321,9 @@ try {
     await new Promise((r) => setTimeout(r, 300));
     const inside = await page.evaluate(() => ['#scene', '#run-buttons', '#readouts'].every((q) => {
       const r = document.querySelector(q).getBoundingClientRect();
-      return r.left >= 0 && r.right <= 640 && r.width > 0;
+      return r.left >= 0 && r.right <= 640 && r.top >= 0 && r.bottom <= 480 && r.width > 0;
     }));
-    check('?embed=1 at 640x480: the column, run buttons and readouts fit the frame\'s width', inside);
+    check('?embed=1 at 640x480: the column, run buttons and readouts fit inside the frame', inside);
     const shown = await page.evaluate(() => {
       const visible = (q) => { const e = document.querySelector(q); return !!e && e.getClientRects().length > 0; };
       return { header: visible('header'), sliders: visible('#sliders'), preset: visible('#preset'), charts: visible('#hist-chart'),
