@@ -213,6 +213,9 @@ void Viewer::perform(LiveCommand command) {
     case LiveCommand::toggle_help:
       help_ = !help_;
       break;
+    case LiveCommand::describe:  // (on the terminal, where a screen reader reads it: every readout as text)
+      describe();
+      break;
     case LiveCommand::screenshot: {
       char name[64];
       std::snprintf(name, sizeof name, "vibropiston_%03d.png", ++screenshots_);
@@ -244,6 +247,18 @@ void Viewer::perform(LiveCommand command) {
       quit_ = true;
       break;
   }
+}
+
+void Viewer::describe() {
+  const Snapshot snap = live_.snapshot();
+  const std::vector<ReadoutValue> values = readouts_of(snap);
+  std::string line;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const ReadoutRow& row = readout_table()[k];
+    line += (k ? "; " : "") + std::string(row.ascii_label) + " " + readout_text(row, values[k], " +- ");
+  }
+  std::printf("%s%s\n", line.c_str(), snap.settling ? " (settling)" : "");
+  std::fflush(stdout);
 }
 
 // A step's scene is a new start (a preset) or a slider's change: the view's scale, the trace's

@@ -61,6 +61,7 @@ class Viewer {
   void on_mouse_motion(const SDL_MouseMotionEvent& motion);
   void on_key(SDL_Keycode key);
   void perform(LiveCommand command);
+  void describe();  // the readouts as one line of text on stdout (the d key)
   void run_script();
   void set_value(const std::string& key, double value);
   void apply_preset(const std::string& name);

@@ -217,7 +217,6 @@ function buildControls() {
   const help = $('help-keys');
   $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
   for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
-  help.insertAdjacentHTML('beforeend', '<tr><td>d</td><td>describe the scene (for a screen reader)</td></tr>');
   document.addEventListener('keydown', onKey);
 }
 
@@ -402,10 +401,6 @@ function reseed() {
 
 function onKey(event) {
   if (event.target instanceof HTMLInputElement || event.target instanceof HTMLSelectElement) return;
-  if (event.key === 'd') {  // (the page's own key: the scene in words, now)
-    describe();
-    return;
-  }
   // (typed: characters, each one key, or one key's name such as ArrowRight)
   const action = page.controls.actions.find((a) => a.typed === event.key || (event.key.length === 1 && a.typed.includes(event.key)));
   if (!action) return;
@@ -430,6 +425,7 @@ const COMMANDS = {
   },
   screenshot: () => screenshot(),
   toggle_recording: () => toggleRecording(),
+  describe: () => describe(),
   toggle_help: () => {
     $('help').hidden = !$('help').hidden;
   },

@@ -114,6 +114,8 @@ const std::vector<LiveAction>& live_actions() {
       {"m", LiveCommand::toggle_recording, "toggle_recording", "start / stop recording (MP4; WebM in a browser)",
        "Record video", "Stop recording", "record", "m", false, "media"},
       {"h", LiveCommand::toggle_help, "toggle_help", "this help", "", "", "", "h", false, ""},
+      {"d", LiveCommand::describe, "describe", "describe the scene in words (for a screen reader)", "", "", "", "d",
+       false, ""},
       {"right", LiveCommand::lesson_next, "lesson_next", "lesson: next step", "Next", "", "lesson-next", "ArrowRight",
        false, "lesson"},
       {"left", LiveCommand::lesson_back, "lesson_back", "lesson: step back", "Back", "", "lesson-back", "ArrowLeft",

@@ -58,6 +58,7 @@ enum class LiveCommand {
   cycle_view,
   toggle_log_histogram,
   toggle_help,
+  describe,
   screenshot,
   toggle_recording,
   faster,
