@@ -348,6 +348,16 @@ TEST_CASE("systematic errors: on a law the fit misses, the total error covers th
         const auto& slope = ks.at("slope").at(method);
         INFO("kappa slope " << ks << ", true " << truth);
         CHECK(std::abs(value(slope) - truth) <= 3 * total(slope));
+        // its systematic error bounds what the masses' own systematic errors do to the slope
+        // together (each times its lever |x - mean x| / S_xx, added linearly)
+        double mean = 0, sxx = 0, through_slope = 0;
+        for (double mu : grid) mean += std::log(mu) / static_cast<double>(grid.size());
+        for (double mu : grid) sxx += std::pow(std::log(mu) - mean, 2);
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+          const auto& k = f10.numbers.at(s10.data.points[i].name).at("kappa").at(method);
+          through_slope += std::fabs(std::log(grid[i]) - mean) / sxx * k.at("systematic").get<double>() / value(k);
+        }
+        CHECK(slope.at("systematic").get<double>() >= through_slope * (1 - 1e-12));
         const std::string kappa_verdict = ks.at("exponent_test").at(method).at("verdict").get<std::string>();
         CHECK(kappa_verdict != "undecided");
         const auto& trend = f8.numbers.at("trends")[0].at("slope").at(method);

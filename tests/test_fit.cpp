@@ -55,6 +55,41 @@ TEST_CASE("log-law fit: covariance equals the scatter of fits to noisy data", "[
   CHECK(chi2 / trials == Approx(3.0).epsilon(0.1));  // mean chi2 = dof; SE of the mean 2.4/sqrt(2000)/3 ~ 2%
 }
 
+TEST_CASE("any model's fit: exact parameters recovered, and the log law as a model fits as its own fit", "[fit]") {
+  // y = a exp(-b x) + c from a start far off, exact data: the parameters to 1e-6
+  const Model decay = [](const std::vector<double>& p, double x) { return p[0] * std::exp(-p[1] * x) + p[2]; };
+  const std::vector<double> x = {0, 0.5, 1, 1.5, 2, 3, 4, 6};
+  std::vector<double> y, e;
+  for (double t : x) {
+    y.push_back(2.5 * std::exp(-0.8 * t) + 0.3);
+    e.push_back(0.01);
+  }
+  const FitResult exact = fit_model(decay, {1, 0.3, 0}, x, y, e);
+  REQUIRE(exact.converged);
+  CHECK(exact.params[0] == Approx(2.5).epsilon(1e-6));
+  CHECK(exact.params[1] == Approx(0.8).epsilon(1e-6));
+  CHECK(exact.params[2] == Approx(0.3).epsilon(1e-6));
+  CHECK(exact.dof == 5);
+  // the log law as a model: the same parameters and covariance as its own fit
+  const std::vector<double> mu = {10, 20, 40, 80, 160};
+  std::vector<double> ly, le;
+  vp::Rng rng(11, 0);
+  for (double m : mu) {
+    le.push_back(0.02 * 1.7 * std::log1p(250.0 / m));
+    ly.push_back(1.7 * std::log1p(250.0 / m) + le.back() * rng.normal());
+  }
+  const Model log_law_model = [](const std::vector<double>& p, double m) { return p[0] * std::log1p(p[1] / m); };
+  const FitResult own = fit_log_law(mu, ly, le), general = fit_model(log_law_model, {1, 100}, mu, ly, le);
+  REQUIRE(own.converged);
+  REQUIRE(general.converged);
+  CHECK(general.chi2 == Approx(own.chi2).epsilon(1e-6));
+  CHECK(general.params[1] == Approx(own.params[1]).epsilon(1e-5));
+  CHECK(general.error(0) == Approx(own.error(0)).epsilon(1e-4));
+  CHECK(general.error(1) == Approx(own.error(1)).epsilon(1e-4));
+  // too few points for the parameters: no fit
+  CHECK_FALSE(fit_model(decay, {1, 1, 1}, {0, 1}, {1, 2}, {1, 1}).converged);
+}
+
 TEST_CASE("effective temperature from the log-law fit on exact equilibrium data", "[fit]") {
   // Point particles in equilibrium: L and sigma_Z^2 exact (digamma/trigamma). T_eff from the
   // fitted slope must be T_w up to the fit form's bias, which this test bounds: the law

@@ -132,5 +132,21 @@ TEST_CASE("systematic: the excluded volume's length in a point's scaled units, u
   const std::vector<Difference> diffs = differences(a, SlopeMethod::model_free, slope_at(4));
   REQUIRE(!diffs.empty());
   CHECK(diffs.back().variance == 0);
-  CHECK(with_systematic(a, SlopeMethod::model_free, slope_at(4)).s >= std::fabs(diffs.back().d));
+  CHECK(diffs.back().physical);
+  // another bias than the derivative's: added to the largest of the derivative's lines
+  double derivative = 0;
+  for (std::size_t i = 0; i + 1 < diffs.size(); ++i) derivative = std::max(derivative, diffs[i].bound());
+  CHECK_THAT(with_systematic(a, SlopeMethod::model_free, slope_at(4)).s,
+             WithinRel(derivative + std::fabs(diffs.back().d), 1e-12));
+}
+
+TEST_CASE("systematic: the derivative's lines give their largest, each physical line adds to it", "[systematic]") {
+  const Difference fits{0.03, 0.0, "local fits"}, law{-0.04, 0.0009, "the fitted law"};  // bound 0.05
+  const Difference volume = excluded_volume_line(-0.02), unknown{std::nan(""), 0.0, "a stand-in"};
+  CHECK_THAT(systematic_of({fits, law}), WithinRel(0.05, 1e-12));
+  CHECK_THAT(systematic_of({fits, law, volume}), WithinRel(0.07, 1e-12));
+  CHECK_THAT(systematic_of({fits, unknown}), WithinRel(0.03, 1e-12));  // (a line with no number adds nothing)
+  CHECK_THAT(systematic_of({volume}), WithinRel(0.02, 1e-12));
+  CHECK(std::isnan(systematic_of({})));
+  CHECK(std::isnan(systematic_of({unknown})));
 }

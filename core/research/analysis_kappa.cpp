@@ -163,7 +163,7 @@ std::vector<KappaFigureGroup> kappa_figure_numbers(const SweepData& d, double fr
     g.decades = spans_of(g.analysis, decades_of(masses));
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
-      g.budget[k] = differences(g.analysis, m, kappa_slope_quantity());
+      g.budget[k] = kappa_slope_budget(g.analysis, m);
       if (masses.size() < 4) continue;
       g.without_lightest[k] = kappa_slope_of(g.analysis, m, masses[1]);
       g.without_heaviest[k] = kappa_slope_of(g.analysis, m, 0, masses[masses.size() - 2]);
@@ -335,7 +335,8 @@ std::string kappa_claims(const std::vector<KappaFigureGroup>& groups) {
          "(95%) |\n|---|---|---|---|---|---|---|\n" +
          table + "\nThe exponent over each decade of the grid (κ ∝ (M/m)^s fitted over the decade):\n\n" + decades +
          "\nThe exponent's error budget over every mass (each line the bound on the bias it names, "
-         "docs/OUTPUT.md \"Systematic errors\"; the systematic error is the largest), and how it moves with the "
+         "docs/OUTPUT.md \"Systematic errors\"; the systematic error: the largest of the derivative's lines plus the "
+         "excluded volume's), and how it moves with the "
          "masses chosen (a choice, not an error: not added):\n\n" +
          budget;
 }

@@ -292,7 +292,8 @@ std::string teff_claims(const std::vector<TeffFigureGroup>& groups, double from)
          "| group | derivative | M/m >= | points | plateau b | a constant | slope / b, and slope = 0 | curvature / b "
          "|\n|---|---|---|---|---|---|---|---|\n" +
          table + "\nThe plateau's error budget at M/m >= " + format_number(from, 6) +
-         " (each line the bound on the bias it names; the systematic error is the largest; the threshold's "
+         " (each line the bound on the bias it names; the systematic error: the largest of the derivative's lines plus "
+         "the excluded volume's; the threshold's "
          "effect is the table's):\n\n" +
          budget + "\n" + resting;
 }

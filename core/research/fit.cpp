@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <unsupported/Eigen/LevenbergMarquardt>
+#include <unsupported/Eigen/NumericalDiff>
 #include <unsupported/Eigen/SpecialFunctions>
 
 namespace vp {
@@ -13,6 +14,14 @@ double FitResult::error(int k) const {
 }
 
 namespace {
+
+// Whether Levenberg-Marquardt stopped at a minimum (not on its evaluation budget).
+bool minimized(Eigen::LevenbergMarquardtSpace::Status status) {
+  return status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall;
+}
 
 // Residuals r_k = (L*(mu_k) - y_k) / err_k of a law, with B fitted as exp(b) so it stays
 // positive: parameters (A, ln B[, C]).
@@ -133,10 +142,7 @@ FitResult fit_mass_law(MassLaw law, const std::vector<double>& mu, const std::ve
   lm.setMaxfev(4000);
   const auto status = lm.minimize(p);
   FitResult f;
-  f.converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
-                status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
-                status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
-                status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall;
+  f.converged = minimized(status);
   Eigen::VectorXd r(mu.size());
   functor(p, r);
   f.chi2 = r.squaredNorm();
@@ -150,6 +156,50 @@ FitResult fit_mass_law(MassLaw law, const std::vector<double>& mu, const std::ve
   cov = T * cov * T.transpose();
   f.params.assign(p.data(), p.data() + params);
   f.params[1] = std::exp(p[1]);
+  f.covariance.assign(params, std::vector<double>(params));
+  for (int a = 0; a < params; ++a)
+    for (int b = 0; b < params; ++b) f.covariance[a][b] = cov(a, b);
+  if (!std::isfinite(f.chi2) || !cov.allFinite()) f.converged = false;
+  return f;
+}
+
+namespace {
+// Residuals (model(p, x_k) - y_k) / err_k of any model, for fit_model.
+struct ModelFunctor : Eigen::DenseFunctor<double> {
+  const Model& model;
+  const std::vector<double>& x;
+  const std::vector<double>& y;
+  const std::vector<double>& err;
+  ModelFunctor(const Model& m, int params, const std::vector<double>& xx, const std::vector<double>& yy,
+               const std::vector<double>& e)
+      : Eigen::DenseFunctor<double>(params, static_cast<int>(xx.size())), model(m), x(xx), y(yy), err(e) {}
+  int operator()(const InputType& p, ValueType& r) const {
+    const std::vector<double> params(p.data(), p.data() + p.size());
+    for (std::size_t k = 0; k < x.size(); ++k) r[k] = (model(params, x[k]) - y[k]) / err[k];
+    return 0;
+  }
+};
+}  // namespace
+
+FitResult fit_model(const Model& model, const std::vector<double>& start, const std::vector<double>& x,
+                    const std::vector<double>& y, const std::vector<double>& err) {
+  const int params = static_cast<int>(start.size());
+  FitResult f;
+  if (x.size() < start.size() || start.empty()) return f;
+  Eigen::NumericalDiff<ModelFunctor, Eigen::Central> functor(ModelFunctor(model, params, x, y, err));
+  Eigen::LevenbergMarquardt<Eigen::NumericalDiff<ModelFunctor, Eigen::Central>> lm(functor);
+  lm.setMaxfev(4000);
+  Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(start.data(), params);
+  const auto status = lm.minimize(p);
+  f.converged = minimized(status);
+  Eigen::VectorXd r(x.size());
+  functor(p, r);
+  Eigen::MatrixXd J(x.size(), params);
+  functor.df(p, J);
+  const Eigen::MatrixXd cov = (J.transpose() * J).inverse();
+  f.chi2 = r.squaredNorm();
+  f.dof = static_cast<int>(x.size()) - params;
+  f.params.assign(p.data(), p.data() + params);
   f.covariance.assign(params, std::vector<double>(params));
   for (int a = 0; a < params; ++a)
     for (int b = 0; b < params; ++b) f.covariance[a][b] = cov(a, b);

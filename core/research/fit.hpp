@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,12 @@ FitResult fit_log_law(const std::vector<double>& mu, const std::vector<double>& 
 double log_law(const FitResult& fit, double mu);
 // dL*/dmu at mu, and its standard error from the parameter covariance.
 std::array<double, 2> log_law_slope(const FitResult& fit, double mu);
+
+// Any model y = model(params, x) through (x, y, err) by Levenberg-Marquardt with numerical
+// derivatives, from `start`: its parameters, their covariance ((J^T J)^-1) and chi2.
+using Model = std::function<double(const std::vector<double>& params, double x)>;
+FitResult fit_model(const Model& model, const std::vector<double>& start, const std::vector<double>& x,
+                    const std::vector<double>& y, const std::vector<double>& err);
 
 // y = a + b x, weights 1/err^2 (params {a, b}).
 // y = sum_k c_k x^k, k = 0 .. degree, weights 1/err^2 (params c_0 .. c_degree).

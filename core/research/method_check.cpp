@@ -190,10 +190,11 @@ bool QuantityBias::biased(int k) const {
 
 namespace {
 
-// A law whose kappa's exponent drifts as the data's does: ln kappa a parabola in ln(M/m)
-// through the model-free kappa, L* = L0 exp(-integral of kappa dmu) from the first mass, L0 by
-// least squares. Neither estimator's family: the research's law has a nearly constant
-// exponent over a decade, and the local cubics of ln L* cannot follow the integral exactly.
+// A law whose kappa's exponent drifts as the data's does: ln kappa a cubic in ln(M/m),
+// L* = L0 exp(-integral of kappa dmu) from the first mass, fitted to the L* directly (the cubic
+// through the model-free kappa its start). Neither estimator's family: the research's law has
+// a nearly constant exponent over a decade, and the local fits of ln L* cannot follow the
+// integral exactly.
 void add_drift_law(const std::vector<double>& mu, const std::vector<double>& y, const std::vector<double>& err,
                    const std::vector<double>& kappa, std::vector<StandIn>& out, std::vector<std::string>& not_fitting) {
   const std::string formula = "L* with kappa's exponent drifting as the data's (ln kappa a cubic in ln(M/m))";
@@ -209,41 +210,35 @@ void add_drift_law(const std::vector<double>& mu, const std::vector<double>& y, 
   }
   const FitResult shape = fit_polynomial(x, lk, le, 3);
   if (!shape.converged) {
-    not_fitting.push_back(formula + " (no parabola)");
+    not_fitting.push_back(formula + " (no cubic through kappa)");
     return;
   }
-  const auto kappa_at = [shape](double m) {
-    const double t = std::log(m);
-    return std::exp(shape.params[0] + t * (shape.params[1] + t * (shape.params[2] + t * shape.params[3])));
-  };
   const double from = mu.front();
-  // integral of kappa dmu from the first mass, by Simpson's rule in ln mu
-  const auto decay = [kappa_at, from](double m) {
+  // params: ln L0, then the cubic's c0 .. c3; L* at mu = exp(t) by Simpson's rule in ln mu
+  const auto law = [from](const std::vector<double>& p, double m) {
+    const auto kappa_at = [&p](double t) { return std::exp(p[1] + t * (p[2] + t * (p[3] + t * p[4]))); };
     const int steps = 400;
     const double a = std::log(from), h = (std::log(m) - a) / steps;
     double sum = 0;
     for (int i = 0; i <= steps; ++i) {
       const double t = a + i * h, w = (i == 0 || i == steps) ? 1 : (i % 2 ? 4 : 2);
-      sum += w * kappa_at(std::exp(t)) * std::exp(t);
+      sum += w * kappa_at(t) * std::exp(t);
     }
-    return std::exp(-sum * h / 3);
+    return std::exp(p[0] - sum * h / 3);
   };
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < mu.size(); ++i) {
-    const double g = decay(mu[i]);
-    num += y[i] * g / (err[i] * err[i]);
-    den += g * g / (err[i] * err[i]);
-  }
-  const double L0 = num / den;
-  FitResult f;
-  f.converged = den > 0;
-  f.dof = static_cast<int>(mu.size()) - 5;  // the cubic's four and L0
-  for (std::size_t i = 0; i < mu.size(); ++i) f.chi2 += std::pow((y[i] - L0 * decay(mu[i])) / err[i], 2);
+  std::vector<double> start = {0, shape.params[0], shape.params[1], shape.params[2], shape.params[3]};
+  start[0] = std::log(y.front() / law(start, from) * std::exp(start[0]));
+  const FitResult f = fit_model(law, start, mu, y, err);
   if (!fits(f)) {
     not_fitting.push_back(formula + " (" + chi2_text(f) + ")");
     return;
   }
-  const auto L = [L0, decay](double m) { return L0 * decay(m); };
+  const std::vector<double> p = f.params;
+  const auto L = [law, p](double m) { return law(p, m); };
+  const auto kappa_at = [p](double m) {
+    const double t = std::log(m);
+    return std::exp(p[1] + t * (p[2] + t * (p[3] + t * p[4])));
+  };
   out.push_back({formula, f.chi2, f.dof, L, [L, kappa_at](double m) { return -kappa_at(m) * L(m); }});
 }
 

@@ -70,7 +70,7 @@ struct EquilibriumColumn {
 // (`equilibrium.n` > 0) first the exact law, c + psi(N + 1 + mu) - psi(mu) (thermal units), the
 // truth itself up to the disks' excluded volume. Those that fit.
 // With the data's model-free `kappa` at each mass also a law whose kappa's exponent drifts as
-// the data's (ln kappa a cubic in ln(M/m)), outside both estimators' families.
+// the data's (ln kappa a cubic in ln(M/m), fitted to the L*), outside both estimators' families.
 std::vector<StandIn> stand_ins(const std::vector<double>& mu, const std::vector<double>& y,
                                const std::vector<double>& err, std::vector<std::string>& not_fitting,
                                const EquilibriumColumn& equilibrium = {}, const std::vector<double>& kappa = {});

@@ -146,15 +146,32 @@ std::vector<Difference> differences(const TeffAnalysis& a, SlopeMethod m, const 
       variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
     out.push_back({difference(a), variance, source_of(variant(a, alt.local), alt)});
   }
-  if (!a.ideal.points.empty() && a.ideal.has(m))
-    out.push_back({q(a.main, m).v - q(a.ideal, m).v, 0.0, "the excluded volume"});
+  if (!a.ideal.points.empty() && a.ideal.has(m)) out.push_back(excluded_volume_line(q(a.main, m).v - q(a.ideal, m).v));
   return out;
+}
+
+Difference excluded_volume_line(double d) {
+  return {d, 0.0, "the excluded volume", true};
+}
+
+double systematic_of(const std::vector<Difference>& lines) {
+  double derivative = kNaN, physical = 0;
+  bool any_physical = false;
+  for (const Difference& x : lines) {
+    if (!x.physical) {
+      derivative = larger(derivative, x.bound());
+    } else if (std::isfinite(x.bound())) {
+      physical += x.bound();
+      any_physical = true;
+    }
+  }
+  if (!any_physical) return derivative;
+  return std::isfinite(derivative) ? derivative + physical : physical;
 }
 
 Value with_systematic(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q) {
   Value v = a.main.has(m) ? q(a.main, m) : Value{kNaN, kNaN};
-  v.s = kNaN;
-  for (const Difference& x : differences(a, m, q)) v.s = larger(v.s, x.bound());
+  v.s = systematic_of(differences(a, m, q));
   return v;
 }
 
@@ -176,6 +193,7 @@ Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const G
   Value v = all_have ? q(groups(views, -1), m) : Value{kNaN, kNaN};
   v.s = kNaN;
   if (!std::isfinite(v.v)) return v;
+  std::vector<Difference> lines;
   for (const Alternative& alt : alternatives_for(m, variants, true, all_fit)) {
     const auto difference = [&](const std::vector<const GroupVariants*>& vs) {
       return q(groups(vs, -1), m).v - q(groups(vs, alt.local), alt.by).v;
@@ -188,12 +206,13 @@ Value with_systematic(const std::vector<TeffAnalysis>& a, SlopeMethod m, const G
         up[i] = &pair[1];
         variance += std::pow((difference(up) - difference(down)) / (2 * kInputShift), 2);
       }
-    v.s = larger(v.s, bounded_difference(difference(views), variance));
+    lines.push_back({difference(views), variance, ""});
   }
   std::vector<const TeffGroup*> ideal;
   for (const TeffAnalysis& x : a)
     if (!x.ideal.points.empty() && x.ideal.has(m)) ideal.push_back(&x.ideal);
-  if (ideal.size() == a.size()) v.s = larger(v.s, std::fabs(v.v - q(ideal, m).v));
+  if (ideal.size() == a.size()) lines.push_back(excluded_volume_line(v.v - q(ideal, m).v));
+  v.s = systematic_of(lines);
   return v;
 }
 

@@ -9,14 +9,15 @@
 // noise of a variance var(d) that is computed, not assumed: both estimators are maps of the
 // same inputs (each point's L*, sigma*, T_P, T_L), so var(d) is the sum over inputs of
 // (dd/dinput x its error)^2, the derivatives from each input moved by +-kInputShift of its
-// error (for the local fits, linear in the L*, exactly their stored weights). The systematic
-// error is the largest sqrt(d^2 + var(d)): E[d^2] = bias^2 + var(d), so it bounds the bias
+// error (for the local fits, linear in the L*, exactly their stored weights). The derivative's
+// systematic error is the largest sqrt(d^2 + var(d)): E[d^2] = bias^2 + var(d), so it bounds the bias
 // difference on average whether the observed d is a fluctuation or not, and is never 0 (an
 // alternative whose difference is within its noise leaves the noise's size as the bound).
 // One more alternative is no estimator's: the disks' excluded volume shifts L by d + N B2/W
 // (B2 = pi d^2/2) to first order in density, a different share of each point's scaled L* since
 // each point has its own v_W; the numbers computed again from L* without it differ by d, carried
-// as a line of the budget (its noise is the same in both: var(d) = 0).
+// as a line of the budget (its noise is the same in both: var(d) = 0) and added to the
+// derivative's (another bias: systematic_of).
 // NaN where no alternative gives a number.
 #pragma once
 
@@ -65,12 +66,21 @@ double bounded_difference(double d, double variance);
 // does not give the disks (n, width, diameter).
 double excluded_length_star(const PointData& p);
 
-// One alternative's difference d = q_main - q_alternative and the variance of its noise.
+// One line of a budget: an alternative's difference d = q_main - q_alternative and the
+// variance of its noise, or (physical) a correction's size, a source of its own.
 struct Difference {
   double d, variance;
-  std::string source;  // "local fits of degree 2 over 5 masses", "the fitted law", "the excluded volume", ...
+  std::string source;     // "local fits of degree 2 over 5 masses", "the fitted law", "the excluded volume", ...
+  bool physical = false;  // a bias of the model (the excluded volume), not of the derivative's estimate
   double bound() const { return bounded_difference(d, variance); }
 };
+// The systematic error the lines bound: the derivative's lines all measure one bias (how far
+// the estimate can be from the true derivative), so the largest of them; each physical line
+// is another, added linearly (|a + b| <= |a| + |b| whatever their signs). NaN if no line has a
+// number.
+double systematic_of(const std::vector<Difference>& lines);
+// The excluded volume's line for a number that moves by d without it.
+Difference excluded_volume_line(double d);
 // Every alternative's, in order: the neighbouring local fits, then the law (model-free m); the
 // model-free default (fit m); last the excluded volume's (both). Empty where the main group has
 // no number by m.

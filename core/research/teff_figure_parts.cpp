@@ -136,8 +136,36 @@ GroupQuantity kappa_slope_quantity(double from, double to) {
     return g.has(k) ? slope_param(kappa_power_law(g, k, from, to)) : kNoValue;
   };
 }
+namespace {
+// Each mass's own systematic error on kappa (its derivative's budget, largest at the grid's
+// ends, where the local fits extrapolate) moves the equal-weights slope by its lever
+// (x_i - mean x)/S_xx times its share of ln kappa; added linearly, whatever their signs, they
+// bound what the masses' biases can do to the slope together. An alternative estimate of the
+// whole slope can miss this: its biases at the masses partly cancel in the slope.
+Difference masses_own_line(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+  const std::vector<std::size_t> idx = kappa_points(a.main, m, from, to);
+  double mean = 0, sxx = 0, bound = 0;
+  for (std::size_t i : idx) mean += std::log(a.main.points[i].mu) / idx.size();
+  for (std::size_t i : idx) sxx += std::pow(std::log(a.main.points[i].mu) - mean, 2);
+  for (std::size_t i : idx) {
+    const Value kappa = with_systematic(a, m, at_point(i, kappa_of));
+    bound += std::fabs((std::log(a.main.points[i].mu) - mean) / sxx) * kappa.s / kappa.v;
+  }
+  if (idx.size() < 2) bound = std::nan("");
+  return {bound, 0.0, "the masses' own systematic errors through the slope"};
+}
+}  // namespace
+
+std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+  std::vector<Difference> lines = differences(a, m, kappa_slope_quantity(from, to));
+  if (!lines.empty()) lines.push_back(masses_own_line(a, m, from, to));
+  return lines;
+}
+
 Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
-  return with_systematic(a, m, kappa_slope_quantity(from, to));
+  Value v = a.main.has(m) ? kappa_slope_quantity(from, to)(a.main, m) : kNoValue;
+  v.s = systematic_of(kappa_slope_budget(a, m, from, to));
+  return v;
 }
 
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f) {
@@ -152,15 +180,15 @@ void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of
     const Difference line{bias.v, bias.e * bias.e,
                           "the bias on stand-in law " + std::to_string(i + 1) + " (" + format_number(bias.v, 2) + ")"};
     budget.push_back(line);
-    if (std::isfinite(v.v)) v.s = std::isfinite(v.s) ? std::max(v.s, line.bound()) : line.bound();
   }
+  if (std::isfinite(v.v)) v.s = systematic_of(budget);
 }
 
 std::string budget_text(Value v, const std::vector<Difference>& lines) {
   const auto error = [](double x) { return std::isfinite(x) ? format_number(x, 2) : std::string("n/a"); };
   std::string text = "statistical " + error(v.e);
   for (const Difference& line : lines) text += "; " + line.source + " " + error(line.bound());
-  return text + "; systematic (the largest) " + error(v.s);
+  return text + "; systematic " + error(v.s);
 }
 
 }  // namespace vp

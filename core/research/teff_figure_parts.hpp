@@ -86,9 +86,12 @@ std::vector<G> figure_groups(const SweepData& d, FigureOutput& out, Fill fill) {
 Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);
 Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from);
 GroupQuantity plateau_quantity(double from);  // the plateau b over M/m >= from, by a group's method
-// kappa's log-log slope over the masses in [from, to] (kappa_power_law), as a quantity and
-// with its systematic error.
+// kappa's log-log slope over the masses in [from, to] (kappa_power_law), as a quantity, its
+// error budget (the alternatives' differences and the masses' own systematic errors through
+// the slope) and with its systematic error.
 GroupQuantity kappa_slope_quantity(double from = 0, double to = std::numeric_limits<double>::infinity());
+std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, SlopeMethod m, double from = 0,
+                                           double to = std::numeric_limits<double>::infinity());
 Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from = 0,
                      double to = std::numeric_limits<double>::infinity());
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
@@ -96,13 +99,13 @@ std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
 // The method check's signed bias of one number (`of`, by method k) on each stand-in law that
 // fits, as lines of its budget: the bias with the standard error of its mean over the draws
 // ("the bias on stand-in law 2, -0.0012"), each also a candidate for the number's systematic
-// error (the largest line), so a bias the estimators share on a law they cannot represent is
-// carried, not only used to choose between them.
+// error (systematic_of the budget), so a bias the estimators share on a law they cannot
+// represent is carried, not only used to choose between them.
 void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of, int k, Value& v,
                          std::vector<Difference>& budget);
 
 // A number's error budget as a line: "statistical 0.0017; local fits of degree 2 over 5 masses
-// 0.0031; ...; the excluded volume 0.0004; systematic (the largest) 0.0068", each line the
+// 0.0031; ...; the excluded volume 0.0004; systematic 0.0072", each line the
 // bound on the bias it names (systematic.hpp), each to two significant digits.
 std::string budget_text(Value v, const std::vector<Difference>& lines);
 
