@@ -36,6 +36,11 @@ if [ -f "$build/web/site/vibropiston.wasm" ]; then
   # embedded in a course page's iframe, and a lesson's worksheet (issue 39)
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_embed.png" 20 640x480 '?embed=1'
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_worksheet.png" 5 1280x900 '?lesson=2&print=1'
+  # in Spanish (issue 39): the page with a lesson running, the phone, the embedded page, a worksheet
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_es.png" 40 1280x800 '?lang=es&lesson=1'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_es_phone.png" 30 390x844 '?lang=es'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_es_embed.png" 20 640x480 '?lang=es&embed=1&lesson=2'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_es_worksheet.png" 5 1280x900 '?lang=es&lesson=2&print=1'
 else
   echo "screenshots: the page is not built ($build/web/site): web.png left as it is" >&2
 fi

@@ -124,6 +124,9 @@ set_tests_properties(web_page PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 
 add_test(NAME web_lessons_1_2_5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 1 2 5)
 add_test(NAME web_lessons_3_4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_lessons.sh ${VIBROPISTON_WEB_SITE} 3 4)
 set_tests_properties(web_lessons_1_2_5 web_lessons_3_4 PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 900)
+# the page's two languages: every string translated, the page, a lesson, the worksheet in Spanish
+add_test(NAME web_languages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_languages.sh ${VIBROPISTON_WEB_SITE})
+set_tests_properties(web_languages PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 600)
 # the single file opened from disk in Firefox (in an Xvfb of its own)
 add_test(NAME web_single_firefox COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/run_firefox.sh ${VIBROPISTON_WEB_SITE}/../vibropiston.html)
 set_tests_properties(web_single_firefox PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -51,7 +51,8 @@ TEST_CASE("lessons: the four of assets/lessons, each from a preset, every readou
   const nlohmann::json j = lessons_json();
   REQUIRE(j.size() == all.size());
   CHECK(j[0]["steps"][0]["watch_label"] == "wall force / weight");
-  CHECK_FALSE(j[0]["steps"][0].contains("answer"));  // (the answer comes once the step has run)
+  // (the page shows the answer once the step has run; the manifest's lets it check translations)
+  CHECK(j[0]["steps"][0]["answer"] == all[0].steps[0].answer);
 }
 
 TEST_CASE("lessons: a bad file is refused naming the lesson, the step and the field", "[lessons]") {
@@ -101,6 +102,12 @@ TEST_CASE("lessons: the player applies a step's scene, links start from the less
   CHECK(j["lesson"] == 3);
   CHECK(j["answer"].is_null());
   CHECK(j["check"]["holds"].is_null());
+  // the claim's parts, for a page that says it in its own language
+  CHECK(j["check"]["kind"] == "differs_from");
+  CHECK(j["check"]["sigmas"] == 3);
+  CHECK(j["check"]["claimed"] == 1);
+  CHECK(j["check"]["reference_step"].is_null());
+  CHECK(j["check"]["claim"] == "more than 3 errors from 1");
   player.back(live);
   CHECK(live.scene().wall == WallKind::sawtooth);
   CHECK(live.scene().alpha == 0.95);  // step 2's preset again

@@ -37,7 +37,7 @@ foreach(lib vibropiston_engine vibropiston_measure vibropiston_render_scene)
   target_compile_options(${lib} PRIVATE ${web_flags})
 endforeach()
 
-set(page_files index.html app.js charts.js url_state.js class_data.js lesson_panel.js describe.js readouts_panel.js worksheet.js style.css)
+set(page_files index.html app.js charts.js url_state.js class_data.js lesson_panel.js describe.js readouts_panel.js worksheet.js i18n.js strings_en.js strings_es.js style.css)
 foreach(dir ${site} ${site_test})
   foreach(f ${page_files})
     configure_file(${f} ${dir}/${f} COPYONLY)

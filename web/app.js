@@ -8,6 +8,7 @@ import { ClassData } from './class_data.js';
 import { describeScene } from './describe.js';
 import { showReadouts, showViewCaption } from './readouts_panel.js';
 import { showWorksheet } from './worksheet.js';
+import { chooseLanguage, LANGUAGE_NAMES, setLanguage, t, translated, translatedLesson } from './i18n.js';
 import { fetchLesson, showLesson } from './lesson_panel.js';
 import { pageKeys, pageValue, readQuery, urlNumber, writeQuery } from './url_state.js';
 
@@ -74,7 +75,7 @@ function applyQuery() {
   const preset = get('preset');
   if (preset !== undefined) {
     const error = page.demo.preset(preset);
-    if (error) messages.push(`URL: ${error}; default kept`);
+    if (error) messages.push(t('url.default_kept', { error }));
     else {
       page.preset = preset;
       page.url.preset = preset;
@@ -84,14 +85,14 @@ function applyQuery() {
     const text = get(key);
     if (text === undefined) continue;
     const error = page.demo.set_scene(key, text);
-    if (error) messages.push(`URL: ${error}; default kept`);
+    if (error) messages.push(t('url.default_kept', { error }));
     else page.url[key] = text;
   }
   const seed = get('seed');
   if (seed !== undefined) {
     const n = urlNumber('seed', seed);
     const error = n.message ? n.message : page.demo.reseed(n.value);
-    if (error) messages.push(n.message ? error : `URL: ${error}; default kept`);
+    if (error) messages.push(n.message ? error : t('url.default_kept', { error }));
     else page.url.seed = n.value;
   }
   for (const key of sliderKeys) {
@@ -99,7 +100,7 @@ function applyQuery() {
     if (text === undefined) continue;
     const n = urlNumber(key, text);
     const error = n.message ? n.message : page.demo.set(key, n.value);
-    if (error) messages.push(n.message ? error : `URL: ${error}; default kept`);
+    if (error) messages.push(n.message ? error : t('url.default_kept', { error }));
     else page.url[key] = n.value;
   }
   for (const key of Object.keys(rules)) {
@@ -119,6 +120,7 @@ function applyQuery() {
     if (key === 'log') page.log = v.value === '1';
     if (key === 'embed') document.body.classList.toggle('embed', v.value === '1');
     if (key === 'size') page.size = v.value;
+    if (key === 'lang') page.url.lang = text;  // (chosen before the page was built: main)
   }
   // a lesson last: its first step sets the scene (?lesson=2&step=3, both 1-based)
   const lesson = get('lesson');
@@ -127,7 +129,7 @@ function applyQuery() {
     const stepText = get('step') ?? '1';
     const k = urlNumber('step', stepText);
     const error = n.message || k.message || page.demo.lesson_start(n.value, k.value);
-    if (error) messages.push(n.message || k.message ? error : `URL: ${error}; no lesson started`);
+    if (error) messages.push(n.message || k.message ? error : t('url.no_lesson', { error }));
     else beginLessonStep();
   }
   // or a lesson a teacher wrote, from a link (?lesson_url=https://.../my_lesson.json)
@@ -135,7 +137,7 @@ function applyQuery() {
   if (lessonUrl !== undefined) loadLessonUrl(lessonUrl);
   if (get('print') === '1') {
     if (page.lesson) worksheet();
-    else messages.push("URL key 'print' = 1 needs a lesson (?lesson=N or lesson_url=): no worksheet");
+    else messages.push(t('url.print_needs_lesson'));
   }
   if (messages.length) showMessages(messages);
 }
@@ -159,7 +161,7 @@ function buildControls() {
   for (const spec of page.controls.sliders) {
     const label = document.createElement('label');
     label.className = 'slider';
-    label.innerHTML = `${spec.label} <input type="range" min="0" max="1" step="0.001" id="slider-${spec.key}"><output id="value-${spec.key}"></output>`;
+    label.innerHTML = `${translated(`table.slider.${spec.key}.label`, spec.label)} <input type="range" min="0" max="1" step="0.001" id="slider-${spec.key}"><output id="value-${spec.key}"></output>`;
     box.appendChild(label);
     const input = label.querySelector('input');
     input.addEventListener('input', () => {
@@ -170,21 +172,25 @@ function buildControls() {
   }
   for (const { name } of page.controls.presets) {
     const option = document.createElement('option');
-    option.value = option.textContent = name;
+    option.value = name;
+    option.textContent = translated(`table.preset.${name}.name`, name);
     $('preset').appendChild(option);
   }
   for (const name of page.controls.views) {
     const option = document.createElement('option');
-    option.value = option.textContent = name;
+    option.value = name;
+    option.textContent = translated(`table.view.${name}.name`, name);
     $('view').appendChild(option);
   }
   page.controls.lessons.forEach((l, k) => {
     const option = document.createElement('option');
     option.value = String(k + 1);
-    option.textContent = `${k + 1}. ${l.title}`;
+    option.textContent = `${k + 1}. ${translatedLesson(l).title}`;
     $('lesson').appendChild(option);
   });
   $('lesson').addEventListener('change', () => startLesson($('lesson').value));
+  // (the browser's own file input would speak the browser's language: a button of the page's opens it)
+  $('lesson-file-button').addEventListener('click', () => $('lesson-file').click());
   $('lesson-file').addEventListener('change', () => loadLessonFile($('lesson-file').files[0]));
   document.addEventListener('dragover', (e) => e.preventDefault());
   document.addEventListener('drop', (e) => {
@@ -214,11 +220,30 @@ function buildControls() {
     worksheet();
     window.print();
   });
+  for (const [code, name] of Object.entries(LANGUAGE_NAMES)) {
+    const option = document.createElement('option');
+    option.value = code;
+    option.textContent = name;
+    $('language').appendChild(option);
+  }
+  $('language').value = page.language;
+  // another language: the page again in it, the rest of the state kept in the URL
+  $('language').addEventListener('change', () => {
+    page.url.lang = $('language').value;
+    location.search = writeQuery(page.url);
+  });
   const help = $('help-keys');
-  $('hint').textContent = `Keys: ${page.controls.actions.map((a) => `${a.label} ${a.help}`).join(', ')}.`;
-  for (const a of page.controls.actions) help.insertAdjacentHTML('beforeend', `<tr><td>${a.label}</td><td>${a.help}</td></tr>`);
+  const words = (a) => [actionText(a, 'label'), actionText(a, 'help')];
+  $('hint').textContent = t('page.hint', { keys: page.controls.actions.map((a) => words(a).join(' ')).join(', ') });
+  for (const a of page.controls.actions) {
+    const [key, what] = words(a);
+    help.insertAdjacentHTML('beforeend', `<tr><td>${key}</td><td>${what}</td></tr>`);
+  }
   document.addEventListener('keydown', onKey);
 }
+
+// One of an action's words (label, help, button, button_on) in the page's language.
+const actionText = (a, field) => translated(`table.action.${a.command}.${field}`, a[field]);
 
 // The actions table's buttons, each in its place ("run", "media", "lesson"), before what the
 // page's HTML already holds there; its label from the table, its key in its tooltip.
@@ -227,8 +252,8 @@ function makeButtons() {
     if (!a.place) continue;
     const button = document.createElement('button');
     button.id = a.id;
-    button.title = a.label;
-    button.textContent = a.button;
+    button.title = actionText(a, 'label');
+    button.textContent = actionText(a, 'button');
     button.addEventListener('click', () => COMMANDS[a.command]());
     const box = $(`${a.place}-buttons`);
     box.insertBefore(button, box.querySelector('.fixed'));
@@ -238,7 +263,7 @@ function makeButtons() {
 // A toggle's button label: the table's, or its label while on (pause: Resume).
 function buttonLabel(command, on) {
   const a = page.controls.actions.find((x) => x.command === command);
-  return on && a.button_on ? a.button_on : a.button;
+  return on && a.button_on ? actionText(a, 'button_on') : actionText(a, 'button');
 }
 
 // Puts every control at the engine's current value.
@@ -253,7 +278,7 @@ function syncControls() {
   $('speed').value = speedToSlider(page.speed);
   $('speed-value').textContent = shown(page.speed);
   $('preset').value = page.preset;
-  $('preset-text').textContent = page.controls.presets.find((p) => p.name === page.preset).description;
+  $('preset-text').textContent = translated(`table.preset.${page.preset}.description`, page.controls.presets.find((p) => p.name === page.preset).description);
   $('view').value = page.view;
   $('log').checked = page.log;
   $('pause').textContent = buttonLabel('toggle_pause', page.paused);
@@ -470,7 +495,7 @@ function downloadData() {
 // The running lesson's worksheet in place of the page (worksheet.js).
 function worksheet() {
   const s = page.lesson;
-  showWorksheet(s.lesson > 0 ? page.controls.lessons[s.lesson - 1] : page.fileLesson, s.lesson);
+  showWorksheet(s.lesson > 0 ? page.controls.lessons[s.lesson - 1] : page.fileLesson, s.lesson);  // (translated there)
 }
 
 // The scene in words into the polite live region (describe.js).
@@ -491,7 +516,7 @@ function toggleRecording() {
     return;
   }
   if (typeof MediaRecorder === 'undefined') {
-    showMessages(['this browser cannot record the canvas (no MediaRecorder)']);
+    showMessages([t('page.no_recorder')]);
     return;
   }
   const chunks = [];
@@ -520,7 +545,7 @@ function updateRate(now) {
     page.rate.time = now;
     page.fps = page.framesInSecond / dt;
     page.framesInSecond = 0;
-    $('rates').textContent = `${page.fps.toFixed(0)} frames/s · ${page.rate.value.toPrecision(3)} collisions/s`;
+    $('rates').textContent = t('page.rates', { fps: page.fps.toFixed(0), rate: page.rate.value.toPrecision(3) });
   }
 }
 
@@ -537,7 +562,7 @@ function tick(now) {
   if (failure) {
     page.failed = true;
     page.paused = true;
-    showMessages([`${failure} (gentler sliders, then reset or r)`]);
+    showMessages([t('page.failure', { failure })]);
     syncControls();
     return;
   }
@@ -567,17 +592,28 @@ function tick(now) {
   updateRate(now);
 }
 
+// The page's language: ?lang= if it names one the page has, else the browser's (i18n.js);
+// the HTML's own words (data-i18n, and data-i18n-label for an aria-label) put in it.
+function chooseWords() {
+  page.language = chooseLanguage(new URLSearchParams(location.search).get('lang'), navigator.languages || [navigator.language]);
+  setLanguage(page.language);
+  document.documentElement.lang = page.language;
+  document.title = t('page.title');
+  for (const e of document.querySelectorAll('[data-i18n]')) e.textContent = t(e.dataset.i18n);
+  for (const e of document.querySelectorAll('[data-i18n-label]')) e.setAttribute('aria-label', t(e.dataset.i18nLabel));
+}
+
 async function main() {
+  chooseWords();
   if (!document.createElement('canvas').getContext('webgl2')) {
-    fatal('This page needs WebGL2 to draw the disks, and this browser (or its settings) offers none. ' +
-      'Any current Firefox, Chrome, Edge or Safari has it; check that hardware acceleration is not switched off.');
+    fatal(t('page.no_webgl2'));
     return;
   }
   let module;
   try {
     module = await createVibropiston();
   } catch (e) {
-    fatal(`the simulation could not be loaded: ${e}`);
+    fatal(t('page.not_loaded', { error: e }));
     return;
   }
   page.module = module;
@@ -602,7 +638,7 @@ async function main() {
   if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches && !page.lesson) {
     page.paused = true;
     syncControls();
-    showMessages(['Paused because this system asks for reduced motion: press Resume (or space) to run the simulation.']);
+    showMessages([t('page.reduced_motion')]);
   }
   page.rate.time = performance.now();
   page.ready = true;

@@ -2,6 +2,7 @@
 // with the unit Gaussian (linear or log scale), and the strip chart of Z*(tau) with the
 // statistics' last restart marked.
 import uPlot from './uPlot.esm.js';
+import { t } from './i18n.js';
 
 const axisStyle = { stroke: '#aab', grid: { stroke: '#2a2e38' }, ticks: { stroke: '#2a2e38' } };
 
@@ -21,15 +22,15 @@ export class HistogramChart {
     const options = {
       width: this.width,
       height: 170,
-      title: this.log ? 'P(ℓ), log scale' : 'P(ℓ)',
+      title: t(this.log ? 'chart.histogram_log' : 'chart.histogram'),
       scales: { x: { time: false, range: [-5, 5] }, y: this.log ? { distr: 3, range: [1e-4, 1] } : { range: [0, 0.6] } },
       axes: [{ ...axisStyle }, { ...axisStyle, size: 44 }],
       legend: { show: false },
       cursor: { show: false },
       series: [
         {},
-        { label: 'P(ℓ)', stroke: '#7fb3ff', fill: '#7fb3ff44', paths: uPlot.paths.stepped({ align: 1 }), points: { show: false } },
-        { label: 'unit Gaussian', stroke: '#ffb347', width: 1.5, points: { show: false } },
+        { label: t('chart.histogram'), stroke: '#7fb3ff', fill: '#7fb3ff44', paths: uPlot.paths.stepped({ align: 1 }), points: { show: false } },
+        { label: t('chart.gaussian'), stroke: '#ffb347', width: 1.5, points: { show: false } },
       ],
     };
     this.plot = new uPlot(options, [[0], [0], [0]], this.element);
@@ -65,7 +66,7 @@ export class TraceChart {
       {
         width,
         height: 130,
-        title: 'Z*(τ)',
+        title: t('chart.trace'),
         scales: { x: { time: false } },
         axes: [{ ...axisStyle }, { ...axisStyle, size: 44 }],
         legend: { show: false },

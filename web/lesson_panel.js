@@ -1,6 +1,7 @@
 // The page's lesson panel: a lesson step's status (the module's lesson_status()) shown in
 // words, and a lesson file fetched from a link. The module plays the lessons
-// (core/measure/lessons.hpp); app.js decides when.
+// (core/measure/lessons.hpp); app.js decides when. Its words are the page's language's (i18n.js).
+import { t, translatedStatus } from './i18n.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -13,28 +14,35 @@ export async function fetchLesson(address) {
     if (!response.ok) throw new Error(`HTTP ${response.status}`);
     return { text: await response.text() };
   } catch (e) {
-    return { message: `URL key 'lesson_url' = '${address}': the lesson could not be fetched (${e.message}); no lesson started` };
+    return { message: t('url.lesson_not_fetched', { address, reason: e.message }) };
   }
 }
 
-// The panel for a step's status `s` (null: no lesson).
-export function showLesson(s) {
-  $('lesson-panel').hidden = !s;
-  $('lesson').value = s && s.lesson > 0 ? String(s.lesson) : '';
-  if (!s) return;
-  $('lesson-title').textContent = s.lesson > 0 ? `Lesson ${s.lesson}: ${s.title}` : `Lesson: ${s.title}`;
-  $('lesson-count').textContent = `Step ${s.step} of ${s.steps}`;
+// A step's claim in words (its check's parts: kind, sigmas, claimed, reference_step).
+export function claimText(c) {
+  return t(`claim.${c.kind}`, { sigmas: c.sigmas, value: c.claimed, step: c.reference_step });
+}
+
+// The panel for a step's status `status` (null: no lesson).
+export function showLesson(status) {
+  $('lesson-panel').hidden = !status;
+  document.body.classList.toggle('lesson', !!status);  // (the embedded layout makes room for it)
+  $('lesson').value = status && status.lesson > 0 ? String(status.lesson) : '';
+  if (!status) return;
+  const s = translatedStatus(status);
+  $('lesson-title').textContent = s.lesson > 0 ? t('panel.heading', { number: s.lesson, title: s.title }) : t('panel.heading_file', { title: s.title });
+  $('lesson-count').textContent = t('panel.count', { step: s.step, steps: s.steps });
   $('lesson-text').textContent = s.text;
   $('lesson-question').textContent = s.question;
   $('lesson-progress').value = s.progress;
-  $('lesson-watch').textContent = `watch ${s.watch_label}`;
+  $('lesson-watch').textContent = t('panel.watch', { label: s.watch_label });
   $('lesson-answer').hidden = !s.done;
   $('lesson-answer').textContent = s.done ? s.answer : '';
   const c = s.check;
-  let check = s.done ? '' : 'The answer shows once the step has run.';
+  let check = s.done ? '' : t('panel.wait');
   if (s.done && c.claim) {
-    const verdict = c.holds === null ? 'no error yet' : c.holds ? 'holds' : 'does not hold';
-    check = `The claim, ${s.watch_label} ${c.claim}: ${verdict}.`;
+    const verdict = t(c.holds === null ? 'panel.no_error' : c.holds ? 'panel.holds' : 'panel.does_not_hold');
+    check = t('panel.claim', { label: s.watch_label, claim: claimText(c), verdict });
   }
   $('lesson-check').textContent = check;
   $('lesson-back').disabled = s.step === 1;

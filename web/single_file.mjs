@@ -18,6 +18,9 @@ const read = (file) => readFileSync(file, 'utf8');
 const modules = [
   ['./uPlot.esm.js', read(path.join(site, 'uPlot.esm.js'))],
   ['./vibropiston.js', read(engine)],
+  ['./strings_en.js', read(path.join(site, 'strings_en.js'))],
+  ['./strings_es.js', read(path.join(site, 'strings_es.js'))],
+  ['./i18n.js', read(path.join(site, 'i18n.js'))],
   ['./url_state.js', read(path.join(site, 'url_state.js'))],
   ['./charts.js', read(path.join(site, 'charts.js'))],
   ['./class_data.js', read(path.join(site, 'class_data.js'))],

@@ -1,17 +1,20 @@
 // The page's state in its URL (?preset=heavy&mass_ratio=150&seed=3): a link reproduces a demo.
 // This module only reads and writes the text; the engine checks the physical values (the same
-// ranges and one-line messages as `--set` on the command line).
+// ranges and one-line messages as `--set` on the command line), its own messages in the
+// page's language (i18n.js).
+import { LANGUAGES, t } from './i18n.js';
 
 // Keys the page itself checks, with their ranges, from the module's controls table (its pace
 // and views); the slider keys are the engine's.
 export function pageKeys(controls) {
   return {
-    speed: { min: controls.pace.min, max: controls.pace.max, what: 'collisions per particle per second' },
+    speed: { min: controls.pace.min, max: controls.pace.max, what: t('url.pace_unit') },
     view: { values: controls.views },
     log: { values: ['0', '1'] },
     embed: { values: ['0', '1'] },
     print: { values: ['0', '1'] },
-    size: { pattern: /^(\d{2,4})x(\d{2,4})$/, what: 'WIDTHxHEIGHT, 16 to 4096 pixels each' },
+    size: { pattern: /^(\d{2,4})x(\d{2,4})$/ },
+    lang: { values: Object.keys(LANGUAGES) },
   };
 }
 
@@ -22,7 +25,7 @@ export function readQuery(search, knownKeys) {
   const messages = [];
   for (const [key, value] of params) {
     if (!knownKeys.includes(key)) {
-      messages.push(`URL key '${key}' is unknown (allowed: ${knownKeys.join(', ')}); ignored`);
+      messages.push(t('url.unknown', { key, allowed: knownKeys.join(', ') }));
       continue;
     }
     entries.push([key, value]);
@@ -33,25 +36,25 @@ export function readQuery(search, knownKeys) {
 // A number from URL text, or a message naming the key (the default is then kept).
 export function urlNumber(key, text) {
   const value = Number(text);
-  if (text.trim() === '' || !Number.isFinite(value)) return { message: `URL key '${key}' = '${text}' is not a number; default kept` };
+  if (text.trim() === '' || !Number.isFinite(value)) return { message: t('url.not_number', { key, text }) };
   return { value };
 }
 
 // A page key's value checked against its rule (pageKeys), or a message naming the key and its range.
 export function pageValue(rule, key, text) {
   if (rule.values) {
-    if (!rule.values.includes(text)) return { message: `URL key '${key}' = '${text}' is not one of ${rule.values.join(', ')}; default kept` };
+    if (!rule.values.includes(text)) return { message: t('url.not_one_of', { key, text, values: rule.values.join(', ') }) };
     return { value: text };
   }
   if (rule.pattern) {
     const m = rule.pattern.exec(text);
     const w = m ? Number(m[1]) : 0, h = m ? Number(m[2]) : 0;
-    if (!m || w < 16 || h < 16 || w > 4096 || h > 4096) return { message: `URL key '${key}' = '${text}' is out of range: ${rule.what}; default kept` };
+    if (!m || w < 16 || h < 16 || w > 4096 || h > 4096) return { message: t('url.size_range', { key, text }) };
     return { value: [w, h] };
   }
   const n = urlNumber(key, text);
   if (n.message) return n;
-  if (n.value < rule.min || n.value > rule.max) return { message: `URL key '${key}' = ${text} is out of range: ${rule.min} to ${rule.max} (${rule.what}); default kept` };
+  if (n.value < rule.min || n.value > rule.max) return { message: t('url.out_of_range', { key, text, min: rule.min, max: rule.max, what: rule.what }) };
   return n;
 }
 

@@ -1,13 +1,14 @@
 // A lesson's worksheet (issue 39): its questions laid out for print, each with the step's
 // settings, the readout it watches with space to write its value and error, and the link back
 // to the step. `?print=1` (with a lesson) and the lesson panel's Worksheet button show it; the
-// page's print style prints it alone.
+// page's print style prints it alone. In the page's language (i18n.js).
+import { t, translated, translatedLesson } from './i18n.js';
 
 const escape = (text) => String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 // The settings a step starts from: its preset (or the step before's scene) and its slider changes.
 function settings(step) {
-  const parts = [step.preset ? `preset ${step.preset}` : 'as the step before'];
+  const parts = [step.preset ? t('sheet.preset', { name: translated(`table.preset.${step.preset}.name`, step.preset) }) : t('sheet.as_before')];
   for (const [key, value] of step.set || []) parts.push(`${key} = ${value}`);
   return parts.join(', ');
 }
@@ -18,14 +19,14 @@ export function worksheetHtml(lesson, link) {
   const steps = lesson.steps.map((step, k) => {
     const url = link(k + 1);
     return `<li class="sheet-step"><p>${escape(step.text)}</p>
-      <p class="sheet-settings">Settings: ${escape(settings(step))}; run ${step.run} collisions per particle.</p>
+      <p class="sheet-settings">${escape(t('sheet.settings', { settings: settings(step), run: step.run }))}</p>
       <p class="sheet-question"><strong>${escape(step.question)}</strong></p>
       <p class="sheet-readout">${escape(step.watch_label)} = <span class="blank"></span> ± <span class="blank short"></span></p>
-      <div class="sheet-answer" aria-label="space for the answer"></div>
-      ${url ? `<p class="sheet-link">This step: <a href="${escape(url)}">${escape(url)}</a></p>` : ''}</li>`;
+      <div class="sheet-answer" aria-label="${escape(t('sheet.answer_space'))}"></div>
+      ${url ? `<p class="sheet-link">${escape(t('sheet.link'))} <a href="${escape(url)}">${escape(url)}</a></p>` : ''}</li>`;
   });
   return `<h2>${escape(lesson.title)}</h2><p>${escape(lesson.summary)}</p>
-    <p class="sheet-name">Name: <span class="blank"></span> Date: <span class="blank short"></span></p>
+    <p class="sheet-name">${escape(t('sheet.name'))} <span class="blank"></span> ${escape(t('sheet.date'))} <span class="blank short"></span></p>
     <ol>${steps.join('')}</ol>`;
 }
 
@@ -34,7 +35,7 @@ export function worksheetHtml(lesson, link) {
 export function showWorksheet(lesson, number) {
   const base = `${location.origin}${location.pathname}`;
   const sheet = document.getElementById('worksheet');
-  sheet.innerHTML = worksheetHtml(lesson, (k) => (number > 0 ? `${base}?lesson=${number}&step=${k}` : null));
+  sheet.innerHTML = worksheetHtml(translatedLesson(lesson, number > 0), (k) => (number > 0 ? `${base}?lesson=${number}&step=${k}` : null));
   sheet.hidden = false;
   document.body.classList.add('print');
 }

@@ -187,6 +187,7 @@ nlohmann::json lesson_json(const Lesson& l) {
                      {"preset", s.preset},
                      {"set", set},
                      {"question", s.question},
+                     {"answer", s.answer},
                      {"watch", s.watch},
                      {"watch_label", find_readout(s.watch)->label},
                      {"run", s.run},
@@ -275,15 +276,20 @@ LessonCheck check_claim(const LessonExpect& expect, const ReadoutValue& watched,
   c.watched = watched;
   if (expect.kind == LessonExpect::Kind::none) return c;
   c.has_claim = true;
+  c.sigmas = kLessonSE;
   c.reference = {expect.value, 0};
   bool beyond = false;  // the claim is that the value lies beyond 3 errors of the reference
   switch (expect.kind) {
     case LessonExpect::Kind::none:
       break;
     case LessonExpect::Kind::value:
+      c.kind = "value";
+      c.claimed = expect.value;
       c.claim = "within " + format_number(kLessonSE) + " errors of " + format_number(expect.value);
       break;
     case LessonExpect::Kind::differs_from:
+      c.kind = "differs_from";
+      c.claimed = expect.value;
       c.claim = "more than " + format_number(kLessonSE) + " errors from " + format_number(expect.value);
       beyond = true;
       break;
@@ -291,6 +297,8 @@ LessonCheck check_claim(const LessonExpect& expect, const ReadoutValue& watched,
     case LessonExpect::Kind::above_step: {
       const bool below = expect.kind == LessonExpect::Kind::below_step;
       c.reference = earlier;
+      c.kind = below ? "below_step" : "above_step";
+      c.reference_step = expect.step + 1;
       c.claim = std::string(below ? "below" : "above") + " step " + std::to_string(expect.step + 1) +
                 "'s value by more than " + format_number(kLessonSE) + " combined errors";
       beyond = true;
@@ -359,6 +367,10 @@ nlohmann::json lesson_status_json(const LessonStatus& st) {
   nlohmann::json check{{"value", finite_or_null(c.watched.value)}, {"error", finite_or_null(c.watched.error)}};
   if (c.has_claim) {
     check["claim"] = c.claim;
+    check["kind"] = c.kind;
+    check["sigmas"] = c.sigmas;
+    check["claimed"] = finite_or_null(c.claimed);
+    check["reference_step"] = c.reference_step > 0 ? nlohmann::json(c.reference_step) : nlohmann::json();
     check["reference"] = finite_or_null(c.reference.value);
     check["reference_error"] = finite_or_null(c.reference.error);
     check["deviation"] = finite_or_null(c.deviation);

@@ -59,7 +59,8 @@ const std::vector<Lesson>& lessons();
 // the readouts a step may watch, the presets it may start from, the sliders it may set.
 std::string lesson_reference_markdown();
 // Every lesson as JSON for the page: [{name, title, summary, steps: [{text, preset ("" for
-// none), question, watch, watch_label, run, speed}]}] (the answers come with the player's status).
+// none), set, question, answer, watch, watch_label, run, speed}]}] (the page shows an answer
+// when the player's status says the step is done; the manifest's lets it check translations).
 nlohmann::json lessons_json();
 nlohmann::json lesson_json(const Lesson& lesson);  // one of them (a teacher's file, for the page)
 
@@ -68,6 +69,10 @@ nlohmann::json lesson_json(const Lesson& lesson);  // one of them (a teacher's f
 struct LessonCheck {
   bool has_claim = false;           // the step makes a claim (its "expect")
   std::string claim;                // "within 3 errors of 1", ...
+  std::string kind;                 // the claim's kind as in "expect": value, differs_from, below_step, above_step
+  double sigmas = 0;                // how many errors the claim allows or demands (kLessonSE)
+  double claimed = std::nan("");    // a value claim's number; NaN for a step claim
+  int reference_step = 0;           // a step claim's step, 1-based; 0 for a value claim
   ReadoutValue watched;             // the watched readout now
   ReadoutValue reference;           // what it is compared with (a number has no error: 0)
   double deviation = std::nan("");  // (value - reference) / combined error, NaN without errors
@@ -88,8 +93,10 @@ struct LessonStatus {
 
 // {lesson, lessons, name, title, step, steps, text, question, watch, watch_label, run,
 //  speed (null for none), measured, progress (0..1), done, answer (null until done), check:
-//  {value, error, and for a claim: claim, reference, reference_error, deviation, holds (true,
-//  false, or null without an error)}}.
+//  {value, error, and for a claim: claim (its words), kind, sigmas, claimed (a value claim's
+//  number, else null), reference_step (a step claim's, 1-based, else null), reference,
+//  reference_error, deviation, holds (true, false, or null without an error)}}: the parts let
+//  a page say the claim in its own language.
 nlohmann::json lesson_status_json(const LessonStatus& status);
 
 // Plays a lesson on a live simulation: applies each step's scene when it begins, and reports

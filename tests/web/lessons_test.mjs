@@ -74,7 +74,8 @@ try {
           await new Promise((r) => setTimeout(r, 0));
         }
       });
-      await sleep(400);
+      // (the panel shows it at the page's next frame: waited for, since a loaded machine is slow to draw)
+      if (done) await page.waitForFunction(() => !document.getElementById('lesson-answer').hidden, { timeout: 20000 }).catch(() => {});
       const after = await panel(page);
       check(`lesson ${lesson} step ${step}: once run, its answer shows`, done && after.answerShown && after.answer.length > 20, after.answer.slice(0, 60));
       if (/claim/i.test(after.check))

@@ -332,6 +332,24 @@ try {
     check('?embed=1: the column, the run buttons and the readouts, without title, sliders, presets or charts',
       !shown.header && !shown.sliders && !shown.preset && !shown.charts && shown.canvas && shown.run && shown.readouts, JSON.stringify(shown));
     await page.close();
+    // with a lesson: the column beside the lesson panel, the step's words and its buttons in the
+    // frame, the rest in the panel's own scrolling column (the frame itself never scrolls sideways)
+    const lesson = await open('?embed=1&lesson=2');
+    await lesson.page.setViewport({ width: 640, height: 480 });
+    await new Promise((r) => setTimeout(r, 300));
+    const fits = await lesson.page.evaluate(() => {
+      const outside = ['#scene', '#lesson-title', '#lesson-text', '#lesson-question', '#lesson-next', '#lesson-back'].filter((q) => {
+        const r = document.querySelector(q).getBoundingClientRect();
+        return !(r.left >= 0 && r.right <= 640 && r.top >= 0 && r.bottom <= 480 && r.width > 0);
+      });
+      const side = document.getElementById('side');
+      document.getElementById('readouts').scrollIntoView();
+      const r = document.getElementById('readouts').getBoundingClientRect();
+      return { outside, sideways: document.documentElement.scrollWidth > 640, readoutsReached: r.top >= 0 && r.top < 480, scrolls: side.scrollHeight > side.clientHeight };
+    });
+    check('?embed=1&lesson=2 at 640x480: the column, the step\'s words and its buttons inside the frame, the readouts a scroll away in the panel',
+      fits.outside.length === 0 && !fits.sideways && fits.readoutsReached, JSON.stringify(fits));
+    await lesson.page.close();
   }
   {
     // every scene key of the table is a URL key (n here), checked by the table's ranges (width)
