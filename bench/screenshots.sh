@@ -31,7 +31,7 @@ if [ -f "$build/web/site/vibropiston.wasm" ]; then
   node bench/web_screenshot.mjs "$build/web/site" "$out/web.png" 30
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_projector.png" 30 1024x768
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_phone.png" 30 390x844
-  node bench/web_screenshot.mjs "$build/web/site" "$out/web_lesson.png" 40 1280x900 '?lesson=1'
+  node bench/web_screenshot.mjs "$build/web/site" "$out/web_lesson.png" 40 1280x800 '?lesson=1'
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_equilibrium.png" 40 1280x900 '?preset=equilibrium&speed=400&view=stretched'
   # embedded in a course page's iframe, and a lesson's worksheet (issue 39)
   node bench/web_screenshot.mjs "$build/web/site" "$out/web_embed.png" 20 640x480 '?embed=1'
