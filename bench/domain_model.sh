@@ -19,6 +19,6 @@ run() {
 for phi in 0.1 0.3; do
   for n in 10000 100000 1000000; do run bulk "$n" "$phi" 10 2000000; done
 done
-run column 4200 700 50 2000000
-run column 42000 7000 20 2000000
+run column 4200 700 300 2000000
+run column 42000 7000 100 2000000
 cat "$txt"
