@@ -180,12 +180,13 @@ int main(int argc, char** argv) {
   const double per_event = seconds / static_cast<double>(e.counters().events - before);
   const double handoff = handoff_seconds();
   std::printf("# %s N %d: grid %d x %d cells, %.3g us per event (logged run %.3g), handoff %.3g us = %.3g events\n",
-              argv[1], s.n, g.nx, g.nz, per_event * 1e6, logged_seconds / static_cast<double>(log.size()) * 1e6, handoff * 1e6,
-              handoff / per_event);
+              argv[1], s.n, g.nx, g.nz, per_event * 1e6, logged_seconds / static_cast<double>(log.size()) * 1e6,
+              handoff * 1e6, handoff / per_event);
   std::printf("family,n,kx,kz,domains,boundary_share,events_per_sync,speedup_bound,idle_share,sync_events\n");
   // blocks of the bulk box (2 to 64 domains); strips and slabs of a column (under one piston)
   const std::vector<Decomposition> blocks = {{2, 1}, {2, 2}, {4, 2}, {4, 4}, {8, 4}, {8, 8}};
-  const std::vector<Decomposition> column = {{2, 1}, {4, 1}, {8, 1}, {16, 1}, {1, 2}, {1, 4}, {1, 8}, {1, 16}, {2, 2}, {4, 4}};
+  const std::vector<Decomposition> column = {{2, 1}, {4, 1}, {8, 1},  {16, 1}, {1, 2},
+                                             {1, 4}, {1, 8}, {1, 16}, {2, 2},  {4, 4}};
   for (const Decomposition& d : bulk ? blocks : column) {
     if (d.kx > g.nx || d.kz > g.nz) continue;
     const Result r = schedule(log, g, d, handoff / per_event);

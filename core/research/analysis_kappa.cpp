@@ -133,11 +133,12 @@ Verdict power_law_test(const KappaFigureGroup& g, SlopeMethod m) {
 }
 
 // The exponent over each span, by method.
-std::vector<ExponentSpan> spans_of(const TeffAnalysis& a, const std::vector<std::pair<double, double>>& spans) {
+std::vector<ExponentSpan> spans_of(const TeffAnalysis& a, const std::vector<PointNumbers>& rows,
+                                   const std::vector<std::pair<double, double>>& spans) {
   std::vector<ExponentSpan> out;
   for (const std::pair<double, double>& span : spans) {
     const double from = span.first, to = span.second;  // (no structured binding: clang 14 captures none)
-    out.push_back({from, to, by_method([&](SlopeMethod m) { return kappa_slope_of(a, m, from, to); })});
+    out.push_back({from, to, by_method([&](SlopeMethod m) { return kappa_slope_of(a, rows, m, from, to); })});
   }
   return out;
 }
@@ -153,26 +154,29 @@ Value scaled_variance(const TeffPoint& t, const Value& b) {
 
 std::vector<KappaFigureGroup> kappa_figure_numbers(const SweepData& d, double from, FigureOutput& out) {
   return figure_groups<KappaFigureGroup>(d, out, [&](KappaFigureGroup& g) {
+    // the check first: its biases at each mass are lines of the masses' budgets, and so of the
+    // exponents' (through the slope)
+    g.check = method_check_of(d, g.analysis.main, out);
+    add_point_stand_in_biases(g.check, g.analysis, g.rows);
     g.b = by_method([&](SlopeMethod m) { return plateau_of(g.analysis, m, from); });
-    g.slope = by_method([&](SlopeMethod m) { return kappa_slope_of(g.analysis, m); });
+    g.slope = by_method([&](SlopeMethod m) { return kappa_slope_of(g.analysis, g.rows, m); });
     std::vector<double> masses;
     std::vector<std::pair<double, double>> neighbours;
     for (const TeffPoint& t : g.analysis.main.points) masses.push_back(t.mu);
     for (std::size_t i = 0; i + 1 < masses.size(); ++i) neighbours.push_back({masses[i], masses[i + 1]});
-    g.local = spans_of(g.analysis, neighbours);
-    g.decades = spans_of(g.analysis, decades_of(masses));
+    g.local = spans_of(g.analysis, g.rows, neighbours);
+    g.decades = spans_of(g.analysis, g.rows, decades_of(masses));
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
-      g.budget[k] = kappa_slope_budget(g.analysis, m);
+      g.budget[k] = kappa_slope_budget(g.analysis, g.rows, m);
       if (masses.size() < 4) continue;
-      g.without_lightest[k] = kappa_slope_of(g.analysis, m, masses[1]);
-      g.without_heaviest[k] = kappa_slope_of(g.analysis, m, 0, masses[masses.size() - 2]);
+      g.without_lightest[k] = kappa_slope_of(g.analysis, g.rows, m, masses[1]);
+      g.without_heaviest[k] = kappa_slope_of(g.analysis, g.rows, m, 0, masses[masses.size() - 2]);
     }
     g.scaled.assign(g.rows.size(), {kNoValue, kNoValue});
     for (std::size_t r = 0; r < g.rows.size(); ++r)
       for (int k = 0; k < 2; ++k)
         if (std::isfinite(g.rows[r].kappa[k].v)) g.scaled[r][k] = scaled_variance(*g.rows[r].t, g.b[k]);
-    g.check = method_check_of(d, g.analysis.main, out);
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
       add_stand_in_biases(g.check, &StandInCheck::kappa_slope, k, g.slope[k], g.budget[k]);

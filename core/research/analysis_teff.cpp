@@ -141,13 +141,16 @@ Constancy constancy_of(const TeffFigureGroup& g, double from) {
 
 std::vector<TeffFigureGroup> teff_figure_numbers(const SweepData& d, double from, FigureOutput& out) {
   return figure_groups<TeffFigureGroup>(d, out, [&](TeffFigureGroup& g) {
+    if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
+    add_point_stand_in_biases(g.check, g.analysis, g.rows);
     g.trend = by_method([&](SlopeMethod m) { return trend_of(g.analysis, m, from); });
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
+      std::vector<Difference> trend_budget = differences(g.analysis, m, trend_quantity(from));
+      add_stand_in_biases(g.check, &StandInCheck::trend, k, g.trend[k], trend_budget);
       g.verdict[k] = test_value(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0);
     }
     for (double threshold : kThresholds) g.constancy.push_back(constancy_of(g, threshold));
-    if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
       g.plateau[k] = plateau_of(g.analysis, m, from);

@@ -120,10 +120,13 @@ std::vector<PointNumbers> point_numbers(const TeffAnalysis& a) {
 }
 
 // The claims' group quantities, with systematic errors.
-Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from) {
-  return with_systematic(a, m, [from](const TeffGroup& g, SlopeMethod k) {
+GroupQuantity trend_quantity(double from) {
+  return [from](const TeffGroup& g, SlopeMethod k) {
     return g.has(k) ? slope_param(teff_over_tp_trend(g, k, from)) : kNoValue;
-  });
+  };
+}
+Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from) {
+  return with_systematic(a, m, trend_quantity(from));
 }
 GroupQuantity plateau_quantity(double from) {
   return [from](const TeffGroup& g, SlopeMethod k) { return g.has(k) ? plateau(g, from, k) : kNoValue; };
@@ -142,13 +145,15 @@ namespace {
 // (x_i - mean x)/S_xx times its share of ln kappa; added linearly, whatever their signs, they
 // bound what the masses' biases can do to the slope together. An alternative estimate of the
 // whole slope can miss this: its biases at the masses partly cancel in the slope.
-Difference masses_own_line(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+Difference masses_own_line(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m, double from,
+                           double to) {
   const std::vector<std::size_t> idx = kappa_points(a.main, m, from, to);
+  const int k = method_index(m);
   double mean = 0, sxx = 0, bound = 0;
   for (std::size_t i : idx) mean += std::log(a.main.points[i].mu) / idx.size();
   for (std::size_t i : idx) sxx += std::pow(std::log(a.main.points[i].mu) - mean, 2);
   for (std::size_t i : idx) {
-    const Value kappa = with_systematic(a, m, at_point(i, kappa_of));
+    const Value kappa = i < rows.size() ? rows[i].kappa[k] : kNoValue;
     bound += std::fabs((std::log(a.main.points[i].mu) - mean) / sxx) * kappa.s / kappa.v;
   }
   if (idx.size() < 2) bound = std::nan("");
@@ -156,15 +161,17 @@ Difference masses_own_line(const TeffAnalysis& a, SlopeMethod m, double from, do
 }
 }  // namespace
 
-std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m,
+                                           double from, double to) {
   std::vector<Difference> lines = differences(a, m, kappa_slope_quantity(from, to));
-  if (!lines.empty()) lines.push_back(masses_own_line(a, m, from, to));
+  if (!lines.empty()) lines.push_back(masses_own_line(a, rows, m, from, to));
   return lines;
 }
 
-Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from, double to) {
+Value kappa_slope_of(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m, double from,
+                     double to) {
   Value v = a.main.has(m) ? kappa_slope_quantity(from, to)(a.main, m) : kNoValue;
-  v.s = systematic_of(kappa_slope_budget(a, m, from, to));
+  v.s = systematic_of(kappa_slope_budget(a, rows, m, from, to));
   return v;
 }
 
@@ -182,6 +189,39 @@ void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of
     budget.push_back(line);
   }
   if (std::isfinite(v.v)) v.s = systematic_of(budget);
+}
+
+void add_point_stand_in_biases(const MethodBias& check, const TeffAnalysis& a, std::vector<PointNumbers>& rows) {
+  struct Field {
+    std::array<Value, 2> PointNumbers::*of;
+    Value (*quantity)(const TeffPoint&, SlopeMethod);
+  };
+  const Field fields[] = {{&PointNumbers::slope, slope_of},
+                          {&PointNumbers::teff, teff_of},
+                          {&PointNumbers::over_TL, over_TL_of},
+                          {&PointNumbers::over_TP, over_TP_of},
+                          {&PointNumbers::kappa, kappa_of}};
+  for (const StandInCheck& c : check.checks)
+    if (c.slope_bias.size() != rows.size()) return;  // (the check's points are the rows')
+  if (!check.done()) return;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (SlopeMethod m : kSlopeMethods) {
+      const int k = method_index(m);
+      for (const Field& f : fields) {
+        Value& v = (rows[i].*f.of)[k];
+        if (!std::isfinite(v.v)) continue;
+        std::vector<Difference> lines = differences(a, m, at_point(i, f.quantity));
+        // each number is dL*/dmu's or its inverse's multiple: its relative bias is the
+        // derivative's, up to the sign (which a bound does not need)
+        for (std::size_t s = 0; s < check.checks.size(); ++s) {
+          const Value& bias = check.checks[s].slope_bias[i][k];
+          if (std::isfinite(bias.v) && std::isfinite(bias.e))
+            lines.push_back(
+                {bias.v * v.v, std::pow(bias.e * v.v, 2), "the bias on stand-in law " + std::to_string(s + 1)});
+        }
+        v.s = systematic_of(lines);
+      }
+    }
 }
 
 std::string budget_text(Value v, const std::vector<Difference>& lines) {

@@ -84,15 +84,16 @@ std::vector<G> figure_groups(const SweepData& d, FigureOutput& out, Fill fill) {
 
 // The claims' group quantities, with systematic errors.
 Value trend_of(const TeffAnalysis& a, SlopeMethod m, double from);
+GroupQuantity trend_quantity(double from);  // T_eff/T_P's slope against ln(M/m) over M/m >= from
 Value plateau_of(const TeffAnalysis& a, SlopeMethod m, double from);
 GroupQuantity plateau_quantity(double from);  // the plateau b over M/m >= from, by a group's method
 // kappa's log-log slope over the masses in [from, to] (kappa_power_law), as a quantity, its
-// error budget (the alternatives' differences and the masses' own systematic errors through
-// the slope) and with its systematic error.
+// error budget (the alternatives' differences and the masses' own systematic errors, the
+// rows' kappa's, through the slope) and with its systematic error.
 GroupQuantity kappa_slope_quantity(double from = 0, double to = std::numeric_limits<double>::infinity());
-std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, SlopeMethod m, double from = 0,
-                                           double to = std::numeric_limits<double>::infinity());
-Value kappa_slope_of(const TeffAnalysis& a, SlopeMethod m, double from = 0,
+std::vector<Difference> kappa_slope_budget(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m,
+                                           double from = 0, double to = std::numeric_limits<double>::infinity());
+Value kappa_slope_of(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m, double from = 0,
                      double to = std::numeric_limits<double>::infinity());
 std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
 
@@ -103,6 +104,12 @@ std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
 // represent is carried, not only used to choose between them.
 void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of, int k, Value& v,
                          std::vector<Difference>& budget);
+
+// The same for every point's derived numbers (slope, T_eff and its ratios, kappa), from the
+// check's relative bias of dL*/dmu at that point on each stand-in that fits: their systematic
+// errors made again with those lines (the figures whose per-point numbers are the result:
+// fig8 and fig10; the equilibrium check removes the biases instead, in its joint test).
+void add_point_stand_in_biases(const MethodBias& check, const TeffAnalysis& a, std::vector<PointNumbers>& rows);
 
 // A number's error budget as a line: "statistical 0.0017; local fits of degree 2 over 5 masses
 // 0.0031; ...; the excluded volume 0.0004; systematic 0.0072", each line the

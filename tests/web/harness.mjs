@@ -82,3 +82,38 @@ export async function checkSingleFile(page, fileUrl, check, label) {
   check(`${label}the single file: no console error`, errors.length === 0, errors.join(' | '));
   check(`${label}the single file: no message shown`, await page.$eval('#message', (m) => m.hidden));
 }
+
+// The page at `url` in a new tab of `browser`, ready (its module loaded, or its fatal message
+// shown), at `width` x `height`, its browser's languages `languages` if given; with the console
+// errors it logs.
+export async function openReady(browser, url, { width = 1720, height = 900, languages = null } = {}) {
+  const page = await browser.newPage();
+  await page.setViewport({ width, height });
+  if (languages)
+    await page.evaluateOnNewDocument((l) => {
+      Object.defineProperty(navigator, 'languages', { get: () => l });
+      Object.defineProperty(navigator, 'language', { get: () => l[0] });
+    }, languages);
+  const errors = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.vibropiston && (window.vibropiston.ready || window.vibropiston.fatal), { timeout: 60000 });
+  return { page, errors };
+}
+
+// A test's checks: `check(what, ok, detail)` prints one line each; `finish()` prints the
+// count and exits with it.
+export function checks() {
+  let failures = 0;
+  return {
+    check(what, ok, detail = '') {
+      console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
+      if (!ok) ++failures;
+    },
+    finish() {
+      console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+      process.exit(failures ? 1 : 0);
+    },
+  };
+}

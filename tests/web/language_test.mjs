@@ -5,17 +5,13 @@
 // lesson step's text, answer and claim, the described scene, the worksheet and the URL's
 // messages in Spanish, with no accessibility violation; English stays the default and its
 // claim words are the module's own. Usage: node language_test.mjs SITE
-import { axeSource, launch, serve } from './harness.mjs';
+import { axeSource, checks, launch, openReady, serve } from './harness.mjs';
 import { copyFileSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 
 const [site] = process.argv.slice(2);
-let failures = 0;
-function check(what, ok, detail = '') {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
-  if (!ok) ++failures;
-}
+const { check, finish } = checks();
 
 // ---- the check, on tables made wrong on purpose (no browser) ----
 // (the page's modules as ES modules for node: a folder of their own that says so)
@@ -55,20 +51,7 @@ const browser = await launch();
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // A page at `query`, ready, its browser's languages `languages`; with its console errors.
-async function open(query = '', languages = ['en-US', 'en']) {
-  const page = await browser.newPage();
-  await page.setViewport({ width: 1280, height: 800 });
-  await page.evaluateOnNewDocument((l) => {
-    Object.defineProperty(navigator, 'languages', { get: () => l });
-    Object.defineProperty(navigator, 'language', { get: () => l[0] });
-  }, languages);
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url + query);
-  await page.waitForFunction(() => window.vibropiston && (window.vibropiston.ready || window.vibropiston.fatal), { timeout: 60000 });
-  return { page, errors };
-}
+const open = (query = '', languages = ['en-US', 'en']) => openReady(browser, url + query, { width: 1280, height: 800, languages });
 
 // Every English sentence the page could show (its table, the manifest's strings) that Spanish
 // words differently, cut at its placeholders into pieces of 12 characters or more.
@@ -171,9 +154,7 @@ try {
   }
 } catch (e) {
   check('the test ran to its end', false, e.stack || String(e));
-} finally {
-  await browser.close();
-  server.close();
 }
-console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
-process.exit(failures ? 1 : 0);
+await browser.close();
+server.close();
+finish();
