@@ -338,10 +338,9 @@ std::string kappa_claims(const std::vector<KappaFigureGroup>& groups) {
          "| group | derivative | masses M/m | exponent | exponent = -3/4 | one power law | exponents the data allow "
          "(95%) |\n|---|---|---|---|---|---|---|\n" +
          table + "\nThe exponent over each decade of the grid (κ ∝ (M/m)^s fitted over the decade):\n\n" + decades +
-         "\nThe exponent's error budget over every mass (each line the bound on the bias it names, "
-         "docs/OUTPUT.md \"Systematic errors\"; the systematic error: the largest of the derivative's lines plus the "
-         "excluded volume's), and how it moves with the "
-         "masses chosen (a choice, not an error: not added):\n\n" +
+         "\nThe exponent's error budget over every mass (" + kBudgetRule +
+         "; docs/OUTPUT.md \"Systematic errors\"), and how it moves with the masses chosen (a choice, not an error: "
+         "not added):\n\n" +
          budget;
 }
 

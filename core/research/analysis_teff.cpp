@@ -143,19 +143,18 @@ std::vector<TeffFigureGroup> teff_figure_numbers(const SweepData& d, double from
   return figure_groups<TeffFigureGroup>(d, out, [&](TeffFigureGroup& g) {
     if (!g.rows.empty()) g.check = method_check_of(d, g.analysis.main, out);
     add_point_stand_in_biases(g.check, g.analysis, g.rows);
-    g.trend = by_method([&](SlopeMethod m) { return trend_of(g.analysis, m, from); });
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
-      std::vector<Difference> trend_budget = differences(g.analysis, m, trend_quantity(from));
-      add_stand_in_biases(g.check, &StandInCheck::trend, k, g.trend[k], trend_budget);
+      std::vector<Difference> trend_budget;
+      g.trend[k] =
+          with_stand_in_biases(g.analysis, m, trend_quantity(from), g.check, &StandInCheck::trend, trend_budget);
       g.verdict[k] = test_value(g.trend[k].v, g.trend[k].e, g.trend[k].s, 0);
     }
     for (double threshold : kThresholds) g.constancy.push_back(constancy_of(g, threshold));
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);
-      g.plateau[k] = plateau_of(g.analysis, m, from);
-      g.plateau_budget[k] = differences(g.analysis, m, plateau_quantity(from));
-      add_stand_in_biases(g.check, &StandInCheck::plateau, k, g.plateau[k], g.plateau_budget[k]);
+      g.plateau[k] = with_stand_in_biases(g.analysis, m, plateau_quantity(from), g.check, &StandInCheck::plateau,
+                                          g.plateau_budget[k]);
       // (the thresholds' table carries the same line at the plan's threshold)
       for (Constancy& c : g.constancy)
         if (c.from == from) c.plateau[k] = g.plateau[k];
@@ -294,11 +293,8 @@ std::string teff_claims(const std::vector<TeffFigureGroup>& groups, double from)
          "relative to b) are the measurement.\n\n"
          "| group | derivative | M/m >= | points | plateau b | a constant | slope / b, and slope = 0 | curvature / b "
          "|\n|---|---|---|---|---|---|---|---|\n" +
-         table + "\nThe plateau's error budget at M/m >= " + format_number(from, 6) +
-         " (each line the bound on the bias it names; the systematic error: the largest of the derivative's lines plus "
-         "the excluded volume's; the threshold's "
-         "effect is the table's):\n\n" +
-         budget + "\n" + resting;
+         table + "\nThe plateau's error budget at M/m >= " + format_number(from, 6) + " (" + kBudgetRule +
+         "; the threshold's effect is the table's):\n\n" + budget + "\n" + resting;
 }
 
 }  // namespace

@@ -226,8 +226,9 @@ void add_drift_law(const std::vector<double>& mu, const std::vector<double>& y, 
     }
     return std::exp(p[0] - sum * h / 3);
   };
-  std::vector<double> start = {0, shape.params[0], shape.params[1], shape.params[2], shape.params[3]};
-  start[0] = std::log(y.front() / law(start, from) * std::exp(start[0]));
+  // (L* at the first mass is L0: the integral starts there)
+  const std::vector<double> start = {std::log(y.front()), shape.params[0], shape.params[1], shape.params[2],
+                                     shape.params[3]};
   const FitResult f = fit_model(law, start, mu, y, err);
   if (!fits(f)) {
     not_fitting.push_back(formula + " (" + chi2_text(f) + ")");

@@ -147,7 +147,9 @@ namespace {
 // whole slope can miss this: its biases at the masses partly cancel in the slope.
 Difference masses_own_line(const TeffAnalysis& a, const std::vector<PointNumbers>& rows, SlopeMethod m, double from,
                            double to) {
+  const std::string source = "the masses' own systematic errors through the slope";
   const std::vector<std::size_t> idx = kappa_points(a.main, m, from, to);
+  if (idx.size() < 2) return {std::nan(""), 0.0, source};
   const int k = method_index(m);
   double mean = 0, sxx = 0, bound = 0;
   for (std::size_t i : idx) mean += std::log(a.main.points[i].mu) / idx.size();
@@ -156,8 +158,7 @@ Difference masses_own_line(const TeffAnalysis& a, const std::vector<PointNumbers
     const Value kappa = i < rows.size() ? rows[i].kappa[k] : kNoValue;
     bound += std::fabs((std::log(a.main.points[i].mu) - mean) / sxx) * kappa.s / kappa.v;
   }
-  if (idx.size() < 2) bound = std::nan("");
-  return {bound, 0.0, "the masses' own systematic errors through the slope"};
+  return {bound, 0.0, source};
 }
 }  // namespace
 
@@ -191,6 +192,15 @@ void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of
   if (std::isfinite(v.v)) v.s = systematic_of(budget);
 }
 
+Value with_stand_in_biases(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q, const MethodBias& check,
+                           QuantityBias StandInCheck::*of, std::vector<Difference>& lines) {
+  lines = differences(a, m, q);
+  Value v = a.main.has(m) ? q(a.main, m) : kNoValue;
+  v.s = std::nan("");
+  add_stand_in_biases(check, of, method_index(m), v, lines);
+  return v;
+}
+
 void add_point_stand_in_biases(const MethodBias& check, const TeffAnalysis& a, std::vector<PointNumbers>& rows) {
   struct Field {
     std::array<Value, 2> PointNumbers::*of;
@@ -201,9 +211,9 @@ void add_point_stand_in_biases(const MethodBias& check, const TeffAnalysis& a, s
                           {&PointNumbers::over_TL, over_TL_of},
                           {&PointNumbers::over_TP, over_TP_of},
                           {&PointNumbers::kappa, kappa_of}};
+  if (!check.done()) return;
   for (const StandInCheck& c : check.checks)
     if (c.slope_bias.size() != rows.size()) return;  // (the check's points are the rows')
-  if (!check.done()) return;
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (SlopeMethod m : kSlopeMethods) {
       const int k = method_index(m);

@@ -104,6 +104,15 @@ std::array<Value, 2> by_method(const std::function<Value(SlopeMethod)>& f);
 // represent is carried, not only used to choose between them.
 void add_stand_in_biases(const MethodBias& check, QuantityBias StandInCheck::*of, int k, Value& v,
                          std::vector<Difference>& budget);
+// A group quantity by method m with its whole budget (`lines`): the alternatives' differences
+// and the check's signed biases of it (`of`), its systematic error made from them.
+Value with_stand_in_biases(const TeffAnalysis& a, SlopeMethod m, const GroupQuantity& q, const MethodBias& check,
+                           QuantityBias StandInCheck::*of, std::vector<Difference>& lines);
+
+// How a budget's lines make the systematic error, in the reports' words (systematic_of).
+inline constexpr const char* kBudgetRule =
+    "each line the bound on the bias it names; the systematic error: the largest of the derivative's lines plus the "
+    "excluded volume's";
 
 // The same for every point's derived numbers (slope, T_eff and its ratios, kappa), from the
 // check's relative bias of dL*/dmu at that point on each stand-in that fits: their systematic
