@@ -11,6 +11,7 @@ add_executable(vibropiston_tests
   test_event_queue.cpp
   test_grid.cpp
   test_engine_hard.cpp
+  test_engine_domains.cpp
   test_exact_equilibrium.cpp
   test_rng.cpp
   test_analysis.cpp

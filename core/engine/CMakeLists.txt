@@ -13,6 +13,8 @@ add_library(vibropiston_engine STATIC
   engine_validate.cpp
   engine_layout.cpp
   engine_predict.cpp
+  engine_domains.cpp
+  domains.cpp
   tally.cpp
 )
 # The batch contact solvers vectorise only when sqrt need not set errno and selections may

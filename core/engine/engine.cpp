@@ -80,6 +80,12 @@ void Engine::init_common() {
   external_id_.resize(n);
   for (int i = 0; i < n; ++i) external_id_[i] = i;
   index_ids();
+  time_schedule_ = tuning_.time_schedule || tuning_.domains_x * tuning_.domains_z > 1;
+  by_domains_ = tuning_.domains_x * tuning_.domains_z > 1;
+  if (by_domains_ && scene_.has_piston())
+    throw EngineError("domains_x x domains_z = " + std::to_string(tuning_.domains_x) + " x " +
+                      std::to_string(tuning_.domains_z) +
+                      ": region by region runs the periodic bulk box only (wall = periodic)");
   renumber_every_ = tuning_.never_renumber   ? 0
                     : tuning_.renumber_every ? tuning_.renumber_every
                     : n >= kRenumberFrom     ? kEventsPerRenumbering * static_cast<std::uint64_t>(n)
@@ -154,6 +160,7 @@ std::size_t Engine::memory_bytes() const {
                       best_pair_.capacity() * sizeof(Event) +
                       (external_id_.capacity() + internal_index_.capacity() + cell_curve_.capacity()) * sizeof(int);
   bytes += grid_.memory_bytes() + queue_.memory_bytes();
+  for (const EventQueue& q : domain_queues_) bytes += q.memory_bytes();
   return bytes;
 }
 
@@ -211,6 +218,8 @@ void Engine::flush() {
 }
 
 void Engine::start_measuring(double z_ref, DwellHistogram* dwell) {
+  if (by_domains_)
+    throw EngineError("measuring while region by region (domains_x x domains_z > 1) is not supported yet");
   measuring_ = true;
   z_ref_ = z_ref;
   dwell_ = dwell;
@@ -235,15 +244,32 @@ bool Engine::is_stale(int slot) const {
 // next event that really happens. Moves no body and not the clock: readers may sample any
 // time up to next_event_time() afterwards.
 void Engine::settle() {
+  if (by_domains_) {
+    settle_by_regions();
+    return;
+  }
   while (queue_.top_time() < kNever && is_stale(queue_.top())) {
     ++counters_.stale;
-    predict(queue_.top());
+    if (time_schedule_)
+      renew_stale(queue_.top(), queue_.top_time());
+    else
+      predict(queue_.top());
   }
+}
+
+// The time schedule: a prediction found out of date is made again from its own time, not from
+// the last event's (which, region by region, is another domain's business): the same
+// prediction whichever region's events came before it.
+void Engine::renew_stale(int slot, double time) {
+  const double last_event_time = now_;
+  now_ = time;
+  predict(slot);
+  now_ = last_event_time;
 }
 
 double Engine::next_event_time() {
   settle();
-  return queue_.top_time();
+  return by_domains_ ? global_head().time : queue_.top_time();
 }
 
 // Watchdog: the clock never runs back, and zero-time events in a row stay few (more mean a
@@ -311,12 +337,8 @@ void Engine::dilution_failure() const {
   }
 }
 
-bool Engine::step() {
-  settle();
-  const int slot = queue_.top();
-  const double t = queue_.top_time();
-  if (!(t < kNever)) return false;
-  watch_clock(slot, t);
+// One event, whichever the order (step's and, region by region, each domain's).
+[[gnu::always_inline]] inline void Engine::process(int slot, double t) {
   now_ = t;
   const Event e = events_[slot];
   handle(slot, e);
@@ -325,8 +347,32 @@ bool Engine::step() {
   last_event_body_ = slot;
   ++counters_.events;
   if (measuring_) ++tally_.events;
-  if (rebase_due()) rebase();
-  if (renumber_due()) renumber();
+}
+
+// Region by region (engine_domains.cpp): a domain's head renewed if out of date, else its
+// event processed (the domains keep the clocks' watch themselves).
+void Engine::process_head(const Key& key) {
+  if (is_stale(key.slot)) {
+    ++counters_.stale;
+    renew_stale(key.slot, key.time);
+    return;
+  }
+  process(key.slot, key.time);
+}
+
+bool Engine::step() {
+  settle();
+  if (time_schedule_) keep_time_schedule();
+  const Key head = by_domains_ ? global_head() : Key{queue_.top_time(), queue_.top()};
+  const int slot = head.slot;
+  const double t = head.time;
+  if (!(t < kNever)) return false;
+  watch_clock(slot, t);
+  process(slot, t);
+  if (!time_schedule_) {
+    if (rebase_due()) rebase();
+    if (renumber_due()) renumber();
+  }
   return true;
 }
 
@@ -365,7 +411,7 @@ void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
 void Engine::do_pair(int i, int j) {
   for (int k : {i, j}) {
     grid_.prefetch_disk(k);
-    queue_.prefetch(k);
+    slot_queue(k).prefetch(k);
     __builtin_prefetch(&best_pair_[k]);
   }
   advance_disk(i, now_);
@@ -489,9 +535,10 @@ void Engine::do_crossing(int i, int side) {
     default:
       throw EngineError("crossing with bad side for " + describe(i));
   }
-  queue_.prefetch(i);
+  slot_queue(i).prefetch(i);
   grid_.prefetch_neighbourhood(grid_.cell(col, row));
   grid_.move(i, grid_.cell(col, row));
+  if (by_domains_) leave_domain(i, c);
   sync(i);
   ++counters_.crossings;
   predict_after_crossing(i, side);
@@ -525,6 +572,8 @@ void Engine::set_rebase_horizon() {
   // fall through the whole column.
   const double v = 4 * std::sqrt(v2) + std::sqrt(2 * g_ * std::max(piston_.z, scene_.diameter)) + 1e-300;
   rebase_horizon_ = kClockTolerance * scene_.diameter / (v * std::numeric_limits<double>::epsilon());
+  if (time_schedule_ && tuning_.rebase_interval > 0)
+    rebase_horizon_ = std::min(rebase_horizon_, tuning_.rebase_interval);
 }
 
 void Engine::rebase() {
@@ -542,6 +591,7 @@ void Engine::rebase() {
   integrated_until_ = 0;
   time_offset_ += shift;
   last_shift_ = shift;
+  near_clock_ -= shift;
   events_since_rebase_ = 0;
   ++counters_.rebases;
   set_rebase_horizon();
@@ -558,11 +608,44 @@ void Engine::rebase() {
   // event before 2 * shift (Sterbenz), and it spares a prediction of every body.
   for (Event& e : events_) e.time -= shift;
   for (Event& e : best_pair_) e.time -= shift;
-  queue_.shift(shift);
+  if (!by_domains_) queue_.shift(shift);
+  for (EventQueue& q : domain_queues_) q.shift(shift);
+  renumber_at_ -= shift;
 }
 
 [[gnu::always_inline]] inline bool Engine::renumber_due() {
   return renumber_every_ && ++events_since_renumber_ >= renumber_every_;
+}
+
+// The time schedule: the rebase once the first event that really happens is at or past the
+// horizon, the renumbering once it is at or past renumber_at_ (each before that event).
+// Region by region the same: every domain stops before the earlier of the two (schedule_limit).
+double Engine::schedule_limit() const {
+  return std::min(tuning_.never_rebase ? kNever : rebase_horizon_, renumber_every_ ? renumber_at_ : kNever);
+}
+
+void Engine::keep_time_schedule() {
+  auto next = [this] { return by_domains_ ? global_head().time : queue_.top_time(); };
+  if (!(next() < kNever)) return;
+  if (!tuning_.never_rebase && next() >= rebase_horizon_) rebase();
+  if (renumber_every_ && next() >= renumber_at_) renumber();
+}
+
+// Every kEventsPerRenumbering events per disk, as the count rule, but at a time: the interval
+// the last one took scaled to that many events (the first from a crossing time per disk).
+void Engine::set_renumber_time(std::uint64_t events_in_interval) {
+  if (!renumber_every_) return;
+  if (events_in_interval == 0 || renumber_interval_ <= 0) {
+    double v2 = 0;
+    for (const auto& d : disk_) v2 += d.vx * d.vx + d.vz * d.vz;
+    const double speed = std::sqrt(v2 / scene_.n) + 1e-300;
+    renumber_interval_ = static_cast<double>(kEventsPerRenumbering) * grid_.shape().cell_width / speed;
+  } else {
+    const double scale = static_cast<double>(renumber_every_) / static_cast<double>(events_in_interval);
+    renumber_interval_ *= std::clamp(scale, 0.25, 4.0);
+  }
+  renumber_at_ = now_ + renumber_interval_;
+  events_at_renumber_ = counters_.events;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -574,6 +657,10 @@ void Engine::advance_events(std::uint64_t count) {
 }
 
 void Engine::advance_to(double time) {
+  if (by_domains_) {
+    advance_by_regions(time);
+    return;
+  }
   while (next_event_time() <= time) {
     const std::uint64_t before = epoch();
     if (!step()) return;

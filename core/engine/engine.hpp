@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/engine/archive.hpp"
+#include "core/engine/domains.hpp"
 #include "core/engine/event.hpp"
 #include "core/engine/event_queue.hpp"
 #include "core/engine/grid.hpp"
@@ -70,6 +71,29 @@ struct EngineTuning {
   bool never_rebase = false;         // one clock for the whole run: bench/energy_drift measures what rebasing buys
   std::uint64_t renumber_every = 0;  // valid events between renumberings into memory order (0: automatic)
   bool never_renumber = false;       // the disks kept in their ids' order (tests compare the two)
+  // Region by region (the bulk box only): the grid cut into domains_x x domains_z domains
+  // (core/engine/domains.hpp), each with its own calendar; advance_to then processes each
+  // domain's private events on their own and the events near the domains' boundaries in the
+  // global order, with the sequential engine's trajectory under time_schedule. 1 x 1: off.
+  int domains_x = 1, domains_z = 1;
+  // The clock's rebase and the memory order's renumbering at times instead of event counts,
+  // and out-of-date predictions renewed at their own time instead of the last event's: the
+  // rules under which the order of events in different regions cannot change a trajectory
+  // (implied by domains; the sequential engine with it gives their trajectory).
+  bool time_schedule = false;
+  double rebase_interval = 0;  // time schedule: rebase at least this often in time (0: by the clock's digits alone)
+  bool undo_always = false;  // region by region: every near event undoes the private events run past it, needed or not
+                             // (tests the undo)
+};
+
+// What region-by-region processing did (EngineTuning::domains_x/z): not part of the state.
+struct DomainStats {
+  std::uint64_t windows = 0;           // advance_to calls' stretches between barriers (rebase, renumbering, target)
+  std::uint64_t private_events = 0;    // processed inside one domain (renewals of out-of-date predictions included)
+  std::uint64_t near_events = 0;       // processed in the global order
+  std::uint64_t conflicts = 0;         // near events that found their domain's private events run past them
+  std::uint64_t rolled_back = 0;       // private events undone by those conflicts (and processed again)
+  std::uint64_t undo_records_max = 0;  // the longest undo log held by one domain
 };
 
 class Engine {
@@ -135,6 +159,10 @@ class Engine {
   double total_energy() const;       // kinetic + potential of disks and piston, at now()
   std::uint64_t state_hash() const;  // over the disks in id order: the memory order leaves it as it is
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
+  // Region by region: the domains (1 when off) and what processing by them did.
+  int domains() const { return by_domains_ ? domain_map_.domains() : 1; }
+  const DomainMap& domain_map() const { return domain_map_; }
+  const DomainStats& domain_stats() const { return domain_stats_; }
 
   // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
   // disks outside wall..piston, cell bookkeeping, queue order.
@@ -201,10 +229,17 @@ class Engine {
   void sync_all();
   void advance_piston(double time);
   void handle(int slot, const Event& e);               // the switch over event kinds
+  void process(int slot, double t);                    // the event of the slot at time t (the clock set)
   void watch_clock(int slot, double t);                // watchdogs: a clock run back or stuck,
   void watch_dilution();                               // a gas that never collides,
   void watch_collapse(int i, int j, double approach);  // an inelastic collapse
   bool rebase_due();
+  // The time schedule (EngineTuning::time_schedule): renewals of out-of-date tops before
+  // `limit` (the earlier of the rebase horizon and the next renumbering), then either when due.
+  void keep_time_schedule();
+  double schedule_limit() const;
+  void renew_stale(int slot, double time);  // predicts the slot again from its own time (time schedule)
+  void set_renumber_time(std::uint64_t events_in_interval);
   // the watchdogs' failures: the message, out of the event loop ([[noreturn]]: they throw)
   [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t) const;
   [[noreturn, gnu::cold, gnu::noinline]] void dilution_failure() const;
@@ -221,8 +256,30 @@ class Engine {
   void renumber();   // the disks' records into the cells' curve order
   bool index_ids();  // internal_index_ from external_id_; false unless the ids are 0 .. N-1 once each
   std::string describe(int i) const;
-  struct CellOrdered {           // the disks' positions at now(), cell by cell (for validate)
-    std::vector<int> start, id;  // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
+
+  // ---- region by region (engine_domains.cpp) ----------------------------------------------
+  EventQueue& slot_queue(int slot) {  // the calendar holding the slot
+    return by_domains_ ? domain_queues_[slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot))] : queue_;
+  }
+  void reset_calendars();                  // every slot at never, in the calendars the grid's shape gives
+  void rebuild_calendars();                // each calendar's bucket width from its events
+  void leave_domain(int i, int old_cell);  // a disk that crossed into another domain leaves its calendar
+  struct Key {                             // an event's place in the global order: earlier time, then lower slot
+    double time;
+    int slot;
+    bool operator<(const Key& o) const { return time < o.time || (time == o.time && slot < o.slot); }
+  };
+  Key domain_head(int domain);            // the domain calendar's first slot and time
+  Key global_head();                      // the earliest of the domains' heads (every calendar's tops renewed)
+  bool event_is_private(int slot) const;  // its every cell (before and after) of private depth
+  void process_head(const Key& key);      // an out-of-date top renewed, or the event processed
+  void run_private(int domain, double limit);
+  void roll_back(int domain, const Key& key);  // the domain's private events after `key` undone
+  void trim_logs(const Key& settled);          // undo records before `settled` dropped (final)
+  void advance_by_regions(double limit);       // every key with time < limit, region by region
+  void settle_by_regions();                    // out-of-date tops renewed in the global order
+  struct CellOrdered {                         // the disks' positions at now(), cell by cell (for validate)
+    std::vector<int> start, id;                // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
     std::vector<double> x, z;
   };
   void check_overlaps(int c, const CellOrdered& cells, const std::string& when) const;
@@ -283,6 +340,10 @@ class Engine {
   std::uint64_t events_since_rebase_ = 0;
   std::uint64_t events_at_same_time_ = 0;
   double grid_built_z_ = 0;  // piston height the grid was sized for
+  bool time_schedule_ = false;
+  double renumber_at_ = 0;        // time schedule: renumber before the first event from this time
+  double renumber_interval_ = 0;  // (time schedule) the time kEventsPerRenumbering events per disk took last
+  std::uint64_t events_at_renumber_ = 0;
 
   Counters counters_;
   Event last_event_;
@@ -292,6 +353,27 @@ class Engine {
   double integrated_until_ = 0;
   DwellHistogram* dwell_ = nullptr;
   Tally tally_;
+
+  // Region by region (engine_domains.cpp).
+  struct Undo {  // what a private event changed, to undo it
+    Key key;
+    int bodies;  // 1 or 2
+    int body[2];
+    DiskRecord record[2];
+    Event event[2], best[2];
+    int old_cell, old_slot;  // a crossing's cell and member slot before (old_cell -1 otherwise)
+    Counters counters;       // before the event; once it is processed, what it added
+    double last_time;        // the domain's private clock before
+  };
+  void save_undo(int domain, const Key& key);
+  bool by_domains_ = false;
+  DomainMap domain_map_;
+  std::vector<EventQueue> domain_queues_;
+  std::vector<std::vector<Undo>> undo_;  // per domain, in its processing order
+  std::vector<std::size_t> undo_first_;  // per domain: records before it are final
+  std::vector<double> private_clock_;    // per domain: time of its last private event (the clock watchdog)
+  double near_clock_ = 0;                // time of the last near event
+  DomainStats domain_stats_;
 };
 
 // The reads are inline: the pair scans call them for every partner they try.
@@ -315,6 +397,8 @@ inline double Engine::piston_velocity_at(double time) const {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
+  if (time_schedule_)
+    throw CheckpointError("checkpoints of an engine under the time schedule (region by region) are not supported yet");
   std::uint64_t rng[4];
   if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
   for (auto& w : rng) a.io(w);

@@ -185,14 +185,14 @@ void Engine::build_grid() {
   }
   piston_row_ = scene_.has_piston() ? grid_.row_of(piston_.z - radius_) : 0;
   cell_curve_.clear();  // of the old shape (the next renumbering makes it again)
-  queue_.reset(scene_.n + 1);
+  reset_calendars();
   // In cell order: neighbouring predictions read the same cells, which stay in cache (in index
   // order a large box reads its disks' neighbourhoods from all over memory). The calendar's
   // order is (time, slot) whatever the order of updates, so the trajectory is the same.
   for (int c = 0; c < grid_.cells(); ++c)
     for (int i : grid_.members(c)) predict(i);
   predict_piston_row();
-  queue_.rebuild();  // bucket width for the events now at hand
+  rebuild_calendars();  // bucket width for the events now at hand
 }
 
 // Lower edges of full-width rows holding about `per_row` disks each, so that their heights
@@ -264,9 +264,11 @@ void Engine::renumber() {
     last_event_body_ = new_of_old[static_cast<std::size_t>(last_event_body_)];
   index_ids();
   grid_.renumber(new_of_old);
-  queue_.renumber(old_of_new);
+  if (!by_domains_) queue_.renumber(old_of_new);
+  for (EventQueue& q : domain_queues_) q.renumber(old_of_new);
   events_since_renumber_ = 0;
   ++renumberings_;
+  if (time_schedule_) set_renumber_time(counters_.events - events_at_renumber_);
 }
 
 bool Engine::index_ids() {

@@ -319,7 +319,7 @@ Engine::Kinematics Engine::kinematics(int i) const {
   e.time += now_;
   if (best_pair_[i].time < e.time) e = best_pair_[i];
   events_[i] = e;
-  queue_.update(i, e.time);
+  slot_queue(i).update(i, e.time);
 }
 
 void Engine::predict(int i) {
@@ -410,7 +410,7 @@ void Engine::predict_piston_row() {
     e.time += now_;
   }
   events_[scene_.n] = e;
-  queue_.update(scene_.n, e.time);
+  slot_queue(scene_.n).update(scene_.n, e.time);
 }
 
 // A disk of a row that has just come within the piston's reach (its predictions did not look
@@ -428,14 +428,14 @@ void Engine::refresh_piston_contact(int i) {
     e.kind = EventKind::disk_piston;
     e.partner_count = piston_count_;
     events_[i] = e;
-    queue_.update(i, t);
+    slot_queue(i).update(i, t);
   }
 }
 
 void Engine::reset_predictions() {
   for (int i = 0; i < scene_.n; ++i) predict(i);
   predict_piston_row();
-  queue_.rebuild();  // bucket width for the events now at hand (times moved in a rebase)
+  rebuild_calendars();  // bucket width for the events now at hand (times moved in a rebase)
 }
 
 }  // namespace vp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/engine/contact.hpp"
 #include "core/engine/engine.hpp"
 #include "core/engine/format.hpp"
 #include "core/engine/periodic.hpp"
@@ -78,7 +79,19 @@ void Engine::validate() const {
   }
   cells.start.push_back(static_cast<int>(cells.id.size()));
   for (int c = 0; c < grid_.cells(); ++c) check_overlaps(c, cells, when);
-  if (!queue_.check()) throw EngineError("validate: event queue out of order" + when);
+  if (!by_domains_ && !queue_.check()) throw EngineError("validate: event queue out of order" + when);
+  for (std::size_t k = 0; k < domain_queues_.size(); ++k)
+    if (!domain_queues_[k].check())
+      throw EngineError("validate: domain " + std::to_string(k) + "'s event queue out of order" + when);
+  for (int slot = 0; by_domains_ && slot <= scene_.n; ++slot) {
+    const int own = slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot));
+    for (int k = 0; k < domain_map_.domains(); ++k) {
+      const double t = domain_queues_[static_cast<std::size_t>(k)].time_of(slot);
+      if (k == own ? t != events_[static_cast<std::size_t>(slot)].time : t < kNever)
+        throw EngineError("validate: slot " + std::to_string(slot) + " in the calendar of domain " + std::to_string(k) +
+                          (k == own ? " has a time other than its event's" : ", not its own domain's") + when);
+    }
+  }
   for (int i = 0; i < scene_.n; ++i) {
     const int id = external_id_[static_cast<std::size_t>(i)];
     if (id < 0 || id >= scene_.n || internal_index_[static_cast<std::size_t>(id)] != i)

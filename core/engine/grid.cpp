@@ -182,4 +182,25 @@ void Grid::move(int disk, int cell) {
   insert(disk, cell);
 }
 
+void Grid::move_back(int disk, int cell, int slot) {
+  remove(disk);
+  insert(disk, cell);
+  const int end = slot_in_cell_[disk];
+  if (end == slot) return;
+  // The member at `slot` came from the end when the disk left: the two trade places again.
+  if (mirrored()) {
+    Mirror& m = mirror_[cell];
+    const int other = m.ids[static_cast<std::size_t>(slot)];
+    std::swap(m.ids[static_cast<std::size_t>(slot)], m.ids[static_cast<std::size_t>(end)]);
+    for (std::size_t a = 0; a < 5; ++a) std::swap(m.data[a * m.stride + slot], m.data[a * m.stride + end]);
+    slot_in_cell_[other] = end;
+  } else {
+    int* list = block_members(blocks_[cell]);
+    const int other = list[slot];
+    std::swap(list[slot], list[end]);
+    slot_in_cell_[other] = end;
+  }
+  slot_in_cell_[disk] = slot;
+}
+
 }  // namespace vp

@@ -49,6 +49,10 @@ class Grid {
   double min_row_height() const;
   void insert(int disk, int cell);
   void move(int disk, int cell);
+  // Undoes move(disk, ...) exactly: the disk back into `cell` at member slot `slot` (its
+  // slot_of() before the move), the member that had taken that slot back at the end, where the
+  // move had found it; every later change to both cells undone first.
+  void move_back(int disk, int cell, int slot);
   // Every disk renamed, disk i becoming new_of_old[i] (the engine's memory order): each keeps
   // its cell and its slot there, so the mirrors stay as they are.
   void renumber(const std::vector<int>& new_of_old);

@@ -1,0 +1,147 @@
+// Region by region (core/engine/engine_domains.cpp, core/engine/domains.hpp): the domains'
+// cut, and the trajectory against the sequential engine under the same time schedule.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "core/engine/engine.hpp"
+
+using namespace vp;
+
+namespace {
+
+SceneParams domain_box(int n, double phi) {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = n;
+  s.width = s.height = std::sqrt(n * 3.14159 / 4 / phi);
+  s.seed = 2026;
+  return s;
+}
+
+EngineTuning scheduled(int domains_x, int domains_z) {
+  EngineTuning t;
+  t.time_schedule = true;
+  t.domains_x = domains_x;
+  t.domains_z = domains_z;
+  t.rebase_interval = 7.5;  // a rebase every few collisions per disk, to test it too
+  t.renumber_every = 0;     // (the box is below kRenumberFrom: set below where wanted)
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("DomainMap: domains in blocks, depth counted to the nearest other domain, periodic") {
+  const DomainMap map(16, 8, 2, 1);
+  REQUIRE(map.domains() == 2);
+  CHECK(map.domain_of(0) == 0);
+  CHECK(map.domain_of(7) == 0);
+  CHECK(map.domain_of(8) == 1);
+  CHECK(map.domain_of(16 * 7 + 15) == 1);
+  // Column 0 touches column 15 (the other domain, across the periodic edge): depth 0; column 3
+  // lies 3 columns from column 15 and 4 from column 8.
+  CHECK(map.depth_of(0) == 0);
+  CHECK(map.depth_of(3) == 3);
+  CHECK(map.depth_of(4) == 3);
+  CHECK(map.depth_of(7) == 0);
+  CHECK(map.private_cell(3));
+  CHECK_FALSE(map.private_cell(2));
+  // Uncut rows do not limit the depth.
+  CHECK(map.depth_of(16 * 7 + 3) == 3);
+  const DomainMap blocks(16, 16, 2, 2);
+  CHECK(blocks.domains() == 4);
+  CHECK(blocks.domain_of(16 * 8 + 8) == 3);
+  CHECK(blocks.depth_of(16 * 3 + 4) == 3);
+  CHECK(blocks.depth_of(16 * 1 + 4) == 1);
+}
+
+TEST_CASE("DomainMap: a domain narrower than its private core is refused, naming the key and the range") {
+  try {
+    DomainMap(20, 20, 3, 1);
+    FAIL("no error");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    CHECK(what.find("domains_x = 3") != std::string::npos);
+    CHECK(what.find("allowed 1 to 2") != std::string::npos);
+  }
+  CHECK_THROWS_AS(DomainMap(20, 20, 1, 0), std::invalid_argument);
+}
+
+TEST_CASE("Engine by domains: only the bulk box, and no measuring or checkpoint yet") {
+  SceneParams column;  // the default scene, under a piston
+  CHECK_THROWS_AS(Engine(column, 0, scheduled(2, 1)), EngineError);
+  Engine e(domain_box(4096, 0.1), 0, scheduled(2, 2));
+  CHECK(e.domains() == 4);
+  CHECK_THROWS_AS(e.start_measuring(0, nullptr), EngineError);
+}
+
+// The same start run sequentially under the time schedule and region by region: after every
+// stretch the same state (hash over the disks by id, the clock, the counts), valid.
+TEST_CASE("Engine by domains: the sequential trajectory, bit for bit, for every cut") {
+  const double phi = GENERATE(0.1, 0.3);
+  const int n = 4096;
+  const SceneParams scene = domain_box(n, phi);
+  EngineTuning plain = scheduled(1, 1);
+  plain.renumber_every = 2 * n;  // the time schedule's renumbering, too
+  struct Cut {
+    int x, z;
+    bool undo_always;
+  };
+  for (const Cut cut : {Cut{2, 1, false}, Cut{2, 2, false}, Cut{1, 4, false}, Cut{4, 4, false}, Cut{2, 2, true}}) {
+    INFO("phi " << phi << ", domains " << cut.x << " x " << cut.z << (cut.undo_always ? ", undoing always" : ""));
+    EngineTuning tuning = scheduled(cut.x, cut.z);
+    tuning.renumber_every = 2 * n;
+    tuning.undo_always = cut.undo_always;
+    Engine regions(scene, 0, tuning);
+    Engine reference(scene, 0, plain);
+    REQUIRE(regions.state_hash() == reference.state_hash());
+    double time = 0;
+    for (int stretch = 0; stretch < 6; ++stretch) {
+      time += 1.7;
+      reference.advance_to(time - reference.time_offset());
+      regions.advance_to(time - regions.time_offset());
+      INFO("stretch " << stretch << ", t = " << time);
+      REQUIRE(regions.counters().events == reference.counters().events);
+      CHECK(regions.counters().pair == reference.counters().pair);
+      CHECK(regions.counters().crossings == reference.counters().crossings);
+      CHECK(regions.counters().stale == reference.counters().stale);
+      CHECK(regions.epoch() == reference.epoch());
+      CHECK(regions.renumberings() == reference.renumberings());
+      REQUIRE(regions.state_hash() == reference.state_hash());
+      REQUIRE_NOTHROW(regions.validate());
+    }
+    CHECK(reference.epoch() >= 1);
+    CHECK(reference.tau() > 5);
+    const DomainStats& st = regions.domain_stats();
+    CHECK(st.private_events > 0);
+    CHECK(st.near_events > 0);
+    // Undoing always undoes thousands of private events (of crossings, collisions and renewals)
+    // and processes them again: the same trajectory all the same.
+    if (cut.undo_always) CHECK(st.rolled_back > 1000);
+    // 2 domains of 64 x 32 cells: their private cores (depth 3 and more) hold 58 x 32 of them.
+    if (cut.x == 2 && cut.z == 1) CHECK(st.private_events > 3 * st.near_events);
+  }
+}
+
+// step() by domains is the global order over the domains' calendars: the sequential trajectory
+// event by event.
+TEST_CASE("Engine by domains: step by step, the same events in the same order") {
+  const SceneParams scene = domain_box(4096, 0.2);
+  Engine sequential(scene, 0, scheduled(1, 1));
+  Engine regions(scene, 0, scheduled(2, 2));
+  for (int k = 0; k < 60000; ++k) {
+    REQUIRE(regions.step());
+    REQUIRE(sequential.step());
+    if (k % 997 == 0) {
+      REQUIRE(regions.last_event().time == sequential.last_event().time);
+      REQUIRE(regions.last_event_body() == sequential.last_event_body());
+    }
+  }
+  CHECK(regions.state_hash() == sequential.state_hash());
+  // and region by region from there on
+  regions.advance_to(regions.now() + 3);
+  sequential.advance_to(sequential.now() + 3);
+  CHECK(regions.state_hash() == sequential.state_hash());
+  CHECK_NOTHROW(regions.validate());
+}
