@@ -244,16 +244,24 @@ bool Engine::is_stale(int slot) const {
 // next event that really happens. Moves no body and not the clock: readers may sample any
 // time up to next_event_time() afterwards.
 void Engine::settle() {
-  if (by_domains_) {
-    settle_by_regions();
+  if (time_schedule_) {
+    settle_on_schedule();
     return;
   }
   while (queue_.top_time() < kNever && is_stale(queue_.top())) {
     ++counters_.stale;
-    if (time_schedule_)
-      renew_stale(queue_.top(), queue_.top_time());
-    else
-      predict(queue_.top());
+    predict(queue_.top());
+  }
+}
+
+void Engine::settle_on_schedule() {
+  if (by_domains_) {
+    global_head();  // (it renews the out-of-date heads in the global order)
+    return;
+  }
+  while (queue_.top_time() < kNever && is_stale(queue_.top())) {
+    ++counters_.stale;
+    renew_stale(queue_.top(), queue_.top_time());
   }
 }
 
@@ -361,18 +369,26 @@ void Engine::process_head(const Key& key) {
 }
 
 bool Engine::step() {
+  if (time_schedule_) return step_on_schedule();
   settle();
-  if (time_schedule_) keep_time_schedule();
-  const Key head = by_domains_ ? global_head() : Key{queue_.top_time(), queue_.top()};
-  const int slot = head.slot;
-  const double t = head.time;
+  const int slot = queue_.top();
+  const double t = queue_.top_time();
   if (!(t < kNever)) return false;
   watch_clock(slot, t);
   process(slot, t);
-  if (!time_schedule_) {
-    if (rebase_due()) rebase();
-    if (renumber_due()) renumber();
-  }
+  if (rebase_due()) rebase();
+  if (renumber_due()) renumber();
+  return true;
+}
+
+// step() under the time schedule (and by domains: the global order over their calendars).
+bool Engine::step_on_schedule() {
+  settle();
+  keep_time_schedule();
+  const Key head = by_domains_ ? global_head() : Key{queue_.top_time(), queue_.top()};
+  if (!(head.time < kNever)) return false;
+  watch_clock(head.slot, head.time);
+  process(head.slot, head.time);
   return true;
 }
 

@@ -222,6 +222,8 @@ class Engine {
   void predict_piston_row();
   bool is_stale(int slot) const;
   void settle();
+  void settle_on_schedule();
+  bool step_on_schedule();
   void refresh_piston_contact(int i);
   double piston_contact_time(int i) const;
   void advance_disk(int i, double time);
@@ -276,8 +278,7 @@ class Engine {
   void run_private(int domain, double limit);
   void roll_back(int domain, const Key& key);  // the domain's private events after `key` undone
   void trim_logs(const Key& settled);          // undo records before `settled` dropped (final)
-  void advance_by_regions(double limit);       // every key with time < limit, region by region
-  void settle_by_regions();                    // out-of-date tops renewed in the global order
+  void advance_by_regions(double time);        // every key with time <= `time`, region by region
   struct CellOrdered {                         // the disks' positions at now(), cell by cell (for validate)
     std::vector<int> start, id;                // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
     std::vector<double> x, z;

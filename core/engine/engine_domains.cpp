@@ -71,10 +71,6 @@ Engine::Key Engine::global_head() {
   }
 }
 
-void Engine::settle_by_regions() {
-  global_head();
-}
-
 namespace {
 
 // The cell a disk in `cell` crosses into through `side` (the bulk box: periodic both ways).
