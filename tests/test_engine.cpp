@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/engine/engine.hpp"
+#include "tests/bulk_box.hpp"
 
 using namespace vp;
 
@@ -322,16 +323,6 @@ TEST_CASE("reading positions never changes the trajectory", "[engine][determinis
 // ---- memory order (Engine::renumber) -------------------------------------------------------
 
 namespace {
-
-// An elastic periodic box of n disks at packing fraction phi.
-SceneParams bulk_box(int n, double phi) {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = n;
-  s.width = s.height = std::sqrt(n * 3.14159 / 4 / phi);
-  return s;
-}
 
 // The same scene twice, one engine renumbered every `every` events and one never: after each
 // block of events both have the same state (by id), the same last event and the same counts.

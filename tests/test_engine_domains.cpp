@@ -5,17 +5,14 @@
 #include <string>
 
 #include "core/engine/engine.hpp"
+#include "tests/bulk_box.hpp"
 
 using namespace vp;
 
 namespace {
 
 SceneParams domain_box(int n, double phi) {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = n;
-  s.width = s.height = std::sqrt(n * 3.14159 / 4 / phi);
+  SceneParams s = bulk_box(n, phi);
   s.seed = 2026;
   return s;
 }
