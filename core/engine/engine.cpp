@@ -268,12 +268,7 @@ void Engine::settle_on_schedule() {
 // The time schedule: a prediction found out of date is made again from its own time, not from
 // the last event's (which, region by region, is another domain's business): the same
 // prediction whichever region's events came before it.
-void Engine::renew_stale(int slot, double time) {
-  const double last_event_time = now_;
-  now_ = time;
-  predict(slot);
-  now_ = last_event_time;
-}
+void Engine::renew_stale(int slot, double time) { predict(slot, time); }
 
 double Engine::next_event_time() {
   settle();
@@ -322,10 +317,10 @@ void Engine::dilution_failure() const {
 }
 
 // The one switch over the event kinds.
-[[gnu::always_inline]] inline void Engine::handle(int slot, const Event& e) {
+[[gnu::always_inline]] inline void Engine::handle(int slot, const Event& e, Counters& count) {
   switch (e.kind) {
     case EventKind::disk_disk:
-      do_pair(slot, e.partner);
+      do_pair(slot, e.partner, e.time, count);
       break;
     case EventKind::disk_wall:
       do_wall(slot);
@@ -334,7 +329,7 @@ void Engine::dilution_failure() const {
       do_piston(slot);
       break;
     case EventKind::cell_crossing:
-      do_crossing(slot, e.side);
+      do_crossing(slot, e.side, e.time, count);
       break;
     case EventKind::piston_row:
       do_piston_row(e.side);
@@ -349,7 +344,9 @@ void Engine::dilution_failure() const {
 [[gnu::always_inline]] inline void Engine::process(int slot, double t) {
   now_ = t;
   const Event e = events_[slot];
-  handle(slot, e);
+  const std::uint64_t pairs = counters_.pair;
+  handle(slot, e, counters_);
+  if (counters_.pair != pairs) events_without_collision_ = 0;
   watch_dilution();
   last_event_ = e;
   last_event_body_ = slot;
@@ -393,10 +390,10 @@ bool Engine::step_on_schedule() {
 }
 
 // The TC model: a collision within tc of either disk's previous one is elastic.
-[[gnu::always_inline]] inline double Engine::pair_restitution(int i, int j) {
+[[gnu::always_inline]] inline double Engine::pair_restitution(int i, int j, double now, Counters& count) {
   if (scene_.tc > 0 && scene_.alpha < 1 &&
-      (now_ - disk_[i].last_collision < scene_.tc || now_ - disk_[j].last_collision < scene_.tc)) {
-    ++counters_.tc_elastic;
+      (now - disk_[i].last_collision < scene_.tc || now - disk_[j].last_collision < scene_.tc)) {
+    ++count.tc_elastic;
     if (measuring_) ++tally_.tc_elastic;
     return 1;
   }
@@ -405,10 +402,10 @@ bool Engine::step_on_schedule() {
 
 // Watchdog of inelastic collapse: each disk's run of collisions within kRapidGap d / |s . v_ij|
 // of its previous one (`approach`: the pair's approach speed).
-[[gnu::always_inline]] inline void Engine::watch_collapse(int i, int j, double approach) {
+[[gnu::always_inline]] inline void Engine::watch_collapse(int i, int j, double approach, double now) {
   const double rapid_gap = kRapidGap * scene_.diameter / std::max(approach, speed_scale_);
   for (int k : {i, j}) {
-    disk_[k].rapid = (now_ - disk_[k].last_collision < rapid_gap) ? disk_[k].rapid + 1 : 0;
+    disk_[k].rapid = (now - disk_[k].last_collision < rapid_gap) ? disk_[k].rapid + 1 : 0;
     if (disk_[k].rapid > kMaxRapidCollisions) collapse_failure(k, k == i ? j : i, rapid_gap);
   }
 }
@@ -424,14 +421,14 @@ void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
 // The prefetches (hints only) ask for what the two predictions will touch while the
 // collision is computed: in a large box each is a cache miss that would otherwise wait its
 // turn (10^6 disks: +5% collisions/s, docs/PERFORMANCE.md).
-void Engine::do_pair(int i, int j) {
+void Engine::do_pair(int i, int j, double now, Counters& count) {
   for (int k : {i, j}) {
     grid_.prefetch_disk(k);
     slot_queue(k).prefetch(k);
     __builtin_prefetch(&best_pair_[k]);
   }
-  advance_disk(i, now_);
-  advance_disk(j, now_);
+  advance_disk(i, now);
+  advance_disk(j, now);
   DiskState& a = disk_[i];
   DiskState& b = disk_[j];
   const double dx = nearest_image(a.x - b.x, scene_.width);
@@ -439,25 +436,24 @@ void Engine::do_pair(int i, int j) {
   const double dist = std::sqrt(dx * dx + dz * dz);
   const double sx = dx / dist, sz = dz / dist;
   if (sx * (a.vx - b.vx) + sz * (a.vz - b.vz) < 0) {
-    const double alpha = pair_restitution(i, j);
-    watch_collapse(i, j, std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz)));
-    events_without_collision_ = 0;
+    const double alpha = pair_restitution(i, j, now, count);
+    watch_collapse(i, j, std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz)), now);
     const PairCollision pc = collide_disks(a.vx, a.vz, b.vx, b.vz, sx, sz, alpha, scene_.mass);
-    ++counters_.pair;
+    ++count.pair;
     if (measuring_) {
       ++tally_.pair;
       tally_.virial += scene_.diameter * pc.impulse;
       tally_.loss_pair += pc.energy_loss;
     }
-    disk_[i].last_collision = disk_[j].last_collision = now_;
+    disk_[i].last_collision = disk_[j].last_collision = now;
     ++disk_[i].count;
     ++disk_[j].count;
   }
   sync(i);
   sync(j);
   grid_.prefetch_neighbourhood(grid_.cell_of(j));
-  predict(i);
-  predict(j);
+  predict(i, now);
+  predict(j, now);
 }
 
 void Engine::do_wall(int i) {
@@ -517,8 +513,8 @@ void Engine::do_piston(int i) {
   // of the rows in reach is predicted again (docs/PERFORMANCE.md: what that had cost).
 }
 
-void Engine::do_crossing(int i, int side) {
-  advance_disk(i, now_);
+void Engine::do_crossing(int i, int side, double now, Counters& count) {
+  advance_disk(i, now);
   DiskState& s = disk_[i];
   const GridShape& gs = grid_.shape();
   const int c = grid_.cell_of(i);
@@ -556,8 +552,8 @@ void Engine::do_crossing(int i, int side) {
   grid_.move(i, grid_.cell(col, row));
   if (by_domains_) leave_domain(i, c);
   sync(i);
-  ++counters_.crossings;
-  predict_after_crossing(i, side);
+  ++count.crossings;
+  predict_after_crossing(i, side, now);
 }
 
 void Engine::do_piston_row(int side) {

@@ -200,9 +200,9 @@ class Engine {
   struct Kinematics {
     double x, z, vx, vz;  // at now()
   };
-  Kinematics kinematics(int i) const;
+  Kinematics kinematics(int i, double now) const;
   void motion_at(int i, double time, double& x, double& z, double& vx, double& vz) const;  // internal index
-  Event boundary_events(int i, const Kinematics& k) const;
+  Event boundary_events(int i, const Kinematics& k, double now) const;
   struct CellRef {
     int cell;
     double shift_x, shift_z;  // image shift of the cell's members (periodic wraps)
@@ -210,15 +210,21 @@ class Engine {
   bool neighbour_cell(int col, int row, CellRef& ref) const;
   // The pair scans (engine_predict.cpp says when each is used).
   template <bool all_images_x>
-  void try_partner(int i, int j, double shift_x, double shift_z, const Kinematics& k, Event& best) const;
-  void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
-  void scan_two_columns(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
-  void scan_mirrored_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
-  void scan_gathered_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, Event& best) const;
-  void scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const;
-  void schedule(int i, Event pair, const Kinematics& k);
-  void predict(int i);
-  void predict_after_crossing(int i, int side);
+  // (Predictions and the events of disks take the time they happen at, `now`, rather than
+  // reading the engine's clock: region by region, each domain's events have their own.)
+  void try_partner(int i, int j, double shift_x, double shift_z, const Kinematics& k, double now, Event& best) const;
+  void scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now, Event& best) const;
+  void scan_two_columns(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now,
+                        Event& best) const;
+  void scan_mirrored_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now,
+                           Event& best) const;
+  void scan_gathered_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now,
+                           Event& best) const;
+  void scan_rows(int i, int lo, int hi, const Kinematics& k, double now, Event& best) const;
+  void schedule(int i, Event pair, const Kinematics& k, double now);
+  void predict(int i, double now);
+  void predict(int i) { predict(i, now_); }
+  void predict_after_crossing(int i, int side, double now);
   void predict_piston_row();
   bool is_stale(int slot) const;
   void settle();
@@ -230,11 +236,11 @@ class Engine {
   void sync(int i);  // copy the disk's state to its cell's mirror (after every change)
   void sync_all();
   void advance_piston(double time);
-  void handle(int slot, const Event& e);               // the switch over event kinds
+  void handle(int slot, const Event& e, Counters& count);  // the switch over event kinds (at e.time)
   void process(int slot, double t);                    // the event of the slot at time t (the clock set)
   void watch_clock(int slot, double t);                // watchdogs: a clock run back or stuck,
   void watch_dilution();                               // a gas that never collides,
-  void watch_collapse(int i, int j, double approach);  // an inelastic collapse
+  void watch_collapse(int i, int j, double approach, double now);  // an inelastic collapse
   bool rebase_due();
   // The time schedule (EngineTuning::time_schedule): renewals of out-of-date tops before
   // `limit` (the earlier of the rebase horizon and the next renumbering), then either when due.
@@ -246,11 +252,11 @@ class Engine {
   [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t) const;
   [[noreturn, gnu::cold, gnu::noinline]] void dilution_failure() const;
   [[noreturn, gnu::cold, gnu::noinline]] void collapse_failure(int k, int partner, double rapid_gap) const;
-  double pair_restitution(int i, int j);  // alpha, or 1 under the TC model
-  void do_pair(int i, int j);
+  double pair_restitution(int i, int j, double now, Counters& count);  // alpha, or 1 under the TC model
+  void do_pair(int i, int j, double now, Counters& count);
   void do_wall(int i);
   void do_piston(int i);
-  void do_crossing(int i, int side);
+  void do_crossing(int i, int side, double now, Counters& count);
   void do_piston_row(int side);
   void rebase();
   void set_rebase_horizon();

@@ -54,7 +54,7 @@ Event no_event() {
 }  // namespace
 
 // Earliest of the disk's own boundary events (times from now): crossings, wall, piston.
-Event Engine::boundary_events(int i, const Kinematics& k) const {
+Event Engine::boundary_events(int i, const Kinematics& k, double now) const {
   Event best = no_event();
   const int c = grid_.cell_of(i);
   const int col = grid_.column(c), row = grid_.row(c);
@@ -95,8 +95,8 @@ Event Engine::boundary_events(int i, const Kinematics& k) const {
   else
     offer(best, fall_to_level_time(k.z - radius_, k.vz, g_), EventKind::disk_wall, 0, -1, 0);
   if (row >= piston_reach_row()) {
-    const double gap = piston_height_at(now_) - radius_ - k.z;
-    offer(best, disk_piston_time(gap, k.vz, piston_velocity_at(now_)), EventKind::disk_piston, 0, -1, piston_count_);
+    const double gap = piston_height_at(now) - radius_ - k.z;
+    offer(best, disk_piston_time(gap, k.vz, piston_velocity_at(now)), EventKind::disk_piston, 0, -1, piston_count_);
   }
   return best;
 }
@@ -146,10 +146,10 @@ bool Engine::neighbour_cell(int col, int row, CellRef& ref) const {
 // disk itself is skipped (no relative motion: the filters drop it anyway).
 template <bool all_images_x>
 [[gnu::always_inline]] inline void Engine::try_partner(int i, int j, double shift_x, double shift_z,
-                                                       const Kinematics& k, Event& best) const {
+                                                       const Kinematics& k, double now, Event& best) const {
   if (j == i) return;
   double xj, zj, vxj, vzj;
-  motion_at(j, now_, xj, zj, vxj, vzj);
+  motion_at(j, now, xj, zj, vxj, vzj);
   double dt;
   if constexpr (all_images_x)
     dt = disk_disk_time_periodic_x(xj - k.x, zj - k.z, vxj - k.vx, vzj - k.vz, scene_.diameter, scene_.width);
@@ -163,12 +163,12 @@ template <bool all_images_x>
 // until their next wrap, a crossing that predicts again). No filter: the layout is rare (the
 // grid avoids it unless a column width is asked for).
 [[gnu::always_inline]] inline void Engine::scan_two_columns(int i, const CellRef* cells, int cell_count,
-                                                            const Kinematics& k, Event& best) const {
+                                                            const Kinematics& k, double now, Event& best) const {
   const double w = scene_.width;
   for (int c = 0; c < cell_count; ++c)
     for (int cc = 0; cc < 2; ++cc)
       for (int j : grid_.members(grid_.cell(cc, grid_.row(cells[c].cell))))
-        for (int image = -1; image <= 1; ++image) try_partner<false>(i, j, image * w, cells[c].shift_z, k, best);
+        for (int image = -1; image <= 1; ++image) try_partner<false>(i, j, image * w, cells[c].shift_z, k, now, best);
 }
 
 // Used for 2D cells of many disks under a piston (wide columns): filtered straight from each
@@ -177,8 +177,8 @@ template <bool all_images_x>
 // once first, so that their cache misses overlap instead of stalling one filter call after
 // another.
 [[gnu::always_inline]] inline void Engine::scan_mirrored_cells(int i, const CellRef* cells, int cell_count,
-                                                               const Kinematics& k, Event& best) const {
-  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, scene_.diameter, scene_.width};
+                                                               const Kinematics& k, double now, Event& best) const {
+  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now, g_, scene_.diameter, scene_.width};
   for (int c = 0; c < cell_count; ++c) grid_.prefetch_states(cells[c].cell);
   for (int c = 0; c < cell_count; ++c) {
     const CellRef& ref = cells[c];
@@ -188,7 +188,7 @@ template <bool all_images_x>
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = pair_candidates_shifted(o, part, ref.shift_x, ref.shift_z);
       for (; survivors; survivors &= survivors - 1)
-        try_partner<false>(i, members[start + __builtin_ctzll(survivors)], ref.shift_x, ref.shift_z, k, best);
+        try_partner<false>(i, members[start + __builtin_ctzll(survivors)], ref.shift_x, ref.shift_z, k, now, best);
     }
   }
 }
@@ -199,8 +199,8 @@ template <bool all_images_x>
 // members mispredicted its exit in most cells); the disk itself goes along (the filter drops
 // it) and the states are gathered in one loop.
 [[gnu::always_inline]] inline void Engine::scan_gathered_cells(int i, const CellRef* cells, int cell_count,
-                                                               const Kinematics& k, Event& best) const {
-  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, scene_.diameter, scene_.width};
+                                                               const Kinematics& k, double now, Event& best) const {
+  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now, g_, scene_.diameter, scene_.width};
   constexpr int kRoom = kFilterChunk + Grid::kFirst + PartnerStates::kLanes;  // a block and padding past the last lane
   struct Batch {
     double x[kRoom], z[kRoom], vx[kRoom], vz[kRoom], t[kRoom], sx[kRoom], sz[kRoom];
@@ -219,7 +219,7 @@ template <bool all_images_x>
     std::uint64_t survivors = pair_candidates(o, {b.x, b.z, b.vx, b.vz, b.t, b.count}, b.sx, b.sz);
     for (; survivors; survivors &= survivors - 1) {
       const int n = __builtin_ctzll(survivors);
-      try_partner<false>(i, b.id[n], b.sx[n], b.sz[n], k, best);
+      try_partner<false>(i, b.id[n], b.sx[n], b.sz[n], k, now, best);
     }
     b.count = 0;
   };
@@ -247,14 +247,14 @@ template <bool all_images_x>
 }
 
 // 2D cells of a neighbourhood (two or more columns), by the grid's layout.
-[[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k,
+[[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now,
                                                       Event& best) const {
   if (grid_.shape().nx == 2)
-    scan_two_columns(i, cells, cell_count, k, best);
+    scan_two_columns(i, cells, cell_count, k, now, best);
   else if (grid_.mirrored())
-    scan_mirrored_cells(i, cells, cell_count, k, best);
+    scan_mirrored_cells(i, cells, cell_count, k, now, best);
   else
-    scan_gathered_cells(i, cells, cell_count, k, best);
+    scan_gathered_cells(i, cells, cell_count, k, now, best);
 }
 
 // Used for full-width rows lo..hi (one column under a piston, the research's 70-d column: a
@@ -264,8 +264,9 @@ template <bool all_images_x>
 // loop per row mispredicted its exit once per row); rows of more disks go in chunks of 64.
 // Apart from the 2D scans, whose bookkeeping (cell references, wraps, shifts) this scene
 // does not need.
-[[gnu::always_inline]] inline void Engine::scan_rows(int i, int lo, int hi, const Kinematics& k, Event& best) const {
-  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now_, g_, scene_.diameter, scene_.width};
+[[gnu::always_inline]] inline void Engine::scan_rows(int i, int lo, int hi, const Kinematics& k, double now,
+                                                     Event& best) const {
+  const ScanOrigin o{k.x, k.z, k.vx, k.vz, now, g_, scene_.diameter, scene_.width};
   PartnerStates rows[3];
   int total = 0;
   for (int r = lo; r <= hi; ++r) {
@@ -287,7 +288,7 @@ template <bool all_images_x>
     for (; survivors; survivors &= survivors - 1) {
       const int bit = __builtin_ctzll(survivors);
       const int r = (bit >= first[1]) + (bit >= first[2]);
-      try_partner<true>(i, grid_.members(lo + r)[bit - first[r]], 0, 0, k, best);
+      try_partner<true>(i, grid_.members(lo + r)[bit - first[r]], 0, 0, k, now, best);
     }
     return;
   }
@@ -298,38 +299,38 @@ template <bool all_images_x>
       const PartnerStates part = all.slice(start, std::min(kFilterChunk, all.count - start));
       std::uint64_t survivors = periodic_x_candidates(o, part);
       for (; survivors; survivors &= survivors - 1)
-        try_partner<true>(i, members[start + __builtin_ctzll(survivors)], 0, 0, k, best);
+        try_partner<true>(i, members[start + __builtin_ctzll(survivors)], 0, 0, k, now, best);
     }
   }
 }
 
-Engine::Kinematics Engine::kinematics(int i) const {
+Engine::Kinematics Engine::kinematics(int i, double now) const {
   Kinematics k;
-  motion_at(i, now_, k.x, k.z, k.vx, k.vz);
+  motion_at(i, now, k.x, k.z, k.vx, k.vz);
   return k;
 }
 
 // Keeps the disk's best pair event (`pair`, time from now) and puts the earlier of it and its
 // boundary event into its queue slot. Inlined into its four callers: a call had cost the
 // default scene 1% of its instructions (passing the event by value).
-[[gnu::always_inline]] inline void Engine::schedule(int i, Event pair, const Kinematics& k) {
-  pair.time += now_;
+[[gnu::always_inline]] inline void Engine::schedule(int i, Event pair, const Kinematics& k, double now) {
+  pair.time += now;
   best_pair_[i] = pair;
-  Event e = boundary_events(i, k);
-  e.time += now_;
+  Event e = boundary_events(i, k, now);
+  e.time += now;
   if (best_pair_[i].time < e.time) e = best_pair_[i];
   events_[i] = e;
   slot_queue(i).update(i, e.time);
 }
 
-void Engine::predict(int i) {
-  const Kinematics k = kinematics(i);
+void Engine::predict(int i, double now) {
+  const Kinematics k = kinematics(i, now);
   const int c = grid_.cell_of(i);
   const GridShape& gs = grid_.shape();
   if (gs.nx == 1) {  // full-width rows: a cell is a row
     Event pair = no_event();
-    scan_rows(i, std::max(c - 1, 0), std::min(c + 1, gs.nz - 1), k, pair);
-    schedule(i, pair, k);
+    scan_rows(i, std::max(c - 1, 0), std::min(c + 1, gs.nz - 1), k, now, pair);
+    schedule(i, pair, k, now);
     return;
   }
   const int col = grid_.column(c), row = grid_.row(c);
@@ -345,27 +346,27 @@ void Engine::predict(int i) {
       for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, row + oz, cells[count]);
   }
   Event pair = no_event();
-  scan_cells(i, cells, count, k, pair);
-  schedule(i, pair, k);
+  scan_cells(i, cells, count, k, now, pair);
+  schedule(i, pair, k, now);
 }
 
 // After a crossing the disk keeps its best pair event found so far (if its partner has not
 // collided since) and scans only the cells that just came into its neighbourhood.
-void Engine::predict_after_crossing(int i, int side) {
+void Engine::predict_after_crossing(int i, int side, double now) {
   const GridShape& gs = grid_.shape();
   const bool x_side = side == side_right || side == side_left;
   Event pair = best_pair_[i];
   if ((x_side && gs.nx < 3) || (pair.kind == EventKind::disk_disk && disk_[pair.partner].count != pair.partner_count)) {
-    predict(i);
+    predict(i, now);
     return;
   }
-  pair.time -= now_;  // the scans work in times from now
-  const Kinematics k = kinematics(i);
+  pair.time -= now;  // the scans work in times from now
+  const Kinematics k = kinematics(i, now);
   const int c = grid_.cell_of(i);
   if (gs.nx == 1) {  // full-width rows (a cell is a row): only row crossings
     const int new_row = c + (side == side_up ? 1 : -1);
-    if (new_row >= 0 && new_row < gs.nz) scan_rows(i, new_row, new_row, k, pair);
-    schedule(i, pair, k);
+    if (new_row >= 0 && new_row < gs.nz) scan_rows(i, new_row, new_row, k, now, pair);
+    schedule(i, pair, k, now);
     return;
   }
   const int col = grid_.column(c), row = grid_.row(c);
@@ -379,8 +380,8 @@ void Engine::predict_after_crossing(int i, int side) {
     const int columns = gs.nx >= 3 ? 1 : 0;
     for (int ox = -columns; ox <= columns; ++ox) count += neighbour_cell(col + ox, new_row, cells[count]);
   }
-  scan_cells(i, cells, count, k, pair);
-  schedule(i, pair, k);
+  scan_cells(i, cells, count, k, now, pair);
+  schedule(i, pair, k, now);
 }
 
 void Engine::predict_piston_row() {
