@@ -3,7 +3,7 @@
 // the speed against the sequential run's (alternating, medians), the share of events near a
 // boundary, the undo records' use (conflicts, events undone, the longest log), and whether the
 // two end states agree bit for bit (they must). CSV on stdout:
-//   vibropiston_bench_domains N PHI COLLISIONS_PER_DISK REPEATS KXxKZ...
+//   vibropiston_bench_domains N PHI COLLISIONS_PER_DISK REPEATS KXxKZ[:THREADS]...
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,11 +25,12 @@ struct Run {
   DomainStats stats;
 };
 
-Run run(const SceneParams& scene, int kx, int kz, double transient_tau, double measured_tau) {
+Run run(const SceneParams& scene, int kx, int kz, int threads, double transient_tau, double measured_tau) {
   EngineTuning t;
   t.time_schedule = true;
   t.domains_x = kx;
   t.domains_z = kz;
+  t.domain_threads = threads;
   Engine e(scene, 0, t);
   // The same times for every cut: the time of the sequential run's first collisions per disk
   // is not known ahead, so stretch by a fixed time from the mean free time at the start.
@@ -59,7 +60,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: %s N PHI COLLISIONS_PER_DISK REPEATS KXxKZ...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s N PHI COLLISIONS_PER_DISK REPEATS KXxKZ[:THREADS]...\n", argv[0]);
     return 2;
   }
   SceneParams scene;
@@ -71,23 +72,24 @@ int main(int argc, char** argv) {
   const double tau = std::atof(argv[3]);
   const int repeats = std::max(1, std::atoi(argv[4]));
   std::printf(
-      "n,phi,kx,kz,events,rate_ratio,near_share,conflicts_per_million,undone_per_million,longest_log,same_state\n");
+      "n,phi,kx,kz,threads,events,rate_ratio,near_share,conflicts_per_million,undone_per_million,longest_log,same_"
+      "state\n");
   for (int a = 5; a < argc; ++a) {
-    int kx = 1, kz = 1;
-    if (std::sscanf(argv[a], "%dx%d", &kx, &kz) != 2) {
-      std::fprintf(stderr, "cut '%s': expected KXxKZ, e.g. 2x1\n", argv[a]);
+    int kx = 1, kz = 1, threads = 1;
+    if (std::sscanf(argv[a], "%dx%d:%d", &kx, &kz, &threads) < 2) {
+      std::fprintf(stderr, "cut '%s': expected KXxKZ or KXxKZ:THREADS, e.g. 2x1:2\n", argv[a]);
       return 2;
     }
     std::vector<double> ratios;
     Run regions, sequential;
     for (int k = 0; k < repeats; ++k) {  // alternating: the machine's drifts fall on both alike
-      sequential = run(scene, 1, 1, 2, tau);
-      regions = run(scene, kx, kz, 2, tau);
+      sequential = run(scene, 1, 1, 1, 2, tau);
+      regions = run(scene, kx, kz, threads, 2, tau);
       ratios.push_back((regions.events / regions.seconds) / (sequential.events / sequential.seconds));
     }
     const DomainStats& s = regions.stats;
     const double processed = static_cast<double>(s.private_events + s.near_events);
-    std::printf("%d,%g,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s\n", scene.n, phi, kx, kz,
+    std::printf("%d,%g,%d,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s\n", scene.n, phi, kx, kz, threads,
                 static_cast<unsigned long long>(regions.events), median(ratios), s.near_events / processed,
                 1e6 * s.conflicts / processed, 1e6 * s.rolled_back / processed,
                 static_cast<unsigned long long>(s.undo_records_max), regions.hash == sequential.hash ? "yes" : "NO");

@@ -42,8 +42,8 @@ TEST_CASE("DomainMap: domains in blocks, depth counted to the nearest other doma
   CHECK(map.depth_of(3) == 3);
   CHECK(map.depth_of(4) == 3);
   CHECK(map.depth_of(7) == 0);
-  CHECK(map.private_cell(3));
-  CHECK_FALSE(map.private_cell(2));
+  CHECK(map.private_cell(2));
+  CHECK_FALSE(map.private_cell(1));
   // Uncut rows do not limit the depth.
   CHECK(map.depth_of(16 * 7 + 3) == 3);
   const DomainMap blocks(16, 16, 2, 2);
@@ -55,12 +55,12 @@ TEST_CASE("DomainMap: domains in blocks, depth counted to the nearest other doma
 
 TEST_CASE("DomainMap: a domain narrower than its private core is refused, naming the key and the range") {
   try {
-    DomainMap(20, 20, 3, 1);
+    DomainMap(20, 20, 4, 1);
     FAIL("no error");
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    CHECK(what.find("domains_x = 3") != std::string::npos);
-    CHECK(what.find("allowed 1 to 2") != std::string::npos);
+    CHECK(what.find("domains_x = 4") != std::string::npos);
+    CHECK(what.find("allowed 1 to 3") != std::string::npos);
   }
   CHECK_THROWS_AS(DomainMap(20, 20, 1, 0), std::invalid_argument);
 }
@@ -84,12 +84,17 @@ TEST_CASE("Engine by domains: the sequential trajectory, bit for bit, for every 
   struct Cut {
     int x, z;
     bool undo_always;
+    int threads;
   };
-  for (const Cut cut : {Cut{2, 1, false}, Cut{2, 2, false}, Cut{1, 4, false}, Cut{4, 4, false}, Cut{2, 2, true}}) {
-    INFO("phi " << phi << ", domains " << cut.x << " x " << cut.z << (cut.undo_always ? ", undoing always" : ""));
+  for (const Cut cut :
+       {Cut{2, 1, false, 1}, Cut{2, 2, false, 1}, Cut{1, 4, false, 1}, Cut{4, 4, false, 1}, Cut{2, 2, true, 1},
+        Cut{2, 1, false, 2}, Cut{4, 4, false, 2}, Cut{2, 2, true, 2}, Cut{4, 4, false, 3}}) {
+    INFO("phi " << phi << ", domains " << cut.x << " x " << cut.z << (cut.undo_always ? ", undoing always" : "")
+                << " on " << cut.threads << " threads");
     EngineTuning tuning = scheduled(cut.x, cut.z);
     tuning.renumber_every = 2 * n;
     tuning.undo_always = cut.undo_always;
+    tuning.domain_threads = cut.threads;
     Engine regions(scene, 0, tuning);
     Engine reference(scene, 0, plain);
     REQUIRE(regions.state_hash() == reference.state_hash());
@@ -116,7 +121,7 @@ TEST_CASE("Engine by domains: the sequential trajectory, bit for bit, for every 
     // Undoing always undoes thousands of private events (of crossings, collisions and renewals)
     // and processes them again: the same trajectory all the same.
     if (cut.undo_always) CHECK(st.rolled_back > 1000);
-    // 2 domains of 64 x 32 cells: their private cores (depth 3 and more) hold 58 x 32 of them.
+    // 2 domains of 64 x 32 cells: their private cores (depth 2 and more) hold 60 x 32 of them.
     if (cut.x == 2 && cut.z == 1) CHECK(st.private_events > 3 * st.near_events);
   }
 }
@@ -141,4 +146,42 @@ TEST_CASE("Engine by domains: step by step, the same events in the same order") 
   sequential.advance_to(sequential.now() + 3);
   CHECK(regions.state_hash() == sequential.state_hash());
   CHECK_NOTHROW(regions.validate());
+}
+
+TEST_CASE("DomainMap: a crossing is private when both its cells are") {
+  const DomainMap map(16, 16, 2, 2);
+  const int c = 16 * 2 + 2;  // column 2 and row 2 of 0..7: depth 2; column 1 and row 1 have depth 1
+  REQUIRE(map.private_cell(c));
+  CHECK(map.private_crossing(c, side_right));
+  CHECK_FALSE(map.private_crossing(c, side_left));
+  CHECK(map.private_crossing(c, side_up));
+  CHECK_FALSE(map.private_crossing(c, side_down));
+  CHECK_FALSE(map.private_crossing(16 * 2 + 1, side_right));  // from depth 1: not private
+}
+
+// The issue's check of the threads at size: a box of 10^5 disks on 2 threads, validated about
+// every 10^3 events over 10^6 events, ends in the sequential engine's state.
+TEST_CASE("Engine by domains: 10^5 disks on 2 threads, validated every ~10^3 events for 10^6 events", "[validate]") {
+  const SceneParams scene = domain_box(100000, 0.1);
+  EngineTuning tuning = scheduled(2, 1);
+  tuning.rebase_interval = 0;
+  tuning.domain_threads = 2;
+  Engine regions(scene, 0, tuning);
+  EngineTuning plain = tuning;
+  plain.domains_x = 1;
+  plain.domain_threads = 1;
+  Engine sequential(scene, 0, plain);
+  // about 10^3 events per stretch: the event rate of the start (events per unit time) from a first stretch
+  regions.advance_to(0.01);
+  const double stretch = 0.01 * 1000.0 / static_cast<double>(std::max<std::uint64_t>(regions.counters().events, 1));
+  int validations = 0;
+  while (regions.counters().events < 1000000) {
+    regions.advance_to(regions.now() + stretch);
+    REQUIRE_NOTHROW(regions.validate());
+    ++validations;
+  }
+  CHECK(validations > 500);
+  sequential.advance_to(regions.now());
+  CHECK(sequential.counters().events == regions.counters().events);
+  CHECK(sequential.state_hash() == regions.state_hash());
 }

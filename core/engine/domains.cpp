@@ -54,6 +54,21 @@ DomainMap::DomainMap(int columns, int rows, int domains_x, int domains_z)
       domain_[c] = static_cast<std::uint16_t>(range_z[row] * domains_x + range_x[col]);
       depth_[c] = static_cast<std::uint8_t>(std::min(depth_x[col], depth_z[row]));
     }
+  // The cell across each side (right, left, up, down: periodic both ways).
+  flags_.assign(cells, 0);
+  for (int row = 0; row < rows; ++row)
+    for (int col = 0; col < columns; ++col) {
+      const auto at = [&](int x, int z) {
+        return static_cast<std::size_t>((z + rows) % rows) * static_cast<std::size_t>(columns) +
+               (x + columns) % columns;
+      };
+      const std::size_t c = at(col, row),
+                        across[4] = {at(col + 1, row), at(col - 1, row), at(col, row + 1), at(col, row - 1)};
+      int f = depth_[c] >= kPrivateDepth ? kPrivate : 0;
+      for (int side = 0; side < 4; ++side)
+        if (depth_[across[side]] >= kPrivateDepth) f |= kPrivateAcross << side;
+      flags_[c] = static_cast<std::uint8_t>(f);
+    }
 }
 
 }  // namespace vp

@@ -4,11 +4,11 @@
 // The grid's columns are cut into domains_x equal ranges and its rows into domains_z: a
 // domain is a block of cells. Each cell has a depth: how many cells lie between it and the
 // nearest cell of another domain (0: it touches one; a box of one domain has no depth limit).
-// An event on disks in cells of depth >= kPrivateDepth, before and after it, is private to its
-// domain: it reads cells of depth >= kPrivateDepth - 1 and writes cells of depth >=
-// kPrivateDepth, which no event of another domain ever reads or writes (their reach into a
-// domain ends at depth 1). Private events of different domains therefore commute; every other
-// event is near the boundary and is processed in the global order.
+// An event on disks in cells of depth >= kPrivateDepth (2), before and after it, is private to
+// its domain: it reads cells of depth >= 1 and writes cells of depth >= 2, while an event of
+// another domain reads this one's cells only to depth 1 and writes them only at depth 0 (a
+// partner, a disk crossing in). Private events of different domains therefore commute with
+// each other and with every event of another domain; the rest are near a boundary.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@
 
 namespace vp {
 
-constexpr int kPrivateDepth = 3;
+constexpr int kPrivateDepth = 2;
 
 class DomainMap {
  public:
@@ -29,14 +29,22 @@ class DomainMap {
   int domains() const { return domains_x_ * domains_z_; }
   int domain_of(int cell) const { return domain_[static_cast<std::size_t>(cell)]; }
   int depth_of(int cell) const { return depth_[static_cast<std::size_t>(cell)]; }
-  bool private_cell(int cell) const { return depth_[static_cast<std::size_t>(cell)] >= kPrivateDepth; }
+  bool private_cell(int cell) const { return flags_[static_cast<std::size_t>(cell)] & kPrivate; }
+  // Whether a crossing out of `cell` through `side` (core/engine/event.hpp) is private: both
+  // cells private (read per event: one byte, no column and row arithmetic).
+  bool private_crossing(int cell, int side) const {
+    return (flags_[static_cast<std::size_t>(cell)] & (kPrivate | kPrivateAcross << side)) ==
+           (kPrivate | kPrivateAcross << side);
+  }
   int domains_x() const { return domains_x_; }
   int domains_z() const { return domains_z_; }
 
  private:
   int domains_x_ = 1, domains_z_ = 1;
-  std::vector<std::uint16_t> domain_;  // per cell
-  std::vector<std::uint8_t> depth_;    // per cell, capped at 255
+  std::vector<std::uint16_t> domain_;                              // per cell
+  std::vector<std::uint8_t> depth_;                                // per cell, capped at 255
+  static constexpr std::uint8_t kPrivate = 1, kPrivateAcross = 2;  // bits: the cell, then the neighbour across side s
+  std::vector<std::uint8_t> flags_;                                // per cell
 };
 
 }  // namespace vp

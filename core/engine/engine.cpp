@@ -268,7 +268,9 @@ void Engine::settle_on_schedule() {
 // The time schedule: a prediction found out of date is made again from its own time, not from
 // the last event's (which, region by region, is another domain's business): the same
 // prediction whichever region's events came before it.
-void Engine::renew_stale(int slot, double time) { predict(slot, time); }
+void Engine::renew_stale(int slot, double time) {
+  predict(slot, time);
+}
 
 double Engine::next_event_time() {
   settle();
@@ -286,10 +288,10 @@ double Engine::next_event_time() {
   if (t < now_ || ++events_at_same_time_ > kMaxEventsAtOneTime) clock_failure(slot, t);
 }
 
-void Engine::clock_failure(int slot, double t) const {
-  if (t < now_)
+void Engine::clock_failure(int slot, double t, double clock) const {
+  if (t < clock)
     throw EngineError("event of body " + std::to_string(slot) + " at t = " + format_number(t) +
-                      " before now = " + format_number(now_));
+                      " before now = " + format_number(clock));
   throw EngineError("deadlock: more than " + std::to_string(kMaxEventsAtOneTime) +
                     " events at t = " + format_number(now_) + ", last at " + describe(std::min(slot, scene_.n - 1)) +
                     " (inelastic collapse? try the TC model, key tc)");
@@ -363,6 +365,13 @@ void Engine::process_head(const Key& key) {
     return;
   }
   process(key.slot, key.time);
+}
+
+void Engine::process_in_lane(int slot, double t, Counters& count) {
+  const Event e = events_[slot];
+  handle(slot, e, count);
+  ++count.events;
+  (void)t;
 }
 
 bool Engine::step() {

@@ -18,8 +18,10 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +78,7 @@ struct EngineTuning {
   // domain's private events on their own and the events near the domains' boundaries in the
   // global order, with the sequential engine's trajectory under time_schedule. 1 x 1: off.
   int domains_x = 1, domains_z = 1;
+  int domain_threads = 1;  // threads sharing the domains (the trajectory is the same for every count)
   // The clock's rebase and the memory order's renumbering at times instead of event counts,
   // and out-of-date predictions renewed at their own time instead of the last event's: the
   // rules under which the order of events in different regions cannot change a trajectory
@@ -94,6 +97,7 @@ struct DomainStats {
   std::uint64_t conflicts = 0;         // near events that found their domain's private events run past them
   std::uint64_t rolled_back = 0;       // private events undone by those conflicts (and processed again)
   std::uint64_t undo_records_max = 0;  // the longest undo log held by one domain
+  std::uint64_t idle_rounds = 0;       // rounds a thread found nothing to do in its domains (waiting)
 };
 
 class Engine {
@@ -236,10 +240,10 @@ class Engine {
   void sync(int i);  // copy the disk's state to its cell's mirror (after every change)
   void sync_all();
   void advance_piston(double time);
-  void handle(int slot, const Event& e, Counters& count);  // the switch over event kinds (at e.time)
-  void process(int slot, double t);                    // the event of the slot at time t (the clock set)
-  void watch_clock(int slot, double t);                // watchdogs: a clock run back or stuck,
-  void watch_dilution();                               // a gas that never collides,
+  void handle(int slot, const Event& e, Counters& count);          // the switch over event kinds (at e.time)
+  void process(int slot, double t);                                // the event of the slot at time t (the clock set)
+  void watch_clock(int slot, double t);                            // watchdogs: a clock run back or stuck,
+  void watch_dilution();                                           // a gas that never collides,
   void watch_collapse(int i, int j, double approach, double now);  // an inelastic collapse
   bool rebase_due();
   // The time schedule (EngineTuning::time_schedule): renewals of out-of-date tops before
@@ -249,7 +253,8 @@ class Engine {
   void renew_stale(int slot, double time);  // predicts the slot again from its own time (time schedule)
   void set_renumber_time(std::uint64_t events_in_interval);
   // the watchdogs' failures: the message, out of the event loop ([[noreturn]]: they throw)
-  [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t) const;
+  [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t) const { clock_failure(slot, t, now_); }
+  [[noreturn, gnu::cold, gnu::noinline]] void clock_failure(int slot, double t, double clock) const;
   [[noreturn, gnu::cold, gnu::noinline]] void dilution_failure() const;
   [[noreturn, gnu::cold, gnu::noinline]] void collapse_failure(int k, int partner, double rapid_gap) const;
   double pair_restitution(int i, int j, double now, Counters& count);  // alpha, or 1 under the TC model
@@ -269,10 +274,17 @@ class Engine {
   EventQueue& slot_queue(int slot) {  // the calendar holding the slot
     return by_domains_ ? domain_queues_[slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot))] : queue_;
   }
-  void reset_calendars();                  // every slot at never, in the calendars the grid's shape gives
-  void rebuild_calendars();                // each calendar's bucket width from its events
-  void leave_domain(int i, int old_cell);  // a disk that crossed into another domain leaves its calendar
-  struct Key {                             // an event's place in the global order: earlier time, then lower slot
+  void set_slot_time(int slot, double time) {  // the slot's time in its calendar
+    if (by_domains_)
+      set_domain_slot_time(slot, time);
+    else
+      queue_.update(slot, time);
+  }
+  void set_domain_slot_time(int slot, double time);  // (another thread's domain: posted to it)
+  void reset_calendars();                            // every slot at never, in the calendars the grid's shape gives
+  void rebuild_calendars();                          // each calendar's bucket width from its events
+  void leave_domain(int i, int old_cell);            // a disk that crossed into another domain leaves its calendar
+  struct Key {  // an event's place in the global order: earlier time, then lower slot
     double time;
     int slot;
     bool operator<(const Key& o) const { return time < o.time || (time == o.time && slot < o.slot); }
@@ -281,12 +293,23 @@ class Engine {
   Key global_head();                      // the earliest of the domains' heads (every calendar's tops renewed)
   bool event_is_private(int slot) const;  // its every cell (before and after) of private depth
   void process_head(const Key& key);      // an out-of-date top renewed, or the event processed
-  void run_private(int domain, double limit);
-  void roll_back(int domain, const Key& key);  // the domain's private events after `key` undone
-  void trim_logs(const Key& settled);          // undo records before `settled` dropped (final)
-  void advance_by_regions(double time);        // every key with time <= `time`, region by region
-  struct CellOrdered {                         // the disks' positions at now(), cell by cell (for validate)
-    std::vector<int> start, id;                // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
+  struct Lane {                           // one thread's counts while running domains
+    Counters counters;
+    DomainStats stats;
+    double near_clock = 0;  // time of its last near event (the clock watchdog)
+  };
+  void process_in_lane(int slot, double t, Counters& count);  // the event, its counts into `count`
+  void run_private(int domain, double limit, Lane& lane);
+  void roll_back(int domain, const Key& key, Lane& lane);            // the domain's private events after `key` undone
+  void trim_logs(const Key& settled, int first_domain, int stride);  // records before `settled` dropped
+  Key publish(int domain);    // posts taken into the calendar; the head published and returned
+  Key published(int domain);  // the head a domain last published (lowered by posts)
+  bool near_event_first(int domain, const Key& head);
+  void process_near(int domain, const Key& head, int first, int stride, Lane& lane);
+  void run_domains(int first, int stride, double limit, Lane& lane);
+  void advance_by_regions(double time);  // every key with time <= `time`, region by region
+  struct CellOrdered {                   // the disks' positions at now(), cell by cell (for validate)
+    std::vector<int> start, id;          // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
     std::vector<double> x, z;
   };
   void check_overlaps(int c, const CellOrdered& cells, const std::string& when) const;
@@ -369,10 +392,23 @@ class Engine {
     DiskRecord record[2];
     Event event[2], best[2];
     int old_cell, old_slot;  // a crossing's cell and member slot before (old_cell -1 otherwise)
-    Counters counters;       // before the event; once it is processed, what it added
     double last_time;        // the domain's private clock before
+    std::uint8_t counted;    // what the event added to the counts: bits events, pair, crossings, stale, tc_elastic
   };
-  void save_undo(int domain, const Key& key);
+  void save_undo(int domain, const Key& key, Lane& lane);
+  struct DomainSync {         // a domain's published head and the posts other domains made to it
+    std::mutex mutex;         // writers of the head, and the posts
+    std::vector<Key> posted;  // (time, slot) to set in its calendar
+    // The head, read without the lock (a sequence lock: the version is odd while it changes).
+    std::atomic<std::uint64_t> version{0};
+    std::atomic<double> time{0};
+    std::atomic<int> slot{0};
+    Key read() const;
+    void write(const Key& k);  // (under the mutex, or with one thread)
+  };
+  std::vector<DomainSync> domain_sync_;
+  bool posting_ = false;            // threads share the domains: another domain's calendar is posted to
+  std::atomic<bool> abort_{false};  // a thread failed: the others stop
   bool by_domains_ = false;
   DomainMap domain_map_;
   std::vector<EventQueue> domain_queues_;

@@ -15,11 +15,33 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "core/engine/contact.hpp"
 #include "core/engine/engine.hpp"
 
 namespace vp {
+
+namespace {
+
+void add_counts(Counters& into, const Counters& c) {
+  into.events += c.events;
+  into.pair += c.pair;
+  into.crossings += c.crossings;
+  into.stale += c.stale;
+  into.tc_elastic += c.tc_elastic;
+}
+
+void add_stats(DomainStats& into, const DomainStats& s) {
+  into.private_events += s.private_events;
+  into.near_events += s.near_events;
+  into.conflicts += s.conflicts;
+  into.rolled_back += s.rolled_back;
+  into.idle_rounds += s.idle_rounds;
+  into.undo_records_max = std::max(into.undo_records_max, s.undo_records_max);
+}
+
+}  // namespace
 
 void Engine::reset_calendars() {
   if (!by_domains_) {
@@ -34,6 +56,7 @@ void Engine::reset_calendars() {
   }
   const auto k = static_cast<std::size_t>(domain_map_.domains());
   domain_queues_.resize(k);
+  domain_sync_ = std::vector<DomainSync>(k);
   for (EventQueue& q : domain_queues_) q.reset(scene_.n + 1);
   undo_.assign(k, {});
   undo_first_.assign(k, 0);
@@ -113,14 +136,27 @@ int event_cells(const Grid& grid, const Event& e, int slot, int cells[2]) {
 }  // namespace
 
 bool Engine::event_is_private(int slot) const {
-  int cells[2];
-  const int count = event_cells(grid_, events_[static_cast<std::size_t>(slot)], slot, cells);
-  for (int k = 0; k < count; ++k)
-    if (!domain_map_.private_cell(cells[k])) return false;
-  return true;
+  // The disk's own cell first: a disk near a boundary may have its prediction made at this
+  // moment by another domain's event (a partner), which only ever makes it near.
+  const int cell = grid_.cell_of(slot);
+  if (!domain_map_.private_cell(cell)) return false;
+  const Event& e = events_[static_cast<std::size_t>(slot)];
+  switch (e.kind) {
+    case EventKind::disk_disk: {
+      // An out-of-date pair may name a partner that has flown on into another domain (its
+      // count, and so the event's fate, that domain's business): private only at home.
+      const int partner_cell = grid_.cell_of(e.partner);
+      return domain_map_.private_cell(partner_cell) &&
+             domain_map_.domain_of(partner_cell) == domain_map_.domain_of(cell);
+    }
+    case EventKind::cell_crossing:
+      return domain_map_.private_crossing(cell, e.side);
+    default:
+      return true;
+  }
 }
 
-void Engine::save_undo(int domain, const Key& key) {
+void Engine::save_undo(int domain, const Key& key, Lane& lane) {
   std::vector<Undo>& log = undo_[static_cast<std::size_t>(domain)];
   log.emplace_back();
   Undo& u = log.back();
@@ -138,38 +174,49 @@ void Engine::save_undo(int domain, const Key& key) {
   const bool crossing = e.kind == EventKind::cell_crossing;
   u.old_cell = crossing ? grid_.cell_of(key.slot) : -1;
   u.old_slot = crossing ? grid_.slot_of(key.slot) : -1;
-  u.counters = counters_;
   u.last_time = private_clock_[static_cast<std::size_t>(domain)];
-  domain_stats_.undo_records_max = std::max<std::uint64_t>(domain_stats_.undo_records_max,
-                                                           log.size() - undo_first_[static_cast<std::size_t>(domain)]);
+  lane.stats.undo_records_max =
+      std::max<std::uint64_t>(lane.stats.undo_records_max, log.size() - undo_first_[static_cast<std::size_t>(domain)]);
 }
 
-void Engine::run_private(int domain, double limit) {
+void Engine::run_private(int domain, double limit, Lane& lane) {
   const auto d = static_cast<std::size_t>(domain);
+  // A private event earlier than every other domain's published head can never be overtaken
+  // (whatever another domain posts here comes after its own events, so after that head): it
+  // needs no undo record. (The heads only rise while this runs, so one look is enough.)
+  double overtakable_from = kNever;
+  for (int c = 0; c < domain_map_.domains(); ++c)
+    if (c != domain) overtakable_from = std::min(overtakable_from, published(c).time);
   for (;;) {
-    const Key key = domain_head(domain);
+    // Published after every event: a near event of another domain waits only for this
+    // domain's head to pass it, not for the end of the run.
+    const Key key = publish(domain);
     if (!(key.time < limit) || !event_is_private(key.slot)) return;
-    save_undo(domain, key);
-    if (!is_stale(key.slot)) {
-      if (key.time < private_clock_[d]) clock_failure(key.slot, key.time);
+    const bool recorded = !(key.time < overtakable_from);
+    if (recorded) save_undo(domain, key, lane);
+    const Counters before = lane.counters;
+    if (is_stale(key.slot)) {
+      ++lane.counters.stale;
+      renew_stale(key.slot, key.time);
+    } else {
+      if (key.time < private_clock_[d]) clock_failure(key.slot, key.time, private_clock_[d]);
       private_clock_[d] = key.time;
+      process_in_lane(key.slot, key.time, lane.counters);
     }
-    process_head(key);
-    Counters& c = undo_[d].back().counters;  // from the counts before to what the event added
-    c.events = counters_.events - c.events;
-    c.pair = counters_.pair - c.pair;
-    c.crossings = counters_.crossings - c.crossings;
-    c.stale = counters_.stale - c.stale;
-    c.tc_elastic = counters_.tc_elastic - c.tc_elastic;
-    ++domain_stats_.private_events;
+    const Counters& after = lane.counters;  // an event adds at most one to each count
+    if (recorded)
+      undo_[d].back().counted = static_cast<std::uint8_t>(
+          (after.events - before.events) | (after.pair - before.pair) << 1 | (after.crossings - before.crossings) << 2 |
+          (after.stale - before.stale) << 3 | (after.tc_elastic - before.tc_elastic) << 4);
+    ++lane.stats.private_events;
   }
 }
 
-void Engine::roll_back(int domain, const Key& key) {
+void Engine::roll_back(int domain, const Key& key, Lane& lane) {
   const auto d = static_cast<std::size_t>(domain);
   std::vector<Undo>& log = undo_[d];
   if (log.size() == undo_first_[d] || !(key < log.back().key)) return;
-  ++domain_stats_.conflicts;
+  ++lane.stats.conflicts;
   while (log.size() > undo_first_[d] && key < log.back().key) {
     const Undo& u = log.back();
     if (u.old_cell >= 0) grid_.move_back(u.body[0], u.old_cell, u.old_slot);
@@ -179,23 +226,23 @@ void Engine::roll_back(int domain, const Key& key) {
       events_[i] = u.event[b];
       best_pair_[i] = u.best[b];
       sync(u.body[b]);
-      slot_queue(u.body[b]).update(u.body[b], events_[i].time);
+      domain_queues_[d].update(u.body[b], events_[i].time);  // (private events' disks stay in their domain)
     }
-    counters_.events -= u.counters.events;
-    counters_.pair -= u.counters.pair;
-    counters_.crossings -= u.counters.crossings;
-    counters_.stale -= u.counters.stale;
-    counters_.tc_elastic -= u.counters.tc_elastic;
+    lane.counters.events -= u.counted & 1u;
+    lane.counters.pair -= u.counted >> 1 & 1u;
+    lane.counters.crossings -= u.counted >> 2 & 1u;
+    lane.counters.stale -= u.counted >> 3 & 1u;
+    lane.counters.tc_elastic -= u.counted >> 4 & 1u;
     private_clock_[d] = u.last_time;
-    ++domain_stats_.rolled_back;
+    ++lane.stats.rolled_back;
     log.pop_back();
   }
 }
 
-// Records before `settled` (the global order's head) can no longer be undone: every event
-// still to come is later.
-void Engine::trim_logs(const Key& settled) {
-  for (std::size_t d = 0; d < undo_.size(); ++d) {
+// Records before `settled` (no domain has an event still to come before it) can no longer be
+// undone. Each thread trims its own domains' records.
+void Engine::trim_logs(const Key& settled, int first_domain, int stride) {
+  for (auto d = static_cast<std::size_t>(first_domain); d < undo_.size(); d += static_cast<std::size_t>(stride)) {
     std::vector<Undo>& log = undo_[d];
     std::size_t& first = undo_first_[d];
     while (first < log.size() && log[first].key < settled) ++first;
@@ -209,36 +256,180 @@ void Engine::trim_logs(const Key& settled) {
   }
 }
 
+// ---- the domains' exchange ------------------------------------------------------------
+// Each domain publishes its head: a lower bound on the key of every event it has still to
+// process (its calendar's first, and what other domains have posted to it). A near event is
+// processed only when it comes before every other domain's published head, so near events go
+// one at a time in the global order; what one does to another domain's calendar (a partner's
+// prediction, a disk crossing in) is posted to that domain, lowering its published head at
+// once, and taken into its calendar by its own thread.
+
+namespace {
+thread_local int t_current_domain = -1;  // the domain whose event this thread is processing
+}  // namespace
+
+void Engine::set_domain_slot_time(int slot, double time) {
+  const int d = slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot));
+  if (d == t_current_domain || t_current_domain < 0) {  // its own domain, or no window running
+    domain_queues_[static_cast<std::size_t>(d)].update(slot, time);
+    return;
+  }
+  DomainSync& sync = domain_sync_[static_cast<std::size_t>(d)];
+  const std::lock_guard<std::mutex> lock(sync.mutex);
+  if (posting_)
+    sync.posted.push_back({time, slot});
+  else
+    domain_queues_[static_cast<std::size_t>(d)].update(slot, time);
+  const Key posted{time, slot};
+  if (posted < sync.read()) sync.write(posted);
+}
+
+Engine::Key Engine::publish(int domain) {
+  DomainSync& sync = domain_sync_[static_cast<std::size_t>(domain)];
+  if (!posting_) {  // (one thread: nothing posted)
+    const Key head = domain_head(domain);
+    sync.write(head);
+    return head;
+  }
+  const std::lock_guard<std::mutex> lock(sync.mutex);
+  EventQueue& q = domain_queues_[static_cast<std::size_t>(domain)];
+  for (const Key& p : sync.posted) q.update(p.slot, p.time);
+  sync.posted.clear();
+  const Key head = domain_head(domain);
+  sync.write(head);
+  return head;
+}
+
+Engine::Key Engine::published(int domain) {
+  return domain_sync_[static_cast<std::size_t>(domain)].read();
+}
+
+Engine::Key Engine::DomainSync::read() const {
+  for (;;) {
+    const std::uint64_t before = version.load(std::memory_order_acquire);
+    if (before & 1) continue;
+    const Key k{time.load(std::memory_order_relaxed), slot.load(std::memory_order_relaxed)};
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (version.load(std::memory_order_relaxed) == before) return k;
+  }
+}
+
+void Engine::DomainSync::write(const Key& k) {
+  const std::uint64_t v = version.load(std::memory_order_relaxed);
+  version.store(v + 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
+  time.store(k.time, std::memory_order_relaxed);
+  slot.store(k.slot, std::memory_order_relaxed);
+  version.store(v + 2, std::memory_order_release);
+}
+
+// The near event `head` of `domain`, if it comes first in the global order now: before every
+// other domain's published head, and no post has come in since the domain's own was taken.
+bool Engine::near_event_first(int domain, const Key& head) {
+  for (int c = 0; c < domain_map_.domains(); ++c)
+    if (c != domain && !(head < published(c))) return false;
+  DomainSync& sync = domain_sync_[static_cast<std::size_t>(domain)];
+  const std::lock_guard<std::mutex> lock(sync.mutex);
+  return sync.posted.empty() && !(sync.read() < head);
+}
+
+void Engine::process_near(int domain, const Key& head, int first, int stride, Lane& lane) {
+  // If one of the event's cells in its own domain lies deep enough to be read by private
+  // events, the domain undoes those that ran past it. (Its cells in another domain: a partner
+  // or the cell it crosses into, at depth 0 there; or an out-of-date pair's partner that has
+  // flown on, which its renewal does not read.)
+  int cells[2];
+  const int count = event_cells(grid_, events_[static_cast<std::size_t>(head.slot)], head.slot, cells);
+  for (int k = 0; k < count; ++k)
+    if (domain_map_.domain_of(cells[k]) == domain && domain_map_.depth_of(cells[k]) >= kPrivateDepth - 1) {
+      roll_back(domain, head, lane);
+      break;
+    }
+  // (The test of the undo: every domain of this thread undoes all it can.)
+  for (int d = first; tuning_.undo_always && d < domain_map_.domains(); d += stride) roll_back(d, head, lane);
+  if (is_stale(head.slot)) {
+    ++lane.counters.stale;
+    renew_stale(head.slot, head.time);
+  } else {
+    if (head.time < lane.near_clock) clock_failure(head.slot, head.time, lane.near_clock);
+    lane.near_clock = head.time;
+    process_in_lane(head.slot, head.time, lane.counters);
+  }
+  ++lane.stats.near_events;
+}
+
+// One thread's share of a window: domains first, first + stride, ... until no domain has an
+// event before `limit`.
+void Engine::run_domains(int first, int stride, double limit, Lane& lane) {
+  const int domains = domain_map_.domains();
+  for (;;) {
+    if (abort_.load(std::memory_order_relaxed)) return;
+    bool own_below = false, progress = false;
+    for (int d = first; d < domains; d += stride) {
+      t_current_domain = d;
+      publish(d);
+      const std::uint64_t before = lane.stats.private_events;
+      run_private(d, limit, lane);
+      progress |= lane.stats.private_events != before;
+      const Key head = publish(d);
+      if (!(head.time < limit)) continue;
+      own_below = true;
+      if (event_is_private(head.slot) || !near_event_first(d, head)) continue;
+      process_near(d, head, first, stride, lane);
+      publish(d);
+      progress = true;
+    }
+    Key settled{kNever, std::numeric_limits<int>::max()};
+    for (int c = 0; c < domains; ++c) settled = std::min(settled, published(c));
+    if (!own_below && !(settled.time < limit)) return;
+    trim_logs(settled, first, stride);
+    if (!progress) {
+      ++lane.stats.idle_rounds;
+      std::this_thread::yield();
+    }
+  }
+}
+
 void Engine::advance_by_regions(double time) {
+  const int threads = std::max(1, std::min(tuning_.domain_threads, domain_map_.domains()));
   for (;;) {
     const double target = std::nextafter(time, kNever);  // every key with time <= `time`
     const double limit = std::min(target, schedule_limit());
     ++domain_stats_.windows;
     for (std::size_t d = 0; d < private_clock_.size(); ++d) private_clock_[d] = now_;
-    near_clock_ = now_;
-    for (;;) {
-      for (int d = 0; d < domain_map_.domains(); ++d) run_private(d, limit);
-      Key head{kNever, std::numeric_limits<int>::max()};
-      for (int d = 0; d < domain_map_.domains(); ++d) head = std::min(head, domain_head(d));
-      if (!(head.time < limit)) break;
-      // A near event. The domain of each of its cells deep enough to be read by private
-      // events undoes those that ran past it.
-      int cells[2];
-      const int count = event_cells(grid_, events_[static_cast<std::size_t>(head.slot)], head.slot, cells);
-      for (int k = 0; k < count; ++k)
-        if (domain_map_.depth_of(cells[k]) >= kPrivateDepth - 1) roll_back(domain_map_.domain_of(cells[k]), head);
-      for (int d = 0; tuning_.undo_always && d < domain_map_.domains(); ++d) roll_back(d, head);
-      if (!is_stale(head.slot)) {
-        if (head.time < near_clock_) clock_failure(head.slot, head.time);
-        near_clock_ = head.time;
+    std::vector<Lane> lanes(static_cast<std::size_t>(threads));
+    for (Lane& lane : lanes) lane.near_clock = now_;
+    // Every head published afresh: since the last window the calendars moved (renewals, a
+    // rebase's shift), and a published head must never lie after its domain's first event.
+    for (int d = 0; d < domain_map_.domains(); ++d) publish(d);
+    posting_ = threads > 1;
+    if (posting_) grid_.set_concurrent(true);
+    abort_ = false;
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
+    auto share = [&](int k) {
+      try {
+        run_domains(k, threads, limit, lanes[static_cast<std::size_t>(k)]);
+      } catch (...) {
+        failures[static_cast<std::size_t>(k)] = std::current_exception();
+        abort_ = true;
       }
-      process_head(head);
-      ++domain_stats_.near_events;
-      trim_logs(head);
+    };
+    std::vector<std::thread> workers;
+    for (int k = 1; k < threads; ++k) workers.emplace_back(share, k);
+    share(0);
+    for (std::thread& w : workers) w.join();
+    t_current_domain = -1;
+    for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
+    posting_ = false;
+    for (const std::exception_ptr& f : failures)
+      if (f) std::rethrow_exception(f);
+    for (const Lane& lane : lanes) {
+      add_counts(counters_, lane.counters);
+      add_stats(domain_stats_, lane.stats);
+      now_ = std::max(now_, lane.near_clock);
     }
-    now_ = *std::max_element(private_clock_.begin(), private_clock_.end());
-    now_ = std::max(now_, near_clock_);
-    trim_logs(Key{kNever, std::numeric_limits<int>::max()});
+    now_ = std::max(now_, *std::max_element(private_clock_.begin(), private_clock_.end()));
+    trim_logs(Key{kNever, std::numeric_limits<int>::max()}, 0, 1);
     // As the sequential loop: out-of-date tops renewed up to the next event, the schedule's
     // rebase and renumbering before it if it is due and not past the target.
     const Key head = global_head();

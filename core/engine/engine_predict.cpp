@@ -247,8 +247,8 @@ template <bool all_images_x>
 }
 
 // 2D cells of a neighbourhood (two or more columns), by the grid's layout.
-[[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k, double now,
-                                                      Event& best) const {
+[[gnu::always_inline]] inline void Engine::scan_cells(int i, const CellRef* cells, int cell_count, const Kinematics& k,
+                                                      double now, Event& best) const {
   if (grid_.shape().nx == 2)
     scan_two_columns(i, cells, cell_count, k, now, best);
   else if (grid_.mirrored())
@@ -320,7 +320,7 @@ Engine::Kinematics Engine::kinematics(int i, double now) const {
   e.time += now;
   if (best_pair_[i].time < e.time) e = best_pair_[i];
   events_[i] = e;
-  slot_queue(i).update(i, e.time);
+  set_slot_time(i, e.time);
 }
 
 void Engine::predict(int i, double now) {
@@ -411,7 +411,7 @@ void Engine::predict_piston_row() {
     e.time += now_;
   }
   events_[scene_.n] = e;
-  slot_queue(scene_.n).update(scene_.n, e.time);
+  set_slot_time(scene_.n, e.time);
 }
 
 // A disk of a row that has just come within the piston's reach (its predictions did not look
@@ -429,7 +429,7 @@ void Engine::refresh_piston_contact(int i) {
     e.kind = EventKind::disk_piston;
     e.partner_count = piston_count_;
     events_[i] = e;
-    slot_queue(i).update(i, t);
+    set_slot_time(i, t);
   }
 }
 

@@ -89,7 +89,12 @@ void Engine::validate() const {
       const double t = domain_queues_[static_cast<std::size_t>(k)].time_of(slot);
       if (k == own ? t != events_[static_cast<std::size_t>(slot)].time : t < kNever)
         throw EngineError("validate: slot " + std::to_string(slot) + " in the calendar of domain " + std::to_string(k) +
-                          (k == own ? " has a time other than its event's" : ", not its own domain's") + when);
+                          (k == own ? " has a time (" + format_number(t) + ") other than its event's (" +
+                                          format_number(events_[static_cast<std::size_t>(slot)].time) + ")"
+                                    : ", not its own domain's") +
+                          " (cell depth " +
+                          std::to_string(slot < scene_.n ? domain_map_.depth_of(grid_.cell_of(slot)) : -1) + ")" +
+                          when);
     }
   }
   for (int i = 0; i < scene_.n; ++i) {

@@ -48,6 +48,8 @@ void Grid::set_members(const std::vector<std::vector<int>>& lists) {
 }
 
 void Grid::spill_out(Block& b) {
+  std::unique_lock<std::mutex> lock;
+  if (spill_lock_) lock = std::unique_lock<std::mutex>(*spill_lock_);
   if (spare_lists_.empty()) {
     spare_lists_.push_back(static_cast<int>(spill_.size()));
     spill_.emplace_back();
@@ -63,6 +65,8 @@ void Grid::spill_in(Block& b) {
   std::vector<int>& list = spill_[index];
   std::copy(list.begin(), list.begin() + kFirst, b.member);
   list.clear();
+  std::unique_lock<std::mutex> lock;
+  if (spill_lock_) lock = std::unique_lock<std::mutex>(*spill_lock_);
   spare_lists_.push_back(index);
 }
 
@@ -201,6 +205,20 @@ void Grid::move_back(int disk, int cell, int slot) {
     slot_in_cell_[other] = end;
   }
   slot_in_cell_[disk] = slot;
+}
+
+void Grid::set_concurrent(bool on) {
+  if (!on) {
+    spill_lock_.reset();
+    return;
+  }
+  const std::size_t crowded_most = cell_of_.size() / (kFirst + 1) + 1;
+  spill_.reserve(crowded_most);
+  while (spill_.size() < crowded_most) {
+    spare_lists_.push_back(static_cast<int>(spill_.size()));
+    spill_.emplace_back();
+  }
+  if (!spill_lock_) spill_lock_ = std::make_unique<std::mutex>();
 }
 
 }  // namespace vp

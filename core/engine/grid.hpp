@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -53,6 +55,10 @@ class Grid {
   // slot_of() before the move), the member that had taken that slot back at the end, where the
   // move had found it; every later change to both cells undone first.
   void move_back(int disk, int cell, int slot);
+  // Region by region on threads: cells of different domains change at once. Every list a
+  // crowded cell can need is then made ahead (at most disks / (kFirst + 1) cells are crowded,
+  // so spill_ never grows while they are read) and handed out under a lock.
+  void set_concurrent(bool on);
   // Every disk renamed, disk i becoming new_of_old[i] (the engine's memory order): each keeps
   // its cell and its slot there, so the mirrors stay as they are.
   void renumber(const std::vector<int>& new_of_old);
@@ -213,8 +219,9 @@ class Grid {
   GridShape shape_;
   std::vector<double> edge_;  // nz + 1: lower edge of each row, then the top (infinite under a piston)
   std::vector<Block> blocks_;
-  std::vector<std::vector<int>> spill_;  // lists of the cells of more than kFirst members
-  std::vector<int> spare_lists_;         // lists in spill_ not in use (kept with their capacity)
+  std::vector<std::vector<int>> spill_;     // lists of the cells of more than kFirst members
+  std::vector<int> spare_lists_;            // lists in spill_ not in use (kept with their capacity)
+  std::unique_ptr<std::mutex> spill_lock_;  // (set_concurrent)
   std::vector<Mirror> mirror_;
   std::vector<int> cell_of_;
   std::vector<int> slot_in_cell_;
