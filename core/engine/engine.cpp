@@ -356,22 +356,11 @@ void Engine::dilution_failure() const {
   if (measuring_) ++tally_.events;
 }
 
-// Region by region (engine_domains.cpp): a domain's head renewed if out of date, else its
-// event processed (the domains keep the clocks' watch themselves).
-void Engine::process_head(const Key& key) {
-  if (is_stale(key.slot)) {
-    ++counters_.stale;
-    renew_stale(key.slot, key.time);
-    return;
-  }
-  process(key.slot, key.time);
-}
-
-void Engine::process_in_lane(int slot, double t, Counters& count) {
+// Region by region (engine_domains.cpp): the event, its counts into a thread's own.
+void Engine::process_in_lane(int slot, Counters& count) {
   const Event e = events_[slot];
   handle(slot, e, count);
   ++count.events;
-  (void)t;
 }
 
 bool Engine::step() {
@@ -612,7 +601,6 @@ void Engine::rebase() {
   integrated_until_ = 0;
   time_offset_ += shift;
   last_shift_ = shift;
-  near_clock_ -= shift;
   events_since_rebase_ = 0;
   ++counters_.rebases;
   set_rebase_horizon();

@@ -292,13 +292,12 @@ class Engine {
   Key domain_head(int domain);            // the domain calendar's first slot and time
   Key global_head();                      // the earliest of the domains' heads (every calendar's tops renewed)
   bool event_is_private(int slot) const;  // its every cell (before and after) of private depth
-  void process_head(const Key& key);      // an out-of-date top renewed, or the event processed
   struct Lane {                           // one thread's counts while running domains
     Counters counters;
     DomainStats stats;
     double near_clock = 0;  // time of its last near event (the clock watchdog)
   };
-  void process_in_lane(int slot, double t, Counters& count);  // the event, its counts into `count`
+  void process_in_lane(int slot, Counters& count);  // the event, its counts into `count`
   void run_private(int domain, double limit, Lane& lane);
   void roll_back(int domain, const Key& key, Lane& lane);            // the domain's private events after `key` undone
   void trim_logs(const Key& settled, int first_domain, int stride);  // records before `settled` dropped
@@ -415,7 +414,6 @@ class Engine {
   std::vector<std::vector<Undo>> undo_;  // per domain, in its processing order
   std::vector<std::size_t> undo_first_;  // per domain: records before it are final
   std::vector<double> private_clock_;    // per domain: time of its last private event (the clock watchdog)
-  double near_clock_ = 0;                // time of the last near event
   DomainStats domain_stats_;
 };
 

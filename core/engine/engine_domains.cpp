@@ -201,7 +201,7 @@ void Engine::run_private(int domain, double limit, Lane& lane) {
     } else {
       if (key.time < private_clock_[d]) clock_failure(key.slot, key.time, private_clock_[d]);
       private_clock_[d] = key.time;
-      process_in_lane(key.slot, key.time, lane.counters);
+      process_in_lane(key.slot, lane.counters);
     }
     const Counters& after = lane.counters;  // an event adds at most one to each count
     if (recorded)
@@ -353,7 +353,7 @@ void Engine::process_near(int domain, const Key& head, int first, int stride, La
   } else {
     if (head.time < lane.near_clock) clock_failure(head.slot, head.time, lane.near_clock);
     lane.near_clock = head.time;
-    process_in_lane(head.slot, head.time, lane.counters);
+    process_in_lane(head.slot, lane.counters);
   }
   ++lane.stats.near_events;
 }
