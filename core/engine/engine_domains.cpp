@@ -1,16 +1,17 @@
-// Region by region (EngineTuning::domains_x/z): the bulk box's grid cut into domains
-// (core/engine/domains.hpp), each with its own calendar.
+// Region by region (EngineTuning::domains_x/z, domain_threads): the bulk box's grid cut into
+// domains (core/engine/domains.hpp), each with its own calendar; the argument that the
+// trajectory is the sequential one is in docs/MODEL.md section 6.
 //
-// advance_to runs each domain's private events (every cell they involve deep inside the
-// domain) one domain after another, each domain in its own time order, up to its first event
-// near a boundary; of those, the earliest in the global order is processed, and again. Private
-// events of different domains read and write nothing in common, so they commute with each
-// other and with every near event of another domain: the trajectory is the sequential one.
-// One case needs repair: a domain's private events may have run past a near event that a
-// chain of near events (from another domain, in no time at all: hard disks give no lookahead)
-// has just created in it. If that near event reaches the depth the private events read, the
-// domain's private events after it are undone from their undo records and processed again;
-// else it commutes with them too. Records before the global order's head are final.
+// Each thread runs its domains in turn: a domain's private events (every cell they involve
+// deep inside it) in its own time order, up to its first event near a boundary; a near event
+// only once it comes before every other domain's published head, so near events go one at a
+// time in the global order, whichever thread holds them. Private events of different domains
+// read and write nothing in common, so they commute with each other and with every event of
+// another domain. One case needs repair: a domain's private events may have run past a near
+// event that a chain from another domain (in no time at all: hard disks give no lookahead) has
+// just created in it. If that event reaches the depth private events read, the domain's
+// private events after it are undone from their records and run again; else it commutes
+// with them too. Records before every domain's head are final.
 #include <algorithm>
 #include <cmath>
 #include <limits>
