@@ -634,10 +634,14 @@ double Engine::schedule_limit() const {
 }
 
 void Engine::keep_time_schedule() {
-  auto next = [this] { return by_domains_ ? global_head().time : queue_.top_time(); };
-  if (!(next() < kNever)) return;
-  if (!tuning_.never_rebase && next() >= rebase_horizon_) rebase();
-  if (renumber_every_ && next() >= renumber_at_) renumber();
+  auto next_time = [this] { return by_domains_ ? global_head().time : queue_.top_time(); };
+  double next = next_time();
+  if (!(next < kNever)) return;
+  if (!tuning_.never_rebase && next >= rebase_horizon_) {
+    rebase();
+    next = next_time();  // (in the new epoch)
+  }
+  if (renumber_every_ && next >= renumber_at_) renumber();
 }
 
 // Every kEventsPerRenumbering events per disk, as the count rule, but at a time: the interval

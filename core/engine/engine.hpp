@@ -163,9 +163,8 @@ class Engine {
   double total_energy() const;       // kinetic + potential of disks and piston, at now()
   std::uint64_t state_hash() const;  // over the disks in id order: the memory order leaves it as it is
   std::size_t memory_bytes() const;  // heap memory held by the engine's state and grid
-  // Region by region: the domains (1 when off) and what processing by them did.
+  // Region by region: the number of domains (1 when off) and what processing by them did.
   int domains() const { return by_domains_ ? domain_map_.domains() : 1; }
-  const DomainMap& domain_map() const { return domain_map_; }
   const DomainStats& domain_stats() const { return domain_stats_; }
 
   // Overlaps beyond 1e-9 d (and beyond the round-off of coordinates as large as theirs),
