@@ -28,7 +28,9 @@ void add_run(CLI::App& app, RunArgs& args) {
   add_scene_options(run, args.scene);
   run->add_option("--out", args.out_dir,
                   "Directory for summary.json, timeseries.csv, hist_ell.csv, hist_zv.csv, profiles.csv");
-  add_threads_option(run, args.threads, "Worker threads for trajectories");
+  add_threads_option(run, args.threads,
+                     "Worker threads for trajectories (one trajectory of a bulk box of 10^5 disks or more: for its "
+                     "domains)");
   add_quiet_flag(run, args.quiet, "line");
   run->add_option("--resume", args.resume_dir, "Continue the run whose checkpoint is in this directory");
   run->add_flag("--force", args.force, "Overwrite results or an unfinished run already in --out");

@@ -38,11 +38,12 @@ std::string slurp(const fs::path& p) {
 
 // Runs until the stop flag is raised after `slices` slices of 2^14 events, returning the
 // checkpoint's path.
-std::string interrupted_run(const SceneParams& s, const fs::path& dir, const std::string& resume, int slices) {
+std::string interrupted_run(const SceneParams& s, const fs::path& dir, const std::string& resume, int slices,
+                            int threads = 2) {
   fs::create_directories(dir);
   std::atomic<int> stop{0};
   RunOptions o;
-  o.threads = 2;
+  o.threads = threads;
   o.checkpoint_path = (dir / "checkpoint.bin").string();
   o.checkpoint_every = 1e9;
   o.resume_path = resume;
@@ -125,14 +126,14 @@ TEST_CASE("hostile checkpoints: truncated, bit-flipped, other version, other sce
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
   std::string version = bytes, older = bytes;
-  version[8] = 7;
+  version[8] = 8;
   older[8] = 5;  // the last version before the disks' memory order: its engine state lacks the ids
   const std::vector<std::pair<std::string, std::string>> cases = {
       {write("truncated.bin", bytes.substr(0, bytes.size() - 100)), "truncated"},
       {write("header_only.bin", bytes.substr(0, 12)), "truncated"},
       {write("flipped.bin", flipped), "checksum"},
-      {write("version.bin", version), "version 7"},
-      {write("older.bin", older), "format version 5, this program reads version 6"},
+      {write("version.bin", version), "version 8"},
+      {write("older.bin", older), "format version 5, this program reads version 7"},
       {write("empty.bin", ""), "truncated"},
       {write("text.bin", "n = 420\nalpha = 0.9\nmass_ratio = 60\nv_wall = 40\n"), "not a vibropiston checkpoint"},
       {(dir / "missing.bin").string(), "cannot read"},
@@ -152,4 +153,34 @@ TEST_CASE("hostile checkpoints: truncated, bit-flipped, other version, other sce
   RunOptions o;
   o.resume_path = good;
   CHECK_THROWS_WITH(run_scene(other, o), Contains("another scene") && Contains("'alpha'"));
+}
+
+// One trajectory of a large bulk box runs region by region (core/measure/trajectory.hpp):
+// stopped in its transient on 2 threads and in its measurement on 3, resumed on 1, it ends
+// with the uninterrupted run's results.
+TEST_CASE("region by region: stopped twice and resumed on other thread counts, the same results",
+          "[checkpoint][large]") {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = 100000;
+  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.2);
+  s.trajectories = 1;
+  s.transient = 1;
+  s.duration = 2;
+  REQUIRE(runs_by_regions(s));
+  RunOptions plain;
+  plain.threads = 2;
+  const RunOutput reference = run_scene(s, plain);
+  const fs::path dir = fs::temp_directory_path() / "vibropiston_ckpt_regions";
+  fs::remove_all(dir);
+  const std::string first = interrupted_run(s, dir, "", 3, 2);       // in the transient
+  const std::string second = interrupted_run(s, dir, first, 10, 3);  // in the measurement
+  RunOptions o;
+  o.threads = 1;
+  o.resume_path = second;
+  const RunOutput resumed = run_scene(s, o);
+  CHECK(strip(resumed.summary) == strip(reference.summary));
+  CHECK(resumed.timeseries_csv == reference.timeseries_csv);
+  CHECK(resumed.profiles_csv == reference.profiles_csv);
 }

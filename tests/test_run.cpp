@@ -9,6 +9,7 @@
 #include "core/measure/exact_equilibrium.hpp"
 #include "core/measure/run.hpp"
 #include "core/measure/target_rule.hpp"
+#include "core/measure/trajectory.hpp"
 
 using namespace vp;
 
@@ -144,16 +145,21 @@ namespace {
 // The periodic elastic box's compressibility factor P A/(N T) at packing fractions 0.1 and 0.3
 // against Henderson's equation of state (accurate to well under 0.1% there), within 3 SE
 // with errors of at most 0.1%.
-void check_henderson(int n, double transient, double duration, std::uint64_t seed) {
+SceneParams henderson_box(int n, double phi, int trajectories) {
+  SceneParams s;
+  s.wall = WallKind::periodic;
+  s.alpha = 1;
+  s.n = n;
+  s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
+  s.trajectories = trajectories;
+  return s;
+}
+
+void check_henderson(int n, double transient, double duration, std::uint64_t seed, int trajectories) {
   for (double phi : {0.1, 0.3}) {
-    SceneParams s;
-    s.wall = WallKind::periodic;
-    s.alpha = 1;
-    s.n = n;
-    s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
+    SceneParams s = henderson_box(n, phi, trajectories);
     s.transient = transient;
     s.duration = duration;
-    s.trajectories = 2;
     s.seed = seed;
     const RunOutput out = run(s);
     INFO("N = " << n << ", packing fraction " << phi);
@@ -165,14 +171,51 @@ void check_henderson(int n, double transient, double duration, std::uint64_t see
 }  // namespace
 
 TEST_CASE("bulk hard disks: compressibility factor on the Henderson equation of state", "[run][physics]") {
-  check_henderson(10000, 10, 120, 6);
+  check_henderson(10000, 10, 120, 6, 2);
 }
 
 TEST_CASE("a large bulk box (10^5 disks): compressibility factor on the Henderson equation of state",
           "[run][physics][large]") {
   // The same check at ten times the size, past the cache: as many collisions, a tenth of the
   // collisions per particle.
-  check_henderson(100000, 2, 12, 16);
+  check_henderson(100000, 2, 12, 16, 2);
+}
+
+TEST_CASE("one trajectory of 10^5 disks, region by region on 2 threads: Henderson's equation of state",
+          "[run][physics][large]") {
+  REQUIRE(runs_by_regions(henderson_box(100000, 0.1, 1)));
+  check_henderson(100000, 2, 24, 17, 1);
+}
+
+// One trajectory of a large bulk box runs in domains on the run's threads: the same
+// trajectory and the same statistics, bit for bit, on every number of threads, and with frames
+// drawn (their reads end windows of their own).
+TEST_CASE("one trajectory of 10^5 disks: the same results on 1, 2 and 3 threads and with frames", "[run][large]") {
+  SceneParams s = henderson_box(100000, 0.3, 1);
+  s.transient = 0.5;
+  s.duration = 1.5;
+  s.seed = 40;
+  REQUIRE(runs_by_regions(s));
+  std::vector<nlohmann::json> summaries;
+  int frames = 0;
+  for (int threads : {1, 2, 3, 2}) {
+    RunOptions o;
+    o.threads = threads;
+    if (summaries.size() == 3) {
+      o.frames = 7;
+      o.frame_tau = 0.23;
+      o.on_frame = [&frames](const FrameView&) { ++frames; };
+    }
+    RunOutput out = run_scene(s, o);
+    out.summary.erase("perf");
+    summaries.push_back(out.summary);
+  }
+  // (0.25 collisions per disk of transient's first half, a pilot of at least 4, then 1.5 measured)
+  CHECK(summaries[0]["counts"]["pair_collisions"] == 287500);
+  CHECK(summaries[1] == summaries[0]);
+  CHECK(summaries[2] == summaries[0]);
+  CHECK(frames == 7);
+  CHECK(summaries[3] == summaries[0]);
 }
 
 // The run to a target end to end; the rule itself is tests/test_target_rule.cpp.

@@ -66,7 +66,14 @@ Engine::Engine(const SceneParams& scene, EngineTuning tuning, std::uint64_t stre
       g_(scene.effective_gravity()),
       radius_(0.5 * scene.diameter),
       piston_mass_(scene.piston_mass()),
-      rng_(scene.seed, stream) {}
+      rng_(scene.seed, stream),
+      time_schedule_(tuning.time_schedule || tuning.domains_x * tuning.domains_z > 1),
+      by_domains_(tuning.domains_x * tuning.domains_z > 1) {
+  if (by_domains_ && scene_.has_piston())
+    throw EngineError("domains_x x domains_z = " + std::to_string(tuning_.domains_x) + " x " +
+                      std::to_string(tuning_.domains_z) +
+                      ": region by region runs the periodic bulk box only (wall = periodic)");
+}
 
 void Engine::init_common() {
   const int n = scene_.n;
@@ -80,12 +87,6 @@ void Engine::init_common() {
   external_id_.resize(n);
   for (int i = 0; i < n; ++i) external_id_[i] = i;
   index_ids();
-  time_schedule_ = tuning_.time_schedule || tuning_.domains_x * tuning_.domains_z > 1;
-  by_domains_ = tuning_.domains_x * tuning_.domains_z > 1;
-  if (by_domains_ && scene_.has_piston())
-    throw EngineError("domains_x x domains_z = " + std::to_string(tuning_.domains_x) + " x " +
-                      std::to_string(tuning_.domains_z) +
-                      ": region by region runs the periodic bulk box only (wall = periodic)");
   renumber_every_ = tuning_.never_renumber   ? 0
                     : tuning_.renumber_every ? tuning_.renumber_every
                     : n >= kRenumberFrom     ? kEventsPerRenumbering * static_cast<std::uint64_t>(n)
@@ -218,8 +219,6 @@ void Engine::flush() {
 }
 
 void Engine::start_measuring(double z_ref, DwellHistogram* dwell) {
-  if (by_domains_)
-    throw EngineError("measuring while region by region (domains_x x domains_z > 1) is not supported yet");
   measuring_ = true;
   z_ref_ = z_ref;
   dwell_ = dwell;
@@ -392,7 +391,7 @@ bool Engine::step_on_schedule() {
   if (scene_.tc > 0 && scene_.alpha < 1 &&
       (now - disk_[i].last_collision < scene_.tc || now - disk_[j].last_collision < scene_.tc)) {
     ++count.tc_elastic;
-    if (measuring_) ++tally_.tc_elastic;
+    if (measuring_ && !in_lanes_) ++tally_.tc_elastic;  // (in a window's lanes: from their counts at its end)
     return 1;
   }
   return scene_.alpha;
@@ -419,6 +418,16 @@ void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
 // The prefetches (hints only) ask for what the two predictions will touch while the
 // collision is computed: in a large box each is a cache miss that would otherwise wait its
 // turn (10^6 disks: +5% collisions/s, docs/PERFORMANCE.md).
+inline void Engine::add_pair_sums(int i, double now, double virial, double loss) {
+  if (in_lanes_) {
+    pair_sums_[static_cast<std::size_t>(domain_map_.domain_of(grid_.cell_of(i)))].push_back({{now, i}, virial, loss});
+    return;
+  }
+  ++tally_.pair;
+  tally_.virial += virial;
+  tally_.loss_pair += loss;
+}
+
 void Engine::do_pair(int i, int j, double now, Counters& count) {
   for (int k : {i, j}) {
     grid_.prefetch_disk(k);
@@ -438,11 +447,7 @@ void Engine::do_pair(int i, int j, double now, Counters& count) {
     watch_collapse(i, j, std::fabs(sx * (a.vx - b.vx) + sz * (a.vz - b.vz)), now);
     const PairCollision pc = collide_disks(a.vx, a.vz, b.vx, b.vz, sx, sz, alpha, scene_.mass);
     ++count.pair;
-    if (measuring_) {
-      ++tally_.pair;
-      tally_.virial += scene_.diameter * pc.impulse;
-      tally_.loss_pair += pc.energy_loss;
-    }
+    if (measuring_) add_pair_sums(i, now, scene_.diameter * pc.impulse, pc.energy_loss);
     disk_[i].last_collision = disk_[j].last_collision = now;
     ++disk_[i].count;
     ++disk_[j].count;
@@ -671,7 +676,7 @@ void Engine::advance_events(std::uint64_t count) {
 
 void Engine::advance_to(double time) {
   if (by_domains_) {
-    advance_by_regions(time);
+    advance_by_regions(time, false);
     return;
   }
   while (next_event_time() <= time) {
@@ -679,6 +684,16 @@ void Engine::advance_to(double time) {
     if (!step()) return;
     if (epoch() != before) time -= last_shift_;  // the target is in the old epoch's clock
   }
+}
+
+void Engine::advance_window(double time) {
+  if (by_domains_) {
+    advance_by_regions(time, true);
+    return;
+  }
+  const std::uint64_t before = epoch();
+  while (epoch() == before && next_event_time() <= time)
+    if (!step()) return;
 }
 
 void Engine::advance_collisions_per_particle(double target) {

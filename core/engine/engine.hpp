@@ -113,7 +113,11 @@ class Engine {
   // ---- stepping -------------------------------------------------------------------
   bool step();  // one valid event; false if nothing can ever happen again
   void advance_events(std::uint64_t count);
-  void advance_to(double time);                      // every event with time <= `time`; does not move any body
+  void advance_to(double time);  // every event with time <= `time`; does not move any body
+  // advance_to up to the first rebase on the way, that rebase included: a caller keeping times
+  // of its own shifts them by last_shift() once the epoch has changed (region by region, one
+  // window on the domains' threads).
+  void advance_window(double time);
   void advance_collisions_per_particle(double tau);  // until 2 * pair / N >= tau
   double now() const { return now_; }                // time of the last event, current epoch
   // Time of the next event that really happens (out-of-date predictions are renewed first;
@@ -176,8 +180,10 @@ class Engine {
   template <class Archive>
   void serialize(Archive& a);
   // An engine of `scene` with the state read from `a` (validated); throws CheckpointError.
+  // The tuning must give the time schedule and the domains' cut the state was written with
+  // (the checkpoint says which schedule; the number of threads is free).
   template <class Archive>
-  static std::unique_ptr<Engine> restore(const SceneParams& scene, Archive& a);
+  static std::unique_ptr<Engine> restore(const SceneParams& scene, Archive& a, EngineTuning tuning = {});
   void attach_dwell(DwellHistogram* dwell) { dwell_ = dwell; }
 
   // ---- measurement ------------------------------------------------------------------
@@ -258,6 +264,7 @@ class Engine {
   [[noreturn, gnu::cold, gnu::noinline]] void collapse_failure(int k, int partner, double rapid_gap) const;
   double pair_restitution(int i, int j, double now, Counters& count);  // alpha, or 1 under the TC model
   void do_pair(int i, int j, double now, Counters& count);
+  void add_pair_sums(int i, double now, double virial, double loss);  // a collision into the tally
   void do_wall(int i);
   void do_piston(int i);
   void do_crossing(int i, int side, double now, Counters& count);
@@ -281,9 +288,10 @@ class Engine {
   }
   void set_domain_slot_time(int slot, double time);  // (another thread's domain: posted to it)
   void reset_calendars();                            // every slot at never, in the calendars the grid's shape gives
-  void rebuild_calendars();                          // each calendar's bucket width from its events
-  void leave_domain(int i, int old_cell);            // a disk that crossed into another domain leaves its calendar
-  struct Key {  // an event's place in the global order: earlier time, then lower slot
+  void deal_calendar();                    // (restore) the times read into queue_ dealt out to the domains' calendars
+  void rebuild_calendars();                // each calendar's bucket width from its events
+  void leave_domain(int i, int old_cell);  // a disk that crossed into another domain leaves its calendar
+  struct Key {                             // an event's place in the global order: earlier time, then lower slot
     double time;
     int slot;
     bool operator<(const Key& o) const { return time < o.time || (time == o.time && slot < o.slot); }
@@ -305,9 +313,11 @@ class Engine {
   bool near_event_first(int domain, const Key& head);
   void process_near(int domain, const Key& head, int first, int stride, Lane& lane);
   void run_domains(int first, int stride, double limit, Lane& lane);
-  void advance_by_regions(double time);  // every key with time <= `time`, region by region
-  struct CellOrdered {                   // the disks' positions at now(), cell by cell (for validate)
-    std::vector<int> start, id;          // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
+  void advance_by_regions(double time, bool one_epoch);  // every key with time <= `time` (one_epoch: to a rebase)
+  bool run_window(double time);                          // one window: false once `time` is reached
+  void commit_pair_sums();       // the window's collisions into the tally, domain by domain in the global order
+  struct CellOrdered {           // the disks' positions at now(), cell by cell (for validate)
+    std::vector<int> start, id;  // cell c's members are id[start[c]] .. id[start[c + 1] - 1]
     std::vector<double> x, z;
   };
   void check_overlaps(int c, const CellOrdered& cells, const std::string& when) const;
@@ -413,6 +423,15 @@ class Engine {
   std::vector<std::vector<Undo>> undo_;  // per domain, in its processing order
   std::vector<std::size_t> undo_first_;  // per domain: records before it are final
   std::vector<double> private_clock_;    // per domain: time of its last private event (the clock watchdog)
+  // While measuring, each domain's collisions of a window, summed into the tally at its end in
+  // the global order of each domain's events (domain after domain): the same sums whichever
+  // thread ran them and whichever private events were undone (whose entries go with them).
+  struct PairSum {
+    Key key;
+    double virial, loss;
+  };
+  std::vector<std::vector<PairSum>> pair_sums_;
+  bool in_lanes_ = false;  // a window's threads are running (each domain's sums are its own)
   DomainStats domain_stats_;
 };
 
@@ -437,8 +456,14 @@ inline double Engine::piston_velocity_at(double time) const {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
-  if (time_schedule_)
-    throw CheckpointError("checkpoints of an engine under the time schedule (region by region) are not supported yet");
+  bool schedule = time_schedule_;
+  a.io(schedule);
+  if (schedule != time_schedule_)
+    throw CheckpointError(schedule
+                              ? "the state was written under the time schedule (region by region), this engine runs "
+                                "without it"
+                              : "the state was written without the time schedule, this engine runs under it "
+                                "(region by region)");
   std::uint64_t rng[4];
   if constexpr (!Archive::reading) std::copy(rng_.state(), rng_.state() + 4, rng);
   for (auto& w : rng) a.io(w);
@@ -461,7 +486,20 @@ void Engine::serialize(Archive& a) {
   a.io(piston_count_);
   a.io(piston_row_);
   grid_.serialize(a);
-  queue_.serialize(a);
+  if constexpr (!Archive::reading) {
+    // The domains' calendars as one: each slot's time (the order needs no more); restore()
+    // deals them out again.
+    if (by_domains_) {
+      std::vector<double> times(static_cast<std::size_t>(scene_.n) + 1);
+      for (int slot = 0; slot <= scene_.n; ++slot)
+        times[static_cast<std::size_t>(slot)] = slot_queue(slot).time_of(slot);
+      a.io(times);
+    } else {
+      queue_.serialize(a);
+    }
+  } else {
+    queue_.serialize(a);
+  }
   a.io(events_);
   a.io(best_pair_);
   a.io(now_);
@@ -479,11 +517,16 @@ void Engine::serialize(Archive& a) {
   a.io(z_ref_);
   a.io(integrated_until_);
   a.io(tally_);
+  if (time_schedule_) {
+    a.io(renumber_at_);
+    a.io(renumber_interval_);
+    a.io(events_at_renumber_);
+  }
 }
 
 template <class Archive>
-std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
-  std::unique_ptr<Engine> e(new Engine(scene, EngineTuning{}, 0));
+std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a, EngineTuning tuning) {
+  std::unique_ptr<Engine> e(new Engine(scene, tuning, 0));
   e->serialize(a);
   const auto n = static_cast<std::size_t>(scene.n);
   if (e->disk_.size() != n || e->events_.size() != n + 1 || e->best_pair_.size() != n || e->external_id_.size() != n)
@@ -510,6 +553,7 @@ std::unique_ptr<Engine> Engine::restore(const SceneParams& scene, Archive& a) {
       e->last_event_body_ > scene.n)
     throw CheckpointError("engine state: index out of range");
   e->sync_all();  // the cells' mirrors of the disk states are derived data
+  if (e->by_domains_) e->deal_calendar();
   try {
     e->validate();
   } catch (const EngineError& err) {

@@ -62,6 +62,15 @@ void Engine::reset_calendars() {
   undo_.assign(k, {});
   undo_first_.assign(k, 0);
   private_clock_.assign(k, now_);
+  pair_sums_.assign(k, {});
+}
+
+void Engine::deal_calendar() {
+  const EventQueue read = std::move(queue_);
+  queue_ = EventQueue{};
+  reset_calendars();
+  for (int slot = 0; slot <= scene_.n; ++slot) slot_queue(slot).update(slot, read.time_of(slot));
+  rebuild_calendars();
 }
 
 void Engine::rebuild_calendars() {
@@ -238,6 +247,10 @@ void Engine::roll_back(int domain, const Key& key, Lane& lane) {
     ++lane.stats.rolled_back;
     log.pop_back();
   }
+  // Every private event after `key` is undone (the loop above stops at the first before it):
+  // so are its collisions' sums.
+  std::vector<PairSum>& sums = pair_sums_[d];
+  sums.erase(std::remove_if(sums.begin(), sums.end(), [&key](const PairSum& p) { return key < p.key; }), sums.end());
 }
 
 // Records before `settled` (no domain has an event still to come before it) can no longer be
@@ -391,54 +404,94 @@ void Engine::run_domains(int first, int stride, double limit, Lane& lane) {
   }
 }
 
-void Engine::advance_by_regions(double time) {
-  const int threads = std::max(1, std::min(tuning_.domain_threads, domain_map_.domains()));
+// The sums in the global order, as one calendar adds them: each domain's list sorted by key
+// (near and private events ran in an order the threads' timing chose), the lists merged.
+// The tally is then the sequential engine's, bit for bit, for every cut and thread count.
+void Engine::commit_pair_sums() {
+  auto by_key = [](const PairSum& a, const PairSum& b) { return a.key < b.key; };
+  std::vector<std::size_t> next(pair_sums_.size(), 0);
+  for (std::vector<PairSum>& sums : pair_sums_)
+    if (!std::is_sorted(sums.begin(), sums.end(), by_key)) std::sort(sums.begin(), sums.end(), by_key);
+  const std::size_t domains = pair_sums_.size();
+  auto head = [&](std::size_t d) { return next[d] < pair_sums_[d].size() ? &pair_sums_[d][next[d]] : nullptr; };
   for (;;) {
-    const double target = std::nextafter(time, kNever);  // every key with time <= `time`
-    const double limit = std::min(target, schedule_limit());
-    ++domain_stats_.windows;
-    for (std::size_t d = 0; d < private_clock_.size(); ++d) private_clock_[d] = now_;
-    std::vector<Lane> lanes(static_cast<std::size_t>(threads));
-    for (Lane& lane : lanes) lane.near_clock = now_;
-    // Every head published afresh: since the last window the calendars moved (renewals, a
-    // rebase's shift), and a published head must never lie after its domain's first event.
-    for (int d = 0; d < domain_map_.domains(); ++d) publish(d);
-    posting_ = threads > 1;
-    if (posting_) grid_.set_concurrent(true);
-    abort_ = false;
-    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-    auto share = [&](int k) {
-      try {
-        run_domains(k, threads, limit, lanes[static_cast<std::size_t>(k)]);
-      } catch (...) {
-        failures[static_cast<std::size_t>(k)] = std::current_exception();
-        abort_ = true;
-      }
-    };
-    std::vector<std::thread> workers;
-    for (int k = 1; k < threads; ++k) workers.emplace_back(share, k);
-    share(0);
-    for (std::thread& w : workers) w.join();
-    t_current_domain = -1;
-    for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
-    posting_ = false;
-    for (const std::exception_ptr& f : failures)
-      if (f) std::rethrow_exception(f);
-    for (const Lane& lane : lanes) {
-      add_counts(counters_, lane.counters);
-      add_stats(domain_stats_, lane.stats);
-      now_ = std::max(now_, lane.near_clock);
-    }
-    now_ = std::max(now_, *std::max_element(private_clock_.begin(), private_clock_.end()));
-    trim_logs(Key{kNever, std::numeric_limits<int>::max()}, 0, 1);
-    // As the sequential loop: out-of-date tops renewed up to the next event, the schedule's
-    // rebase and renumbering before it if it is due and not past the target.
-    const Key head = global_head();
-    if (!(head.time <= time)) return;
-    const std::uint64_t epoch_before = epoch();
-    keep_time_schedule();
-    if (epoch() != epoch_before) time -= last_shift_;
+    std::size_t first = domains;
+    for (std::size_t d = 0; d < domains; ++d)
+      if (head(d) && (first == domains || by_key(*head(d), *head(first)))) first = d;
+    if (first == domains) break;
+    const PairSum& p = *head(first);
+    ++next[first];
+    ++tally_.pair;
+    tally_.virial += p.virial;
+    tally_.loss_pair += p.loss;
   }
+  for (std::vector<PairSum>& sums : pair_sums_) sums.clear();
+}
+
+void Engine::advance_by_regions(double time, bool one_epoch) {
+  for (;;) {
+    const std::uint64_t epoch_before = epoch();
+    if (!run_window(time)) return;
+    if (epoch() != epoch_before) {
+      if (one_epoch) return;
+      time -= last_shift_;
+    }
+  }
+}
+
+// One window: every domain's events before the earlier of `time` and the schedule's limit,
+// then the schedule's rebase or renumbering if due. False once the next event is past `time`.
+bool Engine::run_window(double time) {
+  const int threads = std::max(1, std::min(tuning_.domain_threads, domain_map_.domains()));
+  const double target = std::nextafter(time, kNever);  // every key with time <= `time`
+  const double limit = std::min(target, schedule_limit());
+  ++domain_stats_.windows;
+  for (std::size_t d = 0; d < private_clock_.size(); ++d) private_clock_[d] = now_;
+  std::vector<Lane> lanes(static_cast<std::size_t>(threads));
+  for (Lane& lane : lanes) lane.near_clock = now_;
+  // Every head published afresh: since the last window the calendars moved (renewals, a
+  // rebase's shift), and a published head must never lie after its domain's first event.
+  for (int d = 0; d < domain_map_.domains(); ++d) publish(d);
+  posting_ = threads > 1;
+  if (posting_) grid_.set_concurrent(true);
+  in_lanes_ = true;
+  abort_ = false;
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
+  auto share = [&](int k) {
+    try {
+      run_domains(k, threads, limit, lanes[static_cast<std::size_t>(k)]);
+    } catch (...) {
+      failures[static_cast<std::size_t>(k)] = std::current_exception();
+      abort_ = true;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int k = 1; k < threads; ++k) workers.emplace_back(share, k);
+  share(0);
+  for (std::thread& w : workers) w.join();
+  t_current_domain = -1;
+  for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
+  posting_ = in_lanes_ = false;
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  for (const Lane& lane : lanes) {
+    add_counts(counters_, lane.counters);
+    add_stats(domain_stats_, lane.stats);
+    now_ = std::max(now_, lane.near_clock);
+    if (measuring_) {
+      tally_.events += lane.counters.events;
+      tally_.tc_elastic += lane.counters.tc_elastic;
+    }
+  }
+  now_ = std::max(now_, *std::max_element(private_clock_.begin(), private_clock_.end()));
+  trim_logs(Key{kNever, std::numeric_limits<int>::max()}, 0, 1);
+  commit_pair_sums();
+  // As the sequential loop: out-of-date tops renewed up to the next event, the schedule's
+  // rebase and renumbering before it if it is due and not past the target.
+  const Key head = global_head();
+  if (!(head.time <= time)) return false;
+  keep_time_schedule();
+  return true;
 }
 
 }  // namespace vp

@@ -117,8 +117,8 @@ void write_checkpoint(const std::string& path, const RunState& state) {
   write_file_atomic(path, framed(kRunFile, a.bytes()));
 }
 
-RunState read_checkpoint(const std::string& path) {
-  return parse_checkpoint(read_whole(kRunFile, path), path);
+RunState read_checkpoint(const std::string& path, int threads) {
+  return parse_checkpoint(read_whole(kRunFile, path), path, threads);
 }
 
 std::string checkpoint_checksum_fixed(std::string file) {
@@ -130,7 +130,7 @@ std::string checkpoint_checksum_fixed(std::string file) {
   return file;
 }
 
-RunState parse_checkpoint(const std::string& file, const std::string& path) {
+RunState parse_checkpoint(const std::string& file, const std::string& path, int threads) {
   ArchiveReader a = unframed(file, kRunFile, path);
   RunState st;
   try {
@@ -149,7 +149,8 @@ RunState parse_checkpoint(const std::string& file, const std::string& path) {
     if (count != static_cast<std::uint32_t>(st.scene.trajectories) || count > kMaxTrajectories)
       throw CheckpointError("holds " + std::to_string(count) + " trajectories, its scene says " +
                             std::to_string(st.scene.trajectories));
-    for (std::uint32_t k = 0; k < count; ++k) st.trajectories.push_back(Trajectory::read(st.scene, a));
+    const EngineTuning tuning = trajectory_tuning(st.scene, threads);
+    for (std::uint32_t k = 0; k < count; ++k) st.trajectories.push_back(Trajectory::read(st.scene, a, tuning));
     if (!a.done()) throw CheckpointError("trailing bytes after the state");
   } catch (const CheckpointError& e) {
     throw CheckpointError(where(kRunFile, path) + e.what());

@@ -21,8 +21,8 @@ namespace vp {
 
 // 2: balance-ratio sums in the tally; 3: event queue as times; 4: the final state hash;
 // 5: runs to a target (their stages); 6: the disks' memory order (their ids, the renumbering's
-// schedule)
-constexpr std::uint32_t kCheckpointVersion = 6;
+// schedule); 7: the time schedule (a flag, and its times: region by region)
+constexpr std::uint32_t kCheckpointVersion = 7;
 
 struct RunState {
   SceneParams scene;
@@ -36,9 +36,10 @@ struct RunState {
 
 void write_checkpoint(const std::string& path, const RunState& state);
 
-// Reads and checks a checkpoint; throws CheckpointError naming the file and what is wrong.
-RunState read_checkpoint(const std::string& path);
-RunState parse_checkpoint(const std::string& bytes, const std::string& path);
+// Reads and checks a checkpoint, its trajectories to run on `threads` (0: all cores; region by
+// region, core/measure/trajectory.hpp); throws CheckpointError naming the file and what is wrong.
+RunState read_checkpoint(const std::string& path, int threads = 1);
+RunState parse_checkpoint(const std::string& bytes, const std::string& path, int threads = 1);
 // The file with its size and checksum fields made to match its contents (fuzzing the state
 // behind the checksum).
 std::string checkpoint_checksum_fixed(std::string bytes);

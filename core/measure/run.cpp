@@ -131,7 +131,7 @@ class TrajectoryRunner {
   void start_or_resume() {
     state_.scene = scene_;
     if (!options_.resume_path.empty()) {
-      state_ = read_checkpoint(options_.resume_path);
+      state_ = read_checkpoint(options_.resume_path, options_.threads);
       require_same_scene(state_.scene, scene_, options_.resume_path);
       pairs_done_ = state_.pairs_done;
       clock_.wall_before = state_.wall_seconds;
@@ -144,9 +144,10 @@ class TrajectoryRunner {
     set_up_frames(0);
     auto& trajectories = state_.trajectories;
     trajectories.resize(scene_.trajectories);
+    const EngineTuning tuning = trajectory_tuning(scene_, options_.threads);
     parallel_for(
         scene_.trajectories, options_.threads,
-        [&](int k) { trajectories[k] = std::make_unique<Trajectory>(scene_, static_cast<std::uint64_t>(k)); },
+        [&](int k) { trajectories[k] = std::make_unique<Trajectory>(scene_, static_cast<std::uint64_t>(k), tuning); },
         [&] { report_progress(); });
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/measure/observables.hpp"
 
@@ -27,7 +28,41 @@ struct ProgressCounter {
   ~ProgressCounter() { flush(); }
 };
 
+// The most domains one trajectory is cut into: with a disk per cell a box of kRegionsFrom
+// disks has at least sqrt(kRegionsFrom) = 316 cells along its longer side, 39 per domain.
+constexpr int kMaxDomains = 8;
+
+// Region by region, the collisions at the end of a stretch counted out event by event, so
+// the stretch ends at the event it would end at sequentially.
+std::uint64_t stepwise_pairs(const SceneParams& s) {
+  return std::max<std::uint64_t>(256, static_cast<std::uint64_t>(s.n) / 64);
+}
+
+// Region by region, the collisions a window holds at most (a quarter of a collision per
+// disk: the threads' start and the window's last events waiting on each other cost little).
+std::uint64_t window_pairs(const SceneParams& s) {
+  return static_cast<std::uint64_t>(s.n) / 8;
+}
+
 }  // namespace
+
+bool runs_by_regions(const SceneParams& scene) {
+  return !scene.has_piston() && scene.trajectories == 1 && scene.n >= kRegionsFrom;
+}
+
+EngineTuning trajectory_tuning(const SceneParams& scene, int threads) {
+  EngineTuning t;
+  if (!runs_by_regions(scene)) return t;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Strips across the longer side, one per thread (measured fastest on two threads: 2 x 1 at
+  // 10^6 disks 1.73x one thread, 4 x 1 1.39x, docs/PERFORMANCE.md). One thread: no domains,
+  // the sequential engine under the same schedule (the same trajectory, at its full speed).
+  const int domains = std::min(threads, kMaxDomains);
+  t.time_schedule = true;
+  (scene.width >= scene.height ? t.domains_x : t.domains_z) = domains;
+  t.domain_threads = domains;
+  return t;
+}
 
 void Profiles::add(const Profiles& o) {
   samples += o.samples;
@@ -42,8 +77,8 @@ void Profiles::add(const Profiles& o) {
   }
 }
 
-Trajectory::Trajectory(const SceneParams& scene, std::uint64_t stream)
-    : engine_(std::make_unique<Engine>(scene, stream)) {
+Trajectory::Trajectory(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning)
+    : engine_(std::make_unique<Engine>(scene, stream, tuning)), by_windows_(tuning.time_schedule) {
   const std::uint64_t start = engine_->counters().pair;
   half_ = start + pairs_for(scene, 0.5 * scene.transient);
   pilot_end_ = start + pairs_for(scene, scene.transient);
@@ -53,12 +88,13 @@ void Trajectory::run_transient(std::uint64_t max_events, std::atomic<std::uint64
   Engine& e = *engine_;
   const SceneParams& s = e.scene();
   ProgressCounter progress(e, pairs_done);
-  std::uint64_t events = 0;
+  const std::uint64_t start = e.counters().events;
   auto run_until = [&](std::uint64_t pairs) {
-    while (e.counters().pair < pairs && events < max_events) {
-      if (!e.step()) return true;  // nothing can happen: the phase is over
-      ++events;
-      if ((events & 4095) == 0) progress.flush();
+    for (std::uint64_t events = 0; e.counters().pair < pairs && events < max_events;
+         events = e.counters().events - start) {
+      if (!advance(pairs, window_pairs(s), std::numeric_limits<double>::infinity()))
+        return true;  // nothing can happen: the phase is over
+      if ((e.counters().events & 4095) == 0 || by_windows_) progress.flush();
     }
     return e.counters().pair >= pairs;
   };
@@ -97,6 +133,7 @@ void Trajectory::start_measurement(const MeasureConfig& config, double duration)
   next_sample_ = t_begin_ + 0.5 * cfg_.sample_dt;
   next_series_ = t_begin_;
   next_frame_ = t_begin_;
+  next_bin_ = t_begin_ + bin_time();
   elapsed_offset_ = e.time_offset();
   epoch_ = e.epoch();
   frame_ = 0;
@@ -183,6 +220,7 @@ void Trajectory::run_measurement(std::uint64_t max_events, std::atomic<std::uint
         next_sample_ -= e.last_shift();
         next_series_ -= e.last_shift();
         next_frame_ -= e.last_shift();
+        next_bin_ -= e.last_shift();
       }
       // Uniform-in-time reads between events: they never change the trajectory.
       const double next = e.next_event_time();
@@ -197,15 +235,31 @@ void Trajectory::run_measurement(std::uint64_t max_events, std::atomic<std::uint
         out_.series.push_back({e.tau(), e.time_offset() + next_series_, z, v});
         next_series_ += cfg_.series_dt;
       }
-      if (e.tally().pair >= cfg_.bin_pairs) {
+      // Bins of bin_pairs collisions; by windows, bins of a fixed time holding about as many
+      // (or a window's worth), which closes them where no window's end can move them.
+      const bool bin_full = by_windows_ ? next_bin_ <= next : e.tally().pair >= cfg_.bin_pairs;
+      if (bin_full) {
         e.flush();
         out_.bins.push_back(e.tally());
         completed_ += e.tally();
         e.tally() = Tally{};
+        while (by_windows_ && next_bin_ <= next) next_bin_ += bin_time();
       }
-      if (!e.step()) break;
-      ++events;
-      if ((events & 4095) == 0) progress.flush();
+      if (!by_windows_) {
+        if (!e.step()) break;
+        ++events;
+        if ((events & 4095) == 0) progress.flush();
+        continue;
+      }
+      // Windows end at the next read (a bin's end among them). Every read is at a time fixed
+      // in advance, so neither the windows nor the slices (one may run past its events by a
+      // window) nor frames (whose reads end windows too) change a result.
+      double stop = std::min({next_sample_, next_series_, next_bin_});
+      if (framing && frame_ < cfg_.frames) stop = std::min(stop, next_frame_);
+      const std::uint64_t before = e.counters().events;
+      if (!advance(end_, window_pairs(s), stop)) break;
+      events += e.counters().events - before;
+      progress.flush();
     }
     e.stop_measuring();
     if (e.tally().time > 0) out_.bins.push_back(e.tally());
@@ -228,6 +282,32 @@ void Trajectory::run_measurement(std::uint64_t max_events, std::atomic<std::uint
     frames_until(std::numeric_limits<double>::infinity(), false);
     phase_ = Phase::done;
   }
+}
+
+// A step toward `target_pairs` collisions; by windows, a window of the time the next
+// `window_pairs` of them (at most) are expected to take at the rate so far (a function of the
+// trajectory alone: the same windows for every number of threads), ending at `stop` at the
+// latest, then the last few collisions before the target event by event. False if nothing
+// can happen any more.
+bool Trajectory::advance(std::uint64_t target_pairs, std::uint64_t window_pairs, double stop) {
+  Engine& e = *engine_;
+  const std::uint64_t done = e.counters().pair, last = stepwise_pairs(e.scene());
+  const double elapsed = e.time_offset() + e.now();
+  if (!by_windows_ || done < last || target_pairs <= done + last || !(elapsed > 0)) return e.step();
+  const double rate = static_cast<double>(done) / elapsed;  // collisions per unit time
+  const double pairs =
+      std::min(static_cast<double>(window_pairs), 0.9 * (static_cast<double>(target_pairs - done) - 0.5 * last));
+  const std::uint64_t before = e.counters().events;
+  e.advance_window(std::min(stop, e.now() + pairs / rate));
+  return e.counters().events != before || e.step();  // (a window too short for the next event: one step)
+}
+
+// By windows, the time of a bin: of max(bin_pairs, a window's) collisions at the pilots'
+// time per collision per disk (sample_dt).
+double Trajectory::bin_time() const {
+  const SceneParams& s = engine_->scene();
+  const double pairs = static_cast<double>(std::max(cfg_.bin_pairs, window_pairs(s)));
+  return cfg_.sample_dt * pairs / (0.5 * s.n);
 }
 
 TrajectoryResult Trajectory::take_result() {
@@ -262,6 +342,7 @@ void Trajectory::serialize_state(Archive& a) {
   a.io(next_sample_);
   a.io(next_series_);
   a.io(next_frame_);
+  a.io(next_bin_);
   a.io(elapsed_offset_);
   a.io(completed_);
 }
@@ -272,12 +353,13 @@ void Trajectory::write(ArchiveWriter& a) const {
   self.engine_->serialize(a);
 }
 
-std::unique_ptr<Trajectory> Trajectory::read(const SceneParams& scene, ArchiveReader& a) {
+std::unique_ptr<Trajectory> Trajectory::read(const SceneParams& scene, ArchiveReader& a, EngineTuning tuning) {
   std::unique_ptr<Trajectory> t(new Trajectory());
   t->serialize_state(a);
   if (static_cast<std::int32_t>(t->phase_) < 0 || t->phase_ > Phase::done)
     throw CheckpointError("unknown trajectory phase");
-  t->engine_ = Engine::restore(scene, a);
+  t->by_windows_ = tuning.time_schedule;
+  t->engine_ = Engine::restore(scene, a, tuning);
   if (t->phase_ == Phase::measuring && scene.has_piston())
     t->engine_->attach_dwell(&t->out_.dwell);
   else

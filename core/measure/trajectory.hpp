@@ -71,11 +71,19 @@ struct TrajectoryResult {
   std::uint64_t state_hash = 0;                   // Engine::state_hash at the end of the measurement
 };
 
+// Region by region (core/engine/domains.hpp, docs/MODEL.md section 6): a run of one trajectory
+// of a bulk box of at least kRegionsFrom disks runs it under the time schedule, in windows of
+// time, and on K threads in K domains: every number of threads gives the same trajectory (the
+// sequential engine's under the time schedule) and the same statistics, bit for bit.
+constexpr int kRegionsFrom = 100000;
+bool runs_by_regions(const SceneParams& scene);
+EngineTuning trajectory_tuning(const SceneParams& scene, int threads);  // threads 0: all cores
+
 class Trajectory {
  public:
   enum class Phase : std::int32_t { transient, pilot, pilot_done, measuring, framing, done };
 
-  Trajectory(const SceneParams& scene, std::uint64_t stream);
+  Trajectory(const SceneParams& scene, std::uint64_t stream, EngineTuning tuning = {});
   Phase phase() const { return phase_; }
   Engine& engine() { return *engine_; }
 
@@ -97,8 +105,8 @@ class Trajectory {
   void set_frame_hook(FrameHook hook) { cfg_.on_frame = std::move(hook); }
   std::uint64_t frames_done() const { return frame_; }
   void write(ArchiveWriter& a) const;
-  // Reads a trajectory of `scene` back (throws CheckpointError).
-  static std::unique_ptr<Trajectory> read(const SceneParams& scene, ArchiveReader& a);
+  // Reads a trajectory of `scene` back, to run with `tuning` (throws CheckpointError).
+  static std::unique_ptr<Trajectory> read(const SceneParams& scene, ArchiveReader& a, EngineTuning tuning = {});
 
  private:
   Trajectory() = default;
@@ -106,8 +114,11 @@ class Trajectory {
   void serialize_state(Archive& a);
   void sample(double t);
   void frames_until(double next, bool measuring);
+  bool advance(std::uint64_t target_pairs, std::uint64_t window_pairs, double stop);
+  double bin_time() const;
 
   std::unique_ptr<Engine> engine_;
+  bool by_windows_ = false;  // runs_by_regions: windows of time (advance), else event by event
   Phase phase_ = Phase::transient;
   // transient
   std::uint64_t half_ = 0, pilot_end_ = 0;
@@ -118,7 +129,8 @@ class Trajectory {
   TrajectoryResult out_;
   std::uint64_t end_ = 0, epoch_ = 0, frame_ = 0;
   double t_begin_ = 0, next_sample_ = 0, next_series_ = 0, next_frame_ = 0, elapsed_offset_ = 0;
-  Tally completed_;  // sum of the finished bins (for frames)
+  double next_bin_ = 0;  // by windows: the time the current bin closes
+  Tally completed_;      // sum of the finished bins (for frames)
 };
 
 }  // namespace vp
