@@ -14,6 +14,7 @@ add_library(vibropiston_engine STATIC
   engine_layout.cpp
   engine_predict.cpp
   engine_domains.cpp
+  lane_pool.cpp
   domains.cpp
   tally.cpp
 )

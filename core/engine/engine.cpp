@@ -420,7 +420,8 @@ void Engine::collapse_failure(int k, int partner, double rapid_gap) const {
 // turn (10^6 disks: +5% collisions/s, docs/PERFORMANCE.md).
 inline void Engine::add_pair_sums(int i, double now, double virial, double loss) {
   if (in_lanes_) {
-    pair_sums_[static_cast<std::size_t>(domain_map_.domain_of(grid_.cell_of(i)))].push_back({{now, i}, virial, loss});
+    domain_run_[static_cast<std::size_t>(domain_map_.domain_of(grid_.cell_of(i)))].pair_sums.push_back(
+        {{now, i}, virial, loss});
     return;
   }
   ++tally_.pair;

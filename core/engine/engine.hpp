@@ -31,6 +31,7 @@
 #include "core/engine/event.hpp"
 #include "core/engine/event_queue.hpp"
 #include "core/engine/grid.hpp"
+#include "core/engine/lane_pool.hpp"
 #include "core/engine/rng.hpp"
 #include "core/engine/scene.hpp"
 #include "core/engine/tally.hpp"
@@ -299,7 +300,7 @@ class Engine {
   Key domain_head(int domain);            // the domain calendar's first slot and time
   Key global_head();                      // the earliest of the domains' heads (every calendar's tops renewed)
   bool event_is_private(int slot) const;  // its every cell (before and after) of private depth
-  struct Lane {                           // one thread's counts while running domains
+  struct alignas(64) Lane {  // one thread's counts while running domains (a cache line apart from the next)
     Counters counters;
     DomainStats stats;
     double near_clock = 0;  // time of its last near event (the clock watchdog)
@@ -404,9 +405,9 @@ class Engine {
     std::uint8_t counted;    // what the event added to the counts: bits events, pair, crossings, stale, tc_elastic
   };
   void save_undo(int domain, const Key& key, Lane& lane);
-  struct DomainSync {         // a domain's published head and the posts other domains made to it
-    std::mutex mutex;         // writers of the head, and the posts
-    std::vector<Key> posted;  // (time, slot) to set in its calendar
+  struct alignas(64) DomainSync {  // a domain's published head and the posts other domains made to it
+    std::mutex mutex;              // writers of the head, and the posts
+    std::vector<Key> posted;       // (time, slot) to set in its calendar
     // The head, read without the lock (a sequence lock: the version is odd while it changes).
     std::atomic<std::uint64_t> version{0};
     std::atomic<double> time{0};
@@ -420,18 +421,24 @@ class Engine {
   bool by_domains_ = false;
   DomainMap domain_map_;
   std::vector<EventQueue> domain_queues_;
-  std::vector<std::vector<Undo>> undo_;  // per domain, in its processing order
-  std::vector<std::size_t> undo_first_;  // per domain: records before it are final
-  std::vector<double> private_clock_;    // per domain: time of its last private event (the clock watchdog)
   // While measuring, each domain's collisions of a window, summed into the tally at its end in
-  // the global order of each domain's events (domain after domain): the same sums whichever
-  // thread ran them and whichever private events were undone (whose entries go with them).
+  // the global order (commit_pair_sums): the same sums whichever thread ran them and whichever
+  // private events were undone (whose entries go with them).
   struct PairSum {
     Key key;
     double virial, loss;
   };
-  std::vector<std::vector<PairSum>> pair_sums_;
-  bool in_lanes_ = false;  // a window's threads are running (each domain's sums are its own)
+  // What a domain's thread alone writes while a window runs, a cache line apart from the next
+  // domain's (adjacent, two threads' writes to one line would pass it to and fro).
+  struct alignas(64) DomainRun {
+    std::vector<Undo> undo;      // in its processing order
+    std::size_t undo_first = 0;  // records before it are final
+    double private_clock = 0;    // time of its last private event (the clock watchdog)
+    std::vector<PairSum> pair_sums;
+  };
+  std::vector<DomainRun> domain_run_;
+  std::unique_ptr<LanePool> lane_pool_;  // the domains' threads (domain_threads > 1), made at the first window
+  bool in_lanes_ = false;                // a window's threads are running (each domain's sums are its own)
   DomainStats domain_stats_;
 };
 

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -59,10 +60,7 @@ void Engine::reset_calendars() {
   domain_queues_.resize(k);
   domain_sync_ = std::vector<DomainSync>(k);
   for (EventQueue& q : domain_queues_) q.reset(scene_.n + 1);
-  undo_.assign(k, {});
-  undo_first_.assign(k, 0);
-  private_clock_.assign(k, now_);
-  pair_sums_.assign(k, {});
+  domain_run_ = std::vector<DomainRun>(k);
 }
 
 void Engine::deal_calendar() {
@@ -167,7 +165,8 @@ bool Engine::event_is_private(int slot) const {
 }
 
 void Engine::save_undo(int domain, const Key& key, Lane& lane) {
-  std::vector<Undo>& log = undo_[static_cast<std::size_t>(domain)];
+  DomainRun& run = domain_run_[static_cast<std::size_t>(domain)];
+  std::vector<Undo>& log = run.undo;
   log.emplace_back();
   Undo& u = log.back();
   u.key = key;
@@ -184,13 +183,12 @@ void Engine::save_undo(int domain, const Key& key, Lane& lane) {
   const bool crossing = e.kind == EventKind::cell_crossing;
   u.old_cell = crossing ? grid_.cell_of(key.slot) : -1;
   u.old_slot = crossing ? grid_.slot_of(key.slot) : -1;
-  u.last_time = private_clock_[static_cast<std::size_t>(domain)];
-  lane.stats.undo_records_max =
-      std::max<std::uint64_t>(lane.stats.undo_records_max, log.size() - undo_first_[static_cast<std::size_t>(domain)]);
+  u.last_time = run.private_clock;
+  lane.stats.undo_records_max = std::max<std::uint64_t>(lane.stats.undo_records_max, log.size() - run.undo_first);
 }
 
 void Engine::run_private(int domain, double limit, Lane& lane) {
-  const auto d = static_cast<std::size_t>(domain);
+  DomainRun& run = domain_run_[static_cast<std::size_t>(domain)];
   // A private event earlier than every other domain's published head can never be overtaken
   // (whatever another domain posts here comes after its own events, so after that head): it
   // needs no undo record. (The heads only rise while this runs, so one look is enough.)
@@ -209,13 +207,13 @@ void Engine::run_private(int domain, double limit, Lane& lane) {
       ++lane.counters.stale;
       renew_stale(key.slot, key.time);
     } else {
-      if (key.time < private_clock_[d]) clock_failure(key.slot, key.time, private_clock_[d]);
-      private_clock_[d] = key.time;
+      if (key.time < run.private_clock) clock_failure(key.slot, key.time, run.private_clock);
+      run.private_clock = key.time;
       process_in_lane(key.slot, lane.counters);
     }
     const Counters& after = lane.counters;  // an event adds at most one to each count
     if (recorded)
-      undo_[d].back().counted = static_cast<std::uint8_t>(
+      run.undo.back().counted = static_cast<std::uint8_t>(
           (after.events - before.events) | (after.pair - before.pair) << 1 | (after.crossings - before.crossings) << 2 |
           (after.stale - before.stale) << 3 | (after.tc_elastic - before.tc_elastic) << 4);
     ++lane.stats.private_events;
@@ -224,10 +222,11 @@ void Engine::run_private(int domain, double limit, Lane& lane) {
 
 void Engine::roll_back(int domain, const Key& key, Lane& lane) {
   const auto d = static_cast<std::size_t>(domain);
-  std::vector<Undo>& log = undo_[d];
-  if (log.size() == undo_first_[d] || !(key < log.back().key)) return;
+  DomainRun& run = domain_run_[d];
+  std::vector<Undo>& log = run.undo;
+  if (log.size() == run.undo_first || !(key < log.back().key)) return;
   ++lane.stats.conflicts;
-  while (log.size() > undo_first_[d] && key < log.back().key) {
+  while (log.size() > run.undo_first && key < log.back().key) {
     const Undo& u = log.back();
     if (u.old_cell >= 0) grid_.move_back(u.body[0], u.old_cell, u.old_slot);
     for (int b = u.bodies - 1; b >= 0; --b) {
@@ -243,22 +242,22 @@ void Engine::roll_back(int domain, const Key& key, Lane& lane) {
     lane.counters.crossings -= u.counted >> 2 & 1u;
     lane.counters.stale -= u.counted >> 3 & 1u;
     lane.counters.tc_elastic -= u.counted >> 4 & 1u;
-    private_clock_[d] = u.last_time;
+    run.private_clock = u.last_time;
     ++lane.stats.rolled_back;
     log.pop_back();
   }
   // Every private event after `key` is undone (the loop above stops at the first before it):
   // so are its collisions' sums.
-  std::vector<PairSum>& sums = pair_sums_[d];
+  std::vector<PairSum>& sums = run.pair_sums;
   sums.erase(std::remove_if(sums.begin(), sums.end(), [&key](const PairSum& p) { return key < p.key; }), sums.end());
 }
 
 // Records before `settled` (no domain has an event still to come before it) can no longer be
 // undone. Each thread trims its own domains' records.
 void Engine::trim_logs(const Key& settled, int first_domain, int stride) {
-  for (auto d = static_cast<std::size_t>(first_domain); d < undo_.size(); d += static_cast<std::size_t>(stride)) {
-    std::vector<Undo>& log = undo_[d];
-    std::size_t& first = undo_first_[d];
+  for (auto d = static_cast<std::size_t>(first_domain); d < domain_run_.size(); d += static_cast<std::size_t>(stride)) {
+    std::vector<Undo>& log = domain_run_[d].undo;
+    std::size_t& first = domain_run_[d].undo_first;
     while (first < log.size() && log[first].key < settled) ++first;
     if (first == log.size()) {
       log.clear();
@@ -409,11 +408,15 @@ void Engine::run_domains(int first, int stride, double limit, Lane& lane) {
 // The tally is then the sequential engine's, bit for bit, for every cut and thread count.
 void Engine::commit_pair_sums() {
   auto by_key = [](const PairSum& a, const PairSum& b) { return a.key < b.key; };
-  std::vector<std::size_t> next(pair_sums_.size(), 0);
-  for (std::vector<PairSum>& sums : pair_sums_)
-    if (!std::is_sorted(sums.begin(), sums.end(), by_key)) std::sort(sums.begin(), sums.end(), by_key);
-  const std::size_t domains = pair_sums_.size();
-  auto head = [&](std::size_t d) { return next[d] < pair_sums_[d].size() ? &pair_sums_[d][next[d]] : nullptr; };
+  const std::size_t domains = domain_run_.size();
+  std::vector<std::size_t> next(domains, 0);
+  for (DomainRun& run : domain_run_)
+    if (!std::is_sorted(run.pair_sums.begin(), run.pair_sums.end(), by_key))
+      std::sort(run.pair_sums.begin(), run.pair_sums.end(), by_key);
+  auto head = [&](std::size_t d) {
+    const std::vector<PairSum>& sums = domain_run_[d].pair_sums;
+    return next[d] < sums.size() ? &sums[next[d]] : nullptr;
+  };
   for (;;) {
     std::size_t first = domains;
     for (std::size_t d = 0; d < domains; ++d)
@@ -425,7 +428,7 @@ void Engine::commit_pair_sums() {
     tally_.virial += p.virial;
     tally_.loss_pair += p.loss;
   }
-  for (std::vector<PairSum>& sums : pair_sums_) sums.clear();
+  for (DomainRun& run : domain_run_) run.pair_sums.clear();
 }
 
 void Engine::advance_by_regions(double time, bool one_epoch) {
@@ -446,7 +449,7 @@ bool Engine::run_window(double time) {
   const double target = std::nextafter(time, kNever);  // every key with time <= `time`
   const double limit = std::min(target, schedule_limit());
   ++domain_stats_.windows;
-  for (std::size_t d = 0; d < private_clock_.size(); ++d) private_clock_[d] = now_;
+  for (DomainRun& run : domain_run_) run.private_clock = now_;
   std::vector<Lane> lanes(static_cast<std::size_t>(threads));
   for (Lane& lane : lanes) lane.near_clock = now_;
   // Every head published afresh: since the last window the calendars moved (renewals, a
@@ -465,10 +468,12 @@ bool Engine::run_window(double time) {
       abort_ = true;
     }
   };
-  std::vector<std::thread> workers;
-  for (int k = 1; k < threads; ++k) workers.emplace_back(share, k);
-  share(0);
-  for (std::thread& w : workers) w.join();
+  if (threads == 1) {
+    share(0);
+  } else {
+    if (!lane_pool_ || lane_pool_->lanes() != threads) lane_pool_ = std::make_unique<LanePool>(threads);
+    lane_pool_->run(share);
+  }
   t_current_domain = -1;
   for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
   posting_ = in_lanes_ = false;
@@ -483,7 +488,7 @@ bool Engine::run_window(double time) {
       tally_.tc_elastic += lane.counters.tc_elastic;
     }
   }
-  now_ = std::max(now_, *std::max_element(private_clock_.begin(), private_clock_.end()));
+  for (const DomainRun& run : domain_run_) now_ = std::max(now_, run.private_clock);
   trim_logs(Key{kNever, std::numeric_limits<int>::max()}, 0, 1);
   commit_pair_sums();
   // As the sequential loop: out-of-date tops renewed up to the next event, the schedule's

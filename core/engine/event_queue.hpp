@@ -20,7 +20,8 @@
 
 namespace vp {
 
-class EventQueue {
+// (A cache line of its own: region by region, each domain's thread writes its own calendar.)
+class alignas(64) EventQueue {
  public:
   void reset(int slots);               // every slot at `never` (infinite time)
   void update(int slot, double time);  // set the slot's time

@@ -126,6 +126,10 @@ void Trajectory::start_measurement(const MeasureConfig& config, double duration)
   Engine& e = *engine_;
   const SceneParams& s = e.scene();
   cfg_ = config;
+  // By windows, every read ends a window: the time series (of a bulk box: tau and time alone)
+  // at most once a bin, not 2000 times a trajectory (windows of 500 collisions at 10^5 disks
+  // and 20 per disk ran slower on 2 threads than on one).
+  if (by_windows_) cfg_.series_dt = std::max(cfg_.series_dt, bin_time());
   out_ = TrajectoryResult{};
   completed_ = Tally{};
   end_ = e.counters().pair + pairs_for(s, duration);
