@@ -1,8 +1,9 @@
-// Region by region on one thread (issue 40): the bulk box run sequentially under the time
-// schedule and by domains from the same start, over the same stretch of time. Prints, per cut,
-// the speed against the sequential run's (alternating, medians), the share of events near a
-// boundary, the undo records' use (conflicts, events undone, the longest log), and whether the
-// two end states agree bit for bit (they must). CSV on stdout:
+// Region by region (issue 40): the bulk box run sequentially under the time schedule and by
+// domains (on one thread or several) from the same start, over the same stretch of time.
+// Prints, per cut, the speed against the sequential run's (alternating, medians), the share of
+// events near a boundary, the undo records' use (conflicts, events undone, the longest log),
+// whether the two end states agree bit for bit (they must), and the share of the threads' time
+// spent waiting for each other (idle_share). CSV on stdout:
 //   vibropiston_bench_domains N PHI COLLISIONS_PER_DISK REPEATS KXxKZ[:THREADS]...
 #include <algorithm>
 #include <chrono>
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   const int repeats = std::max(1, std::atoi(argv[4]));
   std::printf(
       "n,phi,kx,kz,threads,events,rate_ratio,near_share,conflicts_per_million,undone_per_million,longest_log,same_"
-      "state\n");
+      "state,idle_share\n");
   for (int a = 5; a < argc; ++a) {
     int kx = 1, kz = 1, threads = 1;
     if (std::sscanf(argv[a], "%dx%d:%d", &kx, &kz, &threads) < 2) {
@@ -89,10 +90,12 @@ int main(int argc, char** argv) {
     }
     const DomainStats& s = regions.stats;
     const double processed = static_cast<double>(s.private_events + s.near_events);
-    std::printf("%d,%g,%d,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s\n", scene.n, phi, kx, kz, threads,
+    const double idle_share = s.window_seconds > 0 ? s.idle_seconds / (threads * s.window_seconds) : 0;
+    std::printf("%d,%g,%d,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s,%.4f\n", scene.n, phi, kx, kz, threads,
                 static_cast<unsigned long long>(regions.events), median(ratios), s.near_events / processed,
                 1e6 * s.conflicts / processed, 1e6 * s.rolled_back / processed,
-                static_cast<unsigned long long>(s.undo_records_max), regions.hash == sequential.hash ? "yes" : "NO");
+                static_cast<unsigned long long>(s.undo_records_max), regions.hash == sequential.hash ? "yes" : "NO",
+                idle_share);
     std::fflush(stdout);
   }
   return 0;

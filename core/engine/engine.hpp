@@ -99,6 +99,8 @@ struct DomainStats {
   std::uint64_t rolled_back = 0;       // private events undone by those conflicts (and processed again)
   std::uint64_t undo_records_max = 0;  // the longest undo log held by one domain
   std::uint64_t idle_rounds = 0;       // rounds a thread found nothing to do in its domains (waiting)
+  double idle_seconds = 0;             // the time threads spent in such rounds, summed over the threads
+  double window_seconds = 0;  // the wall time of the windows' threaded part (idle share: idle / (threads x this))
 };
 
 class Engine {

@@ -13,6 +13,7 @@
 // private events after it are undone from their records and run again; else it commutes
 // with them too. Records before every domain's head are final.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -40,6 +41,7 @@ void add_stats(DomainStats& into, const DomainStats& s) {
   into.conflicts += s.conflicts;
   into.rolled_back += s.rolled_back;
   into.idle_rounds += s.idle_rounds;
+  into.idle_seconds += s.idle_seconds;
   into.undo_records_max = std::max(into.undo_records_max, s.undo_records_max);
 }
 
@@ -375,8 +377,17 @@ void Engine::process_near(int domain, const Key& head, int first, int stride, La
 // event before `limit`.
 void Engine::run_domains(int first, int stride, double limit, Lane& lane) {
   const int domains = domain_map_.domains();
+  // The time spent waiting, from the first round without progress to the next with it (two
+  // clock reads per wait, none per round).
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point idle_since;
+  bool idle = false;
+  auto end_wait = [&] {
+    if (idle) lane.stats.idle_seconds += std::chrono::duration<double>(Clock::now() - idle_since).count();
+    idle = false;
+  };
   for (;;) {
-    if (abort_.load(std::memory_order_relaxed)) return;
+    if (abort_.load(std::memory_order_relaxed)) return end_wait();
     bool own_below = false, progress = false;
     for (int d = first; d < domains; d += stride) {
       t_current_domain = d;
@@ -394,12 +405,16 @@ void Engine::run_domains(int first, int stride, double limit, Lane& lane) {
     }
     Key settled{kNever, std::numeric_limits<int>::max()};
     for (int c = 0; c < domains; ++c) settled = std::min(settled, published(c));
-    if (!own_below && !(settled.time < limit)) return;
+    if (!own_below && !(settled.time < limit)) return end_wait();
     trim_logs(settled, first, stride);
-    if (!progress) {
-      ++lane.stats.idle_rounds;
-      std::this_thread::yield();
+    if (progress) {
+      end_wait();
+      continue;
     }
+    if (!idle) idle_since = Clock::now();
+    idle = true;
+    ++lane.stats.idle_rounds;
+    std::this_thread::yield();
   }
 }
 
@@ -468,12 +483,14 @@ bool Engine::run_window(double time) {
       abort_ = true;
     }
   };
+  const auto started = std::chrono::steady_clock::now();
   if (threads == 1) {
     share(0);
   } else {
     if (!lane_pool_ || lane_pool_->lanes() != threads) lane_pool_ = std::make_unique<LanePool>(threads);
     lane_pool_->run(share);
   }
+  domain_stats_.window_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   t_current_domain = -1;
   for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
   posting_ = in_lanes_ = false;
