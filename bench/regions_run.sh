@@ -7,7 +7,8 @@
 #   bench/regions_run.sh [N [PHI [DURATION [RUNS [K]]]]]   (defaults 10^5, 0.1, 20, 5, 2)
 #
 # The rate is the run's own (collisions of transient and measurement over its wall time,
-# start-up and reads included): what a user of `run --threads K` sees.
+# start-up and reads included): what a user of `run --threads K` sees. BUSY=B in the
+# environment keeps B busy loops running meanwhile (cores taken by other work).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 n=${1:-100000} phi=${2:-0.1} duration=${3:-20} runs=${4:-5} k=${5:-2}
@@ -15,7 +16,12 @@ bin="$root/build/app/vibropiston"
 [ -x "$bin" ] || { echo "regions_run.sh: build first (cmake --build build)" >&2; exit 2; }
 side=$(python3 -c "import math; print(repr(math.sqrt($n * math.pi / 4 / $phi)))")
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+busy=()
+trap 'for p in "${busy[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$tmp"' EXIT
+for _ in $(seq 1 "${BUSY:-0}"); do
+  (while :; do :; done) &
+  busy+=($!)
+done
 : > "$tmp/samples"
 for r in $(seq 1 "$runs"); do
   for threads in 1 "$k"; do

@@ -8,6 +8,7 @@
 
 #include "core/measure/checkpoint.hpp"
 #include "core/measure/run.hpp"
+#include "tests/bulk_box.hpp"
 
 using namespace vp;
 using Catch::Matchers::Contains;
@@ -160,11 +161,7 @@ TEST_CASE("hostile checkpoints: truncated, bit-flipped, other version, other sce
 // with the uninterrupted run's results.
 TEST_CASE("region by region: stopped twice and resumed on other thread counts, the same results",
           "[checkpoint][large]") {
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = 100000;
-  s.width = s.height = std::sqrt(s.n * 3.14159 / 4 / 0.2);
+  SceneParams s = bulk_box(100000, 0.2);
   s.trajectories = 1;
   s.transient = 1;
   s.duration = 2;

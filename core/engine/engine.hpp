@@ -100,7 +100,8 @@ struct DomainStats {
   std::uint64_t undo_records_max = 0;  // the longest undo log held by one domain
   std::uint64_t idle_rounds = 0;       // rounds a thread found nothing to do in its domains (waiting)
   double idle_seconds = 0;             // the time threads spent in such rounds, summed over the threads
-  double window_seconds = 0;  // the wall time of the windows' threaded part (idle share: idle / (threads x this))
+  double window_seconds = 0;   // the wall time of the windows' threaded part (idle share: idle / (threads x this))
+  std::uint64_t backoffs = 0;  // times the threads waited so much that the next windows ran on one thread
 };
 
 class Engine {
@@ -316,6 +317,7 @@ class Engine {
   bool near_event_first(int domain, const Key& head);
   void process_near(int domain, const Key& head, int first, int stride, Lane& lane);
   void run_domains(int first, int stride, double limit, Lane& lane);
+  void back_off_if_waiting(const std::vector<Lane>& lanes, double seconds);
   void advance_by_regions(double time, bool one_epoch);  // every key with time <= `time` (one_epoch: to a rebase)
   bool run_window(double time);                          // one window: false once `time` is reached
   void commit_pair_sums();       // the window's collisions into the tally, domain by domain in the global order
@@ -440,7 +442,11 @@ class Engine {
   };
   std::vector<DomainRun> domain_run_;
   std::unique_ptr<LanePool> lane_pool_;  // the domains' threads (domain_threads > 1), made at the first window
-  bool in_lanes_ = false;                // a window's threads are running (each domain's sums are its own)
+  // Threads that wait more than they work (cores busy with other work) run the next windows on
+  // one thread, twice as many after each try that waits again (run_window).
+  int lanes_off_ = 0;      // windows still to run on one thread
+  int lanes_backoff_ = 0;  // windows on one thread after the next try that waits
+  bool in_lanes_ = false;  // a window's threads are running (each domain's sums are its own)
   DomainStats domain_stats_;
 };
 

@@ -457,10 +457,31 @@ void Engine::advance_by_regions(double time, bool one_epoch) {
   }
 }
 
+// Lanes that spent most of a window waiting took turns on cores busy with other work (or
+// outnumber the cores): each near event then waits for a time slice of the scheduler, and a run
+// went 100 times slower than on one thread. The next windows run on one thread, after each
+// try that waits again twice as many (64, 128, ...). The trajectory and the sums are the same on
+// any number of threads, so this changes only the speed.
+void Engine::back_off_if_waiting(const std::vector<Lane>& lanes, double seconds) {
+  constexpr double kMostlyWaiting = 0.5;  // two threads at work wait 6-29% of their time
+  constexpr int kFirstBackoff = 64;
+  double idle = 0;
+  for (const Lane& lane : lanes) idle += lane.stats.idle_seconds;
+  if (!(idle > kMostlyWaiting * seconds * static_cast<double>(lanes.size()))) {
+    lanes_backoff_ = 0;
+    return;
+  }
+  lanes_backoff_ = lanes_backoff_ == 0 ? kFirstBackoff : std::min(2 * lanes_backoff_, 1 << 20);
+  lanes_off_ = lanes_backoff_;
+  ++domain_stats_.backoffs;
+}
+
 // One window: every domain's events before the earlier of `time` and the schedule's limit,
 // then the schedule's rebase or renumbering if due. False once the next event is past `time`.
 bool Engine::run_window(double time) {
-  const int threads = std::max(1, std::min(tuning_.domain_threads, domain_map_.domains()));
+  const int wanted = std::max(1, std::min(tuning_.domain_threads, domain_map_.domains()));
+  const int threads = lanes_off_ > 0 ? 1 : wanted;
+  lanes_off_ = std::max(0, lanes_off_ - 1);
   const double target = std::nextafter(time, kNever);  // every key with time <= `time`
   const double limit = std::min(target, schedule_limit());
   ++domain_stats_.windows;
@@ -490,12 +511,14 @@ bool Engine::run_window(double time) {
     if (!lane_pool_ || lane_pool_->lanes() != threads) lane_pool_ = std::make_unique<LanePool>(threads);
     lane_pool_->run(share);
   }
-  domain_stats_.window_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  domain_stats_.window_seconds += seconds;
   t_current_domain = -1;
   for (int d = 0; d < domain_map_.domains(); ++d) publish(d);  // the posts at or after the limit taken in
   posting_ = in_lanes_ = false;
   for (const std::exception_ptr& f : failures)
     if (f) std::rethrow_exception(f);
+  if (threads > 1) back_off_if_waiting(lanes, seconds);
   for (const Lane& lane : lanes) {
     add_counts(counters_, lane.counters);
     add_stats(domain_stats_, lane.stats);
