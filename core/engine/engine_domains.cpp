@@ -460,8 +460,8 @@ void Engine::advance_by_regions(double time, bool one_epoch) {
 // Lanes that spent most of a window waiting took turns on cores busy with other work (or
 // outnumber the cores): each near event then waits for a time slice of the scheduler, and a run
 // of 10^5 disks beside other work went 16 times slower than on one thread. The next windows run
-// on one thread, after each try that waits again twice as many (64, 128, ...). The trajectory and the sums are the same on
-// any number of threads, so this changes only the speed.
+// on one thread, after each try that waits again twice as many (64, 128, ...). The trajectory and the sums are the same
+// on any number of threads, so this changes only the speed.
 void Engine::back_off_if_waiting(const std::vector<Lane>& lanes, double seconds) {
   constexpr double kMostlyWaiting = 0.5;  // two threads at work wait 6-29% of their time
   constexpr int kFirstBackoff = 64;
