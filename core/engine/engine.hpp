@@ -308,7 +308,8 @@ class Engine {
     DomainStats stats;
     double near_clock = 0;  // time of its last near event (the clock watchdog)
   };
-  void process_in_lane(int slot, Counters& count);  // the event, its counts into `count`
+  void process_in_lane(int slot, Counters& count);              // the event, its counts into `count`
+  void run_in_lane(const Key& key, double& clock, Lane& lane);  // renewed if out of date, else processed
   void run_private(int domain, double limit, Lane& lane);
   void roll_back(int domain, const Key& key, Lane& lane);            // the domain's private events after `key` undone
   void trim_logs(const Key& settled, int first_domain, int stride);  // records before `settled` dropped

@@ -166,6 +166,20 @@ bool Engine::event_is_private(int slot) const {
   }
 }
 
+// The event at `key` in a thread's lane: an out-of-date prediction renewed from its own time,
+// else the event processed, the clock watchdog on `clock` (the domain's private clock, or the
+// lane's clock of near events).
+inline void Engine::run_in_lane(const Key& key, double& clock, Lane& lane) {
+  if (is_stale(key.slot)) {
+    ++lane.counters.stale;
+    renew_stale(key.slot, key.time);
+    return;
+  }
+  if (key.time < clock) clock_failure(key.slot, key.time, clock);
+  clock = key.time;
+  process_in_lane(key.slot, lane.counters);
+}
+
 void Engine::save_undo(int domain, const Key& key, Lane& lane) {
   DomainRun& run = domain_run_[static_cast<std::size_t>(domain)];
   std::vector<Undo>& log = run.undo;
@@ -205,14 +219,7 @@ void Engine::run_private(int domain, double limit, Lane& lane) {
     const bool recorded = !(key.time < overtakable_from);
     if (recorded) save_undo(domain, key, lane);
     const Counters before = lane.counters;
-    if (is_stale(key.slot)) {
-      ++lane.counters.stale;
-      renew_stale(key.slot, key.time);
-    } else {
-      if (key.time < run.private_clock) clock_failure(key.slot, key.time, run.private_clock);
-      run.private_clock = key.time;
-      process_in_lane(key.slot, lane.counters);
-    }
+    run_in_lane(key, run.private_clock, lane);
     const Counters& after = lane.counters;  // an event adds at most one to each count
     if (recorded)
       run.undo.back().counted = static_cast<std::uint8_t>(
@@ -362,14 +369,7 @@ void Engine::process_near(int domain, const Key& head, int first, int stride, La
     }
   // (The test of the undo: every domain of this thread undoes all it can.)
   for (int d = first; tuning_.undo_always && d < domain_map_.domains(); d += stride) roll_back(d, head, lane);
-  if (is_stale(head.slot)) {
-    ++lane.counters.stale;
-    renew_stale(head.slot, head.time);
-  } else {
-    if (head.time < lane.near_clock) clock_failure(head.slot, head.time, lane.near_clock);
-    lane.near_clock = head.time;
-    process_in_lane(head.slot, lane.counters);
-  }
+  run_in_lane(head, lane.near_clock, lane);
   ++lane.stats.near_events;
 }
 
