@@ -2,8 +2,10 @@
 // domains (on one thread or several) from the same start, over the same stretch of time.
 // Prints, per cut, the speed against the sequential run's (alternating, medians), the share of
 // events near a boundary, the undo records' use (conflicts, events undone, the longest log),
-// whether the two end states agree bit for bit (they must), and the share of the threads' time
-// spent waiting for each other (idle_share). CSV on stdout:
+// whether the two end states agree bit for bit (they must), the share of the threads' time
+// spent waiting for each other (idle_share), and the heap memory per disk of both engines at
+// the end (Engine::memory_bytes), and the medians of both rates (events per second). CSV on
+// stdout:
 //   vibropiston_bench_domains N PHI COLLISIONS_PER_DISK REPEATS KXxKZ[:THREADS]...
 #include <algorithm>
 #include <chrono>
@@ -23,6 +25,7 @@ namespace {
 struct Run {
   double seconds = 0;
   std::uint64_t events = 0, hash = 0;
+  double bytes_per_disk = 0;
   DomainStats stats;
 };
 
@@ -49,6 +52,7 @@ Run run(const SceneParams& scene, int kx, int kz, int threads, double transient_
   r.events = e.counters().events - before;
   r.hash = e.state_hash();
   r.stats = e.domain_stats();
+  r.bytes_per_disk = static_cast<double>(e.memory_bytes()) / scene.n;
   return r;
 }
 
@@ -74,28 +78,30 @@ int main(int argc, char** argv) {
   const int repeats = std::max(1, std::atoi(argv[4]));
   std::printf(
       "n,phi,kx,kz,threads,events,rate_ratio,near_share,conflicts_per_million,undone_per_million,longest_log,same_"
-      "state,idle_share\n");
+      "state,idle_share,bytes_per_disk,sequential_bytes_per_disk,events_per_second,sequential_events_per_second\n");
   for (int a = 5; a < argc; ++a) {
     int kx = 1, kz = 1, threads = 1;
     if (std::sscanf(argv[a], "%dx%d:%d", &kx, &kz, &threads) < 2) {
       std::fprintf(stderr, "cut '%s': expected KXxKZ or KXxKZ:THREADS, e.g. 2x1:2\n", argv[a]);
       return 2;
     }
-    std::vector<double> ratios;
+    std::vector<double> ratios, rates, sequential_rates;
     Run regions, sequential;
     for (int k = 0; k < repeats; ++k) {  // alternating: the machine's drifts fall on both alike
       sequential = run(scene, 1, 1, 1, 2, tau);
       regions = run(scene, kx, kz, threads, 2, tau);
-      ratios.push_back((regions.events / regions.seconds) / (sequential.events / sequential.seconds));
+      rates.push_back(regions.events / regions.seconds);
+      sequential_rates.push_back(sequential.events / sequential.seconds);
+      ratios.push_back(rates.back() / sequential_rates.back());
     }
     const DomainStats& s = regions.stats;
     const double processed = static_cast<double>(s.private_events + s.near_events);
     const double idle_share = s.window_seconds > 0 ? s.idle_seconds / (threads * s.window_seconds) : 0;
-    std::printf("%d,%g,%d,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s,%.4f\n", scene.n, phi, kx, kz, threads,
-                static_cast<unsigned long long>(regions.events), median(ratios), s.near_events / processed,
+    std::printf("%d,%g,%d,%d,%d,%llu,%.4f,%.5f,%.3f,%.3f,%llu,%s,%.4f,%.1f,%.1f,%.0f,%.0f\n", scene.n, phi, kx, kz,
+                threads, static_cast<unsigned long long>(regions.events), median(ratios), s.near_events / processed,
                 1e6 * s.conflicts / processed, 1e6 * s.rolled_back / processed,
                 static_cast<unsigned long long>(s.undo_records_max), regions.hash == sequential.hash ? "yes" : "NO",
-                idle_share);
+                idle_share, regions.bytes_per_disk, sequential.bytes_per_disk, median(rates), median(sequential_rates));
     std::fflush(stdout);
   }
   return 0;

@@ -8,6 +8,7 @@ add_executable(vibropiston_tests
   test_cell_order.cpp
   test_portable_math.cpp
   test_engine.cpp
+  test_domain_calendar.cpp
   test_event_queue.cpp
   test_grid.cpp
   test_engine_hard.cpp

@@ -358,3 +358,21 @@ TEST_CASE("Engine by domains on 2 threads: the next collision as a brute-force o
   CHECK(e.epoch() >= 2);
   CHECK(e.domain_stats().near_events > 100);
 }
+
+// Each domain's calendar holds its own bodies only (core/engine/domain_calendar.hpp): the
+// domains' memory stays about the sequential engine's whatever their number. (A calendar of
+// every body per domain, as before, took 294 / 419 / 667 bytes per disk at 2 / 4 / 8 domains
+// against 232 sequentially, at 2 x 10^5 disks.)
+TEST_CASE("Engine by domains: 8 domains take about the memory of one calendar", "[engine]") {
+  const SceneParams s = domain_box(40000, 0.1);
+  Engine sequential(s, 0, scheduled(1, 1));
+  Engine eight(s, 0, scheduled(8, 1));
+  REQUIRE(eight.domains() == 8);
+  sequential.advance_to(0.5);
+  eight.advance_to(0.5);
+  REQUIRE(eight.state_hash() == sequential.state_hash());
+  const double per_disk = static_cast<double>(sequential.memory_bytes()) / s.n;
+  const double per_disk_eight = static_cast<double>(eight.memory_bytes()) / s.n;
+  INFO("bytes per disk: sequential " << per_disk << ", 8 domains " << per_disk_eight);
+  CHECK(per_disk_eight < 1.15 * per_disk);
+}

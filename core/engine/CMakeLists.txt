@@ -5,6 +5,7 @@ add_library(vibropiston_engine STATIC
   scene.cpp
   target.cpp
   collide.cpp
+  domain_calendar.cpp
   event_queue.cpp
   grid.cpp
   cell_order.cpp

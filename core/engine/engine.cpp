@@ -161,7 +161,8 @@ std::size_t Engine::memory_bytes() const {
                       best_pair_.capacity() * sizeof(Event) +
                       (external_id_.capacity() + internal_index_.capacity() + cell_curve_.capacity()) * sizeof(int);
   bytes += grid_.memory_bytes() + queue_.memory_bytes();
-  for (const EventQueue& q : domain_queues_) bytes += q.memory_bytes();
+  for (const DomainCalendar& q : domain_queues_) bytes += q.memory_bytes();
+  bytes += domain_slot_of_.capacity() * sizeof(std::int32_t);
   return bytes;
 }
 
@@ -432,7 +433,7 @@ inline void Engine::add_pair_sums(int i, double now, double virial, double loss)
 void Engine::do_pair(int i, int j, double now, Counters& count) {
   for (int k : {i, j}) {
     grid_.prefetch_disk(k);
-    slot_queue(k).prefetch(k);
+    prefetch_slot(k);
     __builtin_prefetch(&best_pair_[k]);
   }
   advance_disk(i, now);
@@ -551,7 +552,7 @@ void Engine::do_crossing(int i, int side, double now, Counters& count) {
     default:
       throw EngineError("crossing with bad side for " + describe(i));
   }
-  slot_queue(i).prefetch(i);
+  prefetch_slot(i);
   grid_.prefetch_neighbourhood(grid_.cell(col, row));
   grid_.move(i, grid_.cell(col, row));
   if (by_domains_) leave_domain(i, c);
@@ -624,7 +625,7 @@ void Engine::rebase() {
   for (Event& e : events_) e.time -= shift;
   for (Event& e : best_pair_) e.time -= shift;
   if (!by_domains_) queue_.shift(shift);
-  for (EventQueue& q : domain_queues_) q.shift(shift);
+  for (DomainCalendar& q : domain_queues_) q.shift(shift);
   renumber_at_ -= shift;
 }
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "core/engine/archive.hpp"
+#include "core/engine/domain_calendar.hpp"
 #include "core/engine/domains.hpp"
 #include "core/engine/event.hpp"
 #include "core/engine/event_queue.hpp"
@@ -281,9 +282,18 @@ class Engine {
   std::string describe(int i) const;
 
   // ---- region by region (engine_domains.cpp) ----------------------------------------------
-  EventQueue& slot_queue(int slot) {  // the calendar holding the slot
-    return by_domains_ ? domain_queues_[slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot))] : queue_;
+  int slot_domain(int slot) const { return slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot)); }
+  double slot_time(int slot) const {  // the slot's time in the calendar holding it
+    return by_domains_ ? domain_queues_[static_cast<std::size_t>(slot_domain(slot))].time_of(slot)
+                       : queue_.time_of(slot);
   }
+  void prefetch_slot(int slot) const {  // a hint: the slot's calendar entries
+    if (by_domains_)
+      prefetch_domain_slot(slot);
+    else
+      queue_.prefetch(slot);
+  }
+  void prefetch_domain_slot(int slot) const;   // (only in this thread's own domain: another's may be growing)
   void set_slot_time(int slot, double time) {  // the slot's time in its calendar
     if (by_domains_)
       set_domain_slot_time(slot, time);
@@ -425,7 +435,8 @@ class Engine {
   std::atomic<bool> abort_{false};  // a thread failed: the others stop
   bool by_domains_ = false;
   DomainMap domain_map_;
-  std::vector<EventQueue> domain_queues_;
+  std::vector<DomainCalendar> domain_queues_;
+  std::vector<std::int32_t> domain_slot_of_;  // each body's slot in its domain's calendar (DomainCalendar)
   // While measuring, each domain's collisions of a window, summed into the tally at its end in
   // the global order (commit_pair_sums): the same sums whichever thread ran them and whichever
   // private events were undone (whose entries go with them).
@@ -507,8 +518,7 @@ void Engine::serialize(Archive& a) {
     // deals them out again.
     if (by_domains_) {
       std::vector<double> times(static_cast<std::size_t>(scene_.n) + 1);
-      for (int slot = 0; slot <= scene_.n; ++slot)
-        times[static_cast<std::size_t>(slot)] = slot_queue(slot).time_of(slot);
+      for (int slot = 0; slot <= scene_.n; ++slot) times[static_cast<std::size_t>(slot)] = slot_time(slot);
       a.io(times);
     } else {
       queue_.serialize(a);

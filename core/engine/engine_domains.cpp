@@ -61,7 +61,9 @@ void Engine::reset_calendars() {
   const auto k = static_cast<std::size_t>(domain_map_.domains());
   domain_queues_.resize(k);
   domain_sync_ = std::vector<DomainSync>(k);
-  for (EventQueue& q : domain_queues_) q.reset(scene_.n + 1);
+  domain_slot_of_.assign(static_cast<std::size_t>(scene_.n) + 1, -1);
+  const int expected = (scene_.n + 1) / static_cast<int>(k) + 1;  // a domain's share of the bodies
+  for (DomainCalendar& q : domain_queues_) q.reset(&domain_slot_of_, expected);
   domain_run_ = std::vector<DomainRun>(k);
 }
 
@@ -69,7 +71,8 @@ void Engine::deal_calendar() {
   const EventQueue read = std::move(queue_);
   queue_ = EventQueue{};
   reset_calendars();
-  for (int slot = 0; slot <= scene_.n; ++slot) slot_queue(slot).update(slot, read.time_of(slot));
+  for (int slot = 0; slot <= scene_.n; ++slot)
+    domain_queues_[static_cast<std::size_t>(slot_domain(slot))].update(slot, read.time_of(slot));
   rebuild_calendars();
 }
 
@@ -78,7 +81,7 @@ void Engine::rebuild_calendars() {
     queue_.rebuild();
     return;
   }
-  for (EventQueue& q : domain_queues_) q.rebuild();
+  for (DomainCalendar& q : domain_queues_) q.rebuild();
 }
 
 void Engine::leave_domain(int i, int old_cell) {
@@ -87,7 +90,7 @@ void Engine::leave_domain(int i, int old_cell) {
 }
 
 Engine::Key Engine::domain_head(int domain) {
-  const EventQueue& q = domain_queues_[static_cast<std::size_t>(domain)];
+  const DomainCalendar& q = domain_queues_[static_cast<std::size_t>(domain)];
   return {q.top_time(), q.top()};
 }
 
@@ -291,7 +294,7 @@ thread_local int t_current_domain = -1;  // the domain whose event this thread i
 }  // namespace
 
 void Engine::set_domain_slot_time(int slot, double time) {
-  const int d = slot == scene_.n ? 0 : domain_map_.domain_of(grid_.cell_of(slot));
+  const int d = slot_domain(slot);
   if (d == t_current_domain || t_current_domain < 0) {  // its own domain, or no window running
     domain_queues_[static_cast<std::size_t>(d)].update(slot, time);
     return;
@@ -306,6 +309,11 @@ void Engine::set_domain_slot_time(int slot, double time) {
   if (posted < sync.read()) sync.write(posted);
 }
 
+void Engine::prefetch_domain_slot(int slot) const {
+  const int d = slot_domain(slot);
+  if (d == t_current_domain || t_current_domain < 0) domain_queues_[static_cast<std::size_t>(d)].prefetch(slot);
+}
+
 Engine::Key Engine::publish(int domain) {
   DomainSync& sync = domain_sync_[static_cast<std::size_t>(domain)];
   if (!posting_) {  // (one thread: nothing posted)
@@ -314,7 +322,7 @@ Engine::Key Engine::publish(int domain) {
     return head;
   }
   const std::lock_guard<std::mutex> lock(sync.mutex);
-  EventQueue& q = domain_queues_[static_cast<std::size_t>(domain)];
+  DomainCalendar& q = domain_queues_[static_cast<std::size_t>(domain)];
   for (const Key& p : sync.posted) q.update(p.slot, p.time);
   sync.posted.clear();
   const Key head = domain_head(domain);

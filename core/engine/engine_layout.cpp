@@ -265,7 +265,10 @@ void Engine::renumber() {
   index_ids();
   grid_.renumber(new_of_old);
   if (!by_domains_) queue_.renumber(old_of_new);
-  for (EventQueue& q : domain_queues_) q.renumber(old_of_new);
+  if (by_domains_) {  // the bodies' names in the domains' calendars, and their places there
+    std::fill(domain_slot_of_.begin(), domain_slot_of_.end(), -1);
+    for (DomainCalendar& q : domain_queues_) q.rename(new_of_old);
+  }
   events_since_renumber_ = 0;
   ++renumberings_;
   if (time_schedule_) set_renumber_time(counters_.events - events_at_renumber_);

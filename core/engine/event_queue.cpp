@@ -14,8 +14,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // 16: 0.330; at 10^4 disks 1.438 against 1.430, 16: 1.414; medians of 5 alternating runs).
 constexpr double kEventsPerBucket = 4.0;
 // Ring buckets per slot: the ring spans kRingPerSlot * kEventsPerBucket typical horizons, so
-// only a far tail of events waits in the overflow list.
-constexpr int kRingPerSlot = 4;
+// only a far tail of events waits in the overflow list. Each bucket's list head takes 8 bytes:
+// 2 instead of 4 saves 17 bytes per disk at 10^6 disks (the ring rounds up to a power of two)
+// for the same instructions and last-level misses per event at 10^4 and 10^6 (callgrind,
+// bench/domains_callgrind.sh; docs/PERFORMANCE.md, session 23).
+constexpr int kRingPerSlot = 2;
 constexpr double kFar = 4611686018427387904.0;  // 2^62: bucket indices are clamped to +-2^62
 constexpr std::int64_t kFarBucket = std::int64_t{1} << 62;
 // A near heap deeper than this, or more buckets stepped (or overflow entries moved) than this
@@ -35,6 +38,36 @@ struct LaterBucket {
 
 void EventQueue::reset(int slots) {
   time_.assign(static_cast<std::size_t>(std::max(slots, 0)), kInf);
+  named_ = false;
+  ring_slots_ = 0;
+  name_slots_by_index();
+  rebuild();
+}
+
+void EventQueue::name_slots_by_index() {
+  place_.resize(time_.size());
+  for (std::size_t k = 0; k < place_.size(); ++k) place_[k].name = static_cast<std::int32_t>(k);
+}
+
+void EventQueue::reset_named(int slots, int ring_slots) {
+  time_.assign(static_cast<std::size_t>(std::max(slots, 0)), kInf);
+  place_.assign(time_.size(), Place{0, kNoName});
+  named_ = true;
+  ring_slots_ = std::max(ring_slots, 1);
+  rebuild();
+}
+
+void EventQueue::grow(int slots) {
+  if (slots <= size()) return;
+  time_.resize(static_cast<std::size_t>(slots), kInf);
+  place_.resize(time_.size(), Place{0, kNoName});
+  rebuild();  // (the lists' sentinels follow the slots)
+}
+
+void EventQueue::load_named(const std::vector<std::int32_t>& names, const std::vector<double>& times) {
+  std::fill(time_.begin(), time_.end(), kInf);
+  std::copy(times.begin(), times.end(), time_.begin());
+  for (std::size_t k = 0; k < place_.size(); ++k) place_[k].name = k < names.size() ? names[k] : kNoName;
   rebuild();
 }
 
@@ -49,19 +82,23 @@ std::int64_t EventQueue::bucket(double time) const {
 
 void EventQueue::rebuild() {
   const int slots = size();
+  const int ring_slots = named_ ? ring_slots_ : slots;
   std::uint64_t ring = 4;
-  while (ring < static_cast<std::uint64_t>(kRingPerSlot) * static_cast<std::uint64_t>(slots)) ring *= 2;
+  while (ring < static_cast<std::uint64_t>(kRingPerSlot) * static_cast<std::uint64_t>(ring_slots)) ring *= 2;
   mask_ = ring - 1;
-  loc_.assign(slots, 0);
+  for (Place& p : place_) p.loc = 0;
   const std::size_t nodes = static_cast<std::size_t>(slots) + ring + 2;
   next_.resize(nodes);
   prev_.resize(nodes);
   for (std::size_t v = 0; v < nodes; ++v) next_[v] = prev_[v] = static_cast<std::int32_t>(v);  // every list empty
-  heap_.assign(kArity + 1, kSentinel);
+  // The heap and the overflow's index start small again: a start (every event placed before
+  // the first width is known) or a poor width can have grown them to a slot each, 32 bytes per
+  // disk held for the rest of the run.
+  std::vector<Entry>(kArity + 1, kSentinel).swap(heap_);
   near_ = 0;
   ring_count_ = overflow_count_ = 0;
   overflow_min_ = kFarBucket;
-  overflow_index_.clear();
+  std::vector<OverflowEntry>().swap(overflow_index_);
   updates_ = steps_ = 0;
   // The width: the events at the front arrive at about (count / mean horizon) per unit time,
   // and the mean horizon of exponentially spread times is median / ln 2 (the median, unlike
@@ -91,11 +128,11 @@ void EventQueue::rebuild() {
 
 void EventQueue::update(int slot, double time) {
   time_[slot] = time;
-  const int loc = loc_[slot];
+  const int loc = place_[slot].loc;
   const std::int64_t k = bucket(time);
   if (loc >= 0) {
     if (k <= current_ && time != kInf) {  // stays in the near heap: restore its order
-      const Entry e{key_from_time(time), slot};
+      const Entry e = entry(slot, time);
       if (less(e, heap_[loc]))
         sift_up(loc, e);
       else
@@ -163,7 +200,7 @@ void EventQueue::redistribute() {
     overflow_index_.pop_back();
     ++steps_;
     // stale: the slot has left the overflow since, or sits there with another time
-    if (loc_[e.slot] != -1 - overflow_list() || bucket(time_[e.slot]) != e.bucket) continue;
+    if (place_[e.slot].loc != -1 - overflow_list() || bucket(time_[e.slot]) != e.bucket) continue;
     unlink(e.slot);
     place(e.slot, e.bucket);
   }
@@ -184,11 +221,11 @@ void EventQueue::link(int slot, int list) {
   prev_[slot] = end;
   prev_[first] = slot;
   next_[end] = slot;
-  loc_[slot] = -1 - list;
+  place_[slot].loc = -1 - list;
 }
 
 void EventQueue::unlink(int slot) {
-  const int list = -1 - loc_[slot];
+  const int list = -1 - place_[slot].loc;
   const int before = prev_[slot], after = next_[slot];
   next_[before] = after;
   prev_[after] = before;
@@ -205,7 +242,7 @@ int EventQueue::first_never() const {
 void EventQueue::heap_push(int slot) {
   const int pos = near_++;
   if (static_cast<std::size_t>(near_ + kArity) > heap_.size()) heap_.resize(2 * heap_.size() + kArity, kSentinel);
-  sift_up(pos, {key_from_time(time_[slot]), slot});
+  sift_up(pos, entry(slot, time_[slot]));
 }
 
 void EventQueue::heap_remove(int pos) {
@@ -223,11 +260,11 @@ void EventQueue::sift_up(int pos, Entry e) {
     const int parent = (pos - 1) / kArity;
     if (!less(e, heap_[parent])) break;
     heap_[pos] = heap_[parent];
-    loc_[heap_[pos].slot] = pos;
+    place_[heap_[pos].slot].loc = pos;
     pos = parent;
   }
   heap_[pos] = e;
-  loc_[e.slot] = pos;
+  place_[e.slot].loc = pos;
 }
 
 // The index of the least of four adjacent entries, with selections instead of branches: which
@@ -248,24 +285,28 @@ void EventQueue::sift_down(int pos, Entry e) {
     const int child = least_of_four(h, first);  // sentinels past near_ never win
     if (!less(h[child], e)) break;
     h[pos] = h[child];
-    loc_[h[pos].slot] = pos;
+    place_[h[pos].slot].loc = pos;
     pos = child;
   }
   h[pos] = e;
-  loc_[e.slot] = pos;
+  place_[e.slot].loc = pos;
 }
 
 bool EventQueue::check() const {
   const int slots = size();
   const std::size_t nodes = time_.size() + static_cast<std::size_t>(buckets()) + 2;
-  if (loc_.size() != time_.size() || next_.size() != nodes || prev_.size() != nodes) return false;
+  if (place_.size() != time_.size() || next_.size() != nodes || prev_.size() != nodes) return false;
+  for (int s = 0; s < slots && !named_; ++s)
+    if (place_[static_cast<std::size_t>(s)].name != s) return false;
   // The near heap: in order, each entry's key its slot's time, every bucket <= current_.
   if (near_ < 0 || heap_.size() < static_cast<std::size_t>(near_) + kArity) return false;
   for (std::size_t p = static_cast<std::size_t>(near_); p < heap_.size(); ++p)
-    if (heap_[p].key != kSentinel.key || heap_[p].slot != kSentinel.slot) return false;
+    if (heap_[p].key != kSentinel.key || heap_[p].slot != kSentinel.slot || heap_[p].name != kSentinel.name)
+      return false;
   for (std::size_t p = 0; p < static_cast<std::size_t>(near_); ++p) {
     const Entry& e = heap_[p];
-    if (e.slot < 0 || e.slot >= slots || loc_[e.slot] != static_cast<int>(p)) return false;
+    if (e.slot < 0 || e.slot >= slots || place_[e.slot].loc != static_cast<int>(p) || e.name != name(e.slot))
+      return false;
     if (e.key != key_from_time(time_[e.slot]) || time_[e.slot] == kInf || bucket(time_[e.slot]) > current_)
       return false;
     if (p > 0 && less(e, heap_[(p - 1) / kArity])) return false;
@@ -278,7 +319,8 @@ bool EventQueue::check() const {
     if (next_[end] < 0 || next_[end] >= static_cast<int>(nodes) || prev_[next_[end]] != end) return false;
     int before = end;
     for (int s = next_[end]; s != end; before = s, s = next_[s]) {
-      if (s < 0 || s >= slots || loc_[s] != -1 - list || prev_[s] != before || ++listed > time_.size()) return false;
+      if (s < 0 || s >= slots || place_[s].loc != -1 - list || prev_[s] != before || ++listed > time_.size())
+        return false;
       const double t = time_[s];
       const std::int64_t k = bucket(t);
       if (list == never_list()) {
@@ -310,9 +352,9 @@ bool EventQueue::consistent(int slots) const {
 }
 
 std::size_t EventQueue::memory_bytes() const {
-  return time_.capacity() * sizeof(double) +
-         (loc_.capacity() + next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) +
-         heap_.capacity() * sizeof(Entry) + overflow_index_.capacity() * sizeof(OverflowEntry);
+  return time_.capacity() * sizeof(double) + place_.capacity() * sizeof(Place) +
+         (next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) + heap_.capacity() * sizeof(Entry) +
+         overflow_index_.capacity() * sizeof(OverflowEntry);
 }
 
 }  // namespace vp

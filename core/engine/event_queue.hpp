@@ -11,6 +11,10 @@
 //
 // The order is earlier time first, ties to the lower slot, whatever the width and the layout,
 // so the structure never changes a trajectory (and a checkpoint needs only the times).
+//
+// Named slots (a domain's calendar, core/engine/domain_calendar.hpp): a calendar of some of
+// the bodies only, each of its slots standing for the body named by name(slot); ties then go
+// to the lower name, so that the order is the one calendar of all bodies would give.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +27,20 @@ namespace vp {
 // (A cache line of its own: region by region, each domain's thread writes its own calendar.)
 class alignas(64) EventQueue {
  public:
-  void reset(int slots);               // every slot at `never` (infinite time)
+  void reset(int slots);  // every slot at `never` (infinite time), each its own name
+  // Named slots: `slots` slots at never, each named kNoName; grow() adds slots the same way.
+  // The ring is sized for `ring_slots` events (the bodies a domain expects), not for the
+  // slots: a slot of the ring costs more memory than a body's slot, and a domain keeps room
+  // for more bodies than it usually holds.
+  static constexpr std::int32_t kNoName = 0x7fffffff;
+  void reset_named(int slots, int ring_slots);
+  void grow(int slots);
+  // The name of a slot at never (its time infinite: it is in no order yet).
+  void set_name(int slot, std::int32_t name) { place_[static_cast<std::size_t>(slot)].name = name; }
+  std::int32_t name(int slot) const { return place_[static_cast<std::size_t>(slot)].name; }
+  // Named slots: slot k named names[k] at times[k] (k < names.size(), the rest kNoName at
+  // never), then rebuilt.
+  void load_named(const std::vector<std::int32_t>& names, const std::vector<double>& times);
   void update(int slot, double time);  // set the slot's time
   // Chooses the bucket width again from the times at hand (after a full prediction pass).
   void rebuild();
@@ -42,12 +59,13 @@ class alignas(64) EventQueue {
     rebuild();
   }
   int top() const { return near_ == 0 ? first_never() : heap_[0].slot; }
+  std::int32_t top_name() const { return near_ == 0 ? kNoName : heap_[0].name; }  // (named slots: kNoName if none)
   // With the heap empty every event is `never` (infinity).
   double top_time() const { return near_ == 0 ? std::numeric_limits<double>::infinity() : time_from_key(heap_[0].key); }
   double time_of(int slot) const { return time_[slot]; }
   void prefetch(int slot) const {  // a hint: the slot's entries, ahead of an update
     __builtin_prefetch(&time_[slot]);
-    __builtin_prefetch(&loc_[slot]);
+    __builtin_prefetch(&place_[slot]);
     __builtin_prefetch(&next_[slot]);
     __builtin_prefetch(&prev_[slot]);
   }
@@ -58,7 +76,12 @@ class alignas(64) EventQueue {
   template <class Archive>
   void serialize(Archive& a) {
     a.io(time_);
-    if constexpr (Archive::reading) rebuild();
+    if constexpr (Archive::reading) {
+      named_ = false;
+      ring_slots_ = 0;
+      name_slots_by_index();
+      rebuild();
+    }
   }
   std::size_t memory_bytes() const;
 
@@ -80,10 +103,12 @@ class alignas(64) EventQueue {
   }
   struct Entry {
     std::uint64_t key;  // key_from_time(time)
+    std::int32_t name;  // the slot's name: the order of ties
     std::int32_t slot;
   };
-  // Earlier time first, ties to the lower slot; evaluated without branches (see sift_down).
-  static bool less(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.slot < b.slot)); }
+  Entry entry(int slot, double time) const { return {key_from_time(time), name(slot), slot}; }
+  // Earlier time first, ties to the lower name; evaluated without branches (see sift_down).
+  static bool less(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.name < b.name)); }
   static constexpr int kArity = 4;
   static int least_of_four(const Entry* h, int first);
   void sift_up(int pos, Entry e);
@@ -104,8 +129,18 @@ class alignas(64) EventQueue {
   void index_overflow();                 // the overflow's index made again from the list (no stale entries)
   void retune_if_needed();               // the width measured poor since the last rebuild: rebuild
 
-  std::vector<double> time_;       // per slot
-  std::vector<std::int32_t> loc_;  // per slot: heap position (>= 0) or -1 - list
+  std::vector<double> time_;  // per slot
+  bool named_ = false;        // named slots (else each slot is its own name)
+  int ring_slots_ = 0;        // named slots: the events the ring is sized for
+  // Per slot: its heap position (>= 0) or -1 - list, and its name, side by side: the heap's
+  // updates write the position wherever they read the name (in two arrays, a domain's calendar
+  // took one more cache miss per event at 10^6 disks).
+  struct Place {
+    std::int32_t loc;
+    std::int32_t name;
+  };
+  std::vector<Place> place_;
+  void name_slots_by_index();  // (unnamed) each slot its own name
   // Circular doubly linked lists, each through a sentinel node of its own (node size() + list):
   // linking and unlinking then take no branch on whether a list is empty.
   std::vector<std::int32_t> next_, prev_;  // per node: slots, then one sentinel per list
@@ -115,7 +150,7 @@ class alignas(64) EventQueue {
   // node's four children can always be compared without a branch on how many there are.
   std::vector<Entry> heap_;
   int near_ = 0;
-  static constexpr Entry kSentinel{~std::uint64_t{0}, 0x7fffffff};
+  static constexpr Entry kSentinel{~std::uint64_t{0}, 0x7fffffff, 0x7fffffff};
   std::uint64_t mask_ = 0;  // buckets - 1 (a power of two)
   double origin_ = 0, inv_width_ = 1;
   std::int64_t current_ = 0;       // the near heap holds every event of bucket <= current_
