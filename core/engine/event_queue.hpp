@@ -29,9 +29,8 @@ class alignas(64) EventQueue {
  public:
   void reset(int slots);  // every slot at `never` (infinite time), each its own name
   // Named slots: `slots` slots at never, each named kNoName; grow() adds slots the same way.
-  // The ring is sized for `ring_slots` events (the bodies a domain expects), not for the
-  // slots: a slot of the ring costs more memory than a body's slot, and a domain keeps room
-  // for more bodies than it usually holds.
+  // The ring's buckets are sized for `ring_slots` events (the bodies a domain expects), not
+  // for its slots: a domain keeps room for more bodies than it usually holds.
   static constexpr std::int32_t kNoName = 0x7fffffff;
   void reset_named(int slots, int ring_slots);
   void grow(int slots);
