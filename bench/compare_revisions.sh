@@ -32,6 +32,7 @@ build() {  # build DIR: the throughput benchmark of the tree in DIR, with this c
   # (or, where this checkout's source does not build against an older tree's headers, e.g. one
   # from before core/ had its layers, that tree's own: the same benchmarks, other includes)
   cp bench/throughput.cpp "$1/bench/throughput.cpp"
+  cp bench/bulk_box.hpp "$1/bench/bulk_box.hpp"
   cmake -S "$1" -B "$1/build" -DCMAKE_BUILD_TYPE=Release -DVIBROPISTON_BUILD_RENDER=OFF > "$tmp/cmake.log" 2>&1
   if ! cmake --build "$1/build" -j2 --target vibropiston_bench_throughput > "$tmp/build.log" 2>&1; then
     git -C "$1" checkout -- bench/throughput.cpp

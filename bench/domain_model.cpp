@@ -28,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bulk_box.hpp"
 #include "core/engine/engine.hpp"
 
 namespace {
@@ -142,13 +143,10 @@ int main(int argc, char** argv) {
   const bool bulk = std::strcmp(argv[1], "bulk") == 0;
   vp::SceneParams s;
   s.n = std::atoi(argv[2]);
-  if (bulk) {
-    s.wall = vp::WallKind::periodic;
-    s.alpha = 1;
-    s.width = s.height = std::sqrt(s.n * 3.14159265358979323846 / 4 / std::atof(argv[3]));
-  } else {
+  if (bulk)
+    s = vp::bulk_box_scene(s.n, std::atof(argv[3]));
+  else
     s.width = std::atof(argv[3]);
-  }
   const double warm = std::atof(argv[4]);
   const long events = std::atol(argv[5]);
   vp::Engine e(s, 0, vp::EngineTuning{});

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bulk_box.hpp"
 #include "core/engine/constants.hpp"
 #include "core/engine/engine.hpp"
 
@@ -68,12 +69,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s N PHI COLLISIONS_PER_DISK REPEATS KXxKZ[:THREADS]...\n", argv[0]);
     return 2;
   }
-  SceneParams scene;
-  scene.wall = WallKind::periodic;
-  scene.alpha = 1;
-  scene.n = std::atoi(argv[1]);
   const double phi = std::atof(argv[2]);
-  scene.width = scene.height = std::sqrt(scene.n * kPi / 4 / phi);
+  const SceneParams scene = bulk_box_scene(std::atoi(argv[1]), phi);
   const double tau = std::atof(argv[3]);
   const int repeats = std::max(1, std::atoi(argv[4]));
   std::printf(

@@ -4,11 +4,10 @@
 // region on one thread (KX x KZ domains). Prints the events measured and the state hash (the
 // same for every cut).
 //   vibropiston_domains_callgrind N PHI KX KZ TAU
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/engine/constants.hpp"
+#include "bench/bulk_box.hpp"
 #include "core/engine/engine.hpp"
 
 using namespace vp;
@@ -22,12 +21,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s N PHI KX KZ TAU\n", argv[0]);
     return 2;
   }
-  SceneParams s;
-  s.wall = WallKind::periodic;
-  s.alpha = 1;
-  s.n = std::atoi(argv[1]);
-  const double phi = std::atof(argv[2]);
-  s.width = s.height = std::sqrt(s.n * kPi / 4 / phi);
+  const SceneParams s = bulk_box_scene(std::atoi(argv[1]), std::atof(argv[2]));
   EngineTuning t;
   t.time_schedule = true;
   t.domains_x = std::atoi(argv[3]);

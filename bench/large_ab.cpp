@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench/bulk_box.hpp"
 #include "core/engine/engine.hpp"
 
 int main(int argc, char** argv) {
@@ -15,12 +16,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s N PHI WARM MEASURE\n", argv[0]);
     return 2;
   }
-  vp::SceneParams s;
-  s.wall = vp::WallKind::periodic;
-  s.alpha = 1;
-  s.n = std::atoi(argv[1]);
   const double phi = std::atof(argv[2]), warm = std::atof(argv[3]), measure = std::atof(argv[4]);
-  s.width = s.height = std::sqrt(s.n * 3.14159265358979323846 / 4 / phi);
+  const vp::SceneParams s = vp::bulk_box_scene(std::atoi(argv[1]), phi);
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
   vp::Engine e(s, 0, vp::EngineTuning{});

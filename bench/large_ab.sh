@@ -22,7 +22,8 @@ compile() {  # compile TREE OUT
     g++ "${flags[@]}" -I"$1" -c "$f" -o "$tmp/$(basename "$2").$(basename "$f" .cpp).o"
     objs+=("$tmp/$(basename "$2").$(basename "$f" .cpp).o")
   done
-  g++ "${flags[@]}" -I"$1" "$root/bench/large_ab.cpp" "${objs[@]}" -o "$2"
+  # (this checkout's driver and its bench/bulk_box.hpp; the tree's own core/ headers first)
+  g++ "${flags[@]}" -I"$1" -I"$root" "$root/bench/large_ab.cpp" "${objs[@]}" -o "$2"
 }
 compile "$tmp/base" "$tmp/base_bin"
 compile "$root" "$tmp/new_bin"

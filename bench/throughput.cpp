@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -23,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/engine/constants.hpp"
+#include "bench/bulk_box.hpp"
 #include "core/engine/engine.hpp"
 #include "core/measure/run.hpp"
 
@@ -121,11 +120,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
 
-  SceneParams bulk;
-  bulk.wall = WallKind::periodic;
-  bulk.alpha = 1;
-  bulk.n = 10000;
-  bulk.width = bulk.height = std::sqrt(bulk.n * kPi / 4 / 0.1);
+  const SceneParams bulk = bulk_box_scene(10000, 0.1);
   if (wanted("bulk")) run("bulk phi=0.1", bulk, 10, 200);
 
   SceneParams piston;  // the default scene
@@ -173,11 +168,7 @@ int main(int argc, char** argv) {
   for (double phi : wanted("large") ? std::vector<double>{0.1, 0.3} : std::vector<double>{}) {
     double base_rate = 0;
     for (int n : {10000, 100000, 1000000}) {
-      SceneParams s;
-      s.wall = WallKind::periodic;
-      s.alpha = 1;
-      s.n = n;
-      s.width = s.height = std::sqrt(n * kPi / 4 / phi);
+      const SceneParams s = bulk_box_scene(n, phi);
       const double collisions = 4e6 * scale;
       std::vector<double> c, ev, b, start;
       for (int r = 0; r < repeat; ++r) {
@@ -204,11 +195,7 @@ int main(int argc, char** argv) {
   // and kept in the ids' order, alternately, timed over 4 collisions per particle after 8 (the
   // random start's order has gone by then in the plain engine, as in any long run).
   for (int n : wanted("order") ? std::vector<int>{100000, 1000000} : std::vector<int>{}) {
-    SceneParams s;
-    s.wall = WallKind::periodic;
-    s.alpha = 1;
-    s.n = n;
-    s.width = s.height = std::sqrt(n * kPi / 4 / 0.1);
+    const SceneParams s = bulk_box_scene(n, 0.1);
     std::vector<double> on, off;
     for (int r = 0; r < repeat; ++r)
       for (bool renumbered : {false, true}) {
