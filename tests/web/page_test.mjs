@@ -291,6 +291,11 @@ try {
     // the scene in words for a screen reader: a polite live region, now on the d key
     const { page } = await open('?speed=2000');
     await new Promise((r) => setTimeout(r, 4000));
+    // paused first: a readout landing between the key and the read would change L* under the check
+    await page.evaluate(() => {
+      vibropiston.paused = true;
+    });
+    await new Promise((r) => setTimeout(r, 400));
     await page.evaluate(() => document.getElementById('scene-description').textContent = '');
     await page.focus('#scene');
     await page.keyboard.press('d');
