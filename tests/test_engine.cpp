@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <thread>
+#include <utility>
 
 #include "core/engine/engine.hpp"
 #include "tests/bulk_box.hpp"
@@ -324,6 +325,15 @@ TEST_CASE("reading positions never changes the trajectory", "[engine][determinis
 
 namespace {
 
+// The bodies of the engine's last event by id; a collision's two disks as a pair, in either
+// order: both disks' slots hold it at the same time, and the tie goes to the lower slot, which
+// the memory order renames.
+std::pair<int, int> last_event_bodies(const Engine& e) {
+  const Event last = e.last_event();
+  if (last.kind != EventKind::disk_disk) return {e.last_event_body(), -1};
+  return std::minmax(e.last_event_body(), last.partner);
+}
+
 // The same scene twice, one engine renumbered every `every` events and one never: after each
 // block of events both have the same state (by id), the same last event and the same counts.
 void check_memory_order_keeps_trajectory(const SceneParams& s, std::uint64_t every, std::uint64_t events) {
@@ -336,8 +346,7 @@ void check_memory_order_keeps_trajectory(const SceneParams& s, std::uint64_t eve
     b.advance_events(10007);
     INFO("after " << a.counters().events << " events, " << a.renumberings() << " renumberings");
     REQUIRE(a.state_hash() == b.state_hash());
-    REQUIRE(a.last_event_body() == b.last_event_body());
-    REQUIRE(a.last_event().partner == b.last_event().partner);
+    REQUIRE(last_event_bodies(a) == last_event_bodies(b));
     REQUIRE(a.counters().pair == b.counters().pair);
   }
   REQUIRE_NOTHROW(a.validate());

@@ -12,6 +12,10 @@
 // sized with portable_cbrt, so that a seed gives the same trajectory natively and in the
 // browser (whose C library's log, cos and pow differ in the last bits). Every start from a
 // seed changed with it; the disks' memory order (issue 28 too) changed none of these hashes.
+// Recorded again for issue 40: the 2D cells of wide, dilute columns have rows of equal counts
+// (their heights follow the density, as the full-width rows' already did), which also lays
+// out the random start of every scene under a piston (a tall, dilute start gets those cells
+// until the gas has fallen): the three piston scenes' hashes changed, the bulk box's did not.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -75,10 +79,10 @@ std::string hex(std::uint64_t h) {
 
 TEST_CASE("golden: each scene reaches its recorded state hash", "[golden]") {
   const Golden cases[] = {
-      {"default", default_scene(), 300000, 0xb7f821f9e746c027ULL},
+      {"default", default_scene(), 300000, 0xb7703393e79b1405ULL},
       {"bulk box", bulk_box(), 300000, 0x3b5f7caca6e882daULL},
-      {"wide column", wide_column(), 300000, 0x6a4ab8ae3a66e0a4ULL},
-      {"thermal wall", thermal_wall(), 300000, 0x1d66a2069af57e17ULL},
+      {"wide column", wide_column(), 300000, 0xb78c8981b5a302edULL},
+      {"thermal wall", thermal_wall(), 300000, 0x3f3804827a6806ffULL},
   };
   for (const auto& golden : cases) {
     Engine engine(golden.scene, 0);

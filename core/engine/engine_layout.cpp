@@ -133,15 +133,21 @@ void Engine::build_grid() {
     double area = kDisksPerCell * per_disk;
     double row = std::sqrt(area / kCellAspect);
     const double free_path = per_disk / (2 * d);
+    bool rows_follow_density = false;  // rows of equal counts (equal_count_rows), not of equal heights
     if (tuning_.column_target <= 0 && (w < 1.5 * kCellAspect * row || w <= 2 * free_path)) {
       shape.nx = 1;
+      rows_follow_density = true;
       const double widths = w / (70 * d);  // (W/70d)^(2/3), from + - * / alone (portable_math.hpp)
       row = area * std::max(1.0, portable_cbrt(widths * widths)) / w;
     } else if (tuning_.column_target <= 0 && 2 * kCellAspect * std::sqrt(area / 3 / kCellAspect) < free_path) {
       // Wide and dilute: cells of twice kDisksPerCell disks, 1.5 times wider than tall, cut
       // the x-crossings (at W = 7000 d: 140 x 95 d cells 0.110 M collisions/s, 34 x 68 d 0.098).
+      // Their rows too hold equal counts, as full-width rows do: at N = 42000, W = 7000 d the
+      // dense rows' cells then hold fewer partners per scan (2.4% fewer instructions per
+      // collision; docs/PERFORMANCE.md, session 24).
       row = std::sqrt(2 * area / 1.5);
       shape.nx = std::max(3, static_cast<int>(w / (1.5 * row)));
+      rows_follow_density = true;
     } else {
       area /= 3;
       row = std::sqrt(area / kCellAspect);
@@ -154,7 +160,7 @@ void Engine::build_grid() {
     grid_built_z_ = piston_.z;
     shape.nz = std::max(1, static_cast<int>(std::ceil((1.5 * piston_.z + shape.row_height) / shape.row_height)));
     shape.periodic_z = false;
-    if (shape.nx == 1 && tuning_.row_target <= 0) {
+    if (rows_follow_density && tuning_.row_target <= 0) {
       shape.row_lo = equal_count_rows(shape.row_height * w / per_disk, shape.row_height);
       shape.nz = static_cast<int>(shape.row_lo.size());
     }
