@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "core/engine/engine.hpp"
@@ -87,6 +88,52 @@ TEST_CASE("grid: under a piston, full-width rows hold about equal counts", "[gri
   CHECK(mean > 5);
   CHECK(mean < 12);
   CHECK(spread < 0.6 * mean);  // Poisson-like scatter only (sqrt(8) / 8 = 0.35)
+}
+
+TEST_CASE("grid: under a piston, a wide dilute column's 2D cells have rows of equal counts", "[grid][engine]") {
+  // 4000 disks across 2000 d, their heights falling off as exp(-z / 1200 d): dilute enough (a
+  // free path of hundreds of diameters) for the grid's wide, dilute 2D cells.
+  SceneParams s;
+  s.n = 4000;
+  s.width = 2000;
+  const double scale = 1200;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<DiskState> disks;
+  while (static_cast<int>(disks.size()) < s.n) {
+    const double x = s.width * unit(rng), z = 0.5 + 1e-9 - scale * std::log(1 - unit(rng));
+    const bool overlaps = std::any_of(disks.begin(), disks.end(), [&](const DiskState& d) {
+      const double dx = std::remainder(d.x - x, s.width), dz = d.z - z;
+      return dx * dx + dz * dz < 1.0;
+    });
+    if (!overlaps) disks.push_back({x, z, unit(rng) - 0.5, unit(rng) - 0.5, 0});
+  }
+  double top = 0;
+  for (const DiskState& d : disks) top = std::max(top, d.z);
+  Engine e(s, disks, PistonState{top + 1, 0, 0}, 0);
+  const Grid& g = e.grid();
+  REQUIRE(g.shape().nx >= 3);  // 2D cells
+  REQUIRE_FALSE(g.shape().row_lo.empty());
+  // The rows holding most of the gas (below 3 scale heights) hold about the same number of
+  // disks, so their heights follow the density: thin at the bottom, e^2 times taller at 2
+  // scale heights (rows of one height would hold counts falling off as the density).
+  std::vector<int> counts;
+  for (int r = 0; r < g.shape().nz && g.z_hi(r) < 3 * scale; ++r) {
+    int m = 0;
+    for (int c = 0; c < g.shape().nx; ++c) m += g.count(g.cell(c, r));
+    counts.push_back(m);
+  }
+  REQUIRE(counts.size() > 10);
+  double sum = 0, sum2 = 0;
+  for (int m : counts) sum += m, sum2 += static_cast<double>(m) * m;
+  const double mean = sum / counts.size(), spread = std::sqrt(sum2 / counts.size() - mean * mean);
+  const int high = g.row_of(2 * scale);
+  const double bottom_height = g.z_hi(0) - g.z_lo(0), high_height = g.z_hi(high) - g.z_lo(high);
+  INFO("rows " << counts.size() << " mean " << mean << " spread " << spread << "; heights " << bottom_height
+               << " at the bottom, " << high_height << " at 2 scale heights");
+  CHECK(spread < 0.5 * mean);              // Poisson-like scatter only
+  CHECK(high_height > 4 * bottom_height);  // e^2 = 7.4 for equal counts; 1 for rows of one height
+  REQUIRE_NOTHROW(e.validate());
 }
 
 // Membership against a plain model (a vector per cell, a removal moving the last member into
