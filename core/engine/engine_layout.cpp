@@ -202,11 +202,12 @@ void Engine::build_grid() {
 }
 
 // Lower edges of rows (full-width, or of a wide, dilute column's 2D cells) holding about
-// `per_row` disks each, so that their heights follow the density: a disk then crosses about as many rows per free path
-// (~ 1 / (2 n d)) wherever it flies. Rows of one height, sized by the mean density the disks see, make the disks of the
-// dilute parts cross more (default scene: 5.4 rows per free path against 4.4). The count is read off the sorted heights
-// through knots every 4 rows, which smooths the noise of a single snapshot; above the gas, rows of the nominal height
-// reach 1.5 Z.
+// `per_row` disks each, so that their heights follow the density: a disk then crosses about
+// as many rows per free path (~ 1 / (2 n d)) wherever it flies. Rows of one height, sized by
+// the mean density the disks see, make the disks of the dilute parts cross more (default
+// scene: 5.4 rows per free path against 4.4). The count is read off the sorted heights through
+// knots every 4 rows, which smooths the noise of a single snapshot; above the gas, rows of the
+// nominal height reach 1.5 Z.
 std::vector<double> Engine::equal_count_rows(double per_row, double nominal) const {
   const int n = scene_.n;
   std::vector<double> heights(n);
