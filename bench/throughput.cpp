@@ -6,12 +6,15 @@
 //   large  : bulk boxes of 10^4, 10^5, 10^6 disks (cost per collision against 10^4, start-up)
 //   order  : bulk boxes of 10^5 and 10^6 disks with and without the memory order (Engine::renumber),
 //            alternating in this process, after a transient of 8 collisions per particle
+//   columns: the wide-column target's ratio, N = 42000 against 4200 (N/W = 6, M/m = 60): both
+//            engines kept alive and timed in turn, --repeat rounds, the median of the rounds'
+//            ratios (a shared machine's load then falls on both sizes of a round alike)
 // Each figure is the median of --repeat runs, all measured in this one process; results
 // go to bench/results/throughput.csv and stdout.
 //
 //   build/bench/vibropiston_bench_throughput [--repeat 5] [--quick] [--only NAME] [--out bench/results/throughput.csv]
-// --only bulk|piston|growth|threads|large|order runs one group (for profiling; the CSV then holds
-// that group). large and order run only when asked for.
+// --only bulk|piston|growth|threads|large|order|columns runs one group (for profiling; the CSV then
+// holds that group). large, order and columns run only when asked for.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -85,20 +88,24 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
       only = argv[++k];
     else {
-      std::fprintf(
-          stderr, "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads|large|order] [--out FILE.csv]\n",
-          argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--repeat N] [--quick] [--only bulk|piston|growth|threads|large|order|columns] [--out "
+                   "FILE.csv]\n",
+                   argv[0]);
       return 2;
     }
   }
   if (!only.empty() && only != "bulk" && only != "piston" && only != "growth" && only != "threads" && only != "large" &&
-      only != "order") {
-    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads, large, order\n", only.c_str());
+      only != "order" && only != "columns") {
+    std::fprintf(stderr, "--only: '%s' is not one of bulk, piston, growth, threads, large, order, columns\n",
+                 only.c_str());
     return 2;
   }
   // The large systems run only when asked for (a minute or more each at 10^6 disks).
   auto wanted = [&](const char* group) {
-    return only.empty() ? std::strcmp(group, "large") != 0 && std::strcmp(group, "order") != 0 : only == group;
+    const bool on_request =
+        !std::strcmp(group, "large") || !std::strcmp(group, "order") || !std::strcmp(group, "columns");
+    return only.empty() ? !on_request : only == group;
   };
   const double scale = quick ? 0.2 : 1.0;
   std::vector<Row> rows;
@@ -211,6 +218,45 @@ int main(int argc, char** argv) {
     std::printf("%-28s N=%-7d 1 thread : ids' order %6.3f, memory order %6.3f M collisions/s: ratio %.2f\n",
                 "order bulk phi=0.1", n, median(off) / 1e6, median(on) / 1e6, median(on) / median(off));
     std::fflush(stdout);
+  }
+
+  // The wide columns' target (issue 40: 42000 within 1.3x of 4200). Each size warmed past its
+  // start (1000 and 300 collisions per disk), then the two engines timed in turn over the same
+  // number of collisions, 100 and 10 per disk: the ratio of one round's two rates is a pair
+  // measured under one load.
+  if (wanted("columns")) {
+    auto column = [](int n) {
+      SceneParams s;
+      s.n = n;
+      s.width = n / 6.0;
+      return s;
+    };
+    Engine small(column(4200), 0), large(column(42000), 0);
+    small.advance_collisions_per_particle(quick ? 200 : 1000);
+    large.advance_collisions_per_particle(quick ? 60 : 300);
+    for (const Engine* e : {&small, &large})  // how far each has settled: its lid and its grid
+      std::printf("columns N=%d after %.0f collisions per disk: piston at %.0f d, grid %d x %d\n", e->disks(),
+                  2.0 * static_cast<double>(e->counters().pair) / e->disks(), e->piston_height_at(e->now()),
+                  e->grid().shape().nx, e->grid().shape().nz);
+    auto timed = [](Engine& e, double collisions_per_disk) {
+      const Counters c0 = e.counters();
+      const auto t0 = std::chrono::steady_clock::now();
+      e.advance_collisions_per_particle(static_cast<double>(c0.pair) * 2 / e.disks() + collisions_per_disk);
+      return static_cast<double>(e.counters().pair - c0.pair) / seconds_since(t0);
+    };
+    std::vector<double> small_rates, large_rates, ratios;
+    for (int r = 0; r < repeat; ++r) {
+      small_rates.push_back(timed(small, 100 * scale));
+      large_rates.push_back(timed(large, 10 * scale));
+      ratios.push_back(small_rates.back() / large_rates.back());
+      std::printf("columns round %d: N=4200 %6.3f, N=42000 %6.3f M collisions/s: ratio %.2f\n", r + 1,
+                  small_rates.back() / 1e6, large_rates.back() / 1e6, ratios.back());
+      std::fflush(stdout);
+    }
+    rows.push_back({"columns N/W=6, M/m=60", 4200, 1, median(small_rates), 0, 0});
+    rows.push_back({"columns N/W=6, M/m=60", 42000, 1, median(large_rates), 0, 0});
+    std::printf("columns N/W=6, M/m=60: cost per collision at 42000 against 4200, median of %d rounds' ratios: %.2f\n",
+                repeat, median(ratios));
   }
 
   std::ofstream csv(out);
