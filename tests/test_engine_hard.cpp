@@ -131,7 +131,7 @@ TEST_CASE("two disks under a piston", "[engine][hard]") {
   check_momentum_balance(out);
 }
 
-// [long]: 2 x 10^7 events before the watchdog fires (3 s here, 70 s under the sanitizers,
+// [long]: 2 x 10^7 events before the watchdog fires (3-6 s here, 70 s under the sanitizers,
 // which find nothing in a loop of two disks that its first thousand events would not show).
 TEST_CASE("a gas that never collides stops with a clear error", "[engine][hard][long]") {
   SceneParams s;
