@@ -16,12 +16,25 @@ cp assets/scenes/*.toml "$corpus/scene/"
 cp assets/plans/*.toml "$corpus/plan/"
 printf '\001' > "$corpus/checkpoint/edit"
 printf '\000VIBROCKP' > "$corpus/checkpoint/raw"
-for target in scene plan checkpoint; do
-  start=$(date +%s)
-  mkdir -p "$build/artifacts"
+mkdir -p "$build/artifacts"
+# The three targets at once (each fuzzer is one process on one core).
+start=$(date +%s)
+targets=(scene plan checkpoint) pids=()
+for target in "${targets[@]}"; do
   "$build/fuzz_$target" -runs="$runs" -max_len=4096 -timeout=10 -print_final_stats=1 \
-    -artifact_prefix="$build/artifacts/$target-" "$corpus/$target" \
-    > "$corpus/$target.log" 2>&1 || { tail -40 "$corpus/$target.log"; echo "fuzz_$target FAILED"; exit 1; }
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$corpus/$target.log" | grep -o '[0-9]*$')
-  echo "fuzz_$target: $execs inputs in $(( $(date +%s) - start )) s, corpus $(ls "$corpus/$target" | wc -l) files, no crash"
+    -artifact_prefix="$build/artifacts/$target-" "$corpus/$target" > "$corpus/$target.log" 2>&1 &
+  pids+=($!)
 done
+failed=0
+for k in "${!targets[@]}"; do
+  target=${targets[$k]}
+  if ! wait "${pids[$k]}"; then
+    tail -40 "$corpus/$target.log"
+    echo "fuzz_$target FAILED"
+    failed=1
+    continue
+  fi
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$corpus/$target.log" | grep -o '[0-9]*$')
+  echo "fuzz_$target: $execs inputs by $(($(date +%s) - start)) s, corpus $(ls "$corpus/$target" | wc -l) files, no crash"
+done
+exit "$failed"
