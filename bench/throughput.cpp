@@ -59,6 +59,14 @@ Sample measure_engine(const SceneParams& s, double transient, double measure, st
           (c1.crossings - c0.crossings) / pairs, (c1.stale - c0.stale) / pairs};
 }
 
+// The piston column N disks wide at N/W = 6 (the growth and columns groups).
+SceneParams wide_column(int n) {
+  SceneParams s;
+  s.n = n;
+  s.width = n / 6.0;
+  return s;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -137,9 +145,7 @@ int main(int argc, char** argv) {
   // taller and more dilute) and with M/m scaled with N (the same state per unit width).
   for (bool scaled_lid : {false, true})
     for (int n : wanted("growth") ? std::vector<int>{420, 4200, 42000} : std::vector<int>{}) {
-      SceneParams g;
-      g.n = n;
-      g.width = n / 6.0;
+      SceneParams g = wide_column(n);
       if (scaled_lid) g.mass_ratio = 60.0 * n / 420;
       const double transient = n > 20000 ? 100 : (n > 2000 ? 300 : 1000);
       run(scaled_lid ? "growth N/W=6, M/m ~ N" : "growth N/W=6, M/m=60", g, transient, n > 20000 ? 30 : 300);
@@ -225,13 +231,7 @@ int main(int argc, char** argv) {
   // number of collisions, 100 and 10 per disk: the ratio of one round's two rates is a pair
   // measured under one load.
   if (wanted("columns")) {
-    auto column = [](int n) {
-      SceneParams s;
-      s.n = n;
-      s.width = n / 6.0;
-      return s;
-    };
-    Engine small(column(4200), 0), large(column(42000), 0);
+    Engine small(wide_column(4200), 0), large(wide_column(42000), 0);
     small.advance_collisions_per_particle(quick ? 200 : 1000);
     large.advance_collisions_per_particle(quick ? 60 : 300);
     for (const Engine* e : {&small, &large})  // how far each has settled: its lid and its grid
